@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.16)
+project(wmrnav VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WMRNAV_BUILD_TESTS "Build the test suite" ON)
+option(WMRNAV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(WMRNAV_BUILD_CLI "Build the wmrnav command-line tool" ON)
+option(WMRNAV_WERROR "Treat warnings in wmrnav's own code as errors" OFF)
+set(WMRNAV_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/maps" CACHE PATH
+    "Shared benchmark maps (tests skip when absent; env WMRNAV_DATA_DIR overrides at run time)")
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# ---- dependencies (all from Debian 12) -------------------------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.71 REQUIRED COMPONENTS filesystem serialization system)
+find_package(ompl 1.5 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# OMPL 1.5.2 only exports variables; wrap them in an imported target once.
+if(NOT TARGET wmrnav_ompl_dep)
+  add_library(wmrnav_ompl_dep INTERFACE IMPORTED)
+  set_target_properties(wmrnav_ompl_dep PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
+endif()
+
+include(WmrnavModules)
+
+set(WMRNAV_WARNINGS -Wall -Wextra -Wpedantic)
+if(WMRNAV_WERROR)
+  list(APPEND WMRNAV_WARNINGS -Werror)
+endif()
+
+# ---- library modules --------------------------------------------------------------------------
+# Each module is a static PIC library so that a module and its tests build alone; the installed
+# shared library `wmrnav` is the union of all of them. Dependencies point one way (DESIGN.md).
+wmrnav_module(core      PUBLIC_LIBS Eigen3::Eigen)
+wmrnav_module(scene     DEPS core PUBLIC_LIBS Eigen3::Eigen
+                        PRIVATE_LIBS yaml-cpp pugixml::pugixml PkgConfig::STB)
+wmrnav_module(collision DEPS scene PRIVATE_LIBS fcl)
+wmrnav_module(grid      DEPS scene collision)
+wmrnav_module(planning  DEPS core)
+wmrnav_module(geometry  DEPS core PUBLIC_LIBS Eigen3::Eigen)
+wmrnav_module(metrics   DEPS scene collision)
+wmrnav_module(smoothing DEPS geometry collision metrics)
+wmrnav_module(robot     DEPS scene)
+wmrnav_module(control   DEPS robot geometry collision metrics PRIVATE_LIBS PkgConfig::FUZZYLITE yaml-cpp)
+wmrnav_module(tuning    DEPS control PRIVATE_LIBS yaml-cpp Threads::Threads)
+wmrnav_module(render    DEPS scene PRIVATE_LIBS PkgConfig::CAIRO)
+wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing metrics robot control
+                        PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization)
+
+wmrnav_shared_library()
+
+if(WMRNAV_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/CMakeLists.txt")
+  add_subdirectory(plugins)
+endif()
+if(WMRNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WMRNAV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(WmrnavInstall)

@@ -1,0 +1,70 @@
+# Helpers that keep module wiring in one place.
+#
+# wmrnav_module(<name> [DEPS m...] [PUBLIC_LIBS t...] [PRIVATE_LIBS t...])
+#   Builds src/<name>/*.cpp into the static PIC library wmrnav_<name>. A module with no sources
+#   yet becomes an INTERFACE library, so modules can be declared before they are written.
+# wmrnav_shared_library()
+#   Links every declared module into the shared library `wmrnav` (alias wmrnav::wmrnav).
+
+set_property(GLOBAL PROPERTY WMRNAV_MODULES "")
+
+function(wmrnav_module name)
+  cmake_parse_arguments(M "" "" "DEPS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cpp")
+  set(_deps "")
+  foreach(d IN LISTS M_DEPS)
+    list(APPEND _deps wmrnav_${d})
+  endforeach()
+  if(_srcs)
+    add_library(wmrnav_${name} STATIC ${_srcs})
+    target_include_directories(wmrnav_${name} PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
+    target_compile_options(wmrnav_${name} PRIVATE ${WMRNAV_WARNINGS})
+    target_compile_definitions(wmrnav_${name} PRIVATE
+      WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    add_library(wmrnav_${name} INTERFACE)
+    target_include_directories(wmrnav_${name} INTERFACE
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+    target_link_libraries(wmrnav_${name} INTERFACE ${_deps} ${M_PUBLIC_LIBS})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULES ${name})
+  set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULE_${name}_PUBLIC_LIBS ${M_PUBLIC_LIBS})
+  set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULE_${name}_PRIVATE_LIBS ${M_PRIVATE_LIBS})
+endfunction()
+
+function(wmrnav_shared_library)
+  get_property(_mods GLOBAL PROPERTY WMRNAV_MODULES)
+  set(_objs "")
+  set(_pub "")
+  set(_priv "")
+  foreach(m IN LISTS _mods)
+    get_target_property(_type wmrnav_${m} TYPE)
+    if(_type STREQUAL "STATIC_LIBRARY")
+      list(APPEND _objs wmrnav_${m})
+    endif()
+    get_property(_p GLOBAL PROPERTY WMRNAV_MODULE_${m}_PUBLIC_LIBS)
+    get_property(_q GLOBAL PROPERTY WMRNAV_MODULE_${m}_PRIVATE_LIBS)
+    list(APPEND _pub ${_p})
+    list(APPEND _priv ${_q})
+  endforeach()
+  list(REMOVE_DUPLICATES _pub)
+  list(REMOVE_DUPLICATES _priv)
+  # An empty translation unit gives the shared library a source; the modules come in whole.
+  file(WRITE "${PROJECT_BINARY_DIR}/wmrnav_shared.cpp" "// union of the wmrnav modules\n")
+  add_library(wmrnav SHARED "${PROJECT_BINARY_DIR}/wmrnav_shared.cpp")
+  add_library(wmrnav::wmrnav ALIAS wmrnav)
+  set_target_properties(wmrnav PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+                                          EXPORT_NAME wmrnav)
+  target_include_directories(wmrnav PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set(_whole "")
+  foreach(o IN LISTS _objs)
+    list(APPEND _whole "$<LINK_LIBRARY:WHOLE_ARCHIVE,${o}>")
+  endforeach()
+  target_link_libraries(wmrnav PUBLIC ${_pub} PRIVATE ${_whole} ${_priv})
+  set(WMRNAV_PUBLIC_LIBS ${_pub} PARENT_SCOPE)
+endfunction()
