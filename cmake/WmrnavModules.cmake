@@ -1,7 +1,7 @@
 # Helpers that keep module wiring in one place.
 #
 # wmrnav_module(<name> [DEPS m...] [PUBLIC_LIBS t...] [PRIVATE_LIBS t...])
-#   Builds src/<name>/*.cpp into the static PIC library wmrnav_<name>. A module with no sources
+#   Builds src/<name>/*.cpp into the static PIC library wmrnav_<name> (objects: wmrnav_<name>_obj). A module with no sources
 #   yet becomes an INTERFACE library, so modules can be declared before they are written.
 # wmrnav_shared_library()
 #   Links every declared module into the shared library `wmrnav` (alias wmrnav::wmrnav).
@@ -16,14 +16,16 @@ function(wmrnav_module name)
     list(APPEND _deps wmrnav_${d})
   endforeach()
   if(_srcs)
-    add_library(wmrnav_${name} STATIC ${_srcs})
-    target_include_directories(wmrnav_${name} PUBLIC
-      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-    target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
-    target_compile_options(wmrnav_${name} PRIVATE ${WMRNAV_WARNINGS})
-    target_compile_definitions(wmrnav_${name} PRIVATE
+    # Objects are compiled once and shared by the static module library and by `wmrnav`.
+    add_library(wmrnav_${name}_obj OBJECT ${_srcs})
+    target_include_directories(wmrnav_${name}_obj PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(wmrnav_${name}_obj PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
+    target_compile_options(wmrnav_${name}_obj PRIVATE ${WMRNAV_WARNINGS})
+    target_compile_definitions(wmrnav_${name}_obj PRIVATE
       WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_library(wmrnav_${name} STATIC $<TARGET_OBJECTS:wmrnav_${name}_obj>)
+    target_include_directories(wmrnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
   else()
     add_library(wmrnav_${name} INTERFACE)
     target_include_directories(wmrnav_${name} INTERFACE
@@ -43,7 +45,7 @@ function(wmrnav_shared_library)
   foreach(m IN LISTS _mods)
     get_target_property(_type wmrnav_${m} TYPE)
     if(_type STREQUAL "STATIC_LIBRARY")
-      list(APPEND _objs wmrnav_${m})
+      list(APPEND _objs "$<TARGET_OBJECTS:wmrnav_${m}_obj>")
     endif()
     get_property(_p GLOBAL PROPERTY WMRNAV_MODULE_${m}_PUBLIC_LIBS)
     get_property(_q GLOBAL PROPERTY WMRNAV_MODULE_${m}_PRIVATE_LIBS)
@@ -54,17 +56,13 @@ function(wmrnav_shared_library)
   list(REMOVE_DUPLICATES _priv)
   # An empty translation unit gives the shared library a source; the modules come in whole.
   file(WRITE "${PROJECT_BINARY_DIR}/wmrnav_shared.cpp" "// union of the wmrnav modules\n")
-  add_library(wmrnav SHARED "${PROJECT_BINARY_DIR}/wmrnav_shared.cpp")
+  add_library(wmrnav SHARED "${PROJECT_BINARY_DIR}/wmrnav_shared.cpp" ${_objs})
   add_library(wmrnav::wmrnav ALIAS wmrnav)
   set_target_properties(wmrnav PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
                                           EXPORT_NAME wmrnav)
   target_include_directories(wmrnav PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  set(_whole "")
-  foreach(o IN LISTS _objs)
-    list(APPEND _whole "$<LINK_LIBRARY:WHOLE_ARCHIVE,${o}>")
-  endforeach()
-  target_link_libraries(wmrnav PUBLIC ${_pub} PRIVATE ${_whole} ${_priv})
+  target_link_libraries(wmrnav PUBLIC ${_pub} PRIVATE ${_priv})
   set(WMRNAV_PUBLIC_LIBS ${_pub} PARENT_SCOPE)
 endfunction()

@@ -1,6 +1,8 @@
 #include "wmrnav/scene/Polygon.h"
 
 #include <algorithm>
+// Boost.Geometry trips -Wmaybe-uninitialized inside its own templates (GCC 12).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>

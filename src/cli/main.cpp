@@ -1,0 +1,44 @@
+// wmrnav command-line tool: thin front end over the library (one file per subcommand).
+#include <algorithm>
+#include <iostream>
+
+#include "Command.h"
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav::cli {
+std::vector<Command>& registry() {
+  static std::vector<Command> r;
+  return r;
+}
+}  // namespace wmrnav::cli
+
+int main(int argc, char** argv) {
+  using namespace wmrnav::cli;
+  CLI::App app{"wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
+               "mobile robots, on OMPL and FCL"};
+  app.require_subcommand(1);
+  auto& cmds = registry();
+  std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
+  for (auto& c : cmds) {
+    CLI::App* sub = app.add_subcommand(c.name, c.help);
+    runners.emplace_back(sub, c.setup(*sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, run] : runners)
+      if (sub->parsed()) return run();
+  } catch (const wmrnav::Error& e) {
+    std::cerr << "wmrnav: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "wmrnav: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
