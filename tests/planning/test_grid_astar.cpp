@@ -1,0 +1,302 @@
+// GridAStar against an independent textbook Dijkstra on random grids, plus the search options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <queue>
+#include <random>
+
+#include "wmrnav/core/Error.h"
+#include "wmrnav/planning/GridAStar.h"
+
+using namespace wmrnav;
+
+namespace {
+
+struct Grid {
+  int w, h;
+  std::vector<std::uint8_t> b;
+  bool blocked(int x, int y) const { return x < 0 || y < 0 || x >= w || y >= h || b[y * w + x]; }
+};
+
+Grid randomGrid(int w, int h, double density, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution bd(density);
+  Grid g{w, h, std::vector<std::uint8_t>(std::size_t(w) * h)};
+  for (auto& c : g.b) c = bd(rng) ? 1 : 0;
+  return g;
+}
+
+// Reference: plain Dijkstra with std::priority_queue, written independently of GridAStar.
+double referenceCost(const Grid& g, GridCell s, GridCell t, int conn) {
+  if (g.blocked(s.x, s.y) || g.blocked(t.x, t.y)) return -1.0;
+  std::vector<double> dist(g.b.size(), INFINITY);
+  using QE = std::pair<double, int>;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+  dist[s.y * g.w + s.x] = 0.0;
+  q.push({0.0, s.y * g.w + s.x});
+  while (!q.empty()) {
+    auto [d, i] = q.top();
+    q.pop();
+    if (d > dist[i]) continue;
+    const int x = i % g.w, y = i / g.w;
+    if (x == t.x && y == t.y) return d;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (!dx && !dy) continue;
+        const bool diag = dx && dy;
+        if (diag && conn == 4) continue;
+        if (g.blocked(x + dx, y + dy)) continue;
+        if (diag && (g.blocked(x + dx, y) || g.blocked(x, y + dy))) continue;
+        const int j = (y + dy) * g.w + x + dx;
+        const double nd = d + (diag ? std::sqrt(2.0) : 1.0);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          q.push({nd, j});
+        }
+      }
+  }
+  return INFINITY;
+}
+
+// Checks a returned path cell by cell and returns its length.
+double checkedLength(const Grid& g, const std::vector<GridCell>& path, int conn) {
+  double len = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_FALSE(g.blocked(path[i].x, path[i].y));
+    if (i == 0) continue;
+    const int dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
+    EXPECT_LE(std::abs(dx), 1);
+    EXPECT_LE(std::abs(dy), 1);
+    EXPECT_TRUE(dx || dy);
+    if (dx && dy) {
+      EXPECT_EQ(conn, 8);
+      EXPECT_FALSE(g.blocked(path[i - 1].x + dx, path[i - 1].y)) << "corner cut";
+      EXPECT_FALSE(g.blocked(path[i - 1].x, path[i - 1].y + dy)) << "corner cut";
+      len += std::sqrt(2.0);
+    } else {
+      len += 1.0;
+    }
+  }
+  return len;
+}
+
+GridCell randomFree(const Grid& g, std::mt19937& rng) {
+  std::uniform_int_distribution<int> ux(0, g.w - 1), uy(0, g.h - 1);
+  for (;;) {
+    GridCell c{ux(rng), uy(rng)};
+    if (!g.blocked(c.x, c.y)) return c;
+  }
+}
+
+}  // namespace
+
+TEST(GridAStar, MatchesReferenceDijkstraOnRandomGrids) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Grid g = randomGrid(60 + int(seed) * 7, 50, 0.1 * seed, seed);
+    GridAStar astar(g.w, g.h, g.b.data());
+    std::mt19937 rng(seed * 77);
+    for (int q = 0; q < 40; ++q) {
+      const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
+      for (int conn : {4, 8}) {
+        const double ref = referenceCost(g, s, t, conn);
+        for (GridHeuristic hk : {GridHeuristic::Octile, GridHeuristic::Euclidean,
+                                 GridHeuristic::Zero, GridHeuristic::Manhattan}) {
+          if (hk == GridHeuristic::Manhattan && conn == 8) continue;  // inadmissible there
+          GridSearchParams p;
+          p.connectivity = conn;
+          p.heuristic = hk;
+          const GridSearchResult r = astar.search(s, t, p);
+          if (std::isinf(ref)) {
+            EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+            continue;
+          }
+          ASSERT_EQ(r.status, GridSearchStatus::Found) << "seed " << seed << " q " << q;
+          EXPECT_NEAR(r.cost, ref, 1e-9);
+          ASSERT_FALSE(r.path.empty());
+          EXPECT_EQ(r.path.front(), s);
+          EXPECT_EQ(r.path.back(), t);
+          EXPECT_NEAR(checkedLength(g, r.path, conn), ref, 1e-9);
+        }
+      }
+    }
+  }
+}
+
+TEST(GridAStar, WeightedStaysWithinBoundAndDijkstraExpandsMore) {
+  const Grid g = randomGrid(200, 200, 0.25, 42);
+  GridAStar astar(g.w, g.h, g.b.data());
+  std::mt19937 rng(5);
+  std::uint64_t expA = 0, expD = 0, expW = 0;
+  for (int q = 0; q < 30; ++q) {
+    const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
+    GridSearchParams p;
+    const auto a = astar.search(s, t, p);
+    p.heuristic = GridHeuristic::Zero;
+    const auto d = astar.search(s, t, p);
+    p.heuristic = GridHeuristic::Octile;
+    p.weight = 1.5;
+    const auto wa = astar.search(s, t, p);
+    ASSERT_EQ(a.found(), d.found());
+    ASSERT_EQ(a.found(), wa.found());
+    if (!a.found()) continue;
+    EXPECT_NEAR(a.cost, d.cost, 1e-9);
+    EXPECT_LE(a.expansions, d.expansions);
+    EXPECT_LE(wa.cost, 1.5 * a.cost + 1e-9);
+    EXPECT_GE(wa.cost, a.cost - 1e-9);
+    EXPECT_NEAR(checkedLength(g, wa.path, 8), wa.cost, 1e-9);
+    expA += a.expansions;
+    expD += d.expansions;
+    expW += wa.expansions;
+  }
+  EXPECT_LT(expA, expD);
+  EXPECT_LT(expW, expA);
+}
+
+TEST(GridAStar, NoCornerCutting) {
+  // Two blocked cells touching diagonally: the diagonal between them is forbidden.
+  // . #
+  // # .
+  Grid g{2, 2, {0, 1, 1, 0}};
+  GridAStar astar(g.w, g.h, g.b.data());
+  const auto r = astar.search({0, 0}, {1, 1});
+  EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+  // One blocked side is enough to forbid it too.
+  Grid g2{2, 2, {0, 1, 0, 0}};
+  astar.setMap(g2.w, g2.h, g2.b);
+  const auto r2 = astar.search({0, 0}, {1, 1});
+  ASSERT_TRUE(r2.found());
+  EXPECT_NEAR(r2.cost, 2.0, 1e-12);
+  Grid g3{2, 2, {0, 0, 0, 0}};
+  astar.setMap(g3.w, g3.h, g3.b);
+  EXPECT_NEAR(astar.search({0, 0}, {1, 1}).cost, std::sqrt(2.0), 1e-12);
+}
+
+TEST(GridAStar, StartEqualsGoalAndInvalidEndpoints) {
+  Grid g = randomGrid(20, 20, 0.0, 1);
+  g.b[5 * 20 + 5] = 1;
+  GridAStar astar(g.w, g.h, g.b.data());
+  const auto r = astar.search({3, 3}, {3, 3});
+  ASSERT_TRUE(r.found());
+  EXPECT_EQ(r.cost, 0.0);
+  ASSERT_EQ(r.path.size(), 1u);
+  EXPECT_EQ(r.expansions, 1u);
+  EXPECT_EQ(astar.search({5, 5}, {1, 1}).status, GridSearchStatus::InvalidStart);
+  EXPECT_EQ(astar.search({1, 1}, {5, 5}).status, GridSearchStatus::InvalidGoal);
+  EXPECT_EQ(astar.search({-1, 1}, {1, 1}).status, GridSearchStatus::InvalidStart);
+  EXPECT_EQ(astar.search({1, 1}, {1, 20}).status, GridSearchStatus::InvalidGoal);
+}
+
+TEST(GridAStar, UnreachableGivesClosestNode) {
+  // A wall at x = 10 splits the map; the goal is on the far side.
+  Grid g{20, 10, std::vector<std::uint8_t>(200, 0)};
+  for (int y = 0; y < 10; ++y) g.b[y * 20 + 10] = 1;
+  GridAStar astar(g.w, g.h, g.b.data());
+  const auto r = astar.search({2, 5}, {15, 5});
+  EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+  EXPECT_EQ(r.expansions, 100u);  // the whole left half
+  EXPECT_EQ(r.closest, (GridCell{9, 5}));
+  EXPECT_NEAR(r.closestH, 6.0, 1e-12);
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(r.path.front(), (GridCell{2, 5}));
+  EXPECT_EQ(r.path.back(), (GridCell{9, 5}));
+  EXPECT_NEAR(r.cost, 7.0, 1e-12);
+}
+
+TEST(GridAStar, ExpansionLimitAndTerminateCallback) {
+  Grid g{300, 300, std::vector<std::uint8_t>(90000, 0)};
+  for (int y = 0; y < 299; ++y) g.b[y * 300 + 150] = 1;  // long detour forces many expansions
+  GridAStar astar(g.w, g.h, g.b.data());
+  GridSearchParams p;
+  p.maxExpansions = 500;
+  const auto r = astar.search({10, 10}, {290, 10}, p);
+  EXPECT_EQ(r.status, GridSearchStatus::ExpansionLimit);
+  EXPECT_EQ(r.expansions, 500u);
+  int calls = 0;
+  GridSearchParams q;
+  q.checkInterval = 1000;
+  q.terminate = [&] { return ++calls == 3; };
+  const auto t = astar.search({10, 10}, {290, 10}, q);
+  EXPECT_EQ(t.status, GridSearchStatus::Terminated);
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(t.expansions, 3000u);
+  // The same query without limits succeeds afterwards (generation stamps reset nothing stale).
+  const auto ok = astar.search({10, 10}, {290, 10});
+  ASSERT_TRUE(ok.found());
+  EXPECT_GT(ok.expansions, 3000u);
+}
+
+TEST(GridAStar, ForEachExpandedMatchesCounter) {
+  const Grid g = randomGrid(80, 80, 0.2, 9);
+  GridAStar astar(g.w, g.h, g.b.data());
+  std::mt19937 rng(3);
+  for (int q = 0; q < 5; ++q) {
+    const auto r = astar.search(randomFree(g, rng), randomFree(g, rng));
+    std::uint64_t n = 0, roots = 0;
+    astar.forEachExpanded([&](GridCell c, GridCell parent) {
+      ++n;
+      if (c == parent) ++roots;
+      else EXPECT_LE(std::abs(c.x - parent.x) + std::abs(c.y - parent.y), 2);
+    });
+    EXPECT_EQ(n, r.expansions);
+    EXPECT_EQ(roots, 1u);
+  }
+}
+
+TEST(GridAStar, EdgeHookAndGoalTest) {
+  Grid g{30, 30, std::vector<std::uint8_t>(900, 0)};
+  GridAStar astar(g.w, g.h, g.b.data());
+  GridSearchParams p;
+  // Forbid every move heading east (dir 0) or with an east component: the goal east is unreachable.
+  auto noEast = [](int, int, int, int d, double base) {
+    return (d == 0 || d == 1 || d == 7) ? INFINITY : base;
+  };
+  const std::vector<GridSource> src{{{5, 5}, 0.0}};
+  EXPECT_EQ(astar.search(src, {20, 5}, p, edgeHook(noEast)).status, GridSearchStatus::NoPath);
+  // Doubling the cost of diagonal moves makes the 4-connected path optimal: cost 10 + 10.
+  auto diagDouble = [](int, int, int, int d, double base) { return (d & 1) ? 2 * base : base; };
+  const auto r = astar.search(src, {15, 15}, p, edgeHook(diagDouble));
+  ASSERT_TRUE(r.found());
+  EXPECT_NEAR(r.cost, 20.0, 1e-9);
+  // dirIn is the direction the cell was entered by: never a reversal of dirOut at a source.
+  int sourceCalls = 0;
+  auto checkIn = [&](int x, int y, int in, int out, double base) {
+    if (x == 5 && y == 5) {
+      EXPECT_EQ(in, -1);
+      ++sourceCalls;
+    } else {
+      EXPECT_GE(in, 0);
+    }
+    EXPECT_GE(out, 0);
+    return base;
+  };
+  ASSERT_TRUE(astar.search(src, {9, 9}, p, edgeHook(checkIn)).found());
+  EXPECT_EQ(sourceCalls, 8);
+  // Goal test: any cell with x >= 25; the heuristic target only steers the search.
+  const auto gr =
+      astar.search(src, {25, 5}, p, NoEdgeHook{}, goalTest([](int x, int) { return x >= 25; }));
+  ASSERT_TRUE(gr.found());
+  EXPECT_EQ(gr.path.back().x, 25);
+  EXPECT_NEAR(gr.cost, 20.0, 1e-9);
+  // Multiple sources with initial costs: the cheaper one wins.
+  const std::vector<GridSource> two{{{0, 0}, 0.0}, {{29, 29}, 0.5}};
+  const auto m = astar.search(two, {28, 29}, p);
+  ASSERT_TRUE(m.found());
+  EXPECT_NEAR(m.cost, 1.5, 1e-12);
+  EXPECT_EQ(m.path.front(), (GridCell{29, 29}));
+}
+
+TEST(GridAStar, BadParametersThrow) {
+  Grid g{4, 4, std::vector<std::uint8_t>(16, 0)};
+  GridAStar astar(g.w, g.h, g.b.data());
+  GridSearchParams p;
+  p.connectivity = 6;
+  EXPECT_THROW(astar.search({0, 0}, {3, 3}, p), InvalidArgument);
+  p.connectivity = 8;
+  p.weight = 0.5;
+  EXPECT_THROW(astar.search({0, 0}, {3, 3}, p), InvalidArgument);
+  EXPECT_THROW(astar.setMap(4, 5, g.b), InvalidArgument);
+  EXPECT_THROW(GridAStar(0, 3, g.b.data()), InvalidArgument);
+  EXPECT_THROW(parseGridHeuristic("bogus"), InvalidArgument);
+  EXPECT_EQ(parseGridHeuristic("Dijkstra"), GridHeuristic::Zero);
+  EXPECT_LE(GridAStar::bytesPerCell(), 24u);
+}
