@@ -76,7 +76,9 @@ void expectParseError(const std::string& path, int line, const std::string& frag
     FAIL() << "no exception for " << path;
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), path);
-    if (line > 0) EXPECT_EQ(e.position(), std::to_string(line)) << e.what();
+    if (line > 0) {
+      EXPECT_EQ(e.position(), std::to_string(line)) << e.what();
+    }
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
     if (!fragment.empty()) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

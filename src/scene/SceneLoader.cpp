@@ -1,0 +1,65 @@
+#include "wmrnav/scene/SceneLoader.h"
+
+#include <filesystem>
+
+#include "TextUtil.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/scene/ImageMapLoader.h"
+#include "wmrnav/scene/MovingAi.h"
+#include "wmrnav/scene/RosMapLoader.h"
+#include "wmrnav/scene/SvgLoader.h"
+#include "wmrnav/scene/YamlSceneLoader.h"
+
+namespace wmrnav {
+namespace {
+
+Scene gridScene(const std::string& path, OccupancyGrid grid) {
+  Scene s;
+  s.name = std::filesystem::path(path).stem().string();
+  s.sourcePath = path;
+  s.bounds = grid.bounds();
+  s.grid = std::move(grid);
+  return s;  // default robot: point, default wheel parameters
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path, const LoadOptions& options) {
+  const std::string ext = detail::extensionOf(path);
+  if (!std::filesystem::exists(path)) throw ParseError(path, "", "file not found");
+  if (ext == ".yaml" || ext == ".yml") {
+    if (isRosMapYaml(path)) return gridScene(path, loadRosMap(path, options.unknownIsOccupied));
+    return loadYamlScene(path, options);
+  }
+  if (ext == ".map") {
+    OccupancyGrid g = loadMovingAiMap(path);
+    g.setUnknownIsOccupied(options.unknownIsOccupied);
+    return gridScene(path, std::move(g));
+  }
+  if (ext == ".svg") {
+    Scene s;
+    s.name = std::filesystem::path(path).stem().string();
+    s.sourcePath = path;
+    s.obstacles = loadSvgObstacles(path);
+    if (s.obstacles.empty()) throw ParseError(path, "", "no <path> obstacles (bounds undefined)");
+    for (const auto& p : s.obstacles) s.bounds.expand(p.bounds());
+    return s;
+  }
+  if (ext == ".png" || ext == ".pgm") {
+    return gridScene(path, loadImageMap(path, options.imageResolution, options.imageThreshold,
+                                        options.unknownIsOccupied));
+  }
+  throw ParseError(path, "",
+                   "unsupported file type '" + ext +
+                       "' (supported: .yaml/.yml scene or ROS map, .map MovingAI, .svg Bench-MR, "
+                       ".png/.pgm image)");
+}
+
+Polygon loadFootprint(const std::string& path) {
+  const std::string ext = detail::extensionOf(path);
+  if (ext == ".svg") return loadSvgFootprint(path);
+  if (ext == ".yaml" || ext == ".yml") return loadYamlFootprint(path);
+  throw ParseError(path, "", "unsupported footprint file type '" + ext + "' (supported: .svg, .yaml)");
+}
+
+}  // namespace wmrnav
