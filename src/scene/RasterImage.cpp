@@ -35,6 +35,7 @@ class PnmScanner {
     skipSpaceAndComments();
     if (pos_ >= d_.size()) return false;
     const std::size_t start = pos_;
+    tokenLine_ = line_;
     while (pos_ < d_.size() && !std::isspace(static_cast<unsigned char>(d_[pos_])) &&
            d_[pos_] != '#')
       ++pos_;
@@ -48,6 +49,8 @@ class PnmScanner {
     return true;
   }
   int line() const { return line_; }
+  /// Line of the last token read (where "file ends after ..." is best reported).
+  int tokenLine() const { return tokenLine_; }
   std::size_t pos() const { return pos_; }
 
  private:
@@ -55,6 +58,7 @@ class PnmScanner {
   const std::string& d_;
   std::size_t pos_;
   int line_ = 1;
+  int tokenLine_ = 1;
 };
 
 struct StbFree {
@@ -147,7 +151,7 @@ RasterImage readPgm(const std::string& path) {
     for (std::size_t i = 0; i < npix; ++i) {
       long long v = 0;
       if (!sc.next("pixel value", v))
-        throw ParseError(path, sc.line(),
+        throw ParseError(path, sc.tokenLine(),
                          "header promises " + std::to_string(npix) + " pixels, file ends after " +
                              std::to_string(i));
       if (v > maxval)
