@@ -1,6 +1,36 @@
 // FCL-backed collision queries for the robot's real footprint against a scene's obstacles.
+//
+// How it works (FCL 0.7, double precision):
+// * Geometry lives in the z = 0 plane as zero-thickness FCL shapes, so FCL's GJK solves the
+//   planar problem directly (extruded prisms give the same answer with twice the support work).
+//   Convex obstacles become fcl::Convex (fcl::Box when they are rectangles); non-convex ones are
+//   split into convex pieces (ear clipping + Hertel–Mehlhorn, ConvexDecomposition.h). Grid
+//   maps' blocked cells are merged into rectangles (fcl::Box). All pieces sit in one
+//   fcl::DynamicAABBTreeCollisionManager with exact world AABBs.
+// * The footprint (robot frame) is split into convex pieces the same way; a point robot (empty
+//   footprint) is a zero-size fcl::Box, i.e. a point for GJK.
+// * Narrow phase: fcl::distance with the GST_INDEP GJK solver and tolerance kGjkTolerance. The
+//   intersection test uses the distance too (fcl::collide would run EPA on every overlapping
+//   pair although no contact is needed). Two shapes collide when their distance is
+//   <= kContactEpsilon, so touching counts, as in Bench-MR's separating-axis test.
+// * Beyond a grid's edges: when the grid's unknownIsOccupied() is true (the default) everything
+//   outside the grid is blocked. This is tested exactly and directly (footprint vertices
+//   against the open grid rectangle) instead of with frame boxes, so poses arbitrarily far
+//   outside are caught too; the distance to that region enters clearance().
+// * Swept motion: conservative advancement. Between a and b every footprint point moves at most
+//   |Δp| + R·|Δθ| per unit of the interpolation parameter (R = circumscribed radius), so from
+//   parameter t with clearance c the motion is safe up to t + c / (|Δp| + R|Δθ|). The motion
+//   collides when the clearance at some visited t is <= kContactEpsilon. This cannot step over
+//   a thin obstacle (unlike fixed-resolution sampling) and ends early once the clearance
+//   exceeds what the rest of the motion can cover. After kMaxAdvanceSteps steps (a motion
+//   grazing an obstacle within ~length / kMaxAdvanceSteps) it reports a collision,
+//   conservatively.
+// * Thread safety: the FCL objects built here are never modified after construction; queries
+//   use only stack data and one thread-local scratch query object (FCL's CollisionObject
+//   constructor writes into its geometry, so query objects are not built on shared shapes).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 
 #include "wmrnav/scene/Pose2.h"
@@ -12,7 +42,16 @@ namespace wmrnav {
 /// parallel simulations may share one world.
 class CollisionWorld {
  public:
+  /// Distance [m] at or below which two shapes count as touching.
+  static constexpr double kContactEpsilon = 1e-9;
+  /// GJK tolerance handed to FCL (its support-point repetition test compares squared norms to
+  /// it, so it must be far below kContactEpsilon^2... in practice exact repeats are caught).
+  static constexpr double kGjkTolerance = 1e-15;
+  /// Iteration cap of motionInCollision's conservative advancement.
+  static constexpr int kMaxAdvanceSteps = 20000;
+
   /// Copies what it needs from the scene (obstacles, grid, robot footprint, bounds).
+  /// Throws GeometryError for an invalid obstacle or footprint polygon.
   explicit CollisionWorld(const Scene& scene);
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
@@ -22,12 +61,16 @@ class CollisionWorld {
 
   /// Footprint at pose overlaps an obstacle (touching counts), or, on grid maps, a blocked cell
   /// or the area beyond the grid. Does not look at the planning bounds.
+  /// All pose queries throw InvalidArgument for a non-finite pose.
   bool inCollision(const Pose2& pose) const;
   /// Reference point inside the planning bounds and footprint collision-free.
   bool isValid(const Pose2& pose) const;
   /// Distance from the footprint at pose to the nearest obstacle, >= 0 (0 when in collision).
   /// +infinity when the scene has no obstacles.
   double clearance(const Pose2& pose) const;
+  /// min(clearance(pose), maxDistance); cheaper, since obstacles farther than maxDistance are
+  /// pruned by their bounding boxes.
+  double clearance(const Pose2& pose, double maxDistance) const;
   /// True when the footprint swept from a to b (linear in x, y; shortest-angle yaw) touches an
   /// obstacle anywhere, including at a and b. No collision between samples can be missed.
   bool motionInCollision(const Pose2& a, const Pose2& b) const;
@@ -39,6 +82,10 @@ class CollisionWorld {
   double circumscribedRadius() const;
   /// Radius of the largest reference-centred disc inside the footprint.
   double inscribedRadius() const;
+  /// Number of convex FCL shapes the obstacles were turned into (diagnostics, tests).
+  std::size_t obstacleShapeCount() const;
+  /// Number of convex pieces of the footprint (1 for a point robot).
+  std::size_t footprintPieceCount() const;
 
  private:
   struct Impl;

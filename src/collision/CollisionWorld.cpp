@@ -1,0 +1,327 @@
+#include "wmrnav/collision/CollisionWorld.h"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "wmrnav/collision/ConvexDecomposition.h"
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A CollisionObject whose world AABB we set ourselves: exact bounds of the transformed shape
+// rather than FCL's bounding-sphere box for rotated objects.
+class BoxedObject : public fcl::CollisionObjectd {
+ public:
+  using fcl::CollisionObjectd::CollisionObjectd;
+  void setAabb(const fcl::AABBd& box) { aabb = box; }
+};
+
+fcl::AABBd aabbOf(const Bounds& b) {
+  return fcl::AABBd(fcl::Vector3d(b.xmin, b.ymin, 0.0), fcl::Vector3d(b.xmax, b.ymax, 0.0));
+}
+
+fcl::Transform3d planarTransform(double x, double y, double yaw) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = Eigen::AngleAxisd(yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
+  tf.translation() = fcl::Vector3d(x, y, 0.0);
+  return tf;
+}
+
+// A convex piece as an FCL shape plus the transform placing it in its parent frame: a Box
+// when the piece is a rectangle (cheapest support function), else a flat Convex.
+struct Shape {
+  std::shared_ptr<fcl::CollisionGeometryd> geom;
+  fcl::Transform3d local = fcl::Transform3d::Identity();
+};
+
+bool isRectangle(const Polygon& p) {
+  if (p.size() != 4) return false;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec2 e0 = p[(i + 1) % 4] - p[i], e1 = p[(i + 2) % 4] - p[(i + 1) % 4];
+    // Exact right angles only (up to rounding of the inputs): a Box must equal the polygon.
+    if (std::abs(e0.dot(e1)) > 1e-14 * e0.squaredNorm() + 1e-14 * e1.squaredNorm()) return false;
+  }
+  return true;
+}
+
+Shape makeShape(const Polygon& piece) {
+  Shape s;
+  if (isRectangle(piece)) {
+    const Vec2 e0 = piece[1] - piece[0], e1 = piece[2] - piece[1];
+    const Vec2 c = 0.5 * (piece[0] + piece[2]);
+    s.geom = std::make_shared<fcl::Boxd>(e0.norm(), e1.norm(), 0.0);
+    s.local = planarTransform(c.x(), c.y(), std::atan2(e0.y(), e0.x()));
+    return s;
+  }
+  auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+  const int n = static_cast<int>(piece.size());
+  for (const auto& p : piece.vertices()) verts->emplace_back(p.x(), p.y(), 0.0);
+  // Two faces, top (CCW seen from +z) and bottom, make the flat mesh watertight for FCL.
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);
+  for (int i = 0; i < n; ++i) faces->push_back(i);
+  faces->push_back(n);
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  s.geom = std::make_shared<fcl::Convexd>(verts, 2, faces);
+  return s;
+}
+
+// Narrow phase: GJK distance between two shapes, 0 when they overlap.
+double shapeDistance(const fcl::CollisionGeometryd* g1, const fcl::Transform3d& t1,
+                     const fcl::CollisionGeometryd* g2, const fcl::Transform3d& t2) {
+  fcl::DistanceRequestd request(false, false, 0.0, 0.0, CollisionWorld::kGjkTolerance,
+                                fcl::GST_INDEP);
+  fcl::DistanceResultd result;
+  const double d = fcl::distance(g1, t1, g2, t2, request, result);
+  return d > 0.0 ? d : 0.0;
+}
+
+struct FootPiece {
+  Shape shape;
+  std::vector<Vec2> vertices;  // robot frame, for exact world AABBs
+};
+
+// Per-query view of one footprint piece at a pose.
+struct PlacedPiece {
+  const fcl::CollisionGeometryd* geom;
+  fcl::Transform3d tf;
+  fcl::AABBd box;
+};
+
+struct CollideData {
+  const PlacedPiece* piece;
+  bool hit = false;
+};
+
+bool collideCallback(fcl::CollisionObjectd* obstacle, fcl::CollisionObjectd* /*query*/,
+                     void* data) {
+  auto* d = static_cast<CollideData*>(data);
+  const double dist = shapeDistance(obstacle->collisionGeometry().get(), obstacle->getTransform(),
+                                    d->piece->geom, d->piece->tf);
+  if (dist <= CollisionWorld::kContactEpsilon) d->hit = true;
+  return d->hit;
+}
+
+struct DistanceData {
+  const PlacedPiece* piece;
+  double best;  // running minimum, starts at the caller's upper bound
+};
+
+bool distanceCallback(fcl::CollisionObjectd* obstacle, fcl::CollisionObjectd* /*query*/, void* data,
+                      double& minDist) {
+  auto* d = static_cast<DistanceData*>(data);
+  // The broad phase only prunes with minDist after a first leaf; skip far leaves cheaply.
+  if (obstacle->getAABB().distance(d->piece->box) < d->best) {
+    const double dist = shapeDistance(obstacle->collisionGeometry().get(), obstacle->getTransform(),
+                                      d->piece->geom, d->piece->tf);
+    d->best = std::min(d->best, dist);
+  }
+  minDist = d->best;
+  return d->best <= CollisionWorld::kContactEpsilon;
+}
+
+// Scratch query object, one per thread. The broad phase needs a CollisionObject only for its
+// AABB; the shape itself travels in the callback data.
+BoxedObject& scratchQuery() {
+  thread_local BoxedObject query(std::make_shared<fcl::Boxd>(0.0, 0.0, 0.0));
+  return query;
+}
+
+void checkPose(const Pose2& p, const char* what) {
+  if (!p.isFinite())
+    throw InvalidArgument(std::string("CollisionWorld::") + what + ": non-finite pose (" +
+                          std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+                          std::to_string(p.yaw) + ")");
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  Bounds bounds;
+  Polygon footprint;
+  double circumscribed = 0.0, inscribed = 0.0;
+  std::vector<FootPiece> foot;
+  std::vector<Shape> obstacleShapes;
+  std::vector<std::unique_ptr<BoxedObject>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  // Grid edge: with outsideBlocked, everything outside [gx0, gx1] x [gy0, gy1] is an obstacle.
+  bool outsideBlocked = false;
+  Bounds gridBox;
+
+  void addObstacle(const Shape& s, const Bounds& worldBox) {
+    obstacleShapes.push_back(s);
+    auto obj = std::make_unique<BoxedObject>(s.geom, s.local);
+    obj->setAabb(aabbOf(worldBox));
+    objects.push_back(std::move(obj));
+  }
+
+  void placePieces(const Pose2& pose, std::vector<PlacedPiece>& out) const {
+    const fcl::Transform3d tf = planarTransform(pose.x, pose.y, pose.yaw);
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    out.clear();
+    for (const auto& fp : foot) {
+      Bounds b;
+      for (const auto& v : fp.vertices)
+        b.expand(pose.x + c * v.x() - s * v.y(), pose.y + s * v.x() + c * v.y());
+      out.push_back({fp.shape.geom.get(), tf * fp.shape.local, aabbOf(b)});
+    }
+  }
+
+  // Signed margin of the footprint inside the open grid rectangle (<= 0: reaches outside).
+  double gridEdgeMargin(const Pose2& pose) const {
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    auto margin = [&](double x, double y) {
+      return std::min(std::min(x - gridBox.xmin, gridBox.xmax - x),
+                      std::min(y - gridBox.ymin, gridBox.ymax - y));
+    };
+    if (footprint.empty()) return margin(pose.x, pose.y);
+    double m = kInf;
+    for (const auto& v : footprint.vertices())
+      m = std::min(m, margin(pose.x + c * v.x() - s * v.y(), pose.y + s * v.x() + c * v.y()));
+    return m;
+  }
+
+  bool collides(const Pose2& pose) const {
+    if (outsideBlocked && gridEdgeMargin(pose) <= kContactEpsilon) return true;
+    if (objects.empty()) return false;
+    thread_local std::vector<PlacedPiece> placed;
+    placePieces(pose, placed);
+    BoxedObject& query = scratchQuery();
+    for (const auto& p : placed) {
+      query.setAabb(p.box);
+      CollideData data{&p};
+      manager.collide(&query, &data, collideCallback);
+      if (data.hit) return true;
+    }
+    return false;
+  }
+
+  double distance(const Pose2& pose, double bound) const {
+    double best = bound;
+    if (outsideBlocked) best = std::min(best, std::max(0.0, gridEdgeMargin(pose)));
+    if (best <= kContactEpsilon || objects.empty()) return best;
+    thread_local std::vector<PlacedPiece> placed;
+    placePieces(pose, placed);
+    BoxedObject& query = scratchQuery();
+    for (const auto& p : placed) {
+      query.setAabb(p.box);
+      DistanceData data{&p, best};
+      manager.distance(&query, &data, distanceCallback);
+      best = data.best;
+      if (best <= kContactEpsilon) return 0.0;
+    }
+    return best;
+  }
+};
+
+CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.bounds = scene.bounds;
+  m.footprint = scene.robot.footprint;
+
+  // Footprint pieces (robot frame).
+  if (m.footprint.empty()) {
+    m.foot.push_back({{std::make_shared<fcl::Boxd>(0.0, 0.0, 0.0)}, {Vec2::Zero()}});
+  } else {
+    if (const auto why = m.footprint.invalidReason(); !why.empty())
+      throw GeometryError("CollisionWorld: invalid robot footprint: " + why);
+    m.footprint.normalise();
+    m.circumscribed = m.footprint.circumscribedRadius();
+    m.inscribed = m.footprint.inscribedRadius();
+    for (const auto& piece : convexDecomposition(m.footprint))
+      m.foot.push_back({makeShape(piece), piece.vertices()});
+  }
+
+  // Polygon obstacles.
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Polygon& poly = scene.obstacles[i];
+    if (const auto why = poly.invalidReason(); !why.empty())
+      throw GeometryError("CollisionWorld: obstacle " + std::to_string(i) + ": " + why);
+    for (const auto& piece : convexDecomposition(poly))
+      m.addObstacle(makeShape(piece), piece.bounds());
+  }
+
+  // Grid: blocked cells as merged boxes; beyond-the-edge handled in gridEdgeMargin().
+  if (scene.grid) {
+    const OccupancyGrid& g = *scene.grid;
+    const double r = g.resolution();
+    const Vec2 o = g.origin();
+    for (const CellRect& c : blockedRectangles(g)) {
+      const Bounds b(o.x() + c.x0 * r, o.y() + c.y0 * r, o.x() + c.x1 * r, o.y() + c.y1 * r);
+      Shape s;
+      s.geom = std::make_shared<fcl::Boxd>(b.width(), b.height(), 0.0);
+      s.local = planarTransform(0.5 * (b.xmin + b.xmax), 0.5 * (b.ymin + b.ymax), 0.0);
+      m.addObstacle(s, b);
+    }
+    m.outsideBlocked = g.unknownIsOccupied();
+    m.gridBox = g.bounds();
+  }
+
+  std::vector<fcl::CollisionObjectd*> raw;
+  raw.reserve(m.objects.size());
+  for (auto& o : m.objects) raw.push_back(o.get());
+  if (!raw.empty()) m.manager.registerObjects(raw);
+  m.manager.setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+bool CollisionWorld::inCollision(const Pose2& pose) const {
+  checkPose(pose, "inCollision");
+  return impl_->collides(pose);
+}
+
+bool CollisionWorld::isValid(const Pose2& pose) const {
+  checkPose(pose, "isValid");
+  return impl_->bounds.contains(pose.x, pose.y) && !impl_->collides(pose);
+}
+
+double CollisionWorld::clearance(const Pose2& pose) const { return clearance(pose, kInf); }
+
+double CollisionWorld::clearance(const Pose2& pose, double maxDistance) const {
+  checkPose(pose, "clearance");
+  if (std::isnan(maxDistance)) throw InvalidArgument("CollisionWorld::clearance: NaN bound");
+  const double d = impl_->distance(pose, std::max(0.0, maxDistance));
+  return d <= kContactEpsilon ? 0.0 : d;
+}
+
+bool CollisionWorld::motionInCollision(const Pose2& a, const Pose2& b) const {
+  checkPose(a, "motionInCollision");
+  checkPose(b, "motionInCollision");
+  if (impl_->collides(a) || impl_->collides(b)) return true;
+  const double dTheta = angleDiff(b.yaw, a.yaw);
+  // Upper bound on any footprint point's speed with respect to the motion parameter.
+  const double speed = std::hypot(b.x - a.x, b.y - a.y) + impl_->circumscribed * std::abs(dTheta);
+  if (!(speed > 0.0)) return false;
+  double t = 0.0;
+  for (int step = 0; step < kMaxAdvanceSteps; ++step) {
+    const Pose2 p = interpolate(a, b, t);
+    const double remaining = speed * (1.0 - t);
+    const double c = impl_->distance(p, remaining);
+    if (c <= kContactEpsilon) return true;
+    if (c >= remaining) return false;  // nothing reachable before b, and b is free
+    t += c / speed;
+    if (t >= 1.0) return false;
+  }
+  return true;  // grazing too closely to resolve: conservatively a collision
+}
+
+const Bounds& CollisionWorld::bounds() const { return impl_->bounds; }
+const Polygon& CollisionWorld::footprint() const { return impl_->footprint; }
+double CollisionWorld::circumscribedRadius() const { return impl_->circumscribed; }
+double CollisionWorld::inscribedRadius() const { return impl_->inscribed; }
+std::size_t CollisionWorld::obstacleShapeCount() const { return impl_->objects.size(); }
+std::size_t CollisionWorld::footprintPieceCount() const { return impl_->foot.size(); }
+
+}  // namespace wmrnav
