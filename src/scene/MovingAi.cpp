@@ -37,8 +37,8 @@ std::string_view headerValue(const std::string& path, int line, std::string_view
   text = detail::trim(text);
   if (text.size() <= key.size() || text.substr(0, key.size()) != key ||
       (text[key.size()] != ' ' && text[key.size()] != '\t'))
-    throw ParseError(path, line,
-                     "expected '" + std::string(key) + " <value>', got '" + std::string(text) + "'");
+    throw ParseError(
+        path, line, "expected '" + std::string(key) + " <value>', got '" + std::string(text) + "'");
   return detail::trim(text.substr(key.size()));
 }
 
@@ -46,9 +46,9 @@ int headerDimension(const std::string& path, int line, std::string_view value,
                     std::string_view key) {
   long long v = 0;
   if (!detail::parseInt(value, v) || v <= 0 || v > 1000000)
-    throw ParseError(path, line,
-                     "bad " + std::string(key) + " '" + std::string(value) +
-                         "' (expected a positive integer)");
+    throw ParseError(
+        path, line,
+        "bad " + std::string(key) + " '" + std::string(value) + "' (expected a positive integer)");
   return static_cast<int>(v);
 }
 
@@ -120,8 +120,9 @@ std::vector<MovingAiQuery> loadMovingAiScenarios(const std::string& path) {
     const std::string_view v = headerValue(path, 1, line, "version");
     double ver = 0.0;
     if (!detail::parseDouble(v, ver) || ver != 1.0)
-      throw ParseError(path, 1, "unsupported scenario version '" + std::string(v) +
-                                    "' (only version 1 is supported)");
+      throw ParseError(
+          path, 1,
+          "unsupported scenario version '" + std::string(v) + "' (only version 1 is supported)");
   }
 
   std::vector<MovingAiQuery> out;
@@ -139,14 +140,13 @@ std::vector<MovingAiQuery> loadMovingAiScenarios(const std::string& path) {
       pos = tab + 1;
     }
     if (n != 9)
-      throw ParseError(path, ln,
-                       "expected 9 tab-separated fields, got " + std::to_string(n));
+      throw ParseError(path, ln, "expected 9 tab-separated fields, got " + std::to_string(n));
     MovingAiQuery q;
     q.line = ln;
     q.map = std::string(detail::trim(fields[1]));
     long long iv[7];
     const int intIdx[7] = {0, 2, 3, 4, 5, 6, 7};
-    const char* names[7] = {"bucket", "map width", "map height", "start x",
+    const char* names[7] = {"bucket",  "map width", "map height", "start x",
                             "start y", "goal x",    "goal y"};
     for (int k = 0; k < 7; ++k) {
       if (!detail::parseInt(fields[intIdx[k]], iv[k]) || iv[k] < 0 || iv[k] > 100000000)

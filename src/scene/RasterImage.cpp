@@ -69,16 +69,16 @@ RasterImage decodeStb(const std::string& path, int forceChannels) {
   const std::string data = detail::readFile(path);
   if (data.empty()) throw ParseError(path, "", "empty image file");
   int w = 0, h = 0, comp = 0;
-  std::unique_ptr<unsigned char, StbFree> pix(stbi_load_from_memory(
-      reinterpret_cast<const stbi_uc*>(data.data()), static_cast<int>(data.size()), &w, &h, &comp,
-      forceChannels));
+  std::unique_ptr<unsigned char, StbFree> pix(
+      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(data.data()),
+                            static_cast<int>(data.size()), &w, &h, &comp, forceChannels));
   if (!pix) {
     const char* why = stbi_failure_reason();
-    throw ParseError(path, "",
-                     std::string("cannot decode image: ") + (why ? why : "unknown error") +
-                         (data.size() >= 8 && data.compare(0, 4, "\x89PNG") == 0
-                              ? " (corrupt or truncated PNG)"
-                              : ""));
+    throw ParseError(
+        path, "",
+        std::string("cannot decode image: ") + (why ? why : "unknown error") +
+            (data.size() >= 8 && data.compare(0, 4, "\x89PNG") == 0 ? " (corrupt or truncated PNG)"
+                                                                    : ""));
   }
   RasterImage img;
   img.width = w;
@@ -105,8 +105,8 @@ RasterImage readPgm(const std::string& path) {
   if (!sc.next("maxval", maxval))
     throw ParseError(path, sc.line(), "truncated PGM header (expected maxval)");
   if (w <= 0 || h <= 0 || w > 1000000 || h > 1000000)
-    throw ParseError(path, sizeLine, "bad PGM size " + std::to_string(w) + " x " +
-                                         std::to_string(h));
+    throw ParseError(path, sizeLine,
+                     "bad PGM size " + std::to_string(w) + " x " + std::to_string(h));
   if (maxval < 1 || maxval > 65535)
     throw ParseError(path, sc.line(),
                      "bad PGM maxval " + std::to_string(maxval) + " (expected 1..65535)");
@@ -135,9 +135,9 @@ RasterImage readPgm(const std::string& path) {
     for (std::size_t i = 0; i < npix; ++i) {
       const unsigned v = bps == 1 ? src[i] : (unsigned(src[2 * i]) << 8) | src[2 * i + 1];
       if (v > static_cast<unsigned>(maxval))
-        throw ParseError(path, "byte " + std::to_string(p + i * bps),
-                         "pixel value " + std::to_string(v) + " exceeds maxval " +
-                             std::to_string(maxval));
+        throw ParseError(
+            path, "byte " + std::to_string(p + i * bps),
+            "pixel value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
       img.samples[i] = static_cast<std::uint16_t>(v);
     }
   } else {
@@ -155,9 +155,9 @@ RasterImage readPgm(const std::string& path) {
                          "header promises " + std::to_string(npix) + " pixels, file ends after " +
                              std::to_string(i));
       if (v > maxval)
-        throw ParseError(path, sc.line(),
-                         "pixel value " + std::to_string(v) + " exceeds maxval " +
-                             std::to_string(maxval));
+        throw ParseError(
+            path, sc.line(),
+            "pixel value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
       img.samples[i] = static_cast<std::uint16_t>(v);
     }
   }

@@ -12,10 +12,12 @@ namespace {
 
 RosMapInfo readInfo(const detail::YamlFile& f) {
   const YAML::Node& root = f.root();
-  if (!root.IsMap()) throw ParseError(f.path(), "", "expected a ROS map YAML (a mapping with image: and resolution:)");
-  f.requireMap(root, "ROS map",
-               {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh",
-                "mode"});
+  if (!root.IsMap())
+    throw ParseError(f.path(), "",
+                     "expected a ROS map YAML (a mapping with image: and resolution:)");
+  f.requireMap(
+      root, "ROS map",
+      {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"});
   RosMapInfo info;
   const YAML::Node img = f.required(root, "image", "image");
   info.image = f.resolve(f.string(img, "image"));
@@ -26,9 +28,8 @@ RosMapInfo readInfo(const detail::YamlFile& f) {
   const auto o = f.numbers(origin, "origin", 3, 3);
   info.origin = {o[0], o[1], o[2]};
   if (std::abs(o[2]) > 1e-9)
-    f.fail(origin,
-           "origin yaw " + std::to_string(o[2]) +
-               " is not supported (Nav2 costmaps ignore it; rotate the image instead)");
+    f.fail(origin, "origin yaw " + std::to_string(o[2]) +
+                       " is not supported (Nav2 costmaps ignore it; rotate the image instead)");
   if (root["negate"]) info.negate = f.boolean(root["negate"], "negate");
   if (root["occupied_thresh"])
     info.occupiedThresh = f.number(root["occupied_thresh"], "occupied_thresh");
@@ -79,7 +80,8 @@ OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied) {
     const int cy = img.height - 1 - row;  // image row 0 is the top of the map
     for (int cx = 0; cx < img.width; ++cx) {
       double sum = 0.0;
-      for (int k = 0; k < avgChannels; ++k) sum += img.at(cx, row, k == colourChannels ? alphaIndex : k);
+      for (int k = 0; k < avgChannels; ++k)
+        sum += img.at(cx, row, k == colourChannels ? alphaIndex : k);
       const double v = sum / avgChannels;
       CellState s = CellState::Unknown;
       if (info.mode == RosMapInfo::Mode::Raw) {
@@ -87,9 +89,9 @@ OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied) {
         const double pct = (info.negate ? maxv - v : v) * (255.0 / maxv);
         if (pct <= 100.0) {
           const double p = pct / 100.0;
-          s = p > info.occupiedThresh  ? CellState::Occupied
-              : p < info.freeThresh    ? CellState::Free
-                                       : CellState::Unknown;
+          s = p > info.occupiedThresh ? CellState::Occupied
+              : p < info.freeThresh   ? CellState::Free
+                                      : CellState::Unknown;
         }
       } else {
         const double p = info.negate ? v / maxv : (maxv - v) / maxv;

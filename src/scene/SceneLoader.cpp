@@ -59,7 +59,8 @@ Polygon loadFootprint(const std::string& path) {
   const std::string ext = detail::extensionOf(path);
   if (ext == ".svg") return loadSvgFootprint(path);
   if (ext == ".yaml" || ext == ".yml") return loadYamlFootprint(path);
-  throw ParseError(path, "", "unsupported footprint file type '" + ext + "' (supported: .svg, .yaml)");
+  throw ParseError(path, "",
+                   "unsupported footprint file type '" + ext + "' (supported: .svg, .yaml)");
 }
 
 }  // namespace wmrnav

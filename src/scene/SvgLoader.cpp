@@ -1,12 +1,11 @@
 #include "wmrnav/scene/SvgLoader.h"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <pugixml.hpp>
 
 #include "TextUtil.h"
 #include "wmrnav/core/Error.h"
@@ -71,8 +70,10 @@ class NumberScanner {
     if (*p == '+' || *p == '-') ++p;
     bool digits = false, dot = false;
     while (std::isdigit(static_cast<unsigned char>(*p)) || (*p == '.' && !dot)) {
-      if (*p == '.') dot = true;
-      else digits = true;
+      if (*p == '.')
+        dot = true;
+      else
+        digits = true;
       ++p;
     }
     if (!digits) return false;
@@ -113,9 +114,11 @@ Eigen::Vector2d accumulatedTranslation(const std::string& file, const pugi::xml_
                              "' (only translate(tx[,ty]) is supported)");
       s += 9;
       while (std::isspace(static_cast<unsigned char>(*s))) ++s;
-      if (*s != '(') throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
+      if (*s != '(')
+        throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
       const char* close = std::strchr(s, ')');
-      if (!close) throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
+      if (!close)
+        throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
       const std::string args(s + 1, close);
       NumberScanner sc(args.c_str());
       double v[2] = {0.0, 0.0};
@@ -125,7 +128,8 @@ Eigen::Vector2d accumulatedTranslation(const std::string& file, const pugi::xml_
           throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
         ++k;
       }
-      if (k == 0) throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
+      if (k == 0)
+        throw ParseError(file, pos, "malformed transform '" + std::string(a.value()) + "'");
       t += Eigen::Vector2d(v[0], v[1]);
       s = close + 1;
     }
@@ -244,8 +248,7 @@ std::vector<SvgPath> readSvgPaths(const std::string& path) {
   const pugi::xml_parse_result r =
       doc.load_buffer(data.data(), data.size(), pugi::parse_default, pugi::encoding_auto);
   if (!r)
-    throw ParseError(path, lines.line(r.offset),
-                     std::string("XML error: ") + r.description());
+    throw ParseError(path, lines.line(r.offset), std::string("XML error: ") + r.description());
   const pugi::xml_node root = doc.document_element();
   if (!root || localName(root.name()) != "svg")
     throw ParseError(path, root ? lines.line(root.offset_debug()) : 0,

@@ -29,8 +29,8 @@ Polygon rectangleObstacle(const YamlFile& f, const YAML::Node& r, const std::str
   const auto s = f.numbers(sizeNode, what + ".size", 2, 2);
   if (!(s[0] > 0.0 && s[1] > 0.0)) f.fail(sizeNode, what + ".size: length and width must be > 0");
   const double yaw = r["yaw"] ? f.number(r["yaw"], what + ".yaw") : 0.0;
-  return checkedPolygon(f, r, Polygon::rectangle(s[0], s[1]).transformed({c[0], c[1], yaw}).vertices(),
-                        what);
+  return checkedPolygon(
+      f, r, Polygon::rectangle(s[0], s[1]).transformed({c[0], c[1], yaw}).vertices(), what);
 }
 
 Polygon footprintSpec(const YamlFile& f, const YAML::Node& n, const std::string& what,
@@ -44,8 +44,7 @@ Polygon footprintSpec(const YamlFile& f, const YAML::Node& n, const std::string&
     if (n.size() != 1) f.fail(n, what + ": give exactly one of rectangle or file");
     if (const YAML::Node r = n["rectangle"]) {
       const auto s = f.numbers(r, what + ".rectangle", 2, 2);
-      if (!(s[0] > 0.0 && s[1] > 0.0))
-        f.fail(r, what + ".rectangle: length and width must be > 0");
+      if (!(s[0] > 0.0 && s[1] > 0.0)) f.fail(r, what + ".rectangle: length and width must be > 0");
       return checkedPolygon(f, r, Polygon::rectangle(s[0], s[1]).vertices(), what);
     }
     const YAML::Node file = n["file"];
@@ -69,8 +68,8 @@ void loadBaseMap(const YamlFile& f, const YAML::Node& mapNode, const LoadOptions
   if (!std::filesystem::exists(mapPath)) f.fail(mapNode, "map file '" + mapPath + "' not found");
   const std::string ext = detail::extensionOf(mapPath);
   if ((ext == ".yaml" || ext == ".yml") && !isRosMapYaml(mapPath))
-    f.fail(mapNode, "map: '" + mapPath +
-                        "' is not a ROS map YAML (native scenes cannot be nested)");
+    f.fail(mapNode,
+           "map: '" + mapPath + "' is not a ROS map YAML (native scenes cannot be nested)");
   const Scene base = loadScene(mapPath, opt);
   scene.bounds = base.bounds;
   scene.grid = base.grid;
@@ -87,15 +86,17 @@ bool isRosMapYaml(const std::string& path) {
 Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
   const YamlFile f(path);
   const YAML::Node& root = f.root();
-  if (!root.IsMap()) throw ParseError(path, YamlFile::position(root), "expected a scene mapping (see docs/scene-format.md)");
+  if (!root.IsMap())
+    throw ParseError(path, YamlFile::position(root),
+                     "expected a scene mapping (see docs/scene-format.md)");
   f.requireMap(root, "scene",
                {"name", "description", "bounds", "map", "map_options", "obstacles", "robot",
                 "start", "goal"});
 
   Scene scene;
   scene.sourcePath = path;
-  scene.name = root["name"] ? f.string(root["name"], "name")
-                            : std::filesystem::path(path).stem().string();
+  scene.name =
+      root["name"] ? f.string(root["name"], "name") : std::filesystem::path(path).stem().string();
   if (root["description"]) (void)f.string(root["description"], "description");
 
   LoadOptions opt = options;
@@ -113,7 +114,8 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
         f.fail(mo["threshold"], "map_options.threshold must be in [0, 1]");
     }
     if (mo["unknown_is_occupied"])
-      opt.unknownIsOccupied = f.boolean(mo["unknown_is_occupied"], "map_options.unknown_is_occupied");
+      opt.unknownIsOccupied =
+          f.boolean(mo["unknown_is_occupied"], "map_options.unknown_is_occupied");
   }
   if (const YAML::Node m = root["map"]) loadBaseMap(f, m, opt, scene);
 
@@ -135,9 +137,8 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
         scene.obstacles.push_back(checkedPolygon(f, o, f.points(o, what), what));
       } else if (o.IsMap()) {
         f.requireMap(o, what, {"rectangle"});
-        scene.obstacles.push_back(
-            rectangleObstacle(f, f.required(o, "rectangle", what + ".rectangle"),
-                              what + ".rectangle"));
+        scene.obstacles.push_back(rectangleObstacle(
+            f, f.required(o, "rectangle", what + ".rectangle"), what + ".rectangle"));
       } else {
         f.fail(o, what + ": expected a vertex list or {rectangle: {...}}");
       }
@@ -161,8 +162,7 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
   if (root["start"]) scene.start = pose(f, root["start"], "start", scene.bounds);
   if (root["goal"]) scene.goal = pose(f, root["goal"], "goal", scene.bounds);
 
-  if (const std::string why = scene.invalidReason(); !why.empty())
-    throw ParseError(path, "", why);
+  if (const std::string why = scene.invalidReason(); !why.empty()) throw ParseError(path, "", why);
   return scene;
 }
 

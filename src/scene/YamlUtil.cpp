@@ -14,7 +14,8 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   try {
     root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ParseError(path_, std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+    throw ParseError(path_,
+                     std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
                      "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw ParseError(path_, "", std::string("YAML error: ") + e.what());
@@ -65,12 +66,10 @@ double YamlFile::number(const YAML::Node& n, const std::string& what) const {
   const std::string& s = n.Scalar();
   if (!parseDouble(s, v)) {
     const std::string t(trim(s));
-    const bool nonFinite = t.find("nan") != std::string::npos ||
-                           t.find("NaN") != std::string::npos ||
-                           t.find("NAN") != std::string::npos ||
-                           t.find("inf") != std::string::npos ||
-                           t.find("Inf") != std::string::npos ||
-                           t.find("INF") != std::string::npos;
+    const bool nonFinite =
+        t.find("nan") != std::string::npos || t.find("NaN") != std::string::npos ||
+        t.find("NAN") != std::string::npos || t.find("inf") != std::string::npos ||
+        t.find("Inf") != std::string::npos || t.find("INF") != std::string::npos;
     fail(n, what + (nonFinite ? ": number must be finite, got '" : ": expected a number, got '") +
                 s + "'");
   }

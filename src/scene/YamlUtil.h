@@ -4,11 +4,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <initializer_list>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace wmrnav::detail {
 

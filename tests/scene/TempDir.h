@@ -16,8 +16,7 @@ class TempDir {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::random_device rd;
     dir_ = std::filesystem::temp_directory_path() /
-           ("wmrnav_scene_" + std::string(info ? info->name() : "x") + "_" +
-            std::to_string(rd()));
+           ("wmrnav_scene_" + std::string(info ? info->name() : "x") + "_" + std::to_string(rd()));
     std::filesystem::create_directories(dir_);
   }
   ~TempDir() {

@@ -62,9 +62,8 @@ TEST(ImageMap, SyntheticRgbLumaThresholdAndFlip) {
   // 2 x 2 RGB. Luma = (77 R + 150 G + 29 B) >> 8 (stb's 1-channel conversion).
   //   top-left (255,255,255) -> 255; top-right (200, 0, 0) -> 60;
   //   bottom-left (0, 255, 0) -> 149; bottom-right (128,128,128) -> 128.
-  const std::string f =
-      tmp.write("rgb.png", test::encodePng(2, 2, 8, 2, {255, 255, 255, 200, 0, 0, 0, 255, 0, 128,
-                                                        128, 128}));
+  const std::string f = tmp.write(
+      "rgb.png", test::encodePng(2, 2, 8, 2, {255, 255, 255, 200, 0, 0, 0, 255, 0, 128, 128, 128}));
   const RasterImage luma = readLuma(f);
   ASSERT_EQ(luma.channels, 1);
   EXPECT_EQ(luma.at(0, 0), 255);

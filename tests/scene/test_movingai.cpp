@@ -159,10 +159,11 @@ TEST(MovingAi, RowsAreNotFlipped) {
 }
 
 TEST(MovingAi, AllScenariosParseWithLineCounts) {
-  const std::map<std::string, std::size_t> streetProblems = {
-      {"Berlin_0_256.map.scen", 930},   {"Denver_1_256.map.scen", 830},
-      {"Boston_2_512.map.scen", 1850},  {"NewYork_1_512.map.scen", 1820},
-      {"Boston_1_1024.map.scen", 3720}};
+  const std::map<std::string, std::size_t> streetProblems = {{"Berlin_0_256.map.scen", 930},
+                                                             {"Denver_1_256.map.scen", 830},
+                                                             {"Boston_2_512.map.scen", 1850},
+                                                             {"NewYork_1_512.map.scen", 1820},
+                                                             {"Boston_1_1024.map.scen", 3720}};
   for (const char* dir : {"movingai", "movingai_street"}) {
     WMRNAV_REQUIRE_DATA(dir);
     const auto scens = filesWithExt(test::dataDir() / dir, ".scen");

@@ -89,11 +89,11 @@ TEST(RosMap, SharedMapsMatchSourcesTableAndRawPixels) {
     std::size_t nOcc, nFree, nUnk;
   };
   // SOURCES.md "Map details" table.
-  const Row rows[] = {{"tb3_sandbox", 384, 384, 0.05, -10, -10, 0.65, 0.196, 870, 7903, 138683},
-                      {"map", 384, 384, 0.05, -10, -10, 0.65, 0.196, 795, 7939, 138722},
-                      {"depot", 604, 307, 0.05, 0, 0, 0.65, 0.25, 5947, 179481, 0},
-                      {"warehouse", 1006, 1674, 0.03, -15.1, -25, 0.65, 0.1, 30951, 1422292,
-                       230801}};
+  const Row rows[] = {
+      {"tb3_sandbox", 384, 384, 0.05, -10, -10, 0.65, 0.196, 870, 7903, 138683},
+      {"map", 384, 384, 0.05, -10, -10, 0.65, 0.196, 795, 7939, 138722},
+      {"depot", 604, 307, 0.05, 0, 0, 0.65, 0.25, 5947, 179481, 0},
+      {"warehouse", 1006, 1674, 0.03, -15.1, -25, 0.65, 0.1, 30951, 1422292, 230801}};
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(test::dataDir() / "ros"))
     if (e.path().extension() == ".yaml") ++seen;
@@ -116,9 +116,9 @@ TEST(RosMap, SharedMapsMatchSourcesTableAndRawPixels) {
     std::size_t mismatches = 0;
     for (int row = 0; row < raw.h; ++row)
       for (int col = 0; col < raw.w; ++col)
-        mismatches += g.at(col, raw.h - 1 - row) !=
-                      classify(raw.px[static_cast<std::size_t>(row) * raw.w + col], r.occ, r.free,
-                               false);
+        mismatches +=
+            g.at(col, raw.h - 1 - row) !=
+            classify(raw.px[static_cast<std::size_t>(row) * raw.w + col], r.occ, r.free, false);
     EXPECT_EQ(mismatches, 0u);
     // Through loadScene: bounds are the grid's world extent.
     const Scene s = loadScene(yaml.string());
@@ -158,18 +158,19 @@ TEST(RosMap, SyntheticThresholdsNegateP2AndP5) {
   // p(89) = 0.6510 > 0.65 occupied; p(90) = 0.6471 unknown; p(204) = 0.2 exactly -> not < 0.2,
   // unknown; p(205) = 0.196 free.
   const std::vector<unsigned char> px = {89, 90, 204, 205, 0, 255};
-  const std::vector<CellState> want = {CellState::Occupied, CellState::Unknown,
-                                       CellState::Unknown,  CellState::Free,
-                                       CellState::Occupied, CellState::Free};
+  const std::vector<CellState> want = {CellState::Occupied, CellState::Unknown,  CellState::Unknown,
+                                       CellState::Free,     CellState::Occupied, CellState::Free};
   for (const bool ascii : {false, true}) {
     for (const bool negate : {false, true}) {
       SCOPED_TRACE(std::string(ascii ? "P2" : "P5") + (negate ? " negate" : ""));
       // 3 x 2 image: top row = px[0..2], bottom row = px[3..5].
       const std::string img = ascii ? pgm2(3, 2, px) : pgm5(3, 2, px, "# c\n");
       tmp.write("sub/m.pgm", img);
-      const auto y = tmp.write("m.yaml", "image: sub/m.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0]\n"
-                                         "negate: " + std::string(negate ? "1" : "0") +
-                                         "\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+      const auto y = tmp.write("m.yaml",
+                               "image: sub/m.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0]\n"
+                               "negate: " +
+                                   std::string(negate ? "1" : "0") +
+                                   "\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
       const OccupancyGrid g = loadRosMap(y);
       ASSERT_EQ(g.width(), 3);
       ASSERT_EQ(g.height(), 2);
@@ -198,7 +199,8 @@ TEST(RosMap, ModeScaleAndDefaults) {
   EXPECT_EQ(a.at(1, 0), CellState::Unknown);
   EXPECT_EQ(a.at(2, 0), CellState::Free);
   // scale mode: opaque in-between pixels are free (a non-lethal cost in map_server).
-  const auto s = tmp.write("s.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: scale\n");
+  const auto s =
+      tmp.write("s.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: scale\n");
   EXPECT_EQ(loadRosMap(s).at(1, 0), CellState::Free);
 }
 
@@ -243,8 +245,7 @@ TEST(RosMap, BadPgmGivesParseErrorWithLine) {
                          const std::string& fragment) {
     const std::string img = tmp.write(name, content);
     const std::string y = yamlFor(name);
-    expectError([y] { (void)loadRosMap(y); }, img, line > 0 ? std::to_string(line) : "",
-                fragment);
+    expectError([y] { (void)loadRosMap(y); }, img, line > 0 ? std::to_string(line) : "", fragment);
   };
   // Header promises 4 x 4 = 16 pixels, only 10 follow; the size is on line 3.
   check("short.pgm", "P5\n# c\n4 4\n255\n" + std::string(10, '\x7f'), 3, "promises");

@@ -143,18 +143,25 @@ TEST(Svg, PathCommandsTransformsAndNesting) {
 
 TEST(Svg, BadInputGivesParseErrorWithElementAndLine) {
   test::TempDir tmp;
-  expectSvgError(tmp.write("curve.svg", svgDoc("<g>\n<path id=\"p7\" d=\"M0 0 C 1 1 2 2 3 3\"/></g>")),
-                 4, "curve");
-  expectSvgError(tmp.write("rot.svg", svgDoc("\n<g transform=\"rotate(30)\">\n<path d=\"M0 0 1 0 1 1\"/></g>")),
-                 4, "transform");
-  expectSvgError(tmp.write("scale.svg", svgDoc("<path transform=\"translate(1,1) scale(2)\" d=\"M0 0 1 0 1 1\"/>")),
-                 3, "transform");
+  expectSvgError(
+      tmp.write("curve.svg", svgDoc("<g>\n<path id=\"p7\" d=\"M0 0 C 1 1 2 2 3 3\"/></g>")), 4,
+      "curve");
+  expectSvgError(
+      tmp.write("rot.svg",
+                svgDoc("\n<g transform=\"rotate(30)\">\n<path d=\"M0 0 1 0 1 1\"/></g>")),
+      4, "transform");
+  expectSvgError(
+      tmp.write("scale.svg",
+                svgDoc("<path transform=\"translate(1,1) scale(2)\" d=\"M0 0 1 0 1 1\"/>")),
+      3, "transform");
   expectSvgError(tmp.write("num.svg", svgDoc("\n\n<path d=\"M0 0 L 1 x\"/>")), 5, "number");
   expectSvgError(tmp.write("nod.svg", svgDoc("<path id=\"q\"/>")), 3, "'d'");
   expectSvgError(tmp.write("flat.svg", svgDoc("<path d=\"M0 0 L1 1 L2 2\"/>")), 3, "degenerate");
-  expectSvgError(tmp.write("trunc.svg", "<?xml version=\"1.0\"?>\n<svg>\n<g>\n<path d=\"M0 0 1 0 1 1\"/>\n"),
-                 0, "XML");
-  expectSvgError(tmp.write("garbled.svg", "<?xml version=\"1.0\"?>\n<svg>\n<g <<>>\n</svg>"), 3, "XML");
+  expectSvgError(
+      tmp.write("trunc.svg", "<?xml version=\"1.0\"?>\n<svg>\n<g>\n<path d=\"M0 0 1 0 1 1\"/>\n"),
+      0, "XML");
+  expectSvgError(tmp.write("garbled.svg", "<?xml version=\"1.0\"?>\n<svg>\n<g <<>>\n</svg>"), 3,
+                 "XML");
   expectSvgError(tmp.write("nosvg.svg", "<?xml version=\"1.0\"?>\n<html/>\n"), 2, "SVG");
   expectSvgError(tmp.write("nan.svg", svgDoc("<path d=\"M0 0 L 1e999 0 L1 1\"/>")), 3, "number");
   expectSvgError((tmp.path() / "missing.svg").string(), 0, "cannot open");

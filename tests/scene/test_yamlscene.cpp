@@ -19,8 +19,10 @@ bool convexOverlap(const Polygon& a, const Polygon& b) {
       const Eigen::Vector2d e = (*p)[(i + 1) % p->size()] - (*p)[i];
       const Eigen::Vector2d n(-e.y(), e.x());
       double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
-      for (const auto& v : a.vertices()) amin = std::min(amin, n.dot(v)), amax = std::max(amax, n.dot(v));
-      for (const auto& v : b.vertices()) bmin = std::min(bmin, n.dot(v)), bmax = std::max(bmax, n.dot(v));
+      for (const auto& v : a.vertices())
+        amin = std::min(amin, n.dot(v)), amax = std::max(amax, n.dot(v));
+      for (const auto& v : b.vertices())
+        bmin = std::min(bmin, n.dot(v)), bmax = std::max(bmax, n.dot(v));
       if (amax < bmin || bmax < amin) return false;
     }
   }
@@ -126,14 +128,14 @@ TEST(ShippedScenes, NarrowPassageAdmitsOnlyAlignedFootprint) {
 TEST(YamlScene, AllFeaturesAndDefaults) {
   test::TempDir tmp;
   tmp.write("fp.yaml", "footprint: [[0.3, -0.2], [0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2]]\n");
-  const auto f = tmp.write(
-      "s.yaml",
-      "bounds: [-1, -2, 10, 8]\n"
-      "obstacles:\n"
-      "  - [[1, 1], [1, 2], [2, 2], [2, 1]]\n"  // clockwise: normalised to CCW
-      "  - {rectangle: {center: [5, 5], size: [2, 1], yaw: 1.5707963267948966}}\n"
-      "robot:\n  footprint: {file: fp.yaml}\n  max_wheel_speed: 10\n"
-      "start: [0, 0, 3.5]\ngoal: [9, 7]\n");
+  const auto f =
+      tmp.write("s.yaml",
+                "bounds: [-1, -2, 10, 8]\n"
+                "obstacles:\n"
+                "  - [[1, 1], [1, 2], [2, 2], [2, 1]]\n"  // clockwise: normalised to CCW
+                "  - {rectangle: {center: [5, 5], size: [2, 1], yaw: 1.5707963267948966}}\n"
+                "robot:\n  footprint: {file: fp.yaml}\n  max_wheel_speed: 10\n"
+                "start: [0, 0, 3.5]\ngoal: [9, 7]\n");
   const Scene s = loadScene(f);
   EXPECT_EQ(s.name, "s");
   EXPECT_EQ(s.sourcePath, f);
@@ -176,12 +178,13 @@ TEST(YamlScene, BaseMapsFromOtherFormats) {
   EXPECT_EQ(a.grid->count(CellState::Occupied), 1u);
   EXPECT_DOUBLE_EQ(a.bounds.xmax, 3.0);
   const Scene b = loadScene(tmp.write(
-      "b.yaml", "map: maps/r.yaml\nmap_options: {unknown_is_occupied: false}\n"
-                "bounds: [-1, -1, 0, 0]\nobstacles: [[[-0.5, -0.5], [-0.4, -0.5], [-0.4, -0.4]]]\n"));
+      "b.yaml",
+      "map: maps/r.yaml\nmap_options: {unknown_is_occupied: false}\n"
+      "bounds: [-1, -1, 0, 0]\nobstacles: [[[-0.5, -0.5], [-0.4, -0.5], [-0.4, -0.4]]]\n"));
   ASSERT_TRUE(b.hasGrid());
   EXPECT_FALSE(b.grid->unknownIsOccupied());
   EXPECT_EQ(b.grid->at(0, 1), CellState::Occupied);  // top-left pixel 0
-  EXPECT_DOUBLE_EQ(b.bounds.xmax, 0.0);               // override
+  EXPECT_DOUBLE_EQ(b.bounds.xmax, 0.0);              // override
   EXPECT_EQ(b.obstacles.size(), 1u);
   const Scene c = loadScene(tmp.write("c.yaml", "map: maps/o.svg\n" + kRobot));
   ASSERT_EQ(c.obstacles.size(), 1u);
@@ -213,7 +216,8 @@ TEST(YamlScene, BadInputGivesParseErrorWithLineAndColumn) {
   expectError(load(f), f, "2:23", "finite");
   f = tmp.write("txt.yaml", "bounds: [0, 0, one, 1]\n");
   expectError(load(f), f, "1:16", "expected a number");
-  f = tmp.write("bow.yaml", "bounds: [0, 0, 5, 5]\nobstacles:\n  - [[0, 0], [2, 2], [2, 0], [0, 3]]\n");
+  f = tmp.write("bow.yaml",
+                "bounds: [0, 0, 5, 5]\nobstacles:\n  - [[0, 0], [2, 2], [2, 0], [0, 3]]\n");
   expectError(load(f), f, "3:5", "self-intersect");
   f = tmp.write("bowfp.yaml",
                 "bounds: [0, 0, 5, 5]\nrobot:\n  footprint: [[0, 0], [2, 2], [2, 0], [0, 3]]\n");
@@ -226,8 +230,9 @@ TEST(YamlScene, BadInputGivesParseErrorWithLineAndColumn) {
   expectError(load(f), f, "1:9", "xmin < xmax");
   f = tmp.write("rect.yaml", "bounds: [0, 0, 5, 5]\nobstacles:\n  - {rectangle: {size: [1, 1]}}\n");
   expectError(load(f), f, "3:17", "center is required");
-  f = tmp.write("rect2.yaml",
-                "bounds: [0, 0, 5, 5]\nobstacles:\n  - {rectangle: {center: [1, 1], size: [0, 1]}}\n");
+  f = tmp.write(
+      "rect2.yaml",
+      "bounds: [0, 0, 5, 5]\nobstacles:\n  - {rectangle: {center: [1, 1], size: [0, 1]}}\n");
   expectError(load(f), f, "3:40", "> 0");
   f = tmp.write("rb.yaml", "bounds: [0, 0, 5, 5]\nrobot:\n  half_axle: -0.2\n");
   expectError(load(f), f, "3:3", "half_axle");

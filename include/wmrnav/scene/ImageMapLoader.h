@@ -11,7 +11,7 @@
 
 namespace wmrnav {
 
-OccupancyGrid loadImageMap(const std::string& path, double resolution = 1.0,
-                           double threshold = 0.5, bool unknownIsOccupied = true);
+OccupancyGrid loadImageMap(const std::string& path, double resolution = 1.0, double threshold = 0.5,
+                           bool unknownIsOccupied = true);
 
 }  // namespace wmrnav

@@ -11,8 +11,8 @@ namespace wmrnav {
 /// An image as stored: row 0 is the top row, `channels` interleaved samples per pixel.
 struct RasterImage {
   int width = 0, height = 0;
-  int channels = 0;         ///< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
-  int maxValue = 255;       ///< largest sample value (PGM maxval; 255 for PNG after stb)
+  int channels = 0;                    ///< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
+  int maxValue = 255;                  ///< largest sample value (PGM maxval; 255 for PNG after stb)
   std::vector<std::uint16_t> samples;  ///< width * height * channels, row-major from the top
 
   std::uint16_t at(int col, int row, int ch = 0) const {

@@ -17,8 +17,8 @@ namespace wmrnav {
 
 /// The YAML side of a ROS map, as read (image already resolved against the YAML's folder).
 struct RosMapInfo {
-  std::string image;           ///< absolute or YAML-relative path resolved to a usable path
-  double resolution = 0.0;     ///< metres per pixel
+  std::string image;        ///< absolute or YAML-relative path resolved to a usable path
+  double resolution = 0.0;  ///< metres per pixel
   Eigen::Vector3d origin{0.0, 0.0, 0.0};  ///< x, y, yaw of the lower-left pixel
   bool negate = false;
   double occupiedThresh = 0.65;
