@@ -197,7 +197,11 @@ struct CollisionWorld::Impl {
     placePieces(pose, placed);
     BoxedObject& query = scratchQuery();
     for (const auto& p : placed) {
-      query.setAabb(p.box);
+      // Grown by the contact epsilon: shapes that far apart still count as touching.
+      fcl::AABBd grownBox = p.box;
+      grownBox.min_ -= fcl::Vector3d::Constant(kContactEpsilon);
+      grownBox.max_ += fcl::Vector3d::Constant(kContactEpsilon);
+      query.setAabb(grownBox);
       CollideData data{&p};
       manager.collide(&query, &data, collideCallback);
       if (data.hit) return true;

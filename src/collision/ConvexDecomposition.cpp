@@ -22,6 +22,8 @@ bool inTriangle(const Point& p, const Point& a, const Point& b, const Point& c) 
 
 // CCW vertex list with consecutive duplicates removed.
 std::vector<Point> preparedVertices(const Polygon& polygon) {
+  if (const auto why = polygon.invalidReason(); !why.empty())
+    throw GeometryError("convex decomposition: " + why);
   Polygon p = polygon;
   p.normalise();
   if (p.size() < 3) throw GeometryError("convex decomposition: polygon has fewer than 3 vertices");

@@ -230,4 +230,61 @@ class PolygonReference {
   std::vector<Bounds> boxes_;
 };
 
+/// Brute-force grid reference: the robot against every blocked cell square near it. Cells
+/// outside the grid are blocked squares too when unknown counts as occupied (that is what
+/// "beyond the map = unknown" means), modelled cell by cell, independent of the library.
+class GridReference {
+ public:
+  explicit GridReference(const OccupancyGrid& g) : g_(g) {}
+
+  bool blocked(int cx, int cy) const {
+    if (!g_.inside(cx, cy)) return g_.unknownIsOccupied();
+    return g_.blocked(cx, cy);
+  }
+
+  /// Exact clearance when some blocked cell lies within `radius` of the robot's bounding box;
+  /// otherwise returns +inf (meaning "> radius").
+  Verdict evaluate(const Region& fp, double radius, double tol) const {
+    Verdict v;
+    const Bounds b = boxOf(fp.outline);
+    const auto [x0, y0] = g_.worldToCell(b.xmin - radius, b.ymin - radius);
+    const auto [x1, y1] = g_.worldToCell(b.xmax + radius, b.ymax + radius);
+    bool anyOverlap = false, shallowOnly = true;
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx) {
+        if (!blocked(cx, cy)) continue;
+        const auto sq = cellSquare(g_, cx, cy);
+        const Bounds cb(sq[0].x(), sq[0].y(), sq[2].x(), sq[2].y());
+        if (boxDistance(b, cb) > std::min(v.clearance, radius)) continue;
+        double d;
+        if (fp.outline.size() == 1) {
+          const P& q = fp.outline[0];
+          const double dx = std::max({0.0, cb.xmin - q.x(), q.x() - cb.xmax});
+          const double dy = std::max({0.0, cb.ymin - q.y(), q.y() - cb.ymax});
+          d = std::hypot(dx, dy);
+          const double inside = std::min(std::min(q.x() - cb.xmin, cb.xmax - q.x()),
+                                         std::min(q.y() - cb.ymin, cb.ymax - q.y()));
+          if (d == 0.0 && inside <= tol) v.nearContact = true;
+        } else {
+          d = distance(fp.outline, sq);
+          if (d == 0.0)
+            for (const auto& a : fp.pieces) {
+              const double s = satSeparation(a, sq);
+              if (s <= 0) anyOverlap = true;
+              if (s < -tol) shallowOnly = false;
+            }
+        }
+        if (d > 0 && d <= tol) v.nearContact = true;
+        v.clearance = std::min(v.clearance, d);
+      }
+    if (anyOverlap && shallowOnly) v.nearContact = true;
+    if (v.clearance > radius) v.clearance = kInf;
+    v.collides = v.clearance == 0.0;
+    return v;
+  }
+
+ private:
+  const OccupancyGrid& g_;
+};
+
 }  // namespace wmrnav::ref

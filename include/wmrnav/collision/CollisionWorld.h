@@ -44,8 +44,11 @@ class CollisionWorld {
  public:
   /// Distance [m] at or below which two shapes count as touching.
   static constexpr double kContactEpsilon = 1e-9;
-  /// GJK tolerance handed to FCL (its support-point repetition test compares squared norms to
-  /// it, so it must be far below kContactEpsilon^2... in practice exact repeats are caught).
+  /// GJK tolerance handed to FCL (GST_INDEP). FCL's GJK stops when a new support point lies
+  /// within sqrt(tol) (3e-8 m) of a recent one and reports contact when the origin is within
+  /// tol of its simplex. On polygons GJK converges by repeating a vertex pair exactly, so only
+  /// edges shorter than ~3e-8 m could end it early; FCL's default (1e-6, i.e. 1 mm for the
+  /// repeat test) is far too coarse for 1e-9 verdicts.
   static constexpr double kGjkTolerance = 1e-15;
   /// Iteration cap of motionInCollision's conservative advancement.
   static constexpr int kMaxAdvanceSteps = 20000;
