@@ -163,9 +163,13 @@ void SceneRenderer::Impl::layout(const RenderOptions& o) {
 
 void SceneRenderer::Impl::drawGrid(const OccupancyGrid& g) {
   if (g.width() <= 0 || g.height() <= 0) return;
-  // Very large grids are reduced by blocks (occupied wins over unknown over free) to fit cairo.
-  const int k = std::max(
-      1, static_cast<int>(std::ceil(std::max(g.width(), g.height()) / double(kMaxSurfaceSide))));
+  // Grids finer than the picture are reduced by blocks (occupied wins over unknown over free)
+  // so that one-cell walls survive the downscaling; this also keeps huge grids within cairo's
+  // surface limit.
+  const int kFit = static_cast<int>(
+      std::ceil(std::max(g.width(), g.height()) / static_cast<double>(kMaxSurfaceSide)));
+  const int kPx = static_cast<int>(std::floor(1.0 / (g.resolution() * ppm)));
+  const int k = std::max({1, kFit, kPx});
   const int iw = (g.width() + k - 1) / k, ih = (g.height() + k - 1) / k;
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, iw, ih);
   if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {

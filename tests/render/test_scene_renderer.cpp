@@ -171,6 +171,35 @@ TEST(SceneRenderer, GridCellsByStateWithRowsFlipped) {
   EXPECT_LT(r.toPixel(g.cellCenter(3, 9)).y(), 0.3 * png.height());
 }
 
+TEST(SceneRenderer, OneCellWallsSurviveDownscaling) {
+  // 1 cm cells drawn at about 1/3 px each: a one-cell wall must still show.
+  Scene s;
+  OccupancyGrid g(1000, 500, 0.01);
+  for (int cy = 0; cy < 500; ++cy) g.set(500, cy, CellState::Occupied);
+  s.bounds = g.bounds();
+  s.grid = g;
+  RenderOptions o;
+  o.maxSide = 400;
+  SceneRenderer r(s, o);
+  ASSERT_LT(r.pixelsPerMetre() * 0.01, 0.5);
+  const auto path = tmpPng("thinwall");
+  r.writePng(path);
+  Png png(path);
+  ASSERT_TRUE(png.ok());
+  for (double y : {0.5, 2.5, 4.5}) {
+    const auto p = r.toPixel({5.005, y});
+    int dark = 0, white = 0;
+    for (int dx = -4; dx <= 4; ++dx) {
+      const Rgb c = png.at(static_cast<int>(p.x()) + dx, static_cast<int>(p.y()));
+      dark += isDark(c);
+      white += isWhite(c);
+    }
+    EXPECT_GE(dark, 1) << "y = " << y;
+    EXPECT_LE(dark, 2) << "y = " << y;
+    EXPECT_GE(white, 6) << "y = " << y;
+  }
+}
+
 TEST(SceneRenderer, ExactSizeAndTallScenes) {
   RenderOptions exact;
   exact.width = 800;
