@@ -85,6 +85,11 @@ OccupancyGrid loadMovingAiMap(const std::string& path) {
   if (detail::trim(line) != "map")
     throw ParseError(path, lines.lineNo(), "expected 'map', got '" + std::string(line) + "'");
 
+  // Each row needs at least W bytes: refuse a garbled header before allocating its grid.
+  if (static_cast<std::size_t>(width) * static_cast<std::size_t>(height) > data.size())
+    throw ParseError(path, lines.lineNo(),
+                     "header promises " + std::to_string(height) + " x " + std::to_string(width) +
+                         " cells but the file has only " + std::to_string(data.size()) + " bytes");
   OccupancyGrid grid(width, height, 1.0, {0.0, 0.0}, CellState::Free);
   auto& cells = grid.data();
   for (int cy = 0; cy < height; ++cy) {

@@ -212,26 +212,33 @@ std::vector<Eigen::Vector2d> parsePathData(const std::string& file, const std::s
   return out;
 }
 
-void collectPaths(const std::string& file, const pugi::xml_node& node, const LineIndex& lines,
-                  std::vector<SvgPath>& out) {
-  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
-    if (c.type() != pugi::node_element) continue;
-    if (localName(c.name()) == "path") {
-      SvgPath p;
-      p.line = lines.line(c.offset_debug());
-      p.id = c.attribute("id").value();
-      const std::string pos = describe(c, p.line);
-      const pugi::xml_attribute d = c.attribute("d");
-      if (!d) throw ParseError(file, pos, "path has no 'd' attribute");
-      const Eigen::Vector2d t = accumulatedTranslation(file, c, lines);
-      for (const auto& v : parsePathData(file, pos, d.value()))
-        p.vertices.emplace_back(v.x() + t.x(), -(v.y() + t.y()));  // SVG y is down
-      if (p.vertices.empty()) throw ParseError(file, pos, "path data has no vertices");
-      out.push_back(std::move(p));
-    }
-    collectPaths(file, c, lines, out);
+/// Collects every <path> in document order. pugixml's walker is iterative, so absurdly deep
+/// nesting cannot overflow the stack.
+class PathCollector : public pugi::xml_tree_walker {
+ public:
+  PathCollector(const std::string& file, const LineIndex& lines, std::vector<SvgPath>& out)
+      : file_(file), lines_(lines), out_(out) {}
+  bool for_each(pugi::xml_node& c) override {
+    if (c.type() != pugi::node_element || localName(c.name()) != "path") return true;
+    SvgPath p;
+    p.line = lines_.line(c.offset_debug());
+    p.id = c.attribute("id").value();
+    const std::string pos = describe(c, p.line);
+    const pugi::xml_attribute d = c.attribute("d");
+    if (!d) throw ParseError(file_, pos, "path has no 'd' attribute");
+    const Eigen::Vector2d t = accumulatedTranslation(file_, c, lines_);
+    for (const auto& v : parsePathData(file_, pos, d.value()))
+      p.vertices.emplace_back(v.x() + t.x(), -(v.y() + t.y()));  // SVG y is down
+    if (p.vertices.empty()) throw ParseError(file_, pos, "path data has no vertices");
+    out_.push_back(std::move(p));
+    return true;
   }
-}
+
+ private:
+  const std::string& file_;
+  const LineIndex& lines_;
+  std::vector<SvgPath>& out_;
+};
 
 std::string pathPosition(const SvgPath& p) {
   std::string s = "<path";
@@ -254,7 +261,8 @@ std::vector<SvgPath> readSvgPaths(const std::string& path) {
     throw ParseError(path, root ? lines.line(root.offset_debug()) : 0,
                      "not an SVG document (root element is not <svg>)");
   std::vector<SvgPath> out;
-  collectPaths(path, doc, lines, out);
+  PathCollector collector(path, lines, out);
+  doc.traverse(collector);
   return out;
 }
 

@@ -246,6 +246,9 @@ TEST(MovingAi, BadMapsGiveParseErrorWithLine) {
   // Garbled: binary junk.
   expectParseError(tmp.write("k.map", std::string("\x89PNG\r\n\x1a\n\0\0", 10)), 1);
   expectParseError((tmp.path() / "missing.map").string(), 0, "cannot open");
+  // A garbled header must not make the loader allocate a terabyte grid.
+  expectParseError(tmp.write("l.map", "type octile\nheight 1000000\nwidth 1000000\nmap\n..\n"), 4,
+                   "promises");
 }
 
 TEST(MovingAi, BadScenariosGiveParseErrorWithLine) {

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "PngWriter.h"
 #include "TempDir.h"
 #include "TestData.h"
 #include "wmrnav/core/Error.h"
@@ -257,4 +258,41 @@ TEST(RosMap, BadPgmGivesParseErrorWithLine) {
   check("p2junk.pgm", "P2\n2 1\n255\n1 two\n", 4, "pixel value");
   check("empty.pgm", "", 1, "PGM");
   check("trunc.pgm", "P5\n4", 2, "truncated");
+}
+
+TEST(RosMap, PngImagesColourAlphaAndRawMode) {
+  test::TempDir tmp;
+  const std::string hdr = "resolution: 1\norigin: [0, 0, 0]\n";
+  // RGB: v = mean(R, G, B). (0,0,0) -> occ; (255,255,0) -> v 170, p 0.333 unknown;
+  // (255,255,255) -> free; (200, 210, 250) -> v 220, p 0.137 free.
+  tmp.write("rgb.png",
+            test::encodePng(4, 1, 8, 2, {0, 0, 0, 255, 255, 0, 255, 255, 255, 200, 210, 250}));
+  const OccupancyGrid a = loadRosMap(tmp.write("rgb.yaml", "image: rgb.png\n" + hdr));
+  EXPECT_EQ(a.at(0, 0), CellState::Occupied);
+  EXPECT_EQ(a.at(1, 0), CellState::Unknown);
+  EXPECT_EQ(a.at(2, 0), CellState::Free);
+  EXPECT_EQ(a.at(3, 0), CellState::Free);
+  // RGBA in trinary mode: alpha is averaged in. White with alpha 0 -> v 191.25, p 0.25 unknown;
+  // in scale mode alpha only marks transparency: white -> free.
+  tmp.write("rgba.png", test::encodePng(1, 1, 8, 6, {255, 255, 255, 0}));
+  EXPECT_EQ(loadRosMap(tmp.write("t.yaml", "image: rgba.png\n" + hdr)).at(0, 0),
+            CellState::Unknown);
+  EXPECT_EQ(loadRosMap(tmp.write("s.yaml", "image: rgba.png\nmode: scale\n" + hdr)).at(0, 0),
+            CellState::Free);
+  // Scale mode, transparent grey between the thresholds -> unknown.
+  tmp.write("ga.png", test::encodePng(2, 1, 8, 4, {128, 255, 128, 10}));
+  const OccupancyGrid g = loadRosMap(tmp.write("ga.yaml", "image: ga.png\nmode: scale\n" + hdr));
+  EXPECT_EQ(g.at(0, 0), CellState::Free);
+  EXPECT_EQ(g.at(1, 0), CellState::Unknown);
+  // Raw: value is a percentage. 0 -> free, 50 -> unknown, 66 -> occupied, 255 -> unknown.
+  tmp.write("raw.pgm", pgm5(4, 1, {0, 50, 66, 255}));
+  const OccupancyGrid r = loadRosMap(tmp.write("raw.yaml", "image: raw.pgm\nmode: raw\n" + hdr));
+  EXPECT_EQ(r.at(0, 0), CellState::Free);
+  EXPECT_EQ(r.at(1, 0), CellState::Unknown);
+  EXPECT_EQ(r.at(2, 0), CellState::Occupied);
+  EXPECT_EQ(r.at(3, 0), CellState::Unknown);
+  // A corrupt PNG behind a ROS YAML names the image file.
+  const std::string bad = tmp.write("bad.png", "\x89PNG\r\n\x1a\ngarbage");
+  const std::string y = tmp.write("bad.yaml", "image: bad.png\n" + hdr);
+  expectError([y] { (void)loadRosMap(y); }, bad, "", "decode");
 }

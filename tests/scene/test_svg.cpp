@@ -175,4 +175,10 @@ TEST(Svg, BadInputGivesParseErrorWithElementAndLine) {
     EXPECT_NE(std::string(e.what()).find("self-intersect"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)loadScene(tmp.write("empty.svg", svgDoc(""))), ParseError);
+  // Very deep nesting: no stack overflow, the path is still found.
+  std::string deep;
+  for (int i = 0; i < 20000; ++i) deep += "<g>";
+  deep += "<path d=\"M0 0 L1 0 L0 1 z\"/>";
+  for (int i = 0; i < 20000; ++i) deep += "</g>";
+  EXPECT_EQ(loadSvgObstacles(tmp.write("deep.svg", svgDoc(deep))).size(), 1u);
 }
