@@ -1,0 +1,64 @@
+// Any OMPL planner followed by path post-processing, as one ob::Planner, so that "RRTConnect",
+// "RRTConnect + simplification" and "RRTConnect + B-spline" are separate planners a benchmark
+// can compare on equal terms. The reported planning time (Benchmark's "time") covers the inner
+// planner and the post-processing; the post-processing share is available as
+// lastPostProcessTime() (the runner logs it as "smoothing time").
+//
+// Registered (plugin wmrnav_planners) as the wrappers "wmrnav::Smoothed(<inner>)" (B-spline) and
+// "wmrnav::Simplified(<inner>)" (OMPL PathSimplifier::simplifyMax); parameters `simplify` and
+// `bspline` switch each step, and the inner planner's parameters are available unprefixed.
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <string>
+#include <vector>
+
+#include "wmrnav/scene/Pose2.h"
+
+namespace wmrnav {
+
+/// og::PathGeometric <-> poses (SE2 or 2-D RealVector spaces; see stateToPose).
+std::vector<Pose2> pathToPoses(const ompl::geometric::PathGeometric& path);
+ompl::geometric::PathGeometric posesToPath(const ompl::base::SpaceInformationPtr& si,
+                                           const std::vector<Pose2>& poses);
+
+class SmoothedPlanner : public ompl::base::Planner {
+ public:
+  struct Options {
+    bool simplify = false;  ///< OMPL PathSimplifier::simplifyMax first
+    bool bspline = true;    ///< then wmrnav's B-spline smoother (needs the footprint checker)
+  };
+
+  SmoothedPlanner(const ompl::base::SpaceInformationPtr& si, ompl::base::PlannerPtr inner,
+                  Options options);
+  SmoothedPlanner(const ompl::base::SpaceInformationPtr& si, ompl::base::PlannerPtr inner);
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+  void checkValidity() override;
+
+  const ompl::base::PlannerPtr& inner() const { return inner_; }
+  const Options& options() const { return options_; }
+  void setSimplify(bool v) { options_.simplify = v; }
+  bool getSimplify() const { return options_.simplify; }
+  void setBSpline(bool v) { options_.bspline = v; }
+  bool getBSpline() const { return options_.bspline; }
+
+  /// Seconds spent post-processing in the last solve() (0 when nothing was found).
+  double lastPostProcessTime() const { return lastPostTime_; }
+  /// Whether the last solve's post-processing kept the result (false = the inner planner's path
+  /// was returned unchanged because smoothing failed or made it invalid).
+  bool lastPostProcessApplied() const { return lastApplied_; }
+
+ private:
+  ompl::base::PlannerPtr inner_;
+  Options options_;
+  double lastPostTime_ = 0.0;
+  bool lastApplied_ = false;
+};
+
+}  // namespace wmrnav

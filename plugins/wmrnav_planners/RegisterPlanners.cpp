@@ -1,0 +1,17 @@
+// Plugin wmrnav_planners: wmrnav's own planners and the post-processing wrappers.
+#include <boost/config.hpp>
+
+#include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
+
+namespace ob = ompl::base;
+
+extern "C" BOOST_SYMBOL_EXPORT void wmrnav_register_planners(wmrnav::PlannerRegistry& registry) {
+  registry.addWrapper(
+      "wmrnav::Simplified",
+      [](const ob::SpaceInformationPtr& si, ob::PlannerPtr inner) -> ob::PlannerPtr {
+        return std::make_shared<wmrnav::SmoothedPlanner>(
+            si, std::move(inner), wmrnav::SmoothedPlanner::Options{true, false});
+      },
+      "inner planner + OMPL PathSimplifier::simplifyMax");
+}

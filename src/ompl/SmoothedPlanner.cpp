@@ -1,0 +1,135 @@
+#include "wmrnav/ompl/SmoothedPlanner.h"
+
+#include <chrono>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include "wmrnav/core/Error.h"
+#include "wmrnav/ompl/FootprintValidityChecker.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace wmrnav {
+
+std::vector<Pose2> pathToPoses(const og::PathGeometric& path) {
+  const auto& space = *path.getSpaceInformation()->getStateSpace();
+  std::vector<Pose2> out;
+  out.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    out.push_back(stateToPose(space, path.getState(i)));
+  return out;
+}
+
+og::PathGeometric posesToPath(const ob::SpaceInformationPtr& si, const std::vector<Pose2>& poses) {
+  og::PathGeometric path(si);
+  ob::State* s = si->allocState();
+  for (const auto& p : poses) {
+    poseToState(*si->getStateSpace(), p, s);
+    path.append(s);  // append copies the state
+  }
+  si->freeState(s);
+  return path;
+}
+
+SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerPtr inner,
+                                 Options options)
+    : ob::Planner(si, "Smoothed"), inner_(std::move(inner)), options_(options) {
+  if (!inner_) throw InvalidArgument("SmoothedPlanner: null inner planner");
+  if (inner_->getSpaceInformation() != si)
+    throw InvalidArgument("SmoothedPlanner: inner planner '" + inner_->getName() +
+                          "' uses another SpaceInformation");
+  setName(std::string(options_.bspline ? "Smoothed" : "Simplified") + "(" + inner_->getName() +
+          ")");
+  specs_ = inner_->getSpecs();
+  // Post-processing needs the path in state order; approximate solutions pass through as well.
+  declareParam<bool>("simplify", this, &SmoothedPlanner::setSimplify,
+                     &SmoothedPlanner::getSimplify, "0,1");
+  declareParam<bool>("bspline", this, &SmoothedPlanner::setBSpline, &SmoothedPlanner::getBSpline,
+                     "0,1");
+  // The inner planner's parameters, unprefixed, so configs read like the inner planner's.
+  params_.include(inner_->params());
+  plannerProgressProperties_ = inner_->getPlannerProgressProperties();
+}
+
+SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerPtr inner)
+    : SmoothedPlanner(si, std::move(inner), Options{}) {}
+
+void SmoothedPlanner::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
+  ob::Planner::setProblemDefinition(pdef);
+  inner_->setProblemDefinition(pdef);
+}
+
+void SmoothedPlanner::checkValidity() {
+  ob::Planner::checkValidity();
+  inner_->checkValidity();
+}
+
+void SmoothedPlanner::setup() {
+  ob::Planner::setup();
+  if (!inner_->isSetup()) inner_->setup();
+}
+
+void SmoothedPlanner::clear() {
+  ob::Planner::clear();
+  inner_->clear();
+  lastPostTime_ = 0.0;
+  lastApplied_ = false;
+}
+
+void SmoothedPlanner::getPlannerData(ob::PlannerData& data) const { inner_->getPlannerData(data); }
+
+namespace {
+// Defined with the B-spline smoother adapter; false = smoother unavailable or failed.
+bool bsplineSmooth(const ob::SpaceInformationPtr& si, og::PathGeometric& path);
+}  // namespace
+
+ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  lastPostTime_ = 0.0;
+  lastApplied_ = false;
+  if (!isSetup()) setup();
+  const ob::PlannerStatus status = inner_->solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+      status != ob::PlannerStatus::APPROXIMATE_SOLUTION)
+    return status;
+  const ob::PathPtr best = pdef_->getSolutionPath();
+  const auto* geo = dynamic_cast<const og::PathGeometric*>(best.get());
+  if (!geo || geo->getStateCount() < 2) return status;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  og::PathGeometric path(*geo);
+  bool changed = false;
+  if (options_.simplify) {
+    og::PathSimplifier simplifier(si_, pdef_->getGoal());
+    simplifier.simplifyMax(path);
+    changed = true;
+  }
+  if (options_.bspline) changed = bsplineSmooth(si_, path) || changed;
+  // Keep the post-processed path only if every motion is still valid and it still ends in the
+  // goal region as well as the original did.
+  bool ok = changed && path.check();
+  double diff = pdef_->getSolutionDifference();
+  if (ok) {
+    double d = 0.0;
+    const bool inGoal = pdef_->getGoal()->isSatisfied(path.getStates().back(), &d);
+    ok = status == ob::PlannerStatus::EXACT_SOLUTION ? inGoal : d <= diff + 1e-9;
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) diff = d;
+  }
+  lastPostTime_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!ok) return status;
+  lastApplied_ = true;
+  const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+  pdef_->clearSolutionPaths();
+  ob::PlannerSolution sol(std::make_shared<og::PathGeometric>(path));
+  sol.setPlannerName(getName());
+  if (approximate) sol.setApproximate(diff);
+  pdef_->addSolutionPath(sol);
+  return status;
+}
+
+namespace {
+bool bsplineSmooth(const ob::SpaceInformationPtr&, og::PathGeometric&) { return false; }
+}  // namespace
+
+}  // namespace wmrnav

@@ -1,0 +1,176 @@
+// PlannerRegistry: every registered name builds a planner that solves a problem; parameters go
+// through OMPL's ParamSet; unknown names/parameters are errors that list the alternatives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "wmrnav/core/Error.h"
+#include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/ompl/PluginLoader.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+// 10 m x 6 m room with a wall at x in [4.5, 5.5] that leaves a 2 m gap at the top.
+std::shared_ptr<og::SimpleSetup> wallProblem() {
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0, 0.0);
+  b.setHigh(0, 10.0);
+  b.setLow(1, 0.0);
+  b.setHigh(1, 6.0);
+  space->setBounds(b);
+  auto ss = std::make_shared<og::SimpleSetup>(space);
+  ss->setStateValidityChecker([](const ob::State* s) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return !(se2->getX() > 4.5 && se2->getX() < 5.5 && se2->getY() < 4.0);
+  });
+  ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  start->setXY(1.0, 1.0);
+  start->setYaw(0.0);
+  goal->setXY(9.0, 1.0);
+  goal->setYaw(0.0);
+  ss->setStartAndGoalStates(start, goal, 0.25);
+  // Optimising planners stop at their first solution (any cost satisfies the threshold).
+  auto obj = std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation());
+  obj->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  ss->setOptimizationObjective(obj);
+  return ss;
+}
+
+bool contains(const std::string& hay, const std::string& needle) {
+  return hay.find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(PlannerRegistry, StockPlannersUseOmplNames) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  for (const char* n : {"geometric::RRTConnect", "geometric::RRTstar", "geometric::InformedRRTstar",
+                        "geometric::BITstar", "geometric::PRMstar", "geometric::LazyPRMstar",
+                        "geometric::KPIECE1", "geometric::FMT", "geometric::RRT", "geometric::PRM",
+                        "geometric::SBL", "geometric::EST"})
+    EXPECT_TRUE(r.contains(n)) << n;
+}
+
+TEST(PlannerRegistry, EveryRegisteredNameSolves) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto& r = wmrnav::PlannerRegistry::instance();
+  r.loadPlugins();
+  std::vector<std::string> names = r.names();
+  for (const auto& w : r.wrapperNames()) names.push_back(w + "(geometric::RRTConnect)");
+  ASSERT_GE(names.size(), 30u);
+  for (const auto& name : names) {
+    SCOPED_TRACE(name);
+    auto ss = wallProblem();
+    ob::PlannerPtr p = r.create(name, ss->getSpaceInformation());
+    ASSERT_TRUE(p);
+    ss->setPlanner(p);
+    const ob::PlannerStatus st = ss->solve(5.0);
+    EXPECT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << st.asString();
+    if (st == ob::PlannerStatus::EXACT_SOLUTION) {
+      EXPECT_TRUE(ss->getSolutionPath().check());
+      // The wall forces a detour through the gap at the top: never shorter than the optimum.
+      EXPECT_GT(ss->getSolutionPath().length(), 2 * std::hypot(3.5, 3.0) + 1.0 - 1e-6);
+    }
+  }
+}
+
+TEST(PlannerRegistry, ParamsRoundTripThroughParamSet) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  auto ss = wallProblem();
+  auto p = r.create("geometric::RRTConnect", ss->getSpaceInformation(), {{"range", "0.75"}});
+  std::string v;
+  ASSERT_TRUE(p->params().getParam("range", v));
+  EXPECT_DOUBLE_EQ(std::stod(v), 0.75);
+  auto q = r.create("geometric::PRMstar", ss->getSpaceInformation(), {});
+  auto k = r.create("geometric::RRTstar", ss->getSpaceInformation(),
+                    {{"goal_bias", "0.2"}, {"range", "1.5"}, {"rewire_factor", "1.3"}});
+  ASSERT_TRUE(k->params().getParam("goal_bias", v));
+  EXPECT_DOUBLE_EQ(std::stod(v), 0.2);
+  ASSERT_TRUE(k->params().getParam("rewire_factor", v));
+  EXPECT_DOUBLE_EQ(std::stod(v), 1.3);
+}
+
+TEST(PlannerRegistry, UnknownNameListsAlternatives) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  auto ss = wallProblem();
+  try {
+    r.create("geometric::RRTConect", ss->getSpaceInformation());
+    FAIL() << "expected InvalidArgument";
+  } catch (const wmrnav::InvalidArgument& e) {
+    EXPECT_TRUE(contains(e.what(), "unknown planner 'geometric::RRTConect'")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "geometric::RRTConnect")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "geometric::BITstar")) << e.what();
+  }
+  EXPECT_THROW(r.create("nope(geometric::RRT)", ss->getSpaceInformation()),
+               wmrnav::InvalidArgument);
+  EXPECT_THROW(r.create("geometric::RRT", nullptr), wmrnav::InvalidArgument);
+}
+
+TEST(PlannerRegistry, UnknownOrRejectedParamIsAnError) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  auto ss = wallProblem();
+  try {
+    r.create("geometric::RRTConnect", ss->getSpaceInformation(), {{"rang", "1"}});
+    FAIL() << "expected InvalidArgument";
+  } catch (const wmrnav::InvalidArgument& e) {
+    EXPECT_TRUE(contains(e.what(), "unknown parameter 'rang'")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "range")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "intermediate_states")) << e.what();
+  }
+  try {
+    r.create("geometric::RRTConnect", ss->getSpaceInformation(), {{"range", "far"}});
+    FAIL() << "expected InvalidArgument";
+  } catch (const wmrnav::InvalidArgument& e) {
+    EXPECT_TRUE(contains(e.what(), "rejected value 'far'")) << e.what();
+  }
+}
+
+TEST(PlannerRegistry, NamesAreUniqueAndValidated) {
+  wmrnav::PlannerRegistry r;  // empty, independent of the global one
+  EXPECT_TRUE(r.names().empty());
+  auto f = [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
+    return wmrnav::PlannerRegistry::instance().create("geometric::RRT", si);
+  };
+  r.add("mine::RRT", f);
+  EXPECT_THROW(r.add("mine::RRT", f), wmrnav::InvalidArgument);
+  EXPECT_THROW(r.add("bad(name)", f), wmrnav::InvalidArgument);
+  EXPECT_THROW(r.add("", f), wmrnav::InvalidArgument);
+  EXPECT_EQ(r.names(), std::vector<std::string>{"mine::RRT"});
+  // A local registry does not pull in plugins implicitly.
+  auto ss = wallProblem();
+  EXPECT_THROW(r.create("wmrnav::Simplified(mine::RRT)", ss->getSpaceInformation()),
+               wmrnav::InvalidArgument);
+}
+
+TEST(PlannerRegistry, SimplifiedWrapperShortensPath) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  r.loadPlugins();
+  ASSERT_TRUE(r.contains("wmrnav::Simplified(geometric::RRT)"))
+      << "plugin wmrnav_planners not found on the plugin path";
+  auto ss = wallProblem();
+  auto p = r.create("wmrnav::Simplified(geometric::RRT)", ss->getSpaceInformation(),
+                    {{"range", "0.5"}});  // inner parameter, unprefixed
+  std::string v;
+  ASSERT_TRUE(p->params().getParam("range", v));
+  EXPECT_DOUBLE_EQ(std::stod(v), 0.5);
+  ASSERT_TRUE(p->params().getParam("simplify", v));
+  EXPECT_EQ(v, "1");
+  ss->setPlanner(p);
+  ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const double simplified = ss->getSolutionPath().length();
+  EXPECT_TRUE(ss->getSolutionPath().check());
+  // The optimum goes round the wall corner (5.5 - 4.5 wide) at y = 4: ~ 2 * hypot(4, 3) + 1.
+  const double optimum = 2 * std::hypot(3.5, 3.0) + 1.0;
+  EXPECT_GT(simplified, optimum - 1e-6);
+  EXPECT_LT(simplified, optimum * 1.25);
+}
