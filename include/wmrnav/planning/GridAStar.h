@@ -155,6 +155,9 @@ class GridAStar {
   GridAStar() = default;
   /// Copies the bitmap (row-major, nonzero = blocked) and allocates the search state.
   GridAStar(int width, int height, const std::uint8_t* blocked) { setMap(width, height, blocked); }
+  GridAStar(int width, int height, const std::vector<std::uint8_t>& blocked) {
+    setMap(width, height, blocked);
+  }
   /// Replaces the map; allocates only when the size changes. Throws InvalidArgument on bad size.
   void setMap(int width, int height, const std::uint8_t* blocked);
   void setMap(int width, int height, const std::vector<std::uint8_t>& blocked);
