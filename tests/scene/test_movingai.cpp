@@ -9,6 +9,7 @@
 #include "TestData.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/scene/MovingAi.h"
+#include "wmrnav/scene/SceneLoader.h"
 
 namespace fs = std::filesystem;
 using namespace wmrnav;
@@ -205,6 +206,18 @@ TEST(MovingAi, ScenarioFieldsMatchRawLine) {
   EXPECT_EQ(q.goalX, 150);
   EXPECT_EQ(q.goalY, 310);
   EXPECT_DOUBLE_EQ(q.optimalLength, 1.41421356);
+}
+
+TEST(MovingAi, LoadSceneGivesPointRobotOnGridBounds) {
+  WMRNAV_REQUIRE_DATA("movingai/arena.map");
+  const Scene s = loadScene((test::dataDir() / "movingai/arena.map").string());
+  ASSERT_TRUE(s.hasGrid());
+  EXPECT_TRUE(s.robot.isPoint());
+  EXPECT_EQ(s.name, "arena");
+  EXPECT_DOUBLE_EQ(s.bounds.xmin, 0.0);
+  EXPECT_DOUBLE_EQ(s.bounds.xmax, s.grid->width());
+  EXPECT_DOUBLE_EQ(s.bounds.ymax, s.grid->height());
+  EXPECT_EQ(s.invalidReason(), "");
 }
 
 TEST(MovingAi, CrlfAndMissingFinalNewlineAccepted) {

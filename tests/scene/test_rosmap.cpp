@@ -190,6 +190,24 @@ TEST(RosMap, SyntheticThresholdsNegateP2AndP5) {
   }
 }
 
+TEST(RosMap, SixteenBitPgmUsesMaxval) {
+  test::TempDir tmp;
+  // maxval 1000, big-endian 2-byte samples: 0 -> p 1 occupied, 500 -> p 0.5 unknown,
+  // 1000 -> p 0 free, 900 -> p 0.1 free (< 0.196).
+  std::string img = "P5\n4 1\n1000\n";
+  for (int v : {0, 500, 1000, 900}) {
+    img += static_cast<char>(v >> 8);
+    img += static_cast<char>(v & 0xFF);
+  }
+  tmp.write("w.pgm", img);
+  const OccupancyGrid g =
+      loadRosMap(tmp.write("w.yaml", "image: w.pgm\nresolution: 1\norigin: [0, 0, 0]\n"));
+  EXPECT_EQ(g.at(0, 0), CellState::Occupied);
+  EXPECT_EQ(g.at(1, 0), CellState::Unknown);
+  EXPECT_EQ(g.at(2, 0), CellState::Free);
+  EXPECT_EQ(g.at(3, 0), CellState::Free);
+}
+
 TEST(RosMap, ModeScaleAndDefaults) {
   test::TempDir tmp;
   tmp.write("m.pgm", pgm5(3, 1, {0, 128, 255}));
