@@ -13,7 +13,7 @@ target_compile_definitions(wmrnav_testutil INTERFACE
 # One test executable per tests/<dir>, linked against wmrnav_<dir> unless LIBS say otherwise.
 function(wmrnav_module_tests dir)
   cmake_parse_arguments(T "" "TIMEOUT" "LIBS;LABELS" ${ARGN})
-  file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  file(GLOB _srcs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/${dir}/*.cpp")
   if(NOT _srcs)
     return()
   endif()
