@@ -147,8 +147,8 @@ struct FllCompiler {
     return out.inputOffset_[vi] + ti;
   }
 
-  void expression(const fl::Expression* e, std::vector<CompiledFuzzyEngine::Node>& prog,
-                  int depth, const std::string& where) {
+  void expression(const fl::Expression* e, std::vector<CompiledFuzzyEngine::Node>& prog, int depth,
+                  const std::string& where) {
     using Node = CompiledFuzzyEngine::Node;
     out.maxStack_ = std::max(out.maxStack_, depth + 1);
     if (e->type() == fl::Expression::Proposition) {
@@ -232,8 +232,8 @@ struct FllCompiler {
       for (std::size_t r = 0; r < rb->numberOfRules(); ++r) {
         const fl::Rule* rule = rb->getRule(r);
         if (!rule->isEnabled()) continue;
-        const std::string rwhere = where + " rule " + std::to_string(r + 1) + " '" +
-                                   rule->getText() + "'";
+        const std::string rwhere =
+            where + " rule " + std::to_string(r + 1) + " '" + rule->getText() + "'";
         if (!rule->isLoaded()) fail(rwhere, "rule is not loaded");
         CompiledFuzzyEngine::Rule cr;
         cr.weight = rule->getWeight();

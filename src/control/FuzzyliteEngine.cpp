@@ -64,9 +64,7 @@ FuzzyliteEngine FuzzyliteEngine::fromFllString(const std::string& fll, const std
 }
 
 std::size_t FuzzyliteEngine::numInputs() const { return impl_->engine->numberOfInputVariables(); }
-std::size_t FuzzyliteEngine::numOutputs() const {
-  return impl_->engine->numberOfOutputVariables();
-}
+std::size_t FuzzyliteEngine::numOutputs() const { return impl_->engine->numberOfOutputVariables(); }
 
 void FuzzyliteEngine::evaluate(const double* inputs, double* outputs) {
   fl::Engine& e = *impl_->engine;

@@ -80,8 +80,7 @@ Pose2 DiffDrive::stepRk4(const Pose2& p, const WheelSpeeds& w, double dt) const 
           wrapAngle(p.yaw + h * (k1.yaw + 2.0 * k2.yaw + 2.0 * k3.yaw + k4.yaw))};
 }
 
-Pose2 DiffDrive::step(const Pose2& pose, const WheelSpeeds& w, double dt,
-                      Integrator method) const {
+Pose2 DiffDrive::step(const Pose2& pose, const WheelSpeeds& w, double dt, Integrator method) const {
   return method == Integrator::kRk4 ? stepRk4(pose, w, dt) : stepExact(pose, w, dt);
 }
 

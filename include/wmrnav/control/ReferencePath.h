@@ -1,0 +1,71 @@
+// A dense reference path for tracking: poses with an arc-length table, discrete curvature,
+// windowed projection (monotone progress with a hint) and look-ahead by arc length.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "wmrnav/scene/Pose2.h"
+
+namespace wmrnav {
+
+class ReferencePath {
+ public:
+  /// Closest point of the path to a query point.
+  struct Projection {
+    double s = 0.0;          ///< arc length of the foot point [m]
+    double lateral = 0.0;    ///< signed cross-track offset of the query, left of the path > 0 [m]
+    double distance = 0.0;   ///< |query - foot point| [m]
+    Pose2 pose;              ///< foot point, yaw interpolated between the samples
+    double curvature = 0.0;  ///< curvature at s [1/m], CCW > 0
+    std::size_t segment = 0;
+  };
+
+  /// Takes the poses as the path (their yaw is the path heading; the smoother's samples carry
+  /// tangent yaws). Consecutive samples closer than 1e-9 m are merged (the later yaw is kept).
+  /// Throws InvalidArgument for non-finite poses or fewer than two distinct positions.
+  explicit ReferencePath(std::vector<Pose2> poses);
+  /// Positions only: yaw = direction of travel (segment tangent, central at inner samples);
+  /// the last sample takes `finalYaw` when finite, else the last segment's direction.
+  static ReferencePath fromPoints(const std::vector<Eigen::Vector2d>& points,
+                                  double finalYaw = std::numeric_limits<double>::quiet_NaN());
+
+  double length() const { return s_.back(); }
+  std::size_t size() const { return poses_.size(); }
+  const std::vector<Pose2>& poses() const { return poses_; }
+  const Pose2& front() const { return poses_.front(); }
+  const Pose2& back() const { return poses_.back(); }
+  /// Arc length at sample i.
+  double arcLength(std::size_t i) const { return s_.at(i); }
+  /// Discrete curvature at sample i: turning angle of the polyline / mean adjacent length.
+  double curvatureAt(std::size_t i) const { return kappa_.at(i); }
+
+  /// Pose at arc length s (clamped to [0, length()]); position linear, yaw shortest-angle.
+  Pose2 sample(double s) const;
+  /// As sample(), but beyond the ends the path continues straight along the end yaw, so a
+  /// look-ahead target keeps its distance while the robot approaches the goal.
+  Pose2 sampleExtended(double s) const;
+  /// Curvature at s (linear between samples, clamped to the ends).
+  double curvature(double s) const;
+  /// Largest |curvature| over [s0, s1].
+  double maxAbsCurvature(double s0, double s1) const;
+
+  /// Global closest point (all segments).
+  Projection project(const Eigen::Vector2d& p) const;
+  /// Closest point among segments overlapping [hint - back, hint + ahead]: with the previous
+  /// progress as hint this follows the robot monotonically and ignores other, nearby parts of
+  /// the path (loops, S-curves). O(segments in the window).
+  Projection project(const Eigen::Vector2d& p, double hint, double ahead, double back = 0.25) const;
+
+ private:
+  std::size_t segmentAt(double s) const;  // i with s_[i] <= s < s_[i+1], clamped
+  Projection projectRange(const Eigen::Vector2d& p, std::size_t i0, std::size_t i1) const;
+
+  std::vector<Pose2> poses_;
+  std::vector<double> s_;
+  std::vector<double> kappa_;
+};
+
+}  // namespace wmrnav

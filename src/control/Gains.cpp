@@ -1,0 +1,86 @@
+#include "wmrnav/control/Gains.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+
+std::string Gains::invalidReason() const {
+  const std::pair<const char*, double> all[] = {{"K_d", Kd},
+                                                {"K_theta", Ktheta},
+                                                {"K_vartheta", Kvartheta},
+                                                {"K_v", Kv},
+                                                {"K_omega", Komega}};
+  for (const auto& [name, v] : all)
+    if (!(v > 0.0) || !std::isfinite(v)) return std::string(name) + " must be positive and finite";
+  return {};
+}
+
+Gains Gains::fromYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path, "", "cannot open gains file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return fromYamlString(ss.str(), path);
+}
+
+Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.is_null() ? 0 : e.mark.line + 1, e.msg);
+  }
+  Gains g;
+  if (root.IsNull()) return g;
+  if (!root.IsMap()) throw ParseError(source, 1, "gains: expected a map of K_* values");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    double* dst = key == "K_d"          ? &g.Kd
+                  : key == "K_theta"    ? &g.Ktheta
+                  : key == "K_vartheta" ? &g.Kvartheta
+                  : key == "K_v"        ? &g.Kv
+                  : key == "K_omega"    ? &g.Komega
+                                        : nullptr;
+    const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
+    if (!dst)
+      throw ParseError(source, line,
+                       "unknown key '" + key + "' (K_d, K_theta, K_vartheta, K_v, K_omega)");
+    try {
+      *dst = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ParseError(source, line, key + ": expected a number");
+    }
+    if (!(*dst > 0.0) || !std::isfinite(*dst))
+      throw ParseError(source, line, key + " must be positive and finite");
+  }
+  return g;
+}
+
+std::string Gains::toYaml() const {
+  // %.17g round-trips doubles exactly.
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "# Fuzzy tracker scaling factors (wmrnav::Gains)\n"
+                "K_d: %.17g         # [1/m]   distance -> d_e in [0, 1]\n"
+                "K_theta: %.17g     # [1/rad] heading error -> theta_e in [-1, 1]\n"
+                "K_vartheta: %.17g  # [1/rad] line-of-sight angle -> vartheta_e in [-1, 1]\n"
+                "K_v: %.17g         # [m/s]   ds1 -> linear velocity\n"
+                "K_omega: %.17g     # [rad/s] ds2 -> angular velocity\n",
+                Kd, Ktheta, Kvartheta, Kv, Komega);
+  return buf;
+}
+
+void Gains::saveYaml(const std::string& path) const {
+  std::ofstream out(path);
+  out << toYaml();
+  if (!out) throw InvalidArgument("Gains::saveYaml: cannot write " + path);
+}
+
+}  // namespace wmrnav

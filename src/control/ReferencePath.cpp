@@ -1,0 +1,145 @@
+#include "wmrnav/control/ReferencePath.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+
+ReferencePath::ReferencePath(std::vector<Pose2> poses) {
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (!poses[i].isFinite())
+      throw InvalidArgument("ReferencePath: pose " + std::to_string(i) + " is not finite");
+  poses_.reserve(poses.size());
+  for (const Pose2& p : poses) {
+    if (!poses_.empty() && std::hypot(p.x - poses_.back().x, p.y - poses_.back().y) < 1e-9) {
+      poses_.back().yaw = p.yaw;
+      continue;
+    }
+    poses_.push_back(Pose2(p.x, p.y, wrapAngle(p.yaw)));
+  }
+  if (poses_.size() < 2)
+    throw InvalidArgument("ReferencePath: needs at least two distinct positions");
+  const std::size_t n = poses_.size();
+  s_.assign(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i)
+    s_[i] = s_[i - 1] + std::hypot(poses_[i].x - poses_[i - 1].x, poses_[i].y - poses_[i - 1].y);
+  kappa_.assign(n, 0.0);
+  // Turning angle / mean adjacent length: second-order accurate on uniformly sampled curves and
+  // independent of the sample yaws (which may be anything the caller chose).
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = std::atan2(poses_[i].y - poses_[i - 1].y, poses_[i].x - poses_[i - 1].x);
+    const double h1 = std::atan2(poses_[i + 1].y - poses_[i].y, poses_[i + 1].x - poses_[i].x);
+    kappa_[i] = angleDiff(h1, h0) / (0.5 * (s_[i + 1] - s_[i - 1]));
+  }
+  if (n > 2) {
+    kappa_[0] = kappa_[1];
+    kappa_[n - 1] = kappa_[n - 2];
+  }
+}
+
+ReferencePath ReferencePath::fromPoints(const std::vector<Eigen::Vector2d>& pts, double finalYaw) {
+  std::vector<Eigen::Vector2d> q;
+  for (const auto& p : pts)
+    if (q.empty() || (p - q.back()).norm() >= 1e-9) q.push_back(p);
+  if (q.size() < 2) throw InvalidArgument("ReferencePath: needs at least two distinct positions");
+  std::vector<Pose2> poses(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Eigen::Vector2d d = i == 0              ? q[1] - q[0]
+                              : i + 1 == q.size() ? q[i] - q[i - 1]
+                                                  : q[i + 1] - q[i - 1];
+    poses[i] = Pose2(q[i].x(), q[i].y(), std::atan2(d.y(), d.x()));
+  }
+  if (std::isfinite(finalYaw)) poses.back().yaw = wrapAngle(finalYaw);
+  return ReferencePath(std::move(poses));
+}
+
+std::size_t ReferencePath::segmentAt(double s) const {
+  if (s <= 0.0) return 0;
+  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+  const std::size_t i = static_cast<std::size_t>(it - s_.begin());
+  return std::min(i == 0 ? 0 : i - 1, s_.size() - 2);
+}
+
+Pose2 ReferencePath::sample(double s) const {
+  s = std::clamp(s, 0.0, length());
+  const std::size_t i = segmentAt(s);
+  const double len = s_[i + 1] - s_[i];
+  return interpolate(poses_[i], poses_[i + 1], len > 0.0 ? (s - s_[i]) / len : 0.0);
+}
+
+Pose2 ReferencePath::sampleExtended(double s) const {
+  if (s > length()) {
+    const Pose2& e = poses_.back();
+    const double d = s - length();
+    return Pose2(e.x + d * std::cos(e.yaw), e.y + d * std::sin(e.yaw), e.yaw);
+  }
+  if (s < 0.0) {
+    const Pose2& b = poses_.front();
+    return Pose2(b.x + s * std::cos(b.yaw), b.y + s * std::sin(b.yaw), b.yaw);
+  }
+  return sample(s);
+}
+
+double ReferencePath::curvature(double s) const {
+  s = std::clamp(s, 0.0, length());
+  const std::size_t i = segmentAt(s);
+  const double len = s_[i + 1] - s_[i];
+  const double t = len > 0.0 ? (s - s_[i]) / len : 0.0;
+  return kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+}
+
+double ReferencePath::maxAbsCurvature(double s0, double s1) const {
+  if (s1 < s0) std::swap(s0, s1);
+  double m = std::max(std::abs(curvature(s0)), std::abs(curvature(s1)));
+  for (std::size_t i = segmentAt(s0) + 1; i < s_.size() && s_[i] <= s1; ++i)
+    m = std::max(m, std::abs(kappa_[i]));
+  return m;
+}
+
+ReferencePath::Projection ReferencePath::projectRange(const Eigen::Vector2d& p, std::size_t i0,
+                                                      std::size_t i1) const {
+  Projection best;
+  double bestD2 = std::numeric_limits<double>::infinity();
+  double bestT = 0.0;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    const double ax = poses_[i].x, ay = poses_[i].y;
+    const double dx = poses_[i + 1].x - ax, dy = poses_[i + 1].y - ay;
+    const double len2 = dx * dx + dy * dy;
+    double t = ((p.x() - ax) * dx + (p.y() - ay) * dy) / len2;
+    t = std::clamp(t, 0.0, 1.0);
+    const double fx = ax + t * dx - p.x(), fy = ay + t * dy - p.y();
+    const double d2 = fx * fx + fy * fy;
+    if (d2 < bestD2) {
+      bestD2 = d2;
+      bestT = t;
+      best.segment = i;
+    }
+  }
+  const std::size_t i = best.segment;
+  const Pose2& a = poses_[i];
+  const Pose2& b = poses_[i + 1];
+  best.s = s_[i] + bestT * (s_[i + 1] - s_[i]);
+  best.pose = interpolate(a, b, bestT);
+  best.distance = std::sqrt(bestD2);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double cross = dx * (p.y() - best.pose.y) - dy * (p.x() - best.pose.x);
+  best.lateral = cross >= 0.0 ? best.distance : -best.distance;
+  best.curvature = kappa_[i] + bestT * (kappa_[i + 1] - kappa_[i]);
+  return best;
+}
+
+ReferencePath::Projection ReferencePath::project(const Eigen::Vector2d& p) const {
+  return projectRange(p, 0, s_.size() - 2);
+}
+
+ReferencePath::Projection ReferencePath::project(const Eigen::Vector2d& p, double hint,
+                                                 double ahead, double back) const {
+  const std::size_t i0 = segmentAt(hint - std::max(0.0, back));
+  const std::size_t i1 = segmentAt(hint + std::max(0.0, ahead));
+  return projectRange(p, i0, i1);
+}
+
+}  // namespace wmrnav

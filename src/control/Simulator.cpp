@@ -1,0 +1,184 @@
+#include "wmrnav/control/Simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+namespace {
+
+void validate(const SimOptions& o) {
+  if (!(o.rate > 0.0) || !std::isfinite(o.rate))
+    throw InvalidArgument("simulate: rate must be positive");
+  if (!(o.timeout > 0.0) || !std::isfinite(o.timeout))
+    throw InvalidArgument("simulate: timeout must be positive and finite");
+  const auto& d = o.disturbances;
+  if (!(d.slip >= 0.0 && d.slip < 1.0)) throw InvalidArgument("simulate: slip must be in [0, 1)");
+  if (!(d.wheelSpeedNoise >= 0.0) || !(d.initialPositionStd >= 0.0) || !(d.initialYawStd >= 0.0))
+    throw InvalidArgument("simulate: noise levels must be non-negative");
+  if (o.start && !o.start->isFinite()) throw InvalidArgument("simulate: start not finite");
+}
+
+}  // namespace
+
+SimResult simulateTrace(const ReferencePath& path, Controller& controller, const SimOptions& o,
+                        const CollisionWorld* world) {
+  validate(o);
+  const DiffDrive plant(o.robot ? *o.robot : controller.drive().robot());
+  const double dt = 1.0 / o.rate;
+  const int maxSteps = static_cast<int>(std::ceil(o.timeout * o.rate - 1e-9));
+  const auto& dist = o.disturbances;
+  std::mt19937_64 rng(dist.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+
+  Pose2 pose = o.start ? *o.start : path.front();
+  pose = Pose2(pose.transform(dist.initialOffset.position()).x(),
+               pose.transform(dist.initialOffset.position()).y(),
+               wrapAngle(pose.yaw + dist.initialOffset.yaw));
+  if (dist.initialPositionStd > 0.0 || dist.initialYawStd > 0.0) {
+    pose.x += dist.initialPositionStd * gauss(rng);
+    pose.y += dist.initialPositionStd * gauss(rng);
+    pose.yaw = wrapAngle(pose.yaw + dist.initialYawStd * gauss(rng));
+  }
+
+  controller.setPath(path);
+  const double vNominal = o.nominalSpeed > 0.0 ? o.nominalSpeed : controller.nominalSpeed();
+  const double r = plant.wheelRadius(), L = plant.halfAxle();
+
+  SimResult res;
+  TrackingMetrics& m = res.metrics;
+  if (o.recordTrace) res.trace.reserve(static_cast<std::size_t>(maxSteps) + 1);
+
+  const bool checking = world && o.checkCollisions;
+  const double radius = checking ? world->circumscribedRadius() : 0.0;
+  double clearance = 0.0, travelled = 0.0;  // collision-check skipping (see header)
+  if (checking) {
+    if (world->inCollision(pose)) {
+      m.collided = true;
+      m.collisionTime = 0.0;
+    }
+    clearance = m.collided ? 0.0 : world->clearance(pose);
+  }
+  auto outOfBounds = [&](const Pose2& p) {
+    if (!world) return false;
+    const Bounds& b = world->bounds();
+    return p.x < b.xmin || p.x > b.xmax || p.y < b.ymin || p.y > b.ymax;
+  };
+  if (outOfBounds(pose)) m.leftBounds = true;
+
+  double sumCt2 = 0.0, sumTh2 = 0.0, sumW2 = 0.0, sumJ2 = 0.0;
+  int nJerk = 0;
+  double prevV = 0.0, prevA = 0.0;
+  WheelSpeeds prevApplied{};
+  double progress = 0.0;
+  int k = 0;
+  bool stopped = m.collided && o.stopOnCollision;
+  for (; k < maxSteps && !stopped; ++k) {
+    const double t = k * dt;
+    const WheelSpeeds cmd = controller.computeCommand(pose, t);
+    if (controller.goalReached()) {
+      m.goalReached = true;
+      m.timeToGoal = t;
+      break;
+    }
+    WheelSpeeds u = plant.limitAcceleration(prevApplied, plant.saturate(cmd), dt);
+    prevApplied = u;  // the drive's own state; disturbances act on the ground contact
+    if (dist.wheelSpeedNoise > 0.0) {
+      u.uR += dist.wheelSpeedNoise * gauss(rng);
+      u.uL += dist.wheelSpeedNoise * gauss(rng);
+    }
+    if (dist.slip > 0.0) {
+      u.uR *= 1.0 - dist.slip;
+      u.uL *= 1.0 - dist.slip;
+    }
+
+    // Errors against the path, from the simulator's own monotone projection.
+    const ReferencePath::Projection pr = path.project(pose.position(), progress, 2.0);
+    progress = pr.s;
+    const double headingErr = angleDiff(pr.pose.yaw, pose.yaw);
+    WheelSpeeds ideal{};
+    if (controller.phase() == TrackingPhase::kTracking)
+      ideal = {vNominal * (1.0 + pr.curvature * L) / r, vNominal * (1.0 - pr.curvature * L) / r};
+    sumCt2 += pr.lateral * pr.lateral;
+    m.maxCrossTrack = std::max(m.maxCrossTrack, std::abs(pr.lateral));
+    sumTh2 += headingErr * headingErr;
+    const double eR = u.uR - ideal.uR, eL = u.uL - ideal.uL;
+    sumW2 += 0.5 * (eR * eR + eL * eL);
+    m.controlEffort += (u.uR * u.uR + u.uL * u.uL) * dt;
+
+    const double v = plant.toTwist(u).v;
+    const double a = (v - prevV) / dt;
+    if (k >= 1) {
+      const double j = (a - prevA) / dt;
+      sumJ2 += j * j;
+      ++nJerk;
+    }
+    prevV = v;
+    prevA = a;
+
+    if (o.recordTrace) res.trace.push_back({t, pose, cmd, u, ideal, pr.lateral, headingErr, pr.s});
+
+    const Pose2 next = plant.step(pose, u, dt, o.integrator);
+    m.pathLength += std::hypot(next.x - pose.x, next.y - pose.y);
+    if (checking && !m.collided) {
+      // Arc length (>= chord) plus rotation bounds every footprint point's displacement.
+      travelled += std::abs(v) * dt + radius * std::abs(angleDiff(next.yaw, pose.yaw));
+      if (travelled >= clearance) {
+        if (world->motionInCollision(pose, next)) {
+          m.collided = true;
+          m.collisionTime = t + dt;
+          if (o.stopOnCollision) stopped = true;
+        } else {
+          clearance = world->clearance(next);
+          travelled = 0.0;
+        }
+      }
+    }
+    if (outOfBounds(next)) {
+      m.leftBounds = true;
+      if (o.stopOnCollision) stopped = true;
+    }
+    pose = next;
+  }
+  m.steps = k;
+  if (!m.goalReached && !stopped) {
+    // One last look: the controller may finish exactly at the time-out.
+    controller.computeCommand(pose, k * dt);
+    m.goalReached = controller.goalReached();
+    if (m.goalReached) m.timeToGoal = k * dt;
+  }
+  m.timedOut = !m.goalReached && !stopped;
+  const int n = std::max(1, m.steps);
+  m.rmsCrossTrack = std::sqrt(sumCt2 / n);
+  m.rmsHeadingError = std::sqrt(sumTh2 / n);
+  m.rmsWheelSpeedError = std::sqrt(sumW2 / n);
+  m.rmsJerk = nJerk > 0 ? std::sqrt(sumJ2 / nJerk) : 0.0;
+  const Pose2& goal = path.back();
+  m.finalPositionError = std::hypot(goal.x - pose.x, goal.y - pose.y);
+  m.finalYawError = angleDiff(goal.yaw, pose.yaw);
+  const bool yawOk =
+      !controller.trackerOptions().alignFinalYaw || std::abs(m.finalYawError) <= o.goalYawTolerance;
+  m.success = m.goalReached && !m.collided && !m.leftBounds &&
+              m.finalPositionError <= o.goalPositionTolerance && yawOk;
+  res.finalPose = pose;
+  return res;
+}
+
+TrackingMetrics simulate(const CollisionWorld& world, const ReferencePath& path,
+                         Controller& controller, const SimOptions& options) {
+  SimOptions o = options;
+  o.recordTrace = false;
+  return simulateTrace(path, controller, o, &world).metrics;
+}
+
+TrackingMetrics simulate(const ReferencePath& path, Controller& controller,
+                         const SimOptions& options) {
+  SimOptions o = options;
+  o.recordTrace = false;
+  return simulateTrace(path, controller, o, nullptr).metrics;
+}
+
+}  // namespace wmrnav
