@@ -76,6 +76,19 @@ TEST(CollisionMotion, NearMissesAreFree) {
   EXPECT_TRUE(world.motionInCollision({-3, 0.002, 0}, {3, 0.002, 0}));
 }
 
+TEST(CollisionMotion, GrazingTooCloseToResolveIsConservative) {
+  // 2 m along a wall 1e-7 m away: resolving it would take ~2e7 advancement steps, so the
+  // iteration cap ends it and the motion is reported in collision (conservatively).
+  const Polygon fp = Polygon::rectangle(1.0, 0.5);
+  const CollisionWorld world(
+      sceneWith({Polygon::rectangle(6.0, 0.01, 0.0, 0.25 + 1e-7 + 0.005)}, fp));
+  EXPECT_FALSE(world.inCollision({-1, 0, 0}));
+  EXPECT_FALSE(world.inCollision({1, 0, 0}));
+  EXPECT_TRUE(world.motionInCollision({-1, 0, 0}, {1, 0, 0}));
+  // Zero-length motion of a valid pose is free.
+  EXPECT_FALSE(world.motionInCollision({-1, 0, 0.0}, {-1, 0, 0.0}));
+}
+
 TEST(CollisionMotion, RotationInPlaceSweepsCorners) {
   // 1.0 x 0.5 rectangle about its centre: corners at radius R = hypot(0.5, 0.25), reached at
   // yaw = atan2(0.25, 0.5) by the corner (0.5, -0.25) when turning counter-clockwise.
