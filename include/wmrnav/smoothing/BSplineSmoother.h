@@ -1,0 +1,124 @@
+// B-spline smoothing of a collision-free polyline, verified with the robot's real footprint
+// (paper section 3.2: A*'s corners cannot be followed by a robot of real size, a B-spline can).
+//
+// Pipeline (details in BSplineSmoother.cpp):
+//  1. Vertices: consecutive duplicates and collinear runs (within collinearTolerance) dropped;
+//     optionally a greedy shortcut first (straight translations checked with
+//     CollisionWorld::motionInCollision).
+//  2. Control points = those vertices, plus one control point at headingDistance along the start
+//     yaw (after the start) and one against the goal yaw (before the goal), so the clamped curve
+//     leaves the start and reaches the goal with exactly those headings. Knots: clamped uniform
+//     (eq. 26).
+//  3. Verification, per knot span, continuous (no sampling gaps): conservative advancement
+//     along the curve. The pose is (P(t), tangent heading). With hull bounds on the span's
+//     derivative control points, |P'| <= vmax, |P''| <= amax and |P'| >= vmin (distance from
+//     the origin to the hull of the first-derivative control points), every footprint point
+//     moves at most V = vmax + R * amax / vmin per unit of t (R = circumscribed radius). From t
+//     with clearance c the curve is therefore free up to t + c / V; a span collides when a
+//     visited clearance is <= CollisionWorld::kContactEpsilon (or after kMaxAdvanceSteps
+//     steps, conservatively, or when vmin = 0, i.e. a possible cusp). Planning bounds are
+//     covered by the convex hull property (all control points of the span inside the bounds).
+//  4. Repair by local control: the corner vertices whose control points govern a colliding
+//     span get k - 1 extra control points on each adjacent leg, at distances shrinking by
+//     repairShrink per round, which pulls that piece of the curve towards the polyline; start
+//     and goal heading points move closer. Only spans whose control points or knots changed
+//     are checked again. Up to maxRepairIterations rounds.
+//  5. Fallback: spans still colliding are replaced by the input path between the vertices
+//     around them (the input's own motion: linear x, y, shortest-angle yaw, checked with
+//     motionInCollision), the rest is smoothed again as separate clamped pieces that begin and
+//     end exactly at those vertices; the seams are turns on the spot (checked). A colliding
+//     seam widens the stretch. If the input itself collides there, the input is returned with
+//     valid = false: the smoother never returns a path it has not proven collision-free.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "wmrnav/geometry/BSpline.h"
+#include "wmrnav/scene/Pose2.h"
+
+namespace wmrnav {
+
+class CollisionWorld;
+
+struct BSplineSmootherOptions {
+  /// Spline order k (degree k - 1). 3 (the paper) gives continuous tangent (C^1), 4 continuous
+  /// curvature (C^2). 3 <= k <= BSpline::kMaxOrder.
+  int order = 3;
+  /// A vertex is dropped when it lies within this distance [m] of the chord spanning its run.
+  double collinearTolerance = 1e-6;
+  /// Greedy shortcutting of the vertices before smoothing (each shortcut a straight translation
+  /// along its own heading, checked with motionInCollision).
+  bool shortcut = false;
+  /// Leave the start along start.yaw / arrive along goal.yaw (extra control points).
+  bool honourStartYaw = true;
+  bool honourGoalYaw = true;
+  /// Distance [m] of the heading control points from start / goal, capped at half the first /
+  /// last leg and kept inside the planning bounds.
+  double headingDistance = 1.0;
+  /// Output spacing [m]: consecutive output positions are at most this far apart (<= 0.05).
+  double sampleStep = 0.05;
+  /// Repair rounds before falling back to the input path.
+  int maxRepairIterations = 8;
+  /// Factor (0, 1) by which the repair control points move towards their corner each round.
+  double repairShrink = 0.4;
+  /// Curvature limit [1/m] (e.g. 1 / minimum turning radius). A differential drive turns on the
+  /// spot, so the default is none; when exceeded the result is still returned (it is
+  /// collision-free) and curvatureLimitExceeded is set: the smoother reports, the caller
+  /// decides (e.g. order 4, which rounds corners more, or a planner with turning constraints).
+  double curvatureLimit = std::numeric_limits<double>::infinity();
+};
+
+struct SmoothingResult {
+  /// Dense path: start to goal, consecutive positions <= sampleStep apart. On spline pieces
+  /// yaw = tangent heading; on fallback stretches the input's poses, interpolated; at seams a
+  /// turn on the spot (two poses with the same position).
+  std::vector<Pose2> path;
+  /// The curve when a single spline covers the whole path (no fallback); empty otherwise.
+  BSpline spline;
+  /// Every spline piece in path order (one without fallbacks).
+  std::vector<BSpline> pieces;
+  /// Corner tightenings (one per vertex per repair round).
+  int repairs = 0;
+  /// Repair rounds run (over all pieces).
+  int repairRounds = 0;
+  /// Input stretches spliced in because no smoothing of them verified.
+  int fallbackStretches = 0;
+  /// Max |curvature| of the spline pieces (dense sampling, 32 points per span), 0 without.
+  double maxCurvature = 0.0;
+  bool curvatureLimitExceeded = false;
+  /// Wall-clock time of smooth() [s].
+  double timeSeconds = 0.0;
+  /// The returned path is proven collision-free (continuous check) and within bounds. False
+  /// only when the input itself collides where a fallback needed it; path is then the input.
+  bool valid = false;
+  /// Control points after collinear removal / shortcut (the vertices the spline was built on).
+  std::size_t vertices = 0;
+  /// Clearance queries made by the verification (diagnostics, benchmarks).
+  std::size_t clearanceQueries = 0;
+  /// Arc length of the returned path [m].
+  double length = 0.0;
+};
+
+class BSplineSmoother {
+ public:
+  /// @throws InvalidArgument for options outside their documented domains.
+  explicit BSplineSmoother(BSplineSmootherOptions options = {});
+
+  const BSplineSmootherOptions& options() const { return options_; }
+
+  /// Smooths `raw` (vertices of a collision-free path; the first is the start, the last the
+  /// goal) against `world`. An input of fewer than two distinct positions is returned as is.
+  /// @throws InvalidArgument for an empty or non-finite input.
+  SmoothingResult smooth(const std::vector<Pose2>& raw, const CollisionWorld& world) const;
+
+  /// Collinear-run removal alone: indices of the kept vertices of `raw` (first and last always
+  /// kept, consecutive duplicates dropped).
+  static std::vector<std::size_t> removeCollinear(const std::vector<Pose2>& raw, double tolerance);
+
+ private:
+  BSplineSmootherOptions options_;
+};
+
+}  // namespace wmrnav

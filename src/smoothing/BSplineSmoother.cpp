@@ -1,0 +1,574 @@
+// B-spline smoother: control points from the polyline, continuous footprint verification by
+// conservative advancement along the curve, local repair, and splicing of the input where
+// nothing else verifies. See BSplineSmoother.h for the pipeline.
+#include "wmrnav/smoothing/BSplineSmoother.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+namespace {
+
+using P = Eigen::Vector2d;
+
+/// Output samples may not turn by more than this between neighbours [rad]: keeps the dense
+/// path readable for trackers and renderers even in tightly repaired corners.
+constexpr double kMaxSampleTurn = 0.1;
+/// Samples per span of a piece before it counts as grazing an obstacle (conservatively, as a
+/// collision), like CollisionWorld::kMaxAdvanceSteps.
+constexpr int kMaxSamplesPerSpan = 20000;
+/// Curvature samples per span for SmoothingResult::maxCurvature.
+constexpr int kCurvatureSamples = 32;
+
+double headingOf(const P& d) { return wrapAngle(std::atan2(d.y(), d.x())); }
+
+/// Distance from the origin to the segment [a, b].
+double originToSegment(const P& a, const P& b) {
+  const P d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp(-a.dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d).norm();
+}
+
+/// Distance from the origin to the convex hull of pts (0 when the hull contains it). The hull
+/// boundary is made of segments between the points, so outside the hull the minimum over all
+/// pairs is exact; inside-ness is decided by the sign pattern of the hull's edges.
+double originToHull(const std::vector<P>& pts) {
+  if (pts.size() == 1) return pts[0].norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j)
+      best = std::min(best, originToSegment(pts[i], pts[j]));
+  if (best == 0.0 || pts.size() < 3) return best;
+  // The origin is inside iff no point set lies entirely on one side of a line through the
+  // origin, i.e. every direction from the origin has a point at angle < pi on both sides.
+  std::vector<double> ang;
+  for (const P& p : pts) ang.push_back(std::atan2(p.y(), p.x()));
+  std::sort(ang.begin(), ang.end());
+  double maxGap = ang.front() + 2.0 * kPi - ang.back();
+  for (std::size_t i = 1; i < ang.size(); ++i) maxGap = std::max(maxGap, ang[i] - ang[i - 1]);
+  return maxGap < kPi ? 0.0 : best;
+}
+
+/// One control point and the vertex (index into the smoother's vertex list) whose repair
+/// level produced it.
+struct Ctrl {
+  P p;
+  int owner;
+};
+
+/// A knot span's verification: whether the curve and the dense samples over it are free, and
+/// the samples (from the span start, excluding its end).
+struct SpanResult {
+  bool free = false;
+  std::vector<Pose2> samples;
+  std::size_t queries = 0;
+};
+
+struct PieceResult {
+  bool ok = false;
+  BSpline spline;
+  std::vector<Pose2> samples;  ///< start to end, both included
+  std::set<int> badOwners;     ///< owners of the spans still colliding (when !ok)
+  int repairs = 0;
+  int rounds = 0;
+  std::size_t queries = 0;
+};
+
+class Engine {
+ public:
+  Engine(const BSplineSmootherOptions& o, const CollisionWorld& w, const std::vector<Pose2>& raw,
+         const std::vector<std::size_t>& verts)
+      : o_(o), world_(w), raw_(raw), W_(verts), R_(w.circumscribedRadius()) {
+    for (std::size_t i : verts) X_.push_back(raw[i].position());
+  }
+
+  int lastVertex() const { return static_cast<int>(W_.size()) - 1; }
+
+  /// Smooths vertices a..b as one clamped spline with repair rounds.
+  PieceResult solvePiece(int a, int b) {
+    PieceResult res;
+    const bool sYaw = a == 0 && o_.honourStartYaw;
+    const bool gYaw = b == lastVertex() && o_.honourGoalYaw;
+    std::vector<int> level(static_cast<std::size_t>(b - a + 1), 0);
+    std::map<std::vector<double>, SpanResult> cache;
+    const int k = o_.order;
+    for (int round = 0;; ++round) {
+      const std::vector<Ctrl> cps = controlPoints(a, b, sYaw, gYaw, level);
+      std::vector<P> pts;
+      for (const Ctrl& c : cps) pts.push_back(c.p);
+      BSpline s(k, pts);
+      const std::vector<double>& t = s.knots();
+      std::set<int> bad;
+      std::vector<const SpanResult*> spans;
+      const int n = static_cast<int>(pts.size()) - 1;
+      for (int mu = k - 1; mu <= n; ++mu) {
+        // The span's shape is fixed by its k control points and 2k - 2 local knots.
+        std::vector<double> key;
+        key.reserve(4 * k);
+        for (int i = mu - k + 1; i <= mu; ++i) {
+          key.push_back(pts[i].x());
+          key.push_back(pts[i].y());
+        }
+        for (int i = mu - k + 2; i <= mu + k - 1; ++i) key.push_back(t[i] - t[mu]);
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+          it = cache.emplace(std::move(key), verifySpan(s, mu)).first;
+          res.queries += it->second.queries;
+        }
+        spans.push_back(&it->second);
+        if (!it->second.free) {
+          // Blame the vertices that own the span's inner control points (the curve runs
+          // nearest to those; for k = 3 the middle one), corners before the end points: a
+          // corner is what cuts into obstacles, and blaming an end point would give away the
+          // start / goal heading or, in a fallback, a whole leg.
+          bool corner = false;
+          for (int i = mu - k + 2; i <= mu - 1; ++i)
+            corner = corner || (cps[i].owner > a && cps[i].owner < b);
+          for (int i = mu - k + 2; i <= mu - 1; ++i)
+            if (!corner || (cps[i].owner > a && cps[i].owner < b)) bad.insert(cps[i].owner);
+        }
+      }
+      if (bad.empty()) {
+        res.ok = true;
+        for (const SpanResult* sp : spans)
+          res.samples.insert(res.samples.end(), sp->samples.begin(), sp->samples.end());
+        Pose2 end(X_[b].x(), X_[b].y(), s.heading(s.tMax()));
+        if (gYaw) end.yaw = raw_[W_[b]].yaw;
+        res.samples.push_back(end);
+        res.samples.front().x = X_[a].x();  // exact start (the clamped curve's first point)
+        res.samples.front().y = X_[a].y();
+        if (sYaw) res.samples.front().yaw = raw_[W_[a]].yaw;
+        res.spline = std::move(s);
+        return res;
+      }
+      res.badOwners = bad;
+      if (round >= o_.maxRepairIterations) return res;
+      bool changed = false;
+      for (int v : bad) {
+        const bool canTighten = (v > a && v < b) || (v == a && sYaw) || (v == b && gYaw);
+        int& L = level[static_cast<std::size_t>(v - a)];
+        if (canTighten && L < o_.maxRepairIterations) {
+          ++L;
+          ++res.repairs;
+          changed = true;
+        }
+      }
+      if (!changed) return res;
+      ++res.rounds;
+    }
+  }
+
+  /// Input motion raw[i] -> raw[i + 1] is free (cached).
+  bool rawSegmentFree(std::size_t i) {
+    if (rawFree_.empty()) rawFree_.assign(raw_.size(), -1);
+    if (rawFree_[i] < 0)
+      rawFree_[i] = world_.isValid(raw_[i]) && world_.isValid(raw_[i + 1]) &&
+                            !world_.motionInCollision(raw_[i], raw_[i + 1])
+                        ? 1
+                        : 0;
+    return rawFree_[i] == 1;
+  }
+
+  /// A turn on the spot at position p from yaw h0 to h1 is free.
+  bool spotTurnFree(const P& p, double h0, double h1) const {
+    if (h0 == h1) return true;
+    return !world_.motionInCollision(Pose2(p.x(), p.y(), h0), Pose2(p.x(), p.y(), h1));
+  }
+
+  const std::vector<Pose2>& raw() const { return raw_; }
+  const std::vector<std::size_t>& verts() const { return W_; }
+
+ private:
+  /// Control points of the piece a..b for the given repair levels (level index v - a).
+  std::vector<Ctrl> controlPoints(int a, int b, bool sYaw, bool gYaw,
+                                  const std::vector<int>& level) const {
+    const int k = o_.order;
+    std::vector<Ctrl> c;
+    c.push_back({X_[a], a});
+    if (sYaw) c.push_back({headingPoint(a, a + 1, raw_[W_[a]].yaw, level[0]), a});
+    for (int v = a + 1; v < b; ++v) {
+      const int L = level[static_cast<std::size_t>(v - a)];
+      // Capped below half a leg so that neighbouring corners' points never meet or cross.
+      const double f = std::min(0.45, std::pow(o_.repairShrink, L));
+      if (L > 0)
+        for (int j = k - 1; j >= 1; --j)
+          c.push_back({X_[v] + (f * j / (k - 1)) * (X_[v - 1] - X_[v]), v});
+      c.push_back({X_[v], v});
+      if (L > 0)
+        for (int j = 1; j <= k - 1; ++j)
+          c.push_back({X_[v] + (f * j / (k - 1)) * (X_[v + 1] - X_[v]), v});
+    }
+    if (gYaw) {
+      const double yaw = raw_[W_[b]].yaw + kPi;  // placed behind the goal
+      c.push_back({headingPoint(b, b - 1, yaw, level.back()), b});
+    }
+    c.push_back({X_[b], b});
+    // Too few for the order (short straight pieces): split the longest control leg.
+    while (static_cast<int>(c.size()) < k) {
+      std::size_t best = 0;
+      double bl = -1.0;
+      for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        const double l = (c[i + 1].p - c[i].p).norm();
+        if (l > bl) bl = l, best = i;
+      }
+      c.insert(c.begin() + static_cast<long>(best) + 1,
+               Ctrl{0.5 * (c[best].p + c[best + 1].p), c[best].owner});
+    }
+    return c;
+  }
+
+  /// Control point at distance d along yaw from vertex v (d capped at half the leg v - w and
+  /// shrunk per repair level), pulled back inside the planning bounds.
+  P headingPoint(int v, int w, double yaw, int level) const {
+    double d = std::min(o_.headingDistance, 0.5 * (X_[w] - X_[v]).norm()) *
+               std::pow(o_.repairShrink, level);
+    const P dir(std::cos(yaw), std::sin(yaw));
+    const Bounds& B = world_.bounds();
+    const P& x = X_[v];
+    // Largest d' <= d with x + d' dir inside the bounds (x itself is inside for a valid input).
+    if (!B.empty() && B.contains(x.x(), x.y())) {
+      if (dir.x() > 0) d = std::min(d, (B.xmax - x.x()) / dir.x());
+      if (dir.x() < 0) d = std::min(d, (B.xmin - x.x()) / dir.x());
+      if (dir.y() > 0) d = std::min(d, (B.ymax - x.y()) / dir.y());
+      if (dir.y() < 0) d = std::min(d, (B.ymin - x.y()) / dir.y());
+    }
+    if (!(d > 1e-9)) d = 1e-9;  // keep the control points distinct
+    return x + d * dir;
+  }
+
+  /// Samples span mu and proves the curve and the linear interpolation between the samples
+  /// free, or finds it colliding. See BSplineSmoother.h, step 3.
+  SpanResult verifySpan(const BSpline& s, int mu) const {
+    SpanResult r;
+    const int k = s.order();
+    const std::vector<double>& t = s.knots();
+    const std::vector<P>& cp = s.controlPoints();
+    const Bounds& B = world_.bounds();
+    for (int i = mu - k + 1; i <= mu; ++i)
+      if (!B.contains(cp[i].x(), cp[i].y())) return r;  // convex hull may leave the bounds
+    // Hull bounds of P' and P'' over the span (derivative control points, de Boor's formula).
+    std::vector<P> Q;
+    for (int i = mu - k + 1; i <= mu - 1; ++i)
+      Q.push_back((k - 1) * (cp[i + 1] - cp[i]) / (t[i + k] - t[i + 1]));
+    double vmax = 0.0, amax = 0.0;
+    for (const P& q : Q) vmax = std::max(vmax, q.norm());
+    for (int j = 0; j + 1 < static_cast<int>(Q.size()); ++j) {
+      const int i = mu - k + 1 + j;
+      amax = std::max(amax, ((k - 2) * (Q[j + 1] - Q[j]) / (t[i + k] - t[i + 2])).norm());
+    }
+    const double vmin = originToHull(Q);
+    if (!(vmin > 1e-12 * std::max(1.0, vmax))) return r;  // possible cusp: heading undefined
+    const double turnRate = amax / vmin;                  // bound on |d heading / dt|
+    const double V = vmax + R_ * turnRate;                // bound on footprint point speed
+    const double t0 = t[mu], t1 = t[mu + 1];
+    // Nominal sample step: spacing <= sampleStep and turn <= kMaxSampleTurn.
+    double dt = o_.sampleStep / vmax;
+    if (turnRate > 0.0) dt = std::min(dt, kMaxSampleTurn / turnRate);
+    const double eps = CollisionWorld::kContactEpsilon;
+    double tq = t0, certified = t0;  // query parameter, certified-free limit
+    double tc = t0;
+    bool haveCert = false;
+    for (int steps = 0; tc < t1; ++steps) {
+      if (steps >= kMaxSamplesPerSpan) return r;
+      const P pos = s.evaluate(tc);
+      const P d1 = s.derivative(tc, 1);
+      const Pose2 pose(pos.x(), pos.y(), headingOf(d1));
+      r.samples.push_back(pose);
+      double tn = std::min(tc + dt, t1);
+      // Every footprint point of the linear interpolation between the samples at tc and tn,
+      // and of the curve in between, stays within V * (tn - tq) of the footprint at tq.
+      if (!haveCert || tn >= certified) {
+        tq = tc;
+        const double need = V * (t1 - tq);
+        const double c = world_.clearance(pose, need * (1.0 + 1e-9) + 1e-9);
+        ++r.queries;
+        if (c <= eps) {
+          r.samples.clear();
+          return r;
+        }
+        certified = c > need ? std::numeric_limits<double>::infinity() : tq + c / V;
+        haveCert = true;
+        if (tn >= certified) tn = tq + 0.9 * (certified - tq);  // refine near obstacles
+      }
+      tc = tn;
+    }
+    r.free = true;
+    return r;
+  }
+
+  const BSplineSmootherOptions& o_;
+  const CollisionWorld& world_;
+  const std::vector<Pose2>& raw_;
+  std::vector<std::size_t> W_;
+  std::vector<P> X_;
+  double R_;
+  std::vector<signed char> rawFree_;
+};
+
+void validateOptions(const BSplineSmootherOptions& o) {
+  auto bad = [](const std::string& what) { throw InvalidArgument("BSplineSmoother: " + what); };
+  if (o.order < 3 || o.order > BSpline::kMaxOrder)
+    bad("order " + std::to_string(o.order) + " outside [3, " + std::to_string(BSpline::kMaxOrder) +
+        "]");
+  if (!(o.collinearTolerance >= 0.0) || !std::isfinite(o.collinearTolerance))
+    bad("collinearTolerance must be finite and >= 0");
+  if (!(o.headingDistance > 0.0) || !std::isfinite(o.headingDistance))
+    bad("headingDistance must be finite and > 0");
+  if (!(o.sampleStep > 0.0) || !(o.sampleStep <= 0.05)) bad("sampleStep must be in (0, 0.05]");
+  if (o.maxRepairIterations < 0) bad("maxRepairIterations must be >= 0");
+  if (!(o.repairShrink > 0.0 && o.repairShrink < 1.0)) bad("repairShrink must be in (0, 1)");
+  if (!(o.curvatureLimit > 0.0)) bad("curvatureLimit must be > 0 (infinity = none)");
+}
+
+/// Fallback stretch of vertex indices [lo, hi]: lo == hi is a turn on the spot at that vertex,
+/// otherwise the input path between the two vertices.
+struct Interval {
+  int lo, hi;
+};
+
+void addInterval(std::vector<Interval>& iv, Interval n) {
+  iv.push_back(n);
+  std::sort(iv.begin(), iv.end(), [](const Interval& x, const Interval& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  });
+  std::vector<Interval> m;
+  for (const Interval& x : iv) {
+    if (!m.empty() && x.lo <= m.back().hi)  // overlapping or sharing a vertex
+      m.back().hi = std::max(m.back().hi, x.hi);
+    else
+      m.push_back(x);
+  }
+  iv.swap(m);
+}
+
+double pathLen(const std::vector<Pose2>& p) {
+  double L = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    L += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return L;
+}
+
+}  // namespace
+
+BSplineSmoother::BSplineSmoother(BSplineSmootherOptions options) : options_(options) {
+  validateOptions(options_);
+}
+
+std::vector<std::size_t> BSplineSmoother::removeCollinear(const std::vector<Pose2>& raw,
+                                                          double tolerance) {
+  std::vector<std::size_t> idx;  // consecutive duplicates dropped
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!idx.empty() && raw[idx.back()].x == raw[i].x && raw[idx.back()].y == raw[i].y) {
+      if (i + 1 == raw.size()) idx.back() = i;  // keep the goal's own pose
+      continue;
+    }
+    idx.push_back(i);
+  }
+  if (idx.size() <= 2) return idx;
+  auto within = [&](std::size_t a, std::size_t b, std::size_t c) {  // vertex b near chord a-c
+    const P A = raw[a].position(), Bp = raw[b].position(), C = raw[c].position();
+    const P d = C - A;
+    const double l2 = d.squaredNorm();
+    const double u = l2 > 0.0 ? std::clamp((Bp - A).dot(d) / l2, 0.0, 1.0) : 0.0;
+    return (A + u * d - Bp).norm() <= tolerance;
+  };
+  std::vector<std::size_t> keep = {idx[0]};
+  std::size_t anchor = 0;  // position in idx
+  for (std::size_t j = 2; j < idx.size(); ++j) {
+    bool ok = true;  // every vertex between anchor and j within tolerance of the chord
+    for (std::size_t m = anchor + 1; m < j && ok; ++m) ok = within(idx[anchor], idx[m], idx[j]);
+    if (!ok) {
+      keep.push_back(idx[j - 1]);
+      anchor = j - 1;
+    }
+  }
+  keep.push_back(idx.back());
+  return keep;
+}
+
+SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
+                                        const CollisionWorld& world) const {
+  const auto tStart = std::chrono::steady_clock::now();
+  if (raw.empty()) throw InvalidArgument("BSplineSmoother::smooth: empty path");
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    if (!raw[i].isFinite())
+      throw InvalidArgument("BSplineSmoother::smooth: pose " + std::to_string(i) + " of " +
+                            std::to_string(raw.size()) + " is not finite");
+  SmoothingResult out;
+  auto finish = [&]() {
+    out.length = pathLen(out.path);
+    out.timeSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
+    return out;
+  };
+
+  std::vector<std::size_t> verts = removeCollinear(raw, options_.collinearTolerance);
+  if (verts.size() < 2) {
+    out.path = raw;
+    out.valid = true;
+    for (const Pose2& p : raw) out.valid = out.valid && world.isValid(p);
+    for (std::size_t i = 0; out.valid && i + 1 < raw.size(); ++i)
+      out.valid = !world.motionInCollision(raw[i], raw[i + 1]);
+    return finish();
+  }
+  if (options_.shortcut && verts.size() > 2) {
+    // Greedy: from each kept vertex, the farthest later one reachable by a straight
+    // translation along the chord's heading.
+    auto free = [&](std::size_t i, std::size_t j) {
+      const double h = std::atan2(raw[j].y - raw[i].y, raw[j].x - raw[i].x);
+      const Pose2 a(raw[i].x, raw[i].y, h), b(raw[j].x, raw[j].y, h);
+      return world.isValid(a) && world.isValid(b) && !world.motionInCollision(a, b);
+    };
+    std::vector<std::size_t> sc = {verts[0]};
+    std::size_t i = 0;
+    while (i + 1 < verts.size()) {
+      std::size_t j = i + 1;
+      while (j + 1 < verts.size() && free(verts[i], verts[j + 1])) ++j;
+      sc.push_back(verts[j]);
+      i = j;
+    }
+    verts.swap(sc);
+  }
+  out.vertices = verts.size();
+
+  Engine eng(options_, world, raw, verts);
+  const int m = eng.lastVertex();
+  std::vector<Interval> intervals;
+  std::map<std::pair<int, int>, PieceResult> pieces;  // solved pieces by vertex range
+  auto invalidInput = [&]() {
+    out = SmoothingResult{};
+    out.path = raw;
+    out.valid = false;
+    out.vertices = verts.size();
+    return finish();
+  };
+
+  for (;;) {
+    // Pieces are the gaps between the fallback intervals.
+    std::vector<std::pair<int, int>> ranges;
+    int cur = 0;
+    for (const Interval& iv : intervals) {
+      if (iv.lo > cur) ranges.emplace_back(cur, iv.lo);
+      cur = iv.hi;
+    }
+    if (cur < m) ranges.emplace_back(cur, m);
+    bool changed = false;
+    for (const auto& r : ranges) {
+      auto it = pieces.find(r);
+      if (it == pieces.end()) it = pieces.emplace(r, eng.solvePiece(r.first, r.second)).first;
+      const PieceResult& pr = it->second;
+      if (pr.ok) continue;
+      for (int v : pr.badOwners) {
+        if (v == r.first)
+          addInterval(intervals, {v, std::min(v + 1, r.second)});
+        else if (v == r.second)
+          addInterval(intervals, {std::max(v - 1, r.first), v});
+        else
+          addInterval(intervals, {v, v});
+      }
+      changed = true;
+    }
+    if (changed) continue;
+    // All pieces verified: check the fallback stretches and their seams.
+    auto pieceEndYaw = [&](int b) {  // heading at which the piece ending at vertex b arrives
+      for (const auto& r : ranges)
+        if (r.second == b) return pieces.at(r).samples.back().yaw;
+      return 0.0;
+    };
+    auto pieceStartYaw = [&](int a) {
+      for (const auto& r : ranges)
+        if (r.first == a) return pieces.at(r).samples.front().yaw;
+      return 0.0;
+    };
+    const auto& W = eng.verts();
+    for (const Interval& iv : intervals) {
+      if (iv.lo == iv.hi) {
+        const Eigen::Vector2d p = raw[W[iv.lo]].position();
+        if (!eng.spotTurnFree(p, pieceEndYaw(iv.lo), pieceStartYaw(iv.hi))) {
+          addInterval(intervals, {iv.lo - 1, iv.hi + 1});  // interior vertex: both exist
+          changed = true;
+          break;
+        }
+        continue;
+      }
+      for (std::size_t i = W[iv.lo]; i < W[iv.hi]; ++i)
+        if (!eng.rawSegmentFree(i)) return invalidInput();
+      if (iv.lo > 0 &&
+          !eng.spotTurnFree(raw[W[iv.lo]].position(), pieceEndYaw(iv.lo), raw[W[iv.lo]].yaw)) {
+        addInterval(intervals, {iv.lo - 1, iv.hi});
+        changed = true;
+        break;
+      }
+      if (iv.hi < m &&
+          !eng.spotTurnFree(raw[W[iv.hi]].position(), raw[W[iv.hi]].yaw, pieceStartYaw(iv.hi))) {
+        addInterval(intervals, {iv.lo, iv.hi + 1});
+        changed = true;
+        break;
+      }
+    }
+    if (changed) continue;
+
+    // Assemble: pieces and stretches in order.
+    std::size_t ii = 0, ri = 0;
+    int at = 0;
+    auto appendPoses = [&](const std::vector<Pose2>& v) {
+      out.path.insert(out.path.end(), v.begin(), v.end());
+    };
+    while (at < m || (ii < intervals.size() && intervals[ii].lo == at)) {
+      if (ii < intervals.size() && intervals[ii].lo == at) {
+        const Interval& iv = intervals[ii++];
+        if (iv.lo < iv.hi) {
+          ++out.fallbackStretches;
+          for (std::size_t i = W[iv.lo]; i < W[iv.hi]; ++i) {
+            const Pose2 &a = raw[i], &b = raw[i + 1];
+            const double L = std::hypot(b.x - a.x, b.y - a.y);
+            const int n = std::max(1, static_cast<int>(std::ceil(L / options_.sampleStep)));
+            for (int j = 0; j < n; ++j) out.path.push_back(interpolate(a, b, double(j) / n));
+          }
+          // The stretch's last input pose; a following piece starts with a turn on the spot.
+          out.path.push_back(raw[W[iv.hi]]);
+        } else {
+          ++out.fallbackStretches;  // a turn on the spot: the pieces' end poses meet here
+        }
+        at = iv.hi;
+        if (at >= m) break;
+        continue;
+      }
+      const auto& r = ranges[ri++];
+      const PieceResult& pr = pieces.at(r);
+      appendPoses(pr.samples);
+      out.pieces.push_back(pr.spline);
+      at = r.second;
+    }
+    for (const auto& kv : pieces) {
+      out.repairs += kv.second.repairs;
+      out.repairRounds += kv.second.rounds;
+      out.clearanceQueries += kv.second.queries;
+    }
+    break;
+  }
+  if (out.pieces.size() == 1 && out.fallbackStretches == 0) out.spline = out.pieces.front();
+  for (const BSpline& s : out.pieces) {
+    for (int mu : s.spans()) {
+      const double a = s.knots()[mu], b = s.knots()[mu + 1];
+      for (int j = 0; j <= kCurvatureSamples; ++j)
+        out.maxCurvature =
+            std::max(out.maxCurvature, std::abs(s.curvature(a + (b - a) * j / kCurvatureSamples)));
+    }
+  }
+  out.curvatureLimitExceeded = out.maxCurvature > options_.curvatureLimit;
+  out.valid = true;
+  return finish();
+}
+
+}  // namespace wmrnav

@@ -1,0 +1,295 @@
+// BSplineSmoother on scenes built so that naive smoothing fails: repair, fallback, continuity,
+// length, start/goal, all checked against an independent SAT collision check at 1 mm steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "IndependentCheck.h"
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/smoothing/BSplineSmoother.h"
+
+namespace wmrnav {
+namespace {
+
+constexpr double kCheckStep = 1e-3;  // independent check resolution [m of footprint travel]
+
+double polyLength(const std::vector<Pose2>& p) {
+  double L = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    L += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return L;
+}
+
+Polygon box(double x0, double y0, double x1, double y1) {
+  return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+}
+
+/// L-shaped corridor, 1.2 m wide: east along y = 0 from x = 0, then north along x = 9.4. The
+/// inner corner (8.8, 0.6) is what a naive spline through the three vertices cuts.
+Scene lCorridor() {
+  Scene s;
+  s.name = "l-corridor";
+  s.bounds = Bounds(-0.5, -1.0, 10.5, 10.5);
+  s.obstacles = {box(-0.5, 0.6, 8.8, 10.5),     // inner block
+                 box(-0.5, -1.0, 10.5, -0.6),   // south wall
+                 box(10.0, -0.6, 10.5, 10.5)};  // east wall
+  s.robot.footprint = Polygon::rectangle(0.6, 0.4);
+  return s;
+}
+const std::vector<Pose2> kLPath = {{0.5, 0.0, 0.0}, {9.4, 0.0, 0.0}, {9.4, 9.8, kPi / 2}};
+
+/// Every output requirement that does not depend on the scenario.
+void expectSound(const SmoothingResult& r, const std::vector<Pose2>& raw, const Scene& scene,
+                 const BSplineSmootherOptions& o) {
+  ASSERT_TRUE(r.valid);
+  ASSERT_GE(r.path.size(), 2u);
+  // Start and goal: positions exact, yaw honoured.
+  EXPECT_EQ(r.path.front().x, raw.front().x);
+  EXPECT_EQ(r.path.front().y, raw.front().y);
+  EXPECT_EQ(r.path.back().x, raw.back().x);
+  EXPECT_EQ(r.path.back().y, raw.back().y);
+  EXPECT_NEAR(angleDiff(r.path.front().yaw, raw.front().yaw), 0.0, 1e-9);
+  EXPECT_NEAR(angleDiff(r.path.back().yaw, raw.back().yaw), 0.0, 1e-9);
+  // Dense: consecutive positions at most sampleStep apart.
+  double worst = 0;
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    worst =
+        std::max(worst, std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y));
+  EXPECT_LE(worst, o.sampleStep + 1e-12);
+  for (const Pose2& p : r.path) {
+    EXPECT_TRUE(scene.bounds.contains(p.x, p.y));
+    EXPECT_GT(p.yaw, -kPi);
+    EXPECT_LE(p.yaw, kPi);
+  }
+  // Independent check of the returned path (consecutive poses joined linearly, as a consumer
+  // such as OMPL's motion validator reads it).
+  Pose2 at;
+  EXPECT_EQ(test::firstCollision(r.path, scene.robot.footprint, scene.obstacles, kCheckStep, &at),
+            -1)
+      << "collides at " << at.x << ", " << at.y << ", " << at.yaw;
+  // And of each spline piece itself at 1 mm arc-length steps, yaw = tangent.
+  for (const BSpline& s : r.pieces) {
+    std::vector<Pose2> curve;
+    for (double d = 0; d < s.length(); d += kCheckStep) {
+      const double t = s.parameterAtLength(d);
+      const auto p = s.evaluate(t);
+      curve.emplace_back(p.x(), p.y(), s.heading(t));
+    }
+    EXPECT_EQ(test::firstCollision(curve, scene.robot.footprint, scene.obstacles, 1.0), -1);
+  }
+  EXPECT_LE(r.length, 1.05 * polyLength(raw));
+}
+
+/// C^{k-2}: derivatives 0..k-2 agree from both sides at every interior knot.
+int expectContinuity(const BSpline& s) {
+  const auto& t = s.knots();
+  const int k = s.order();
+  int checked = 0;
+  for (int i = k; i < s.numControlPoints(); ++i) {
+    if (t[i] == t[i - 1]) continue;
+    for (int d = 0; d <= std::min(2, k - 2); ++d) {
+      const auto l = s.derivative(t[i], d, true), r = s.derivative(t[i], d, false);
+      EXPECT_LE((l - r).norm(), 1e-9 * (1.0 + r.norm())) << "knot " << t[i] << " d " << d;
+    }
+    ++checked;
+  }
+  return checked;
+}
+
+class SmootherOrder : public ::testing::TestWithParam<int> {};
+
+TEST_P(SmootherOrder, LCorridorCornerIsRepaired) {
+  const Scene scene = lCorridor();
+  const CollisionWorld world(scene);
+  // The input is valid (translations along the legs, turn on the spot at the corner).
+  for (std::size_t i = 0; i + 1 < kLPath.size(); ++i) {
+    Pose2 a = kLPath[i], b = kLPath[i + 1];
+    a.yaw = b.yaw = std::atan2(b.y - a.y, b.x - a.x);
+    ASSERT_FALSE(world.motionInCollision(a, b));
+  }
+  ASSERT_FALSE(world.motionInCollision({9.4, 0, 0}, {9.4, 0, kPi / 2}));
+
+  BSplineSmootherOptions o;
+  o.order = GetParam();
+  // The naive spline (no repairs allowed, no fallback needed to see it) cuts the corner: the
+  // independent check finds the collision on the unrepaired curve.
+  {
+    // The smoother's initial control points: vertices plus the start/goal heading points.
+    const std::vector<Eigen::Vector2d> cps = {{0.5, 0}, {1.5, 0}, {9.4, 0}, {9.4, 8.8}, {9.4, 9.8}};
+    const BSpline naive(o.order, cps);
+    std::vector<Pose2> curve;
+    for (double d = 0; d < naive.length(); d += 0.01) {
+      const double t = naive.parameterAtLength(d);
+      curve.emplace_back(naive.evaluate(t).x(), naive.evaluate(t).y(), naive.heading(t));
+    }
+    EXPECT_NE(test::firstCollision(curve, scene.robot.footprint, scene.obstacles, 1.0), -1);
+  }
+
+  const SmoothingResult r = BSplineSmoother(o).smooth(kLPath, world);
+  expectSound(r, kLPath, scene, o);
+  EXPECT_GT(r.repairs, 0);
+  EXPECT_EQ(r.fallbackStretches, 0);
+  ASSERT_FALSE(r.spline.empty());
+  EXPECT_EQ(r.spline.order(), o.order);
+  EXPECT_EQ(r.pieces.size(), 1u);
+  EXPECT_GT(expectContinuity(r.spline), 0);
+  EXPECT_LT(r.length, polyLength(kLPath));  // the corner is cut, within the corridor
+  EXPECT_GT(r.maxCurvature, 0.0);
+  EXPECT_FALSE(r.curvatureLimitExceeded);
+  EXPECT_GE(r.timeSeconds, 0.0);
+  // The start/goal headings are the control polygon's end legs.
+  EXPECT_NEAR(r.spline.heading(r.spline.tMin()), 0.0, 1e-12);
+  EXPECT_NEAR(r.spline.heading(r.spline.tMax()), kPi / 2, 1e-12);
+}
+
+TEST_P(SmootherOrder, NoRepairNeededInTheOpen) {
+  Scene scene;
+  scene.bounds = Bounds(-20, -20, 20, 20);
+  scene.obstacles = {box(15, 15, 16, 16)};
+  scene.robot.footprint = Polygon::rectangle(0.6, 0.4);
+  const CollisionWorld world(scene);
+  const std::vector<Pose2> raw = {{0, 0, 0}, {5, 0, 0}, {5, 5, 0}, {10, 5, 0}, {10, 10, 0}};
+  BSplineSmootherOptions o;
+  o.order = GetParam();
+  const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
+  // Goal yaw 0 is honoured although the last leg points north.
+  expectSound(r, raw, scene, o);
+  EXPECT_EQ(r.repairs, 0);
+  EXPECT_EQ(r.fallbackStretches, 0);
+  EXPECT_GT(expectContinuity(r.spline), 0);
+  // Wide corners: far less curvature than a tight repair.
+  EXPECT_LT(r.maxCurvature, 5.0);
+  // Curvature limit reporting.
+  o.curvatureLimit = 0.5 * r.maxCurvature;
+  const SmoothingResult lim = BSplineSmoother(o).smooth(raw, world);
+  EXPECT_TRUE(lim.curvatureLimitExceeded);
+  EXPECT_TRUE(lim.valid);
+}
+
+TEST_P(SmootherOrder, SpotTurnFallbackWhenRepairIsNotAllowed) {
+  const Scene scene = lCorridor();
+  const CollisionWorld world(scene);
+  BSplineSmootherOptions o;
+  o.order = GetParam();
+  o.maxRepairIterations = 0;
+  const SmoothingResult r = BSplineSmoother(o).smooth(kLPath, world);
+  expectSound(r, kLPath, scene, o);
+  EXPECT_EQ(r.repairs, 0);
+  EXPECT_EQ(r.fallbackStretches, 1);
+  EXPECT_TRUE(r.spline.empty());
+  ASSERT_EQ(r.pieces.size(), 2u);  // into the corner, out of it
+  for (const auto& s : r.pieces) expectContinuity(s);
+  // The turn on the spot at the corner is in the path: two poses at (9.4, 0).
+  int atCorner = 0;
+  for (const Pose2& p : r.path) atCorner += (p.x == 9.4 && p.y == 0.0);
+  EXPECT_EQ(atCorner, 2);
+}
+
+/// A dead-end slot 0.5 m wide (the 0.6 x 0.4 robot needs 0.72 to turn): the input drives in
+/// forwards and backs out. No tangent-following curve can reverse in there (the heading would
+/// have to flip by pi), and a turn on the spot does not fit, so the input's stretch is spliced
+/// in.
+TEST_P(SmootherOrder, DeadEndSlotFallsBackToInput) {
+  Scene scene;
+  scene.bounds = Bounds(0, -3, 8.5, 3);
+  scene.robot.footprint = Polygon::rectangle(0.6, 0.4);
+  const double h = 0.25;  // slot half-width
+  scene.obstacles = {box(6, h, 8.5, 3), box(6, -3, 8.5, -h), box(8, -h, 8.5, h)};
+  const CollisionWorld world(scene);
+  const std::vector<Pose2> raw = {{1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 2.5, kPi / 2}};
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i)
+    ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
+  ASSERT_TRUE(world.motionInCollision({7.5, 0, 0}, {7.5, 0, kPi / 2}));
+  BSplineSmootherOptions o;
+  o.order = GetParam();
+  const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
+  expectSound(r, raw, scene, o);
+  EXPECT_GE(r.fallbackStretches, 1);
+  // The slot's deepest point is reached with yaw 0, as in the input.
+  bool deep = false;
+  for (const Pose2& p : r.path) deep = deep || (p.x == 7.5 && p.y == 0 && p.yaw == 0);
+  EXPECT_TRUE(deep);
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, SmootherOrder, ::testing::Values(3, 4),
+                         [](const auto& info) { return "k" + std::to_string(info.param); });
+
+TEST(BSplineSmoother, CollidingInputIsReturnedInvalid) {
+  const Scene scene = lCorridor();
+  const CollisionWorld world(scene);
+  // Straight through the inner block: nothing to smooth to, nothing valid to fall back on.
+  const std::vector<Pose2> raw = {{0.5, 0, 0}, {5, 5, 0}, {9.4, 9.8, kPi / 2}};
+  const SmoothingResult r = BSplineSmoother().smooth(raw, world);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.path.size(), raw.size());
+}
+
+TEST(BSplineSmoother, CollinearRunsAreRemoved) {
+  std::vector<Pose2> raw;
+  for (int i = 0; i <= 10; ++i) raw.emplace_back(0.1 * i, 0, 0);    // run along x
+  for (int i = 1; i <= 10; ++i) raw.emplace_back(1.0, 0.1 * i, 0);  // run along y
+  raw.emplace_back(1.0, 1.0, 0);                                    // duplicate goal
+  const auto idx = BSplineSmoother::removeCollinear(raw, 1e-9);
+  ASSERT_EQ(idx.size(), 3u);
+  EXPECT_EQ(idx[0], 0u);
+  EXPECT_EQ(idx[1], 10u);
+  EXPECT_EQ(idx[2], raw.size() - 1);
+  // A reversal is not a collinear run.
+  const auto rev = BSplineSmoother::removeCollinear({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}}, 1e-9);
+  EXPECT_EQ(rev.size(), 3u);
+  // Tolerance: a 1 mm bump survives 1e-4, not 1e-2.
+  const std::vector<Pose2> bump = {{0, 0, 0}, {1, 0.001, 0}, {2, 0, 0}};
+  EXPECT_EQ(BSplineSmoother::removeCollinear(bump, 1e-4).size(), 3u);
+  EXPECT_EQ(BSplineSmoother::removeCollinear(bump, 1e-2).size(), 2u);
+}
+
+TEST(BSplineSmoother, StraightPathAndShortcut) {
+  const Scene scene = lCorridor();
+  const CollisionWorld world(scene);
+  BSplineSmootherOptions o;
+  o.honourGoalYaw = false;
+  const std::vector<Pose2> raw = {{0.5, 0, 0}, {3, 0, 0}, {6, 0, 0}};
+  const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.vertices, 2u);
+  EXPECT_NEAR(r.length, 5.5, 1e-9);
+  EXPECT_EQ(r.repairs, 0);
+  for (const Pose2& p : r.path) {
+    EXPECT_NEAR(p.y, 0.0, 1e-12);
+    EXPECT_NEAR(p.yaw, 0.0, 1e-12);
+  }
+  // A detour in the open corridor section is shortcut away.
+  o.shortcut = true;
+  const std::vector<Pose2> detour = {{0.5, 0, 0}, {3, 0.3, 0}, {6, 0, 0}};
+  const SmoothingResult s = BSplineSmoother(o).smooth(detour, world);
+  ASSERT_TRUE(s.valid);
+  EXPECT_EQ(s.vertices, 2u);
+  EXPECT_NEAR(s.length, 5.5, 1e-9);
+}
+
+TEST(BSplineSmoother, BadInputThrows) {
+  const Scene scene = lCorridor();
+  const CollisionWorld world(scene);
+  EXPECT_THROW(BSplineSmoother().smooth({}, world), InvalidArgument);
+  EXPECT_THROW(BSplineSmoother().smooth({{0, 0, 0}, {NAN, 0, 0}}, world), InvalidArgument);
+  BSplineSmootherOptions o;
+  o.order = 2;
+  EXPECT_THROW(BSplineSmoother{o}, InvalidArgument);
+  o = {};
+  o.sampleStep = 0.1;
+  EXPECT_THROW(BSplineSmoother{o}, InvalidArgument);
+  o = {};
+  o.repairShrink = 1.0;
+  EXPECT_THROW(BSplineSmoother{o}, InvalidArgument);
+  // A single pose comes back as is.
+  const SmoothingResult one = BSplineSmoother().smooth({{1, 0, 0.3}}, world);
+  EXPECT_TRUE(one.valid);
+  ASSERT_EQ(one.path.size(), 1u);
+  EXPECT_EQ(one.path[0].yaw, 0.3);
+}
+
+}  // namespace
+}  // namespace wmrnav
