@@ -194,8 +194,19 @@ struct FllCompiler {
       od.lockRange = ov->isLockValueInRange();
       const double dx = (var.max - var.min) / od.resolution;
       for (int k = 0; k < od.resolution; ++k) od.xs.push_back(var.min + (k + 0.5) * dx);
-      for (const auto& mf : var.terms)
-        for (double x : od.xs) od.table.push_back(mf(x));
+      for (const auto& mf : var.terms) {
+        // Sample range where the term is non-zero: aggregation only needs to visit it.
+        int b = od.resolution, e = 0;
+        for (int k = 0; k < od.resolution; ++k) {
+          const double m = mf(od.xs[k]);
+          od.table.push_back(m);
+          if (m != 0.0) {
+            b = std::min(b, k);
+            e = k + 1;
+          }
+        }
+        od.support.push_back({std::min(b, e), e});
+      }
       // Calibration: centroid of each term alone at degree 1; lowest and highest.
       double lo = INFINITY, hi = -INFINITY;
       for (std::size_t t = 0; t < var.terms.size(); ++t) {
@@ -301,19 +312,25 @@ void CompiledFuzzyEngine::evaluate(const double* in, double* outv) const {
     const std::size_t nt = outputs_[o].terms.size();
     const int n = od.resolution;
     const double* d = deg + outputOffset_[o];
-    bool any = false;
-    std::fill(agg, agg + n, 0.0);
+    int lo = n, hi = 0;  // union of the active terms' supports
     for (std::size_t t = 0; t < nt; ++t) {
-      const double dt = d[t];
-      if (dt == 0.0) continue;
-      any = true;
-      const double* tab = od.table.data() + t * n;
-      for (int k = 0; k < n; ++k) agg[k] = std::max(agg[k], std::min(dt, tab[k]));
+      if (d[t] == 0.0) continue;
+      lo = std::min(lo, od.support[t].first);
+      hi = std::max(hi, od.support[t].second);
     }
     double value = od.defaultValue;
-    if (any) {
+    if (lo < hi) {
+      std::fill(agg + lo, agg + hi, 0.0);
+      for (std::size_t t = 0; t < nt; ++t) {
+        const double dt = d[t];
+        if (dt == 0.0) continue;
+        const double* tab = od.table.data() + t * n;
+        for (int k = od.support[t].first, e = od.support[t].second; k < e; ++k)
+          agg[k] = std::max(agg[k], std::min(dt, tab[k]));
+      }
+      // Same summation order as fuzzylite over the samples that can be non-zero.
       double num = 0.0, den = 0.0;
-      for (int k = 0; k < n; ++k) {
+      for (int k = lo; k < hi; ++k) {
         num += agg[k] * od.xs[k];
         den += agg[k];
       }

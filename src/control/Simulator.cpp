@@ -10,6 +10,10 @@
 namespace wmrnav {
 namespace {
 
+// Arc length searched ahead of the last progress for the error metrics: the robot covers at most
+// a few centimetres per step, and a short window never jumps to a nearby other part of the path.
+constexpr double kWindow = 1.0;
+
 void validate(const SimOptions& o) {
   if (!(o.rate > 0.0) || !std::isfinite(o.rate))
     throw InvalidArgument("simulate: rate must be positive");
@@ -96,7 +100,7 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
     }
 
     // Errors against the path, from the simulator's own monotone projection.
-    const ReferencePath::Projection pr = path.project(pose.position(), progress, 2.0);
+    const ReferencePath::Projection pr = path.project(pose.position(), progress, kWindow);
     progress = pr.s;
     const double headingErr = angleDiff(pr.pose.yaw, pose.yaw);
     WheelSpeeds ideal{};

@@ -24,7 +24,7 @@ struct TrackerOptions {
   bool alignFinalYaw = true;            ///< turn on the spot to the goal yaw at the end
   double approachDecel = 0.5;           ///< [m/s^2] approach speed limit sqrt(2 a d)
   double minApproachSpeed = 0.05;       ///< [m/s] floor of that limit, so the goal is reached
-  double projectionWindow = 2.0;        ///< [m] searched ahead of the last progress
+  double projectionWindow = 1.0;        ///< [m] searched ahead of the last progress
   double alignGain = 2.0;               ///< [1/s] default rotate-to-heading law omega = k e
   double maxAlignRate = 1.5;            ///< [rad/s] its limit
 };

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wmrnav {
@@ -85,8 +86,9 @@ class CompiledFuzzyEngine {
     double defaultValue = 0.0;
     bool lockRange = false;
     double calLow = 0.0, calHigh = 1.0;
-    std::vector<double> xs;     // sample abscissae
-    std::vector<double> table;  // terms x resolution membership samples
+    std::vector<double> xs;                    // sample abscissae
+    std::vector<double> table;                 // terms x resolution membership samples
+    std::vector<std::pair<int, int>> support;  // per term: [first, last) non-zero sample
   };
   std::string name_;
   std::vector<Variable> inputs_, outputs_;
