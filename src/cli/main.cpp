@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   CLI::App app{"wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
                "mobile robots, on OMPL and FCL"};
   app.require_subcommand(1);
+  // Parse errors are one line on stderr like library errors (CLI11's default adds a second).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("wmrnav: error: ") + e.what() + "\n";
+  });
   auto& cmds = registry();
   std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> runners;

@@ -1,0 +1,10 @@
+# Runs the real `wmrnav` executable (no in-process shortcuts): exit codes, stdout, stderr.
+if(NOT TARGET wmrnav_cli)
+  return()
+endif()
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE wmrnav_testutil GTest::gtest GTest::gtest_main)
+target_compile_options(test_cli PRIVATE ${WMRNAV_WARNINGS})
+target_compile_definitions(test_cli PRIVATE WMRNAV_CLI_EXE="$<TARGET_FILE:wmrnav_cli>")
+add_dependencies(test_cli wmrnav_cli)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli" TIMEOUT 300)
