@@ -19,6 +19,34 @@ inline bool gt(double a, double b) { return !eq(a, b) && a > b; }
 inline bool le(double a, double b) { return eq(a, b) || a < b; }
 inline bool ge(double a, double b) { return eq(a, b) || a > b; }
 
+// agg[k] = max(agg[k], min(degree, term[k])): Mamdani min implication, max aggregation. Written
+// with plain comparisons on non-aliasing pointers so the compiler vectorises it.
+inline void clipMax(double* __restrict agg, const double* __restrict term, double degree, int n) {
+  for (int k = 0; k < n; ++k) {
+    const double v = term[k] < degree ? term[k] : degree;
+    agg[k] = agg[k] < v ? v : agg[k];
+  }
+}
+
+// Centroid sums with four independent accumulators (the single dependent chain of fuzzylite's
+// loop is latency-bound); differs from fuzzylite's sum only in rounding.
+inline void weightedSums(const double* __restrict m, const double* __restrict x, int n, double& num,
+                         double& den) {
+  double a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
+  int k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (int j = 0; j < 4; ++j) {
+      a[j] += m[k + j] * x[k + j];
+      b[j] += m[k + j];
+    }
+  for (; k < n; ++k) {
+    a[0] += m[k] * x[k];
+    b[0] += m[k];
+  }
+  num = (a[0] + a[1]) + (a[2] + a[3]);
+  den = (b[0] + b[1]) + (b[2] + b[3]);
+}
+
 }  // namespace
 
 double CompiledFuzzyEngine::MembershipFunction::operator()(double x) const {
@@ -322,18 +350,12 @@ void CompiledFuzzyEngine::evaluate(const double* in, double* outv) const {
     if (lo < hi) {
       std::fill(agg + lo, agg + hi, 0.0);
       for (std::size_t t = 0; t < nt; ++t) {
-        const double dt = d[t];
-        if (dt == 0.0) continue;
-        const double* tab = od.table.data() + t * n;
-        for (int k = od.support[t].first, e = od.support[t].second; k < e; ++k)
-          agg[k] = std::max(agg[k], std::min(dt, tab[k]));
+        if (d[t] == 0.0) continue;
+        clipMax(agg + od.support[t].first, od.table.data() + t * n + od.support[t].first, d[t],
+                od.support[t].second - od.support[t].first);
       }
-      // Same summation order as fuzzylite over the samples that can be non-zero.
       double num = 0.0, den = 0.0;
-      for (int k = lo; k < hi; ++k) {
-        num += agg[k] * od.xs[k];
-        den += agg[k];
-      }
+      weightedSums(agg + lo, od.xs.data() + lo, hi - lo, num, den);
       if (den > 0.0) value = num / den;
     }
     if (od.lockRange && std::isfinite(value))

@@ -13,6 +13,9 @@ namespace {
 // Arc length searched ahead of the last progress for the error metrics: the robot covers at most
 // a few centimetres per step, and a short window never jumps to a nearby other part of the path.
 constexpr double kWindow = 1.0;
+// Clearance queries are capped: skipping needs only "clear by more than the next few steps", and
+// the bounded query ignores obstacles beyond the cap (much cheaper in large maps).
+constexpr double kClearanceCap = 1.0;
 
 void validate(const SimOptions& o) {
   if (!(o.rate > 0.0) || !std::isfinite(o.rate))
@@ -64,7 +67,7 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
       m.collided = true;
       m.collisionTime = 0.0;
     }
-    clearance = m.collided ? 0.0 : world->clearance(pose);
+    clearance = m.collided ? 0.0 : world->clearance(pose, kClearanceCap);
   }
   auto outOfBounds = [&](const Pose2& p) {
     if (!world) return false;
@@ -136,7 +139,7 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
           m.collisionTime = t + dt;
           if (o.stopOnCollision) stopped = true;
         } else {
-          clearance = world->clearance(next);
+          clearance = world->clearance(next, kClearanceCap);
           travelled = 0.0;
         }
       }
