@@ -32,7 +32,10 @@ void poseToState(const ob::StateSpace& space, const Pose2& pose, ob::State* stat
   if (isSE2(space)) {
     auto* s = state->as<ob::SE2StateSpace::StateType>();
     s->setXY(pose.x, pose.y);
-    s->setYaw(pose.yaw);
+    // OMPL's SO2 range is [-pi, pi); wrapAngle gives (-pi, pi].
+    double yaw = wrapAngle(pose.yaw);
+    if (yaw >= kPi) yaw -= 2.0 * kPi;
+    s->setYaw(yaw);
     return;
   }
   if (isRealVector2(space)) {
