@@ -64,7 +64,8 @@ wmrnav_module(control   DEPS robot geometry collision metrics PRIVATE_LIBS PkgCo
 wmrnav_module(tuning    DEPS control PRIVATE_LIBS yaml-cpp Threads::Threads)
 wmrnav_module(render    DEPS scene PRIVATE_LIBS PkgConfig::CAIRO)
 wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing metrics robot control
-                        PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization)
+                        PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization
+                        PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
 
 wmrnav_shared_library()
 

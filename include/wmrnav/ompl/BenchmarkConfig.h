@@ -1,0 +1,82 @@
+// Configuration of an OMPL benchmark sweep (`wmrnav bench CONFIG`), read from YAML.
+// Format (docs/bench-format.md):
+//
+//   name: smoke
+//   time_limit: 1.0          # seconds per run; a list runs every experiment at each limit
+//   memory_limit: 4096       # MB per run
+//   runs: 5                  # runs per planner and experiment
+//   seed: 1                  # optional OMPL RNG seed
+//   planner_configs:         # MoveIt ompl_planning.yaml convention: name -> type + params
+//     RRTConnect: {type: geometric::RRTConnect, range: 0.0}
+//     AStarBSpline: {type: wmrnav::Smoothed(wmrnav::AStar)}
+//   planners: [RRTConnect, AStarBSpline]   # optional: which configs, in this order
+//   scenes:
+//     - file: ../../maps/office.yaml        # anything loadScene reads; relative to this file;
+//                                           # ${VAR} expands from the environment
+//       name: office                        # optional (default: the scene's own name)
+//       footprint: ${WMRNAV_DATA_DIR}/polygon/car.svg   # or [[x, y], ...], {rectangle: [l, w]},
+//                                           # or "point"; optional override of the scene's robot
+//       state_space: se2                    # or realvector (x, y only; point robots)
+//       goal_threshold: 1.0e-6              # state-space distance accepted at the goal
+//       queries:                            # optional (default: the scene's start/goal)
+//         - {start: [x, y, yaw], goal: [x, y, yaw]}
+//       movingai_scenarios: {file: x.map.scen, lines: [2, 10]}   # queries from .scen lines
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "wmrnav/scene/Pose2.h"
+#include "wmrnav/scene/Scene.h"
+
+namespace wmrnav {
+
+struct BenchmarkPlannerConfig {
+  std::string name;  ///< config name: the planner's name in the log ("geometric_<name>")
+  std::string type;  ///< registry name, e.g. "geometric::RRTConnect"
+  std::map<std::string, std::string> params;
+};
+
+struct BenchmarkQuery {
+  Pose2 start, goal;
+  std::string label;  ///< "q0", or "scen line 12" for MovingAI scenarios
+};
+
+struct BenchmarkSceneConfig {
+  std::string name;
+  std::string file;  ///< resolved path
+  Scene scene;       ///< loaded, footprint override applied
+  bool realVector = false;
+  double goalThreshold = 1e-6;
+  std::vector<BenchmarkQuery> queries;
+};
+
+struct BenchmarkConfig {
+  std::string name;
+  std::string sourcePath;
+  std::vector<double> timeLimits{1.0};
+  double memoryLimit = 4096.0;
+  unsigned runs = 10;
+  bool hasSeed = false;
+  unsigned long seed = 0;
+  std::vector<BenchmarkPlannerConfig> planners;  ///< in run order
+  std::vector<BenchmarkSceneConfig> scenes;
+};
+
+/// Loads and validates a config; scenes are loaded too. Throws ParseError (file:line:column)
+/// for malformed input, unknown keys, missing files, invalid poses.
+BenchmarkConfig loadBenchmarkConfig(const std::string& path);
+
+/// One unit of work: a planner on one scene, query and time limit. The sweep is the ordered
+/// product scene x query x time limit x planner; shards take every N-th task.
+struct BenchmarkTask {
+  std::size_t scene = 0, query = 0, timeLimit = 0, planner = 0;
+};
+std::vector<BenchmarkTask> benchmarkTasks(const BenchmarkConfig& config);
+/// Tasks of shard `index` (0-based) of `count`: task k belongs to shard k mod count.
+/// Throws InvalidArgument unless 0 <= index < count.
+std::vector<BenchmarkTask> shardTasks(const std::vector<BenchmarkTask>& tasks, unsigned index,
+                                      unsigned count);
+
+}  // namespace wmrnav

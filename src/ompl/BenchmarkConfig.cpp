@@ -1,0 +1,330 @@
+#include "wmrnav/ompl/BenchmarkConfig.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/scene/MovingAi.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace fs = std::filesystem;
+
+namespace wmrnav {
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
+    std::string pos;
+    if (n.IsDefined() && n.Mark().line >= 0)
+      pos = std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
+    throw ParseError(file_, pos, msg);
+  }
+  [[noreturn]] void failTop(const std::string& msg) const { throw ParseError(file_, "", msg); }
+
+  void onlyKeys(const YAML::Node& map, const std::set<std::string>& allowed,
+                const std::string& what) const {
+    if (!map.IsMap()) fail(map, what + ": expected a mapping");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, what + ": unknown key '" + k + "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  double number(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + ": expected a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, what + ": expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(n, what + ": must be finite");
+    return v;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + ": expected a string");
+    return n.Scalar();
+  }
+
+  Pose2 pose(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || (n.size() != 3 && n.size() != 2))
+      fail(n, what + ": expected [x, y, yaw] (or [x, y])");
+    const double yaw = n.size() == 3 ? number(n[2], what + " yaw") : 0.0;
+    return {number(n[0], what + " x"), number(n[1], what + " y"), wrapAngle(yaw)};
+  }
+
+  /// ${VAR} from the environment, then relative paths against the config's folder.
+  std::string path(const YAML::Node& n, const std::string& what) const {
+    std::string s = string(n, what), out;
+    for (std::size_t i = 0; i < s.size();) {
+      if (s.compare(i, 2, "${") == 0) {
+        const auto close = s.find('}', i);
+        if (close == std::string::npos) fail(n, what + ": unterminated ${");
+        const std::string var = s.substr(i + 2, close - i - 2);
+        const char* val = std::getenv(var.c_str());
+        if (!val) fail(n, what + ": environment variable " + var + " is not set");
+        out += val;
+        i = close + 1;
+      } else {
+        out += s[i++];
+      }
+    }
+    fs::path p(out);
+    if (p.is_relative()) p = fs::path(file_).parent_path() / p;
+    return p.lexically_normal().string();
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+std::string scalarText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+Polygon readFootprint(const Reader& r, const YAML::Node& n) {
+  if (n.IsScalar()) {
+    if (n.Scalar() == "point") return Polygon();
+    const std::string p = r.path(n, "footprint");
+    try {
+      return loadFootprint(p);
+    } catch (const ParseError&) {
+      throw;
+    } catch (const Error& e) {
+      r.fail(n, "footprint '" + p + "': " + e.what());
+    }
+  }
+  if (n.IsMap()) {
+    r.onlyKeys(n, {"rectangle"}, "footprint");
+    const auto& rect = n["rectangle"];
+    if (!rect.IsSequence() || rect.size() != 2) r.fail(rect, "footprint.rectangle: expected [l, w]");
+    const double l = r.number(rect[0], "footprint length"), w = r.number(rect[1], "footprint width");
+    if (l <= 0 || w <= 0) r.fail(rect, "footprint.rectangle: sizes must be positive");
+    return Polygon::rectangle(l, w);
+  }
+  if (!n.IsSequence()) r.fail(n, "footprint: expected a file, 'point', {rectangle: [l, w]} or a list");
+  std::vector<Polygon::Point> pts;
+  for (const auto& v : n) {
+    if (!v.IsSequence() || v.size() != 2) r.fail(v, "footprint: expected [x, y] pairs");
+    pts.emplace_back(r.number(v[0], "footprint x"), r.number(v[1], "footprint y"));
+  }
+  Polygon poly(std::move(pts));
+  poly.normalise();
+  if (const auto why = poly.invalidReason(); !why.empty()) r.fail(n, "footprint: " + why);
+  return poly;
+}
+
+void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world,
+               const Pose2& p, const std::string& what) {
+  if (!world.isValid(p))
+    r.fail(n, what + " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+                  std::to_string(p.yaw) + ") is out of bounds or in collision");
+}
+
+BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t index) {
+  const std::string what = "scenes[" + std::to_string(index) + "]";
+  r.onlyKeys(n, {"file", "name", "footprint", "state_space", "goal_threshold", "queries",
+                 "movingai_scenarios"},
+             what);
+  if (!n["file"]) r.fail(n, what + ": missing 'file'");
+  BenchmarkSceneConfig sc;
+  sc.file = r.path(n["file"], what + ".file");
+  if (!fs::exists(sc.file)) r.fail(n["file"], what + ".file: no such file '" + sc.file + "'");
+  sc.scene = loadScene(sc.file);
+  sc.name = n["name"] ? r.string(n["name"], what + ".name") : sc.scene.name;
+  if (sc.name.empty()) sc.name = fs::path(sc.file).stem().string();
+  if (n["footprint"]) sc.scene.robot.footprint = readFootprint(r, n["footprint"]);
+  if (n["state_space"]) {
+    const std::string s = r.string(n["state_space"], what + ".state_space");
+    if (s != "se2" && s != "realvector")
+      r.fail(n["state_space"], what + ".state_space: expected se2 or realvector, got '" + s + "'");
+    sc.realVector = s == "realvector";
+  }
+  if (n["goal_threshold"]) {
+    sc.goalThreshold = r.number(n["goal_threshold"], what + ".goal_threshold");
+    if (sc.goalThreshold <= 0) r.fail(n["goal_threshold"], what + ".goal_threshold: must be > 0");
+  }
+  if (const auto why = sc.scene.invalidReason(); !why.empty())
+    r.fail(n, what + ": scene '" + sc.name + "': " + why);
+  const CollisionWorld world(sc.scene);
+
+  if (const auto& qs = n["queries"]) {
+    if (!qs.IsSequence()) r.fail(qs, what + ".queries: expected a list");
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      const std::string qw = what + ".queries[" + std::to_string(i) + "]";
+      r.onlyKeys(qs[i], {"start", "goal"}, qw);
+      if (!qs[i]["start"] || !qs[i]["goal"]) r.fail(qs[i], qw + ": needs start and goal");
+      BenchmarkQuery q{r.pose(qs[i]["start"], qw + ".start"), r.pose(qs[i]["goal"], qw + ".goal"),
+                       "q" + std::to_string(sc.queries.size())};
+      checkPose(r, qs[i]["start"], world, q.start, qw + ".start");
+      checkPose(r, qs[i]["goal"], world, q.goal, qw + ".goal");
+      sc.queries.push_back(q);
+    }
+  }
+  if (const auto& ms = n["movingai_scenarios"]) {
+    const std::string mw = what + ".movingai_scenarios";
+    r.onlyKeys(ms, {"file", "lines"}, mw);
+    if (!ms["file"] || !ms["lines"] || !ms["lines"].IsSequence())
+      r.fail(ms, mw + ": needs file and a list of lines");
+    if (!sc.scene.hasGrid()) r.fail(ms, mw + ": the scene has no grid");
+    const std::string scen = r.path(ms["file"], mw + ".file");
+    const auto all = loadMovingAiScenarios(scen);
+    for (const auto& ln : ms["lines"]) {
+      const int line = static_cast<int>(r.number(ln, mw + ".lines"));
+      const auto it = std::find_if(all.begin(), all.end(),
+                                   [&](const MovingAiQuery& q) { return q.line == line; });
+      if (it == all.end())
+        r.fail(ln, mw + ": '" + scen + "' has no scenario on line " + std::to_string(line));
+      const auto& g = *sc.scene.grid;
+      const Eigen::Vector2d s = g.cellCenter(it->startX, it->startY);
+      const Eigen::Vector2d t = g.cellCenter(it->goalX, it->goalY);
+      BenchmarkQuery q{{s.x(), s.y(), 0.0}, {t.x(), t.y(), 0.0},
+                       "scen line " + std::to_string(line)};
+      checkPose(r, ln, world, q.start, mw + " line " + std::to_string(line) + " start");
+      checkPose(r, ln, world, q.goal, mw + " line " + std::to_string(line) + " goal");
+      sc.queries.push_back(q);
+    }
+  }
+  if (sc.queries.empty()) {
+    if (!sc.scene.start || !sc.scene.goal)
+      r.fail(n, what + ": scene '" + sc.name + "' has no start/goal and no queries are given");
+    sc.queries.push_back({*sc.scene.start, *sc.scene.goal, "q0"});
+    checkPose(r, n, world, sc.queries[0].start, what + " start");
+    checkPose(r, n, world, sc.queries[0].goal, what + " goal");
+  }
+  return sc;
+}
+
+}  // namespace
+
+BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
+  Reader r(path);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    r.failTop("cannot read benchmark config");
+  } catch (const YAML::ParserException& e) {
+    throw ParseError(path, std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+                     e.msg);
+  }
+  if (!root.IsMap()) r.failTop("expected a mapping at the top level");
+  r.onlyKeys(root, {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs",
+                    "planners", "scenes"},
+             "benchmark config");
+  BenchmarkConfig c;
+  c.sourcePath = path;
+  c.name = root["name"] ? r.string(root["name"], "name") : fs::path(path).stem().string();
+  if (const auto& t = root["time_limit"]) {
+    c.timeLimits.clear();
+    if (t.IsSequence()) {
+      for (const auto& v : t) c.timeLimits.push_back(r.number(v, "time_limit"));
+    } else {
+      c.timeLimits.push_back(r.number(t, "time_limit"));
+    }
+    if (c.timeLimits.empty()) r.fail(t, "time_limit: empty list");
+    for (double v : c.timeLimits)
+      if (v <= 0) r.fail(t, "time_limit: must be > 0");
+  }
+  if (root["memory_limit"]) {
+    c.memoryLimit = r.number(root["memory_limit"], "memory_limit");
+    if (c.memoryLimit <= 0) r.fail(root["memory_limit"], "memory_limit: must be > 0");
+  }
+  if (root["runs"]) {
+    const double v = r.number(root["runs"], "runs");
+    if (v < 1 || v != std::floor(v)) r.fail(root["runs"], "runs: expected a positive integer");
+    c.runs = static_cast<unsigned>(v);
+  }
+  if (root["seed"]) {
+    const double v = r.number(root["seed"], "seed");
+    if (v < 1 || v != std::floor(v)) r.fail(root["seed"], "seed: expected a positive integer");
+    c.hasSeed = true;
+    c.seed = static_cast<unsigned long>(v);
+  }
+
+  const auto& pcs = root["planner_configs"];
+  if (!pcs || !pcs.IsMap() || pcs.size() == 0)
+    r.fail(pcs ? pcs : root, "planner_configs: expected a non-empty mapping name -> {type: ...}");
+  std::vector<BenchmarkPlannerConfig> all;
+  for (const auto& kv : pcs) {
+    BenchmarkPlannerConfig pc;
+    pc.name = kv.first.as<std::string>();
+    if (pc.name.empty() || pc.name.find_first_of(" \t;|") != std::string::npos)
+      r.fail(kv.first, "planner_configs: name '" + pc.name + "' must be non-empty, no spaces or ;|");
+    if (!kv.second.IsMap() || !kv.second["type"])
+      r.fail(kv.second, "planner_configs." + pc.name + ": expected a mapping with 'type'");
+    for (const auto& p : kv.second) {
+      const std::string k = p.first.as<std::string>();
+      if (k == "type")
+        pc.type = r.string(p.second, "planner_configs." + pc.name + ".type");
+      else
+        pc.params[k] = scalarText(p.second);
+    }
+    all.push_back(std::move(pc));
+  }
+  if (const auto& sel = root["planners"]) {
+    if (!sel.IsSequence()) r.fail(sel, "planners: expected a list of planner_configs names");
+    for (const auto& s : sel) {
+      const std::string n = r.string(s, "planners");
+      const auto it = std::find_if(all.begin(), all.end(),
+                                   [&](const BenchmarkPlannerConfig& p) { return p.name == n; });
+      if (it == all.end()) r.fail(s, "planners: '" + n + "' is not in planner_configs");
+      c.planners.push_back(*it);
+    }
+  } else {
+    c.planners = all;
+  }
+
+  const auto& scenes = root["scenes"];
+  if (!scenes || !scenes.IsSequence() || scenes.size() == 0)
+    r.fail(scenes ? scenes : root, "scenes: expected a non-empty list");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    c.scenes.push_back(readScene(r, scenes[i], i));
+    if (!names.insert(c.scenes.back().name).second)
+      r.fail(scenes[i], "scenes: duplicate name '" + c.scenes.back().name + "' (set name:)");
+  }
+  return c;
+}
+
+std::vector<BenchmarkTask> benchmarkTasks(const BenchmarkConfig& c) {
+  std::vector<BenchmarkTask> t;
+  for (std::size_t s = 0; s < c.scenes.size(); ++s)
+    for (std::size_t q = 0; q < c.scenes[s].queries.size(); ++q)
+      for (std::size_t l = 0; l < c.timeLimits.size(); ++l)
+        for (std::size_t p = 0; p < c.planners.size(); ++p) t.push_back({s, q, l, p});
+  return t;
+}
+
+std::vector<BenchmarkTask> shardTasks(const std::vector<BenchmarkTask>& tasks, unsigned index,
+                                      unsigned count) {
+  if (count == 0 || index >= count)
+    throw InvalidArgument("shard " + std::to_string(index) + "/" + std::to_string(count) +
+                          ": expected 0 <= index < count");
+  std::vector<BenchmarkTask> out;
+  for (std::size_t k = index; k < tasks.size(); k += count) out.push_back(tasks[k]);
+  return out;
+}
+
+}  // namespace wmrnav

@@ -1,0 +1,332 @@
+#include "wmrnav/ompl/BenchmarkRunner.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <sstream>
+
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/metrics/PathMetrics.h"
+#include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
+
+namespace fs = std::filesystem;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace ot = ompl::tools;
+
+namespace wmrnav {
+
+std::string sanitizeFileName(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                           c == '.') ? c : '_';
+  return out;
+}
+
+namespace {
+
+// ---- minimal JSON output ------------------------------------------------------------------
+std::string jnum(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+std::string jstr(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else o += c;
+  }
+  return o + "\"";
+}
+std::string jpose(const Pose2& p) { return "[" + jnum(p.x) + "," + jnum(p.y) + "," + jnum(p.yaw) + "]"; }
+std::string jpoly(const Polygon& poly) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    o += (i ? "," : "") + std::string("[") + jnum(poly[i].x()) + "," + jnum(poly[i].y()) + "]";
+  return o + "]";
+}
+
+std::string sceneJson(const Scene& s) {
+  std::ostringstream o;
+  const auto& b = s.bounds;
+  o << "{\"bounds\":[" << jnum(b.xmin) << "," << jnum(b.ymin) << "," << jnum(b.xmax) << ","
+    << jnum(b.ymax) << "],\"footprint\":" << jpoly(s.robot.footprint) << ",\"obstacles\":[";
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) o << (i ? "," : "") << jpoly(s.obstacles[i]);
+  o << "]";
+  if (s.hasGrid()) {
+    // Run lengths of blocked/free cells, row-major from cell (0, 0), starting with free.
+    const auto& g = *s.grid;
+    o << ",\"grid\":{\"width\":" << g.width() << ",\"height\":" << g.height()
+      << ",\"resolution\":" << jnum(g.resolution()) << ",\"origin\":[" << jnum(g.origin().x())
+      << "," << jnum(g.origin().y()) << "],\"runs\":[";
+    bool cur = false, first = true;
+    long run = 0;
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x) {
+        const bool blk = g.blocked(x, y);
+        if (blk != cur) {
+          o << (first ? "" : ",") << run;
+          first = false;
+          run = 0;
+          cur = blk;
+        }
+        ++run;
+      }
+    o << (first ? "" : ",") << run << "]}";
+  }
+  o << "}";
+  return o.str();
+}
+
+std::string fmtClock(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%02ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+struct Progress {
+  bool enabled = true, tty = false;
+  std::size_t total = 0, done = 0;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+
+  void show(const std::string& exp, const std::string& planner, unsigned run, unsigned runs) {
+    if (!enabled) return;
+    ++done;
+    const double el =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = done > 1 ? el / (done - 1) * (total - done + 1) : NAN;
+    std::ostringstream line;
+    line << "[" << done << "/" << total << "] " << exp << " | " << planner << " run " << run
+         << "/" << runs << " | elapsed " << fmtClock(el) << " ETA " << fmtClock(eta);
+    if (tty)
+      std::cerr << "\r\033[K" << line.str() << std::flush;
+    else if (run == 1)
+      std::cerr << line.str() << "\n";  // one line per planner when logging to a file
+  }
+  void finish() {
+    if (enabled && tty) std::cerr << "\n";
+  }
+};
+
+struct BestPath {
+  bool have = false, exact = false, collides = true;
+  double length = INFINITY;
+  unsigned run = 0;
+  std::vector<Pose2> path;
+  unsigned solved = 0, runs = 0;
+};
+
+// Better = exact before approximate, collision-free before colliding, then shorter.
+bool better(bool exact, bool collides, double length, const BestPath& b) {
+  if (!b.have) return true;
+  if (exact != b.exact) return exact;
+  if (collides != b.collides) return !collides;
+  return length < b.length;
+}
+
+}  // namespace
+
+BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRunOptions& opt) {
+  const auto tasks =
+      shardTasks(benchmarkTasks(config), opt.shardIndex, opt.shardCount);  // validates the shard
+  const unsigned runs = opt.runsOverride ? opt.runsOverride : config.runs;
+  BenchmarkRunResult result;
+  std::error_code ec;
+  fs::create_directories(opt.outDir, ec);
+  if (!fs::is_directory(opt.outDir)) throw Error("bench: cannot create output folder '" + opt.outDir + "'");
+  const std::string shardTag =
+      opt.shardCount > 1
+          ? ".shard-" + std::to_string(opt.shardIndex) + "-of-" + std::to_string(opt.shardCount)
+          : "";
+  auto& registry = PlannerRegistry::instance();
+
+  // Group the shard's tasks by experiment (scene, query, time limit), keeping order.
+  std::vector<std::pair<std::array<std::size_t, 3>, std::vector<std::size_t>>> groups;
+  for (const auto& t : tasks) {
+    const std::array<std::size_t, 3> key{t.scene, t.query, t.timeLimit};
+    if (groups.empty() || groups.back().first != key) groups.push_back({key, {}});
+    groups.back().second.push_back(t.planner);
+  }
+
+  Progress progress;
+  progress.enabled = opt.progress;
+  progress.tty = ::isatty(STDERR_FILENO) != 0;
+  progress.total = tasks.size() * runs;
+
+  std::map<std::size_t, std::shared_ptr<const CollisionWorld>> worlds;
+  std::map<std::size_t, std::shared_ptr<const Scene>> scenes;
+  std::ostringstream expJson;
+  bool firstExp = true;
+
+  for (const auto& [key, plannerIdx] : groups) {
+    const auto& sc = config.scenes[key[0]];
+    const auto& q = sc.queries[key[1]];
+    const double tl = config.timeLimits[key[2]];
+    if (!worlds.count(key[0])) {
+      scenes[key[0]] = std::make_shared<const Scene>(sc.scene);
+      worlds[key[0]] = std::make_shared<const CollisionWorld>(sc.scene);
+    }
+    auto scene = std::make_shared<Scene>(sc.scene);
+    scene->start = q.start;
+    scene->goal = q.goal;
+    const auto world = worlds[key[0]];
+    SimpleSetupOptions so;
+    so.realVector = sc.realVector;
+    so.goalThreshold = sc.goalThreshold;
+    auto ss = makeSimpleSetup(scene, so, world);
+    const auto si = ss->getSpaceInformation();
+
+    char tlbuf[32];
+    std::snprintf(tlbuf, sizeof tlbuf, "%g", tl);
+    const std::string expName = sc.name + "/" + q.label + "/" + tlbuf + "s";
+    ot::Benchmark bench(*ss, expName);
+    bench.addExperimentParameter("scene", "VARCHAR(256)", sc.name);
+    bench.addExperimentParameter("scene_file", "VARCHAR(1024)", sc.file);
+    bench.addExperimentParameter("query", "VARCHAR(256)", q.label);
+    bench.addExperimentParameter("query_index", "INTEGER", std::to_string(key[1]));
+    bench.addExperimentParameter("start", "VARCHAR(128)", jpose(q.start));
+    bench.addExperimentParameter("goal", "VARCHAR(128)", jpose(q.goal));
+
+    std::vector<std::string> names;
+    for (std::size_t pi : plannerIdx) {
+      const auto& pc = config.planners[pi];
+      ob::PlannerPtr p;
+      try {
+        p = registry.create(pc.type, si, pc.params);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name + ": " + e.what());
+      }
+      p->setName(pc.name);
+      bench.addPlanner(p);
+      names.push_back(pc.name);
+    }
+
+    std::map<std::string, BestPath> best;
+    unsigned runNo = 0;
+    std::string current;
+    bench.setPlannerSwitchEvent([&](const ob::PlannerPtr&) { runNo = 0; });
+    bench.setPreRunEvent([&](const ob::PlannerPtr& p) {
+      progress.show(expName, p->getName(), ++runNo, runs);
+    });
+    bench.setPostRunEvent([&](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& run) {
+      auto& b = best[p->getName()];
+      ++b.runs;
+      const auto pdef = p->getProblemDefinition();
+      const auto* smoothed = dynamic_cast<const SmoothedPlanner*>(p.get());
+      run["smoothing time REAL"] = jnum(smoothed ? smoothed->lastPostProcessTime() : 0.0);
+      if (!pdef || !pdef->hasSolution()) return;
+      const auto* geo = dynamic_cast<const og::PathGeometric*>(pdef->getSolutionPath().get());
+      if (!geo || geo->getStateCount() == 0) return;
+      const std::vector<Pose2> poses = pathToPoses(*geo);
+      PathMetrics m;
+      try {
+        m = computePathMetrics(poses, world.get());
+      } catch (const Error&) {
+        return;  // non-finite states: leave the metrics empty (NULL in the database)
+      }
+      bool collides = m.collides;
+      for (std::size_t i = 0; !collides && i + 1 < poses.size(); ++i)
+        collides = world->motionInCollision(poses[i], poses[i + 1]);
+      if (poses.size() == 1) collides = collides || !world->isValid(poses[0]);
+      run["path length REAL"] = jnum(m.length);
+      run["max curvature REAL"] = jnum(m.maxCurvature);
+      run["normalized curvature REAL"] = jnum(m.normalizedCurvature);
+      run["aol REAL"] = jnum(m.aol);
+      run["cusps INTEGER"] = std::to_string(m.cusps);
+      run["min clearance REAL"] = jnum(m.minClearance);
+      run["mean clearance REAL"] = jnum(m.meanClearance);
+      run["footprint collision BOOLEAN"] = collides ? "1" : "0";
+      run["path states INTEGER"] = std::to_string(geo->getStateCount());
+      const bool exact = pdef->hasExactSolution();
+      if (exact && !collides) ++b.solved;
+      if (better(exact, collides, m.length, b)) {
+        b.have = true;
+        b.exact = exact;
+        b.collides = collides;
+        b.length = m.length;
+        b.run = b.runs;
+        b.path = poses;
+      }
+    });
+
+    ot::Benchmark::Request req(tl, config.memoryLimit, runs, 0.1, /*displayProgress=*/false,
+                               /*saveConsoleOutput=*/false, /*simplify=*/false);
+    bench.benchmark(req);
+    const std::string log =
+        (fs::path(opt.outDir) /
+         (sanitizeFileName(config.name + "." + sc.name + "." + q.label + "." + tlbuf + "s") +
+          shardTag + ".log"))
+            .string();
+    if (!bench.saveResultsToFile(log.c_str())) throw Error("bench: cannot write '" + log + "'");
+    result.logFiles.push_back(log);
+    result.tasks += plannerIdx.size();
+    result.runs += plannerIdx.size() * runs;
+
+    expJson << (firstExp ? "" : ",\n") << "{\"name\":" << jstr(expName)
+            << ",\"scene\":" << jstr(sc.name) << ",\"scene_file\":" << jstr(sc.file)
+            << ",\"query\":" << jstr(q.label) << ",\"query_index\":" << key[1]
+            << ",\"time_limit\":" << jnum(tl) << ",\"start\":" << jpose(q.start)
+            << ",\"goal\":" << jpose(q.goal) << ",\"log\":" << jstr(fs::path(log).filename().string())
+            << ",\"planners\":{";
+    firstExp = false;
+    bool firstP = true;
+    for (const auto& n : names) {
+      const auto& b = best[n];
+      expJson << (firstP ? "" : ",") << jstr(n) << ":{\"type\":"
+              << jstr(config.planners[plannerIdx[&n - &names[0]]].type) << ",\"runs\":" << b.runs
+              << ",\"solved\":" << b.solved;
+      firstP = false;
+      if (b.have) {
+        expJson << ",\"best_run\":" << b.run << ",\"exact\":" << (b.exact ? "true" : "false")
+                << ",\"collides\":" << (b.collides ? "true" : "false")
+                << ",\"length\":" << jnum(b.length) << ",\"path\":[";
+        for (std::size_t i = 0; i < b.path.size(); ++i) expJson << (i ? "," : "") << jpose(b.path[i]);
+        expJson << "]";
+      }
+      expJson << "}";
+    }
+    expJson << "}}";
+  }
+  progress.finish();
+
+  result.pathsFile =
+      (fs::path(opt.outDir) / (sanitizeFileName(config.name) + shardTag + ".paths.json")).string();
+  std::ofstream js(result.pathsFile);
+  js << "{\"format\":\"wmrnav-bench-paths/1\",\"config\":" << jstr(config.name)
+     << ",\"shard\":[" << opt.shardIndex << "," << opt.shardCount << "],\"scenes\":{";
+  bool firstS = true;
+  for (const auto& [idx, s] : scenes) {
+    js << (firstS ? "" : ",\n") << jstr(config.scenes[idx].name) << ":" << sceneJson(*s);
+    firstS = false;
+  }
+  js << "},\n\"experiments\":[\n" << expJson.str() << "\n]}\n";
+  if (!js) throw Error("bench: cannot write '" + result.pathsFile + "'");
+  return result;
+}
+
+}  // namespace wmrnav
