@@ -439,14 +439,27 @@ void SceneRenderer::drawCells(const std::vector<Eigen::Vector2d>& centres, doubl
   Impl& m = *impl_;
   const double s = size * m.ppm;
   m.beginPlot();
-  // One path, one fill: with the non-zero rule overlapping squares are filled once.
+  // The squares are painted opaque into an alpha-only group, which is then used as a mask:
+  // overlaps are filled once (uniform alpha). Filling in chunks keeps cairo's box
+  // tessellation near-linear (one path of 100k overlapping squares was ~28x slower).
+  cairo_push_group_with_content(m.cr, CAIRO_CONTENT_ALPHA);
+  cairo_set_source_rgba(m.cr, 0.0, 0.0, 0.0, 1.0);
+  constexpr std::size_t kChunk = 16;
+  std::size_t inPath = 0;
   for (const auto& c : centres) {
     if (!c.allFinite()) continue;
     const auto p = m.px(c);
     cairo_rectangle(m.cr, p.x() - 0.5 * s, p.y() - 0.5 * s, s, s);
+    if (++inPath == kChunk) {
+      cairo_fill(m.cr);
+      inPath = 0;
+    }
   }
+  if (inPath) cairo_fill(m.cr);
+  cairo_pattern_t* mask = cairo_pop_group(m.cr);
   m.setColour(colour, alpha * colour.a);
-  cairo_fill(m.cr);
+  cairo_mask(m.cr, mask);
+  cairo_pattern_destroy(mask);
   m.endPlot();
 }
 
