@@ -14,4 +14,11 @@ extern "C" BOOST_SYMBOL_EXPORT void wmrnav_register_planners(wmrnav::PlannerRegi
             si, std::move(inner), wmrnav::SmoothedPlanner::Options{true, false});
       },
       "inner planner + OMPL PathSimplifier::simplifyMax");
+  registry.addWrapper(
+      "wmrnav::Smoothed",
+      [](const ob::SpaceInformationPtr& si, ob::PlannerPtr inner) -> ob::PlannerPtr {
+        return std::make_shared<wmrnav::SmoothedPlanner>(
+            si, std::move(inner), wmrnav::SmoothedPlanner::Options{false, true});
+      },
+      "inner planner + wmrnav B-spline smoother (footprint-verified; needs makeSimpleSetup)");
 }

@@ -6,6 +6,7 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -47,6 +48,17 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
                      &SmoothedPlanner::getSimplify, "0,1");
   declareParam<bool>("bspline", this, &SmoothedPlanner::setBSpline, &SmoothedPlanner::getBSpline,
                      "0,1");
+  params_.declareParam<int>(
+      "bspline_order", [this](int k) { smoother_.order = k; }, [this] { return smoother_.order; });
+  params_["bspline_order"].setRangeSuggestion("3:1:6");
+  params_.declareParam<bool>(
+      "bspline_shortcut", [this](bool b) { smoother_.shortcut = b; },
+      [this] { return smoother_.shortcut; });
+  params_["bspline_shortcut"].setRangeSuggestion("0,1");
+  params_.declareParam<double>(
+      "bspline_heading_distance", [this](double d) { smoother_.headingDistance = d; },
+      [this] { return smoother_.headingDistance; });
+  params_["bspline_heading_distance"].setRangeSuggestion("0.:0.1:5.");
   // The inner planner's parameters, unprefixed, so configs read like the inner planner's.
   params_.include(inner_->params());
   plannerProgressProperties_ = inner_->getPlannerProgressProperties();
@@ -80,8 +92,27 @@ void SmoothedPlanner::clear() {
 void SmoothedPlanner::getPlannerData(ob::PlannerData& data) const { inner_->getPlannerData(data); }
 
 namespace {
-// Defined with the B-spline smoother adapter; false = smoother unavailable or failed.
-bool bsplineSmooth(const ob::SpaceInformationPtr& si, og::PathGeometric& path);
+// B-spline smoothing against the footprint checker's CollisionWorld. False (path untouched) when
+// the space has no wmrnav checker or the smoother could not prove its result collision-free.
+bool bsplineSmooth(const ob::SpaceInformationPtr& si, const BSplineSmootherOptions& options,
+                   og::PathGeometric& path, int& fallbacks) {
+  const FootprintValidityChecker* checker = footprintChecker(*si);
+  if (!checker || path.getStateCount() < 2) return false;
+  const std::vector<Pose2> raw = pathToPoses(path);
+  SmoothingResult r;
+  try {
+    r = BSplineSmoother(options).smooth(raw, checker->world());
+  } catch (const Error&) {
+    return false;
+  }
+  if (!r.valid || r.path.size() < 2) return false;
+  fallbacks = r.fallbackStretches;
+  // The ends are the input's own states (bit-exact), so OMPL's goal test sees the same goal.
+  r.path.front() = raw.front();
+  r.path.back() = raw.back();
+  path = posesToPath(si, r.path);
+  return true;
+}
 }  // namespace
 
 ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -104,7 +135,8 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
     simplifier.simplifyMax(path);
     changed = true;
   }
-  if (options_.bspline) changed = bsplineSmooth(si_, path) || changed;
+  lastFallbacks_ = 0;
+  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, lastFallbacks_) || changed;
   // Keep the post-processed path only if every motion is still valid and it still ends in the
   // goal region as well as the original did.
   bool ok = changed && path.check();
@@ -127,9 +159,5 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
   pdef_->addSolutionPath(sol);
   return status;
 }
-
-namespace {
-bool bsplineSmooth(const ob::SpaceInformationPtr&, og::PathGeometric&) { return false; }
-}  // namespace
 
 }  // namespace wmrnav

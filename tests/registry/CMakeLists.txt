@@ -1,7 +1,7 @@
 # Registry and plugin tests link the shared library, like plugins and applications do, so the
 # plugins register into the same registry instance.
 # (Own add_executable: wmrnav_module_tests globs relative to the calling directory.)
-add_executable(test_registry test_planner_registry.cpp)
+add_executable(test_registry test_planner_registry.cpp test_controller_registry.cpp)
 target_link_libraries(test_registry PRIVATE wmrnav wmrnav_testutil GTest::gtest GTest::gtest_main)
 target_compile_options(test_registry PRIVATE ${WMRNAV_WARNINGS})
 gtest_discover_tests(test_registry DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 300)

@@ -11,7 +11,12 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
+#include "TestData.h"
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/ompl/PluginLoader.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -173,4 +178,59 @@ TEST(PlannerRegistry, SimplifiedWrapperShortensPath) {
   const double optimum = 2 * std::hypot(3.5, 3.0) + 1.0;
   EXPECT_GT(simplified, optimum - 1e-6);
   EXPECT_LT(simplified, optimum * 1.25);
+}
+
+// wmrnav's own planners and wrappers on a shipped scene with the real footprint checker: the
+// result is collision-free under the exact swept check.
+TEST(PlannerRegistry, WmrnavPlannersSolveShippedScene) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto& r = wmrnav::PlannerRegistry::instance();
+  r.loadPlugins();
+  const auto scene = std::make_shared<const wmrnav::Scene>(
+      wmrnav::loadScene(wmrnav::test::projectMap("default.yaml").string()));
+  const auto world = std::make_shared<const wmrnav::CollisionWorld>(*scene);
+  std::vector<std::string> names;
+  for (const auto& n : r.names())
+    if (n.rfind("wmrnav::", 0) == 0) names.push_back(n);
+  for (const auto& w : r.wrapperNames()) names.push_back(w + "(geometric::RRTConnect)");
+  ASSERT_GE(names.size(), 2u);
+  for (const auto& name : names) {
+    SCOPED_TRACE(name);
+    auto ss = wmrnav::makeSimpleSetup(scene, {}, world);
+    ss->setPlanner(r.create(name, ss->getSpaceInformation()));
+    ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto poses = wmrnav::pathToPoses(ss->getSolutionPath());
+    ASSERT_GE(poses.size(), 2u);
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i)
+      ASSERT_FALSE(world->motionInCollision(poses[i], poses[i + 1])) << "segment " << i;
+    EXPECT_NEAR(poses.back().x, scene->goal->x, 1e-9);
+    EXPECT_NEAR(poses.back().y, scene->goal->y, 1e-9);
+    // Never shorter than the point-robot optimum of the scene (25.4 m, maps/default.yaml).
+    EXPECT_GT(ss->getSolutionPath().length(), 25.4);
+  }
+}
+
+TEST(SmoothedPlanner, BSplineParamsDensePathAndTiming) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto& r = wmrnav::PlannerRegistry::instance();
+  r.loadPlugins();
+  const auto scene = std::make_shared<const wmrnav::Scene>(
+      wmrnav::loadScene(wmrnav::test::projectMap("office.yaml").string()));
+  auto ss = wmrnav::makeSimpleSetup(scene);
+  auto p = r.create("wmrnav::Smoothed(geometric::RRTConnect)", ss->getSpaceInformation(),
+                    {{"simplify", "1"}, {"bspline_order", "4"}});
+  std::string v;
+  ASSERT_TRUE(p->params().getParam("bspline_order", v));
+  EXPECT_EQ(v, "4");
+  ss->setPlanner(p);
+  ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto* sp = dynamic_cast<const wmrnav::SmoothedPlanner*>(p.get());
+  ASSERT_NE(sp, nullptr);
+  EXPECT_TRUE(sp->lastPostProcessApplied());
+  EXPECT_GT(sp->lastPostProcessTime(), 0.0);
+  // Dense output: consecutive positions at most 5 cm apart (smoother's sampleStep) except turns.
+  const auto poses = wmrnav::pathToPoses(ss->getSolutionPath());
+  ASSERT_GT(poses.size(), 100u);
+  for (std::size_t i = 0; i + 1 < poses.size(); ++i)
+    ASSERT_LE(std::hypot(poses[i + 1].x - poses[i].x, poses[i + 1].y - poses[i].y), 0.05 + 1e-9);
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wmrnav/scene/Pose2.h"
+#include "wmrnav/smoothing/BSplineSmoother.h"
 
 namespace wmrnav {
 
@@ -48,6 +49,13 @@ class SmoothedPlanner : public ompl::base::Planner {
   void setBSpline(bool v) { options_.bspline = v; }
   bool getBSpline() const { return options_.bspline; }
 
+  /// B-spline smoother options (parameters bspline_order, bspline_shortcut,
+  /// bspline_heading_distance). The smoother needs the space's FootprintValidityChecker
+  /// (makeSimpleSetup); with another checker the B-spline step is skipped.
+  BSplineSmootherOptions& smootherOptions() { return smoother_; }
+  /// Input stretches the smoother spliced in unsmoothed in the last solve.
+  int lastFallbackStretches() const { return lastFallbacks_; }
+
   /// Seconds spent post-processing in the last solve() (0 when nothing was found).
   double lastPostProcessTime() const { return lastPostTime_; }
   /// Whether the last solve's post-processing kept the result (false = the inner planner's path
@@ -57,6 +65,8 @@ class SmoothedPlanner : public ompl::base::Planner {
  private:
   ompl::base::PlannerPtr inner_;
   Options options_;
+  BSplineSmootherOptions smoother_;
+  int lastFallbacks_ = 0;
   double lastPostTime_ = 0.0;
   bool lastApplied_ = false;
 };
