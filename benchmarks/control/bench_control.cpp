@@ -2,8 +2,8 @@
 // controller tick, and one full closed-loop run (~60 s simulated at 50 Hz, with and without
 // collision checks).
 #include <benchmark/benchmark.h>
+#include <time.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -32,6 +32,13 @@ std::vector<double> randomInputs(std::size_t n) {
 
 constexpr std::size_t kInputs = 4096;
 
+// Thread CPU time [ns]: the ratio below must not depend on how busy the (shared) machine is.
+double cpuNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
 double fuzzyliteNsPerCall() {
   static const double ns = [] {
     FuzzyliteEngine f =
@@ -39,13 +46,12 @@ double fuzzyliteNsPerCall() {
     const std::vector<double> in = randomInputs(kInputs);
     double out[2];
     const int n = 20000;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuNs();
     for (int i = 0; i < n; ++i) {
       f.evaluate(&in[3 * (i % kInputs)], out);
       benchmark::DoNotOptimize(out);
     }
-    const auto t1 = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / n;
+    return (cpuNs() - t0) / n;
   }();
   return ns;
 }
@@ -55,15 +61,13 @@ void BM_FlcTick_Compiled(benchmark::State& state) {
   const std::vector<double> in = randomInputs(kInputs);
   double out[2];
   std::size_t i = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = cpuNs();
   for (auto _ : state) {
     engine->evaluate(&in[3 * (i++ % kInputs)], out);
     benchmark::DoNotOptimize(out);
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() /
-                    static_cast<double>(state.iterations());
-  state.counters["fuzzylite_ns"] = fuzzyliteNsPerCall();
+  const double ns = (cpuNs() - t0) / static_cast<double>(state.iterations());
+  state.counters["fuzzylite_cpu_ns"] = fuzzyliteNsPerCall();
   state.counters["speedup_vs_fuzzylite"] = fuzzyliteNsPerCall() / ns;
 }
 BENCHMARK(BM_FlcTick_Compiled);
