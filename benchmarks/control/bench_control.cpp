@@ -85,8 +85,8 @@ void BM_FlcTick_Fuzzylite(benchmark::State& state) {
 }
 BENCHMARK(BM_FlcTick_Fuzzylite);
 
-// A 37 m path of straights and alternating left/right quarter turns (radius 2 m), sampled every 2 cm, and boxes along both sides
-// (0.45 m from the path centre line, robot half-width 0.2 m).
+// A 37 m path of straights and alternating left/right quarter turns (radius 2 m), sampled every 2
+// cm, and boxes along both sides (0.45 m from the path centre line, robot half-width 0.2 m).
 struct Course {
   ReferencePath path;
   Scene scene;
