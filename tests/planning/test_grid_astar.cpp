@@ -273,7 +273,7 @@ TEST(GridAStar, EdgeHookAndGoalTest) {
   EXPECT_EQ(sourceCalls, 8);
   // Goal test: any cell with x >= 25; the heuristic target only steers the search.
   const auto gr =
-      astar.search(src, {25, 5}, p, NoEdgeHook{}, goalTest([](int x, int) { return x >= 25; }));
+      astar.search(src, {25, 5}, p, NoEdgeHook{}, goalTest([](int x, int, int) { return x >= 25; }));
   ASSERT_TRUE(gr.found());
   EXPECT_EQ(gr.path.back().x, 25);
   EXPECT_NEAR(gr.cost, 20.0, 1e-9);

@@ -88,6 +88,9 @@ struct GridSearchParams {
   /// Polled every `checkInterval` expansions; returning true stops the search (Terminated).
   std::function<bool()> terminate;
   std::uint32_t checkInterval = 2048;
+  /// Called at the same interval with (expansions so far, current OPEN size), e.g. for OMPL
+  /// progress properties.
+  std::function<void(std::uint64_t, std::size_t)> progress;
   /// The heuristic is max(0, h - hOffset): keeps it admissible when any cell within hOffset
   /// (cell units) of the target satisfies the goal test.
   double hOffset = 0.0;
@@ -121,7 +124,7 @@ struct NoEdgeHook {
 /// Default goal test: the target cell itself.
 struct TargetGoal {
   static constexpr bool kActive = false;
-  bool operator()(int, int) const { return false; }
+  bool operator()(int, int, int) const { return false; }
 };
 
 /// Wraps any callable double(x, y, dirIn, dirOut, base) as an active edge hook (lambdas can't
@@ -138,12 +141,12 @@ template <class F>
 EdgeHookFn<std::decay_t<F>> edgeHook(F&& f) {
   return {std::forward<F>(f)};
 }
-/// Wraps any callable bool(x, y) as an active goal test.
+/// Wraps any callable bool(x, y, dirIn) as an active goal test (dirIn as for the edge hook).
 template <class F>
 struct GoalTestFn {
   static constexpr bool kActive = true;
   F f;
-  bool operator()(int x, int y) { return f(x, y); }
+  bool operator()(int x, int y, int dirIn) { return f(x, y, dirIn); }
 };
 template <class F>
 GoalTestFn<std::decay_t<F>> goalTest(F&& f) {
@@ -183,7 +186,7 @@ class GridAStar {
   /// It returns the move's cost, which must be >= base (so the heuristic stays admissible), or
   /// +infinity to forbid the move. Results may depend on dirIn (e.g. rotation in place); the
   /// search stays on cells, so a cell's entry direction is the one of its best parent.
-  /// `isGoal(x, y)` (when Goal::kActive) replaces the "cell == target" goal test; `target` then
+  /// `isGoal(x, y, dirIn)` (when Goal::kActive) replaces the "cell == target" goal test; `target` then
   /// only steers the heuristic. Sources on blocked cells are ignored.
   template <class Hook = NoEdgeHook, class Goal = TargetGoal>
   GridSearchResult search(const std::vector<GridSource>& sources, GridCell target,
@@ -356,6 +359,7 @@ void GridAStar::run(const std::vector<GridSource>& sources, GridCell target,
   const std::uint32_t interval = p.checkInterval ? p.checkInterval : 2048;
   std::uint32_t countdown = interval;
   const bool hasTerminate = static_cast<bool>(p.terminate);
+  const bool hasCallbacks = hasTerminate || static_cast<bool>(p.progress);
   std::uint64_t expansions = 0;
   std::uint32_t bestIdx = 0xffffffffu;
   double bestH = std::numeric_limits<double>::infinity(), bestG = 0.0;
@@ -378,9 +382,17 @@ void GridAStar::run(const std::vector<GridSource>& sources, GridCell target,
         bestIdx = c;
       }
     }
+    int dirIn = -1;
+    if constexpr (kHook || kGoalTest) {
+      if (cur.parent != c) {
+        const std::int32_t d = static_cast<std::int32_t>(c) - static_cast<std::int32_t>(cur.parent);
+        for (int k = 0; k < 8; ++k)
+          if (off[k] == d) dirIn = k;
+      }
+    }
     bool done = false;
     if constexpr (kGoalTest) {
-      done = isGoal(cx, cy);
+      done = isGoal(cx, cy, dirIn);
     } else {
       done = (c == goalIdx);
     }
@@ -398,22 +410,15 @@ void GridAStar::run(const std::vector<GridSource>& sources, GridCell target,
       r.status = GridSearchStatus::ExpansionLimit;
       break;
     }
-    if (hasTerminate && --countdown == 0) {
+    if (hasCallbacks && --countdown == 0) {
       countdown = interval;
-      if (p.terminate()) {
+      if (p.progress) p.progress(expansions, heapSize_);
+      if (hasTerminate && p.terminate()) {
         r.status = GridSearchStatus::Terminated;
         break;
       }
     }
 
-    int dirIn = -1;
-    if constexpr (kHook) {
-      if (cur.parent != c) {
-        const std::int32_t d = static_cast<std::int32_t>(c) - static_cast<std::int32_t>(cur.parent);
-        for (int k = 0; k < 8; ++k)
-          if (off[k] == d) dirIn = k;
-      }
-    }
     // Steps 4-10 over the neighbours y_i.
     const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
     const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];

@@ -1,0 +1,660 @@
+#include "wmrnav/planning/AStar.h"
+
+#include <cmath>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+#include <optional>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/grid/ConfigurationGrid.h"
+#include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/planning/GridAStar.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace wmrnav {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Direction of the step from a to b (neighbours), or -1.
+int stepDir(const GridCell& a, const GridCell& b) {
+  for (int d = 0; d < 8; ++d)
+    if (b.x - a.x == griddir::kDx[d] && b.y - a.y == griddir::kDy[d]) return d;
+  return -1;
+}
+
+}  // namespace
+
+struct AStar::Impl {
+  bool se2 = false;
+  bool fast = false;
+  Lattice lattice;
+  GridAStar search;
+  std::unique_ptr<ConfigurationGrid> cgrid;  // fast path
+  // Generic path caches: per cell, bit d = heading d (SE2) or bit 0 (RealVector).
+  std::vector<std::uint8_t> nodeKnown, nodeOk, moveKnown, moveOk;
+  std::unordered_map<std::uint64_t, bool> rotCache;
+
+  // Per-query data.
+  struct Source {
+    GridCell cell;
+    double entryYaw = 0.0;
+    std::uint8_t rotKnown = 0, rotOk = 0;
+  };
+  struct GoalLink {
+    GridCell cell;
+    int goal = 0;        // index into goals
+    double yaw = 0.0;    // heading of the connecting move (or the goal's yaw if zero-length)
+  };
+  std::vector<Source> sources;
+  std::vector<Pose2> starts;     // start poses (index = sources' start)
+  std::vector<Pose2> goals;
+  std::vector<GoalLink> links;
+  std::optional<GoalLink> reachedLink;  // set by the goal test
+  bool hadSearch = false;
+  std::vector<ob::State*> scratch;      // temporary states for checks
+
+  // Progress / termination.
+  const ob::PlannerTerminationCondition* ptc = nullptr;
+  bool timedOut = false;
+  unsigned expensive = 0;
+
+  ob::State* st(int i) { return scratch[i]; }
+};
+
+AStar::AStar(const ob::SpaceInformationPtr& si)
+    : ob::Planner(si, "wmrnav::AStar"), impl_(std::make_unique<Impl>()) {
+  specs_.approximateSolutions = true;
+  specs_.directed = true;
+  declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
+                       "0.:0.01:10.");
+  declareParam<int>("connectivity", this, &AStar::setConnectivity, &AStar::getConnectivity,
+                    "4:4:8");
+  declareParam<std::string>("heuristic", this, &AStar::setHeuristic, &AStar::getHeuristic);
+  declareParam<double>("weight", this, &AStar::setWeight, &AStar::getWeight, "1.:0.1:10.");
+  declareParam<unsigned long>("max_expansions", this, &AStar::setMaxExpansions,
+                              &AStar::getMaxExpansions);
+  declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
+                     &AStar::getApproximateSolutions, "0,1");
+  addPlannerProgressProperty("expansions INTEGER",
+                             [this] { return std::to_string(expansions_.load()); });
+  addPlannerProgressProperty("open list size INTEGER",
+                             [this] { return std::to_string(openSize_.load()); });
+}
+
+AStar::~AStar() {
+  for (ob::State* s : impl_->scratch) si_->freeState(s);
+}
+
+void AStar::setResolution(double r) {
+  if (!(r >= 0.0) || !std::isfinite(r))
+    throw std::invalid_argument("wmrnav::AStar: resolution must be >= 0 (0 = automatic)");
+  resolution_ = r;
+  setup_ = false;
+}
+
+double AStar::getResolution() const {
+  return resolution_ > 0.0 ? resolution_ : (setup_ ? impl_->lattice.resolution : 0.0);
+}
+
+void AStar::setConnectivity(int c) {
+  if (c != 4 && c != 8) throw std::invalid_argument("wmrnav::AStar: connectivity must be 4 or 8");
+  connectivity_ = c;
+}
+
+void AStar::setHeuristic(const std::string& h) {
+  try {
+    heuristic_ = static_cast<int>(parseGridHeuristic(h));
+  } catch (const std::exception& e) {
+    // std::invalid_argument: OMPL's ParamSet turns it into setParam() == false.
+    throw std::invalid_argument(std::string("wmrnav::AStar: ") + e.what());
+  }
+}
+
+std::string AStar::getHeuristic() const { return toString(static_cast<GridHeuristic>(heuristic_)); }
+
+void AStar::setWeight(double w) {
+  if (!(w >= 1.0) || !std::isfinite(w))
+    throw std::invalid_argument("wmrnav::AStar: weight must be finite and >= 1");
+  weight_ = w;
+}
+
+bool AStar::usesFastPath() const { return impl_->fast; }
+const Lattice& AStar::lattice() const { return impl_->lattice; }
+
+void AStar::setup() {
+  ob::Planner::setup();
+  Impl& m = *impl_;
+  const auto& space = si_->getStateSpace();
+  ob::RealVectorBounds rb(2);
+  if (space->getType() == ob::STATE_SPACE_SE2) {
+    m.se2 = true;
+    rb = space->as<ob::SE2StateSpace>()->getBounds();
+  } else if (space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2) {
+    m.se2 = false;
+    rb = space->as<ob::RealVectorStateSpace>()->getBounds();
+  } else {
+    setup_ = false;
+    throw ompl::Exception("wmrnav::AStar: state space '" + space->getName() +
+                          "' is neither SE2 nor 2-D RealVector");
+  }
+  const Bounds bounds(rb.low[0], rb.low[1], rb.high[0], rb.high[1]);
+  const FootprintValidityChecker* fc = footprintChecker(*si_);
+  m.fast = fc != nullptr && (m.se2 || fc->scene().robot.isPoint());
+  double res = resolution_;
+  if (!(res > 0.0)) res = (m.fast && fc->scene().grid) ? fc->scene().grid->resolution() : 0.05;
+  try {
+    m.lattice = Lattice::over(bounds, res);
+  } catch (const std::exception& e) {
+    setup_ = false;
+    throw ompl::Exception(std::string("wmrnav::AStar: ") + e.what());
+  }
+  const std::size_t n = m.lattice.cellCount();
+  if (m.fast) {
+    m.cgrid = std::make_unique<ConfigurationGrid>(fc->scene(), fc->worldPtr(), m.lattice);
+    m.search.setMap(m.lattice.width, m.lattice.height, m.cgrid->blockedBitmap());
+    m.nodeKnown.clear();
+    m.nodeOk.clear();
+    m.moveKnown.clear();
+    m.moveOk.clear();
+    OMPL_DEBUG("%s: fast path, lattice %d x %d at %g m (%zu free, %zu uncertain, %zu blocked)",
+               getName().c_str(), m.lattice.width, m.lattice.height, res,
+               m.cgrid->count(ConfigurationGrid::CellClass::Free),
+               m.cgrid->count(ConfigurationGrid::CellClass::Uncertain),
+               m.cgrid->count(ConfigurationGrid::CellClass::Blocked));
+  } else {
+    m.cgrid.reset();
+    m.search.setMap(m.lattice.width, m.lattice.height, std::vector<std::uint8_t>(n, 0));
+    m.nodeKnown.assign(n, 0);
+    m.nodeOk.assign(n, 0);
+    m.moveKnown.assign(n, 0);
+    m.moveOk.assign(n, 0);
+    m.rotCache.clear();
+    OMPL_DEBUG("%s: generic path, lattice %d x %d at %g m", getName().c_str(), m.lattice.width,
+               m.lattice.height, res);
+  }
+  if (m.scratch.empty())
+    for (int i = 0; i < 4; ++i) m.scratch.push_back(si_->allocState());
+}
+
+void AStar::clear() {
+  ob::Planner::clear();
+  Impl& m = *impl_;
+  m.hadSearch = false;
+  m.sources.clear();
+  m.starts.clear();
+  m.goals.clear();
+  m.links.clear();
+  m.reachedLink.reset();
+  expansions_ = 0;
+  maxOpen_ = 0;
+  openSize_ = 0;
+  lastLength_ = 0.0;
+  // Validity caches stay: they depend on the map, not on the query.
+}
+
+ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
+  try {
+    checkValidity();
+  } catch (const std::exception& e) {
+    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+    return ob::PlannerStatus::ABORT;
+  }
+  Impl& m = *impl_;
+  const ob::StateSpace& space = *si_->getStateSpace();
+  const double res = m.lattice.resolution;
+  const Lattice& lat = m.lattice;
+  try {
+    // ---- goal ------------------------------------------------------------------------------
+    const ob::GoalPtr& goal = pdef_->getGoal();
+    if (!goal || !goal->hasType(ob::GOAL_REGION)) {
+      OMPL_ERROR("%s: the goal must be a GoalRegion (GoalState, GoalStates, ...)",
+                 getName().c_str());
+      return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    const auto* region = goal->as<ob::GoalRegion>();
+    m.goals.clear();
+    m.links.clear();
+    m.reachedLink.reset();
+    if (goal->hasType(ob::GOAL_SAMPLEABLE_REGION)) {
+      const auto* gs = goal->as<ob::GoalSampleableRegion>();
+      const unsigned cap = std::min(16u, gs->maxSampleCount());
+      unsigned tried = 0;
+      for (unsigned i = 0; i < cap; ++i) {
+        gs->sampleGoal(m.st(0));
+        ++tried;
+        if (si_->isValid(m.st(0)) && si_->satisfiesBounds(m.st(0)))
+          m.goals.push_back(stateToPose(space, m.st(0)));
+      }
+      if (tried > 0 && m.goals.empty()) {
+        OMPL_ERROR("%s: no valid goal state", getName().c_str());
+        return ob::PlannerStatus::INVALID_GOAL;
+      }
+    }
+    // ---- start -----------------------------------------------------------------------------
+    m.starts.clear();
+    for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i) {
+      const ob::State* s = pdef_->getStartState(i);
+      if (si_->satisfiesBounds(s) && si_->isValid(s)) m.starts.push_back(stateToPose(space, s));
+    }
+    if (m.starts.empty()) {
+      OMPL_ERROR("%s: no valid start state", getName().c_str());
+      return ob::PlannerStatus::INVALID_START;
+    }
+
+    auto setPose = [&](ob::State* s, const Pose2& p) { poseToState(space, p, s); };
+    auto motionOk = [&](const Pose2& a, const Pose2& b) {
+      setPose(m.st(2), a);
+      setPose(m.st(3), b);
+      return si_->checkMotion(m.st(2), m.st(3));
+    };
+    auto centre = [&](int x, int y, double yaw) {
+      const Eigen::Vector2d c = lat.centre(x, y);
+      return Pose2(c.x(), c.y(), m.se2 ? yaw : 0.0);
+    };
+    const bool blockedBitmap = m.fast;  // generic: the bitmap is all free
+    auto cellUsable = [&](int x, int y) {
+      return lat.inside(x, y) &&
+             !(blockedBitmap && m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Blocked);
+    };
+
+    // Sources: the 3 x 3 cells around each start reachable by turning towards the cell centre
+    // and driving straight there.
+    m.sources.clear();
+    std::vector<GridSource> seeds;
+    for (const Pose2& s : m.starts) {
+      int sx, sy;
+      lat.cellOf(s.x, s.y, sx, sy);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = sx + dx, y = sy + dy;
+          if (!cellUsable(x, y)) continue;
+          const Eigen::Vector2d c = lat.centre(x, y);
+          const double dist = std::hypot(c.x() - s.x, c.y() - s.y);
+          Impl::Source src;
+          src.cell = {x, y};
+          if (dist < 1e-9 * res) {
+            src.entryYaw = s.yaw;
+          } else {
+            const double yaw = std::atan2(c.y() - s.y, c.x() - s.x);
+            const Pose2 turned(s.x, s.y, m.se2 ? yaw : 0.0);
+            if (m.se2 && !motionOk(s, turned)) continue;
+            if (!motionOk(turned, centre(x, y, yaw))) continue;
+            src.entryYaw = yaw;
+          }
+          m.sources.push_back(src);
+          seeds.push_back({{x, y}, dist / res});
+        }
+    }
+    if (seeds.empty()) {
+      OMPL_ERROR("%s: the start state cannot reach any lattice node around it",
+                 getName().c_str());
+      return ob::PlannerStatus::INVALID_START;
+    }
+
+    // Goal links: the 3 x 3 cells around each goal sample from which the goal is reached by
+    // turning towards it, driving straight and turning to its yaw.
+    for (std::size_t gi = 0; gi < m.goals.size(); ++gi) {
+      const Pose2& g = m.goals[gi];
+      int gx, gy;
+      lat.cellOf(g.x, g.y, gx, gy);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = gx + dx, y = gy + dy;
+          if (!cellUsable(x, y)) continue;
+          const Eigen::Vector2d c = lat.centre(x, y);
+          const double dist = std::hypot(g.x - c.x(), g.y - c.y());
+          Impl::GoalLink link{{x, y}, static_cast<int>(gi), g.yaw};
+          if (dist >= 1e-9 * res) {
+            link.yaw = std::atan2(g.y - c.y(), g.x - c.x());
+            const Pose2 at(g.x, g.y, m.se2 ? link.yaw : 0.0);
+            if (!motionOk(centre(x, y, link.yaw), at)) continue;
+            if (m.se2 && !motionOk(at, g)) continue;
+          } else if (m.se2) {
+            // Zero-length link: only the final turn, checked at goal-test time.
+          }
+          m.links.push_back(link);
+        }
+    }
+
+    // ---- validity hooks --------------------------------------------------------------------
+    m.ptc = &ptc;
+    m.timedOut = false;
+    m.expensive = 0;
+    auto expensiveCheck = [&]() {
+      // Poll the ptc every 16 exact checks: these can cost tens of microseconds each.
+      if ((++m.expensive & 15u) == 0 && ptc()) m.timedOut = true;
+    };
+    auto sourceOf = [&](int x, int y) -> Impl::Source* {
+      for (auto& s : m.sources)
+        if (s.cell.x == x && s.cell.y == y) return &s;
+      return nullptr;
+    };
+    // Turning in place at (x, y) from the entry heading to heading `yaw`.
+    auto turnOk = [&](int x, int y, int dirIn, int dirOut, double yawOut) -> bool {
+      if (!m.se2) return true;
+      if (dirIn >= 0 && dirOut >= 0) {
+        if (dirIn == dirOut) return true;
+        if (m.fast) {
+          if (m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free) return true;
+          expensiveCheck();
+          return m.cgrid->rotationFree(x, y, dirIn, dirOut);
+        }
+        const std::uint64_t key = lat.index(x, y) * 64u + std::uint64_t(dirIn) * 8u + dirOut;
+        auto it = m.rotCache.find(key);
+        if (it != m.rotCache.end()) return it->second;
+        expensiveCheck();
+        const bool ok = motionOk(centre(x, y, griddir::heading(dirIn)),
+                                 centre(x, y, griddir::heading(dirOut)));
+        m.rotCache.emplace(key, ok);
+        return ok;
+      }
+      // Entry from a start connection (dirIn < 0) or exit to a goal link (dirOut < 0).
+      double yawIn = griddir::heading(dirIn >= 0 ? dirIn : 0);
+      if (dirIn < 0) {
+        const Impl::Source* s = sourceOf(x, y);
+        if (!s) return false;
+        yawIn = s->entryYaw;
+      }
+      if (std::abs(angleDiff(yawOut, yawIn)) < 1e-12) return true;
+      if (m.fast && m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free) return true;
+      expensiveCheck();
+      return motionOk(centre(x, y, yawIn), centre(x, y, yawOut));
+    };
+    auto moveOk = [&](int x, int y, int d) -> bool {
+      if (m.fast) {
+        if (m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free &&
+            m.cgrid->cellClass(x + griddir::kDx[d], y + griddir::kDy[d]) ==
+                ConfigurationGrid::CellClass::Free)
+          return true;
+        expensiveCheck();
+        return m.cgrid->moveFree(x, y, d);
+      }
+      const std::size_t i = lat.index(x, y);
+      const std::uint8_t bit = static_cast<std::uint8_t>(1u << d);
+      if (m.moveKnown[i] & bit) return (m.moveOk[i] & bit) != 0;
+      const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
+      const std::size_t j = lat.index(nx, ny);
+      const std::uint8_t nbit = static_cast<std::uint8_t>(m.se2 ? (1u << d) : 1u);
+      bool ok;
+      if (m.nodeKnown[j] & nbit) {
+        ok = (m.nodeOk[j] & nbit) != 0;
+      } else {
+        expensiveCheck();
+        setPose(m.st(1), centre(nx, ny, griddir::heading(d)));
+        ok = si_->isValid(m.st(1));
+        m.nodeKnown[j] |= nbit;
+        if (ok) m.nodeOk[j] |= nbit;
+      }
+      if (ok) {
+        expensiveCheck();
+        ok = motionOk(centre(x, y, griddir::heading(d)), centre(nx, ny, griddir::heading(d)));
+      }
+      m.moveKnown[i] |= bit;
+      if (ok) m.moveOk[i] |= bit;
+      return ok;
+    };
+    auto hook = [&](int x, int y, int dirIn, int dirOut, double base) -> double {
+      if (m.timedOut) return kInf;
+      if (!turnOk(x, y, dirIn, dirOut, griddir::heading(dirOut))) return kInf;
+      if (!moveOk(x, y, dirOut)) return kInf;
+      return base;
+    };
+    auto isGoalCell = [&](int x, int y, int dirIn) -> bool {
+      if (m.timedOut) return false;
+      for (const auto& l : m.links) {
+        if (l.cell.x != x || l.cell.y != y) continue;
+        const Eigen::Vector2d c = lat.centre(x, y);
+        const Pose2& g = m.goals[l.goal];
+        const bool zero = std::hypot(g.x - c.x(), g.y - c.y()) < 1e-9 * res;
+        if (turnOk(x, y, dirIn, -1, zero ? g.yaw : l.yaw)) {
+          m.reachedLink = l;
+          return true;
+        }
+      }
+      double yaw = 0.0;
+      if (dirIn >= 0) yaw = griddir::heading(dirIn);
+      else if (const Impl::Source* s = sourceOf(x, y)) yaw = s->entryYaw;
+      setPose(m.st(1), centre(x, y, yaw));
+      return region->isSatisfied(m.st(1));
+    };
+
+    // ---- search ----------------------------------------------------------------------------
+    GridSearchParams p;
+    p.connectivity = connectivity_;
+    p.heuristic = static_cast<GridHeuristic>(heuristic_);
+    p.weight = weight_;
+    p.maxExpansions = maxExpansions_;
+    p.checkInterval = 128;
+    p.terminate = [&] { return m.timedOut || ptc(); };
+    p.progress = [&](std::uint64_t e, std::size_t open) {
+      expansions_ = e;
+      openSize_ = open;
+    };
+    GridCell target{0, 0};
+    if (m.goals.size() == 1) {
+      lat.cellOf(m.goals[0].x, m.goals[0].y, target.x, target.y);
+      // Nodes within the region's threshold, and the goal links up to one diagonal step from
+      // the target cell, satisfy the goal test: keep h admissible for them.
+      p.hOffset = std::max(0.0, region->getThreshold()) / res + griddir::kSqrt2;
+    } else {
+      if (p.heuristic != GridHeuristic::Zero)
+        OMPL_INFORM("%s: goal is not a single state; searching with the zero heuristic",
+                    getName().c_str());
+      p.heuristic = GridHeuristic::Zero;
+    }
+    expansions_ = 0;
+    openSize_ = 0;
+    GridSearchResult r;
+    const bool plain = m.fast && m.cgrid->exact();  // point robot on its own grid
+    if (plain)
+      r = m.search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
+    else
+      r = m.search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
+    m.hadSearch = true;
+    expansions_ = r.expansions;
+    maxOpen_ = r.maxOpenSize;
+    openSize_ = 0;
+
+    const bool found = r.found() && !m.timedOut;
+    if (!found) {
+      const char* why = m.timedOut || r.status == GridSearchStatus::Terminated
+                            ? "time limit reached"
+                            : r.status == GridSearchStatus::ExpansionLimit
+                                  ? "max_expansions reached"
+                                  : "open list exhausted: the goal is unreachable on the lattice";
+      OMPL_INFORM("%s: no solution after %llu expansions (%s)", getName().c_str(),
+                  static_cast<unsigned long long>(r.expansions), why);
+    }
+    ob::PlannerStatus failStatus =
+        (m.timedOut || r.status == GridSearchStatus::Terminated) ? ob::PlannerStatus::TIMEOUT
+                                                                 : ob::PlannerStatus::ABORT;
+    if (!found && !(approximate_ && !r.path.empty())) return failStatus;
+
+    // ---- path ------------------------------------------------------------------------------
+    const std::vector<GridCell>& cells = r.path;
+    const Impl::Source* src = sourceOf(cells.front().x, cells.front().y);
+    if (!src) {
+      OMPL_ERROR("%s: internal error: path does not begin at a source", getName().c_str());
+      return ob::PlannerStatus::CRASH;
+    }
+    // The start that produced this source: the nearest one.
+    Pose2 start = m.starts.front();
+    {
+      const Eigen::Vector2d c = lat.centre(src->cell.x, src->cell.y);
+      double best = kInf;
+      for (const Pose2& s : m.starts) {
+        const double d = std::hypot(c.x() - s.x, c.y() - s.y);
+        if (d < best) {
+          best = d;
+          start = s;
+        }
+      }
+    }
+    std::vector<Pose2> poses;
+    auto push = [&](const Pose2& q) {
+      if (!poses.empty()) {
+        const Pose2& b = poses.back();
+        if (std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12 &&
+            (!m.se2 || std::abs(angleDiff(q.yaw, b.yaw)) < 1e-12))
+          return;
+        // Split half turns so every interpolation agrees on the turning direction (CCW).
+        if (m.se2 && std::abs(angleDiff(q.yaw, b.yaw)) > 0.75 * kPi + 1e-9 &&
+            std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12) {
+          const double half = 0.5 * angleDiff(q.yaw, b.yaw);
+          poses.push_back(Pose2(b.x, b.y, wrapAngle(b.yaw + half)));
+        }
+      }
+      poses.push_back(q);
+    };
+    push(start);
+    double yaw = src->entryYaw;
+    push(Pose2(start.x, start.y, m.se2 ? yaw : 0.0));
+    push(centre(cells.front().x, cells.front().y, yaw));
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      const int d = stepDir(cells[i - 1], cells[i]);
+      yaw = griddir::heading(d);
+      push(centre(cells[i - 1].x, cells[i - 1].y, yaw));
+      push(centre(cells[i].x, cells[i].y, yaw));
+    }
+    bool exact = false;
+    double difference = r.closestH * res;
+    if (found && m.reachedLink && m.reachedLink->cell == cells.back()) {
+      const Pose2& g = m.goals[m.reachedLink->goal];
+      push(centre(cells.back().x, cells.back().y, m.reachedLink->yaw));
+      push(Pose2(g.x, g.y, m.se2 ? m.reachedLink->yaw : 0.0));
+      push(g);
+      exact = true;
+    } else if (found) {
+      exact = true;  // a lattice node inside the goal region
+    }
+    // Merge straight runs (same heading, no turn): the union of the cell moves.
+    std::vector<Pose2> merged;
+    for (const Pose2& q : poses) {
+      if (merged.size() >= 2) {
+        const Pose2& a = merged[merged.size() - 2];
+        const Pose2& b = merged.back();
+        const double ux = b.x - a.x, uy = b.y - a.y, vx = q.x - b.x, vy = q.y - b.y;
+        const bool translating = std::hypot(ux, uy) > 1e-12 && std::hypot(vx, vy) > 1e-12;
+        const bool sameYaw = !m.se2 || (std::abs(angleDiff(a.yaw, b.yaw)) < 1e-12 &&
+                                        std::abs(angleDiff(b.yaw, q.yaw)) < 1e-12);
+        if (translating && sameYaw && std::abs(ux * vy - uy * vx) < 1e-12 * res * res &&
+            ux * vx + uy * vy > 0.0) {
+          merged.back() = q;
+          continue;
+        }
+      }
+      merged.push_back(q);
+    }
+    auto toPath = [&](const std::vector<Pose2>& ps) {
+      auto path = std::make_shared<og::PathGeometric>(si_);
+      ob::State* s = si_->allocState();
+      for (const Pose2& q : ps) {
+        setPose(s, q);
+        path->append(s);
+      }
+      si_->freeState(s);
+      return path;
+    };
+    // Independent verification with the SpaceInformation (the same checks any user would run).
+    auto verified = [&](og::PathGeometric& path) {
+      const auto& states = path.getStates();
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        if (!si_->isValid(states[i])) return false;
+        if (i > 0 && !si_->checkMotion(states[i - 1], states[i])) return false;
+      }
+      return true;
+    };
+    std::shared_ptr<og::PathGeometric> path = toPath(merged);
+    if (!verified(*path)) {
+      path = toPath(poses);  // a validator that samples may judge merged segments differently
+      if (!verified(*path)) {
+        OMPL_ERROR("%s: the lattice path failed verification with si->checkMotion; no path "
+                   "returned",
+                   getName().c_str());
+        return ob::PlannerStatus::ABORT;
+      }
+    }
+    lastLength_ = 0.0;
+    for (std::size_t i = 1; i < merged.size(); ++i)
+      lastLength_ += std::hypot(merged[i].x - merged[i - 1].x, merged[i].y - merged[i - 1].y);
+    if (exact) {
+      pdef_->addSolutionPath(path, false, 0.0, getName());
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    pdef_->addSolutionPath(path, true, difference, getName());
+    OMPL_INFORM("%s: approximate solution, %g m from the goal", getName().c_str(), difference);
+    return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+  } catch (const std::exception& e) {
+    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+    return ob::PlannerStatus::CRASH;
+  }
+}
+
+void AStar::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  const Impl& m = *impl_;
+  if (!m.hadSearch) return;
+  const ob::StateSpace& space = *si_->getStateSpace();
+  const Lattice& lat = m.lattice;
+  std::vector<ob::State*> owned;
+  std::unordered_map<std::size_t, unsigned> vertexOf;
+  std::vector<std::pair<GridCell, GridCell>> expanded;
+  m.search.forEachExpanded([&](GridCell c, GridCell parent) { expanded.push_back({c, parent}); });
+  // Start vertices first.
+  std::vector<unsigned> startIdx;
+  for (const Pose2& s : m.starts) {
+    ob::State* st = si_->allocState();
+    poseToState(space, s, st);
+    owned.push_back(st);
+    startIdx.push_back(data.addStartVertex(ob::PlannerDataVertex(st)));
+  }
+  for (const auto& [c, parent] : expanded) {
+    const int d = c == parent ? -1 : stepDir(parent, c);
+    const Eigen::Vector2d p = lat.centre(c.x, c.y);
+    ob::State* st = si_->allocState();
+    poseToState(space, Pose2(p.x(), p.y(), d >= 0 ? griddir::heading(d) : 0.0), st);
+    owned.push_back(st);
+    vertexOf[lat.index(c.x, c.y)] = data.addVertex(ob::PlannerDataVertex(st));
+  }
+  for (const auto& [c, parent] : expanded) {
+    const unsigned v = vertexOf.at(lat.index(c.x, c.y));
+    if (c == parent) {
+      // A source: connected to the nearest start.
+      std::size_t best = 0;
+      double bd = kInf;
+      const Eigen::Vector2d p = lat.centre(c.x, c.y);
+      for (std::size_t i = 0; i < m.starts.size(); ++i) {
+        const double dd = std::hypot(p.x() - m.starts[i].x, p.y() - m.starts[i].y);
+        if (dd < bd) {
+          bd = dd;
+          best = i;
+        }
+      }
+      data.addEdge(startIdx[best], v);
+    } else {
+      data.addEdge(vertexOf.at(lat.index(parent.x, parent.y)), v);
+    }
+  }
+  if (m.reachedLink) {
+    auto it = vertexOf.find(lat.index(m.reachedLink->cell.x, m.reachedLink->cell.y));
+    if (it != vertexOf.end()) data.tagState(data.getVertex(it->second).getState(), 1);
+  }
+  // PlannerData keeps pointers; let it own copies so ours can go.
+  data.decoupleFromPlanner();
+  for (ob::State* s : owned) si_->freeState(s);
+  data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
+}
+
+}  // namespace wmrnav

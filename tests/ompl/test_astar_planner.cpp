@@ -1,0 +1,298 @@
+// wmrnav::AStar as an ompl::base::Planner: generic (lambda checker) and fast (footprint
+// checker) validity paths, statuses, time-out, clear(), heuristics, planner data.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "TestData.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/planning/AStar.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace wmrnav;
+
+namespace {
+
+struct Quiet {
+  Quiet() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+} quiet;
+
+// A 10 m x 10 m SE2 problem with a disc obstacle, checked by a user lambda (generic path).
+std::shared_ptr<og::SimpleSetup> discSetup(double goalX = 9.0, double goalY = 9.0) {
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0.0);
+  b.setHigh(10.0);
+  space->setBounds(b);
+  auto ss = std::make_shared<og::SimpleSetup>(space);
+  ss->setStateValidityChecker([](const ob::State* s) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return std::hypot(se2->getX() - 5.0, se2->getY() - 5.0) > 2.0;
+  });
+  ss->getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  start->setXY(1.0, 1.2);
+  start->setYaw(2.0);
+  goal->setXY(goalX, goalY);
+  goal->setYaw(-1.0);
+  ss->setStartAndGoalStates(start, goal);
+  return ss;
+}
+
+// Every state valid, every segment valid per si->checkMotion, exact ends, yaw along motion.
+void expectValidPath(og::SimpleSetup& ss, bool se2 = true) {
+  ASSERT_TRUE(ss.haveExactSolutionPath());
+  auto& path = ss.getSolutionPath();
+  const auto si = ss.getSpaceInformation();
+  const auto& space = *si->getStateSpace();
+  ASSERT_GE(path.getStateCount(), 2u);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    EXPECT_TRUE(si->isValid(path.getState(i))) << "state " << i;
+    if (i > 0) {
+      EXPECT_TRUE(si->checkMotion(path.getState(i - 1), path.getState(i))) << i;
+    }
+  }
+  const ob::State* start = ss.getProblemDefinition()->getStartState(0);
+  const ob::State* goal =
+      ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+  EXPECT_EQ(space.distance(path.getState(0), start), 0.0);
+  EXPECT_LT(space.distance(path.getState(path.getStateCount() - 1), goal), 1e-9);
+  if (!se2) return;
+  for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
+    const Pose2 a = stateToPose(space, path.getState(i - 1)), b = stateToPose(space, path.getState(i));
+    if (std::hypot(b.x - a.x, b.y - a.y) > 1e-9) {  // a translation: heading along it
+      const double dir = std::atan2(b.y - a.y, b.x - a.x);
+      EXPECT_NEAR(angleDiff(a.yaw, dir), 0.0, 1e-9) << i;
+      EXPECT_NEAR(angleDiff(b.yaw, dir), 0.0, 1e-9) << i;
+    }
+  }
+}
+
+std::shared_ptr<AStar> addAStar(og::SimpleSetup& ss) {
+  auto p = std::make_shared<AStar>(ss.getSpaceInformation());
+  ss.setPlanner(p);
+  return p;
+}
+
+}  // namespace
+
+TEST(AStarPlanner, GenericPathWithLambdaChecker) {
+  auto ss = discSetup();
+  auto astar = addAStar(*ss);
+  astar->params().setParam("resolution", "0.1");
+  const auto status = ss->solve(10.0);
+  EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(astar->usesFastPath());
+  expectValidPath(*ss);
+  // Around a disc of radius 2 from (1, 1.2) to (9, 9): longer than the straight line.
+  EXPECT_GT(astar->lastPathLength(), std::hypot(8.0, 7.8));
+  EXPECT_LT(astar->lastPathLength(), 13.5);
+  EXPECT_GT(astar->expansions(), 0u);
+}
+
+TEST(AStarPlanner, RealVectorSpaceGenericPath) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 10.0);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([](const ob::State* s) {
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    return !(v[0] > 4.0 && v[0] < 6.0 && v[1] < 8.0);  // a wall with a gap at the top
+  });
+  ob::ScopedState<> a(space), b(space);
+  a[0] = 1.0;
+  a[1] = 1.0;
+  b[0] = 9.0;
+  b[1] = 1.0;
+  ss.setStartAndGoalStates(a, b);
+  auto astar = addAStar(ss);
+  ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(ss, false);
+  EXPECT_GT(astar->lastPathLength(), 2 * std::hypot(3.0, 7.0) + 1.9);
+}
+
+TEST(AStarPlanner, InvalidStartGoalAndUnreachable) {
+  {
+    auto ss = discSetup();
+    ob::ScopedState<ob::SE2StateSpace> s(ss->getStateSpace());
+    s->setXY(5.0, 5.0);
+    ss->setStartState(s);
+    addAStar(*ss);
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+  }
+  {
+    auto ss = discSetup(5.5, 5.5);
+    addAStar(*ss);
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+  }
+  {
+    // Goal enclosed by a ring: OPEN runs dry.
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds b(2);
+    b.setLow(0.0);
+    b.setHigh(10.0);
+    space->setBounds(b);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State* s) {
+      const auto* q = s->as<ob::SE2StateSpace::StateType>();
+      const double r = std::hypot(q->getX() - 7.0, q->getY() - 7.0);
+      return r < 1.0 || r > 1.5;
+    });
+    ob::ScopedState<ob::SE2StateSpace> a(space), g(space);
+    a->setXY(1.0, 1.0);
+    g->setXY(7.0, 7.0);
+    ss.setStartAndGoalStates(a, g);
+    auto astar = addAStar(ss);
+    astar->setResolution(0.2);
+    EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);
+    EXPECT_FALSE(ss.haveSolutionPath());
+    // Approximate solutions on request: the path ends at the expanded node nearest the goal.
+    astar->setApproximateSolutions(true);
+    ss.clear();
+    EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    ASSERT_TRUE(ss.haveSolutionPath());
+    auto& path = ss.getSolutionPath();
+    const auto* last = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+    EXPECT_NEAR(std::hypot(last->getX() - 7.0, last->getY() - 7.0), 1.5, 0.3);
+  }
+}
+
+TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
+  const auto file = test::projectMap("narrow_passage.yaml");
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "missing " << file;
+  auto scene = std::make_shared<const Scene>(loadScene(file.string()));
+  auto ss = makeSimpleSetup(scene);
+  auto astar = addAStar(*ss);
+  astar->setResolution(0.1);
+  ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(astar->usesFastPath());
+  expectValidPath(*ss);
+  const double fastLen = astar->lastPathLength();
+  // The path goes through the slot (the only way), heading along it.
+  int crossings = 0;
+  const auto& sol = ss->getSolutionPath();
+  for (std::size_t i = 1; i < sol.getStateCount(); ++i) {
+    const Pose2 a = stateToPose(*ss->getStateSpace(), sol.getState(i - 1));
+    const Pose2 b = stateToPose(*ss->getStateSpace(), sol.getState(i));
+    if ((a.x < 10.0) != (b.x < 10.0)) {  // crosses the wall's mid-plane
+      ++crossings;
+      const double y = a.y + (b.y - a.y) * (10.0 - a.x) / (b.x - a.x);
+      EXPECT_NEAR(y, 5.0, 0.21);
+      EXPECT_LT(std::abs(std::sin(a.yaw)), 0.21) << a.yaw;
+    }
+  }
+  EXPECT_EQ(crossings, 1);
+
+  // Generic path: the same footprint check behind a user lambda.
+  auto world = std::make_shared<const CollisionWorld>(*scene);
+  auto gs = makeSimpleSetup(scene, {}, world);
+  auto space = gs->getStateSpace();
+  gs->setStateValidityChecker([world, space](const ob::State* s) {
+    return world->isValid(stateToPose(*space, s));
+  });
+  auto generic = addAStar(*gs);
+  generic->setResolution(0.1);
+  ASSERT_EQ(gs->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(generic->usesFastPath());
+  expectValidPath(*gs);
+  EXPECT_NEAR(generic->lastPathLength(), fastLen, 1e-6);
+}
+
+TEST(AStarPlanner, TimeoutWithinFiveMilliseconds) {
+  auto scene = std::make_shared<Scene>();
+  scene->grid = OccupancyGrid(2048, 2048, 0.05);
+  scene->bounds = scene->grid->bounds();
+  scene->robot.footprint = Polygon::rectangle(0.5, 0.4);
+  scene->start = Pose2(1.0, 1.0, 0.0);
+  scene->goal = Pose2(101.0, 101.0, 0.0);
+  auto ss = makeSimpleSetup(std::shared_ptr<const Scene>(scene));
+  auto astar = addAStar(*ss);
+  astar->params().setParam("heuristic", "zero");  // Dijkstra: far more work than 1 ms
+  ss->setup();
+  // Wall clock on a shared CI machine includes preemption (several ms under load), so take the
+  // best of a few attempts; the thread's own CPU time must stay within the bound every time.
+  double bestWall = 1e9;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    ss->clear();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto status = ss->solve(0.001);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_LT(cpu, 0.005);
+    EXPECT_GT(astar->expansions(), 0u);
+    bestWall = std::min(bestWall, wall);
+  }
+  EXPECT_LT(bestWall, 0.005);
+}
+
+TEST(AStarPlanner, ClearThenResolveGivesSamePath) {
+  auto ss = discSetup();
+  auto astar = addAStar(*ss);
+  astar->setResolution(0.1);
+  ASSERT_TRUE(ss->solve(10.0));
+  const auto first = ss->getSolutionPath();
+  const auto exp1 = astar->expansions();
+  ss->clear();
+  ASSERT_TRUE(ss->solve(10.0));
+  const auto& second = ss->getSolutionPath();
+  ASSERT_EQ(first.getStateCount(), second.getStateCount());
+  for (std::size_t i = 0; i < first.getStateCount(); ++i)
+    EXPECT_EQ(ss->getStateSpace()->distance(first.getState(i), second.getState(i)), 0.0);
+  EXPECT_EQ(astar->expansions(), exp1);
+}
+
+TEST(AStarPlanner, DijkstraSameLengthMoreExpansionsWeightedWithinBound) {
+  auto run = [](const std::string& heuristic, double weight, double& len) {
+    auto ss = discSetup();
+    auto astar = addAStar(*ss);
+    astar->setResolution(0.1);
+    astar->setHeuristic(heuristic);
+    astar->setWeight(weight);
+    EXPECT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    len = astar->lastPathLength();
+    return astar->expansions();
+  };
+  double la, ld, lw;
+  const auto ea = run("octile", 1.0, la);
+  const auto ed = run("zero", 1.0, ld);
+  const auto ew = run("octile", 2.0, lw);
+  EXPECT_NEAR(la, ld, 1e-9);
+  EXPECT_GT(ed, ea);
+  EXPECT_LE(lw, 2.0 * la + 0.3);  // bound on the lattice part, plus the start/goal links
+  EXPECT_LT(ew, ea);
+}
+
+TEST(AStarPlanner, PlannerDataCountsMatchExpansions) {
+  auto ss = discSetup();
+  auto astar = addAStar(*ss);
+  astar->setResolution(0.2);
+  ASSERT_TRUE(ss->solve(10.0));
+  ob::PlannerData data(ss->getSpaceInformation());
+  ss->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), astar->expansions() + 1);
+  EXPECT_EQ(data.numEdges(), astar->expansions());
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.properties.at("expansions INTEGER"), std::to_string(astar->expansions()));
+  // Parameters are declared for Benchmark and the registry.
+  EXPECT_TRUE(astar->params().hasParam("connectivity"));
+  EXPECT_TRUE(astar->params().setParam("connectivity", "4"));
+  EXPECT_EQ(astar->getConnectivity(), 4);
+  EXPECT_FALSE(astar->params().setParam("weight", "0.5"));
+  EXPECT_EQ(astar->getPlannerProgressProperties().count("expansions INTEGER"), 1u);
+}
