@@ -79,6 +79,30 @@ TEST_P(EachController, CloneIsIndependentAndReproducible) {
 INSTANTIATE_TEST_SUITE_P(All, EachController,
                          ::testing::Values("fuzzy", "pure_pursuit", "kanayama"));
 
+TEST_P(EachController, FollowsAnUnsmoothedLatticePath) {
+  // A raw grid path: 0.1 m vertices, a 90 degree corner with an in-place rotation sample, then
+  // a 45 degree diagonal; with wheel-acceleration limits.
+  std::vector<Pose2> p;
+  for (int i = 0; i <= 30; ++i) p.emplace_back(0.1 * i, 0, 0);
+  p.emplace_back(3.0, 0, kPi / 2);
+  for (int i = 1; i <= 20; ++i) p.emplace_back(3.0, 0.1 * i, kPi / 2);
+  p.emplace_back(3.0, 2.0, kPi / 4);
+  for (int i = 1; i <= 15; ++i) p.emplace_back(3.0 + 0.1 * i, 2.0 + 0.1 * i, kPi / 4);
+  RobotDescription robot;
+  robot.maxWheelAccel = 30.0;
+  auto c = makeController(GetParam(), robot);
+  const SimResult r = simulateTrace(ReferencePath(p), *c, SimOptions());
+  EXPECT_TRUE(r.metrics.success) << GetParam();
+  EXPECT_LT(r.metrics.maxCrossTrack, 0.25) << GetParam();
+  // The applied wheel speeds respect the acceleration limit at every step.
+  WheelSpeeds prev{};
+  for (const auto& s : r.trace) {
+    ASSERT_LE(std::abs(s.applied.uR - prev.uR), 30.0 * 0.02 + 1e-9);
+    ASSERT_LE(std::abs(s.applied.uL - prev.uL), 30.0 * 0.02 + 1e-9);
+    prev = s.applied;
+  }
+}
+
 TEST(Controller, FuzzyTurnsAroundWhenStartingBackwards) {
   // Target straight behind the robot: the no-dead-zone rules must turn it round.
   auto c = makeController("fuzzy", RobotDescription());
