@@ -24,8 +24,8 @@ FuzzyController::FuzzyController(const RobotDescription& robot,
     if ((out_[i] = engine_->outputIndex(outs[i])) < 0)
       throw InvalidArgument("FuzzyController: engine '" + engine_->name() + "' has no output " +
                             outs[i]);
-  if (engine_->numInputs() != 3)
-    throw InvalidArgument("FuzzyController: engine must have exactly 3 inputs");
+  if (engine_->numInputs() != 3 || engine_->numOutputs() != 2)
+    throw InvalidArgument("FuzzyController: engine must have exactly 3 inputs and 2 outputs");
   if (!(options_.lookahead > 0.0) || !std::isfinite(options_.lookahead))
     throw InvalidArgument("FuzzyController: lookahead must be positive");
   setGains(gains);

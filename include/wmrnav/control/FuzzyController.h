@@ -36,7 +36,8 @@ class FuzzyController : public Controller {
     double vartheta = 0.0;  ///< vartheta_e [rad]
   };
 
-  /// `engine` must have inputs d_e, theta_e, vartheta_e and outputs ds1, ds2 (any order);
+  /// `engine` must have exactly the inputs d_e, theta_e, vartheta_e and the outputs ds1, ds2
+  /// (any order);
   /// throws InvalidArgument otherwise, or for invalid gains/options. The engine is shared and
   /// immutable, so many controllers (threads) may use one.
   FuzzyController(const RobotDescription& robot, std::shared_ptr<const CompiledFuzzyEngine> engine,
