@@ -26,6 +26,10 @@ constexpr double kMaxSampleTurn = 0.1;
 /// Samples per span of a piece before it counts as grazing an obstacle (conservatively, as a
 /// collision), like CollisionWorld::kMaxAdvanceSteps.
 constexpr int kMaxSamplesPerSpan = 20000;
+/// Below this clearance [m] the verification probes ahead (see verifySpan) ...
+constexpr double kProbeClearance = 0.02;
+/// ... at this many times the certified step.
+constexpr double kProbeFactor = 16.0;
 /// Curvature samples per span for SmoothingResult::maxCurvature.
 constexpr int kCurvatureSamples = 32;
 
@@ -256,49 +260,107 @@ class Engine {
     const Bounds& B = world_.bounds();
     for (int i = mu - k + 1; i <= mu; ++i)
       if (!B.contains(cp[i].x(), cp[i].y())) return r;  // convex hull may leave the bounds
-    // Hull bounds of P' and P'' over the span (derivative control points, de Boor's formula).
-    std::vector<P> Q;
+    // Hull bounds over the span from the derivative control points (de Boor's formula):
+    // P' = sum Q_i B_i, P'' = sum A_j C_j with convex weights, so |P''| <= amax,
+    // |P' x P''| <= max |Q_i x A_j| and |P'| >= vmin (distance from the origin to hull(Q)).
+    std::vector<P> Q, A;
     for (int i = mu - k + 1; i <= mu - 1; ++i)
       Q.push_back((k - 1) * (cp[i + 1] - cp[i]) / (t[i + k] - t[i + 1]));
-    double vmax = 0.0, amax = 0.0;
-    for (const P& q : Q) vmax = std::max(vmax, q.norm());
     for (int j = 0; j + 1 < static_cast<int>(Q.size()); ++j) {
       const int i = mu - k + 1 + j;
-      amax = std::max(amax, ((k - 2) * (Q[j + 1] - Q[j]) / (t[i + k] - t[i + 2])).norm());
+      A.push_back((k - 2) * (Q[j + 1] - Q[j]) / (t[i + k] - t[i + 2]));
     }
+    // Third derivative (k >= 4) for the local turn-rate bound below.
+    std::vector<P> J;
+    for (int j = 0; j + 1 < static_cast<int>(A.size()); ++j) {
+      const int i = mu - k + 1 + j;
+      J.push_back((k - 3) * (A[j + 1] - A[j]) / (t[i + k] - t[i + 3]));
+    }
+    double vmax = 0.0, amax = 0.0, xmax = 0.0, jmax = 0.0;
+    for (const P& q : Q) vmax = std::max(vmax, q.norm());
+    for (const P& a : A) amax = std::max(amax, a.norm());
+    for (const P& j : J) jmax = std::max(jmax, j.norm());
+    for (const P& q : Q)
+      for (const P& a : A) xmax = std::max(xmax, std::abs(q.x() * a.y() - q.y() * a.x()));
     const double vmin = originToHull(Q);
     if (!(vmin > 1e-12 * std::max(1.0, vmax))) return r;  // possible cusp: heading undefined
-    const double turnRate = amax / vmin;                  // bound on |d heading / dt|
-    const double V = vmax + R_ * turnRate;                // bound on footprint point speed
+    // |d heading / dt| = |P' x P''| / |P'|^2 <= |P''| / |P'|: span-wide bound (the tighter of
+    // two), and a local one on [tc, tc + d] from |P'| >= v - amax d, |P''| <= a + jmax d.
+    const double omegaSpan = std::min(amax / vmin, xmax / (vmin * vmin));
+    auto omegaLocal = [&](double v, double a, double d) {
+      const double lo = v - amax * d;
+      return lo > 0.0 ? std::min(omegaSpan, (a + jmax * d) / lo) : omegaSpan;
+    };
     const double t0 = t[mu], t1 = t[mu + 1];
-    // Nominal sample step: spacing <= sampleStep and turn <= kMaxSampleTurn.
-    double dt = o_.sampleStep / vmax;
-    if (turnRate > 0.0) dt = std::min(dt, kMaxSampleTurn / turnRate);
+    // From tc, footprint points move at most D(d) = (|P'(tc)| + R omega) d + amax d^2 / 2 up to
+    // tc + d (|P'| grows by at most amax per unit of t); Dinv solves D(d) = c.
+    auto Dinv = [&](double b, double c) {
+      return 2.0 * c / (b + std::sqrt(b * b + 2.0 * amax * c));
+    };
     const double eps = CollisionWorld::kContactEpsilon;
-    double tq = t0, certified = t0;  // query parameter, certified-free limit
-    double tc = t0;
+    double certified = t0;  // curve and chords certified free up to here
     bool haveCert = false;
+    double omegaNow = omegaSpan;  // turn-rate estimate for the sample spacing
+    double tc = t0;
     for (int steps = 0; tc < t1; ++steps) {
       if (steps >= kMaxSamplesPerSpan) return r;
       const P pos = s.evaluate(tc);
       const P d1 = s.derivative(tc, 1);
       const Pose2 pose(pos.x(), pos.y(), headingOf(d1));
       r.samples.push_back(pose);
+      const double v = d1.norm();
+      // Next sample: spacing <= sampleStep (same bound with R = 0) and turn ~<= kMaxSampleTurn.
+      double dt = Dinv(v, o_.sampleStep);
+      if (omegaNow > 0.0) dt = std::min(dt, kMaxSampleTurn / omegaNow);
       double tn = std::min(tc + dt, t1);
-      // Every footprint point of the linear interpolation between the samples at tc and tn,
-      // and of the curve in between, stays within V * (tn - tq) of the footprint at tq.
+      // No sliver segments at the span end (rounding): a near-zero motion would duplicate the
+      // next span's first sample.
+      if (t1 - tn < 1e-6 * dt) tn = t1;
+      // Every footprint point of the chord between the samples at tc and tn (x, y linear, yaw
+      // linear), and of the curve in between, stays within D(tn - tq) of the footprint at the
+      // last query tq (bounds integrated over [tq, tn]).
       if (!haveCert || tn >= certified) {
-        tq = tc;
-        const double need = V * (t1 - tq);
+        const double left = t1 - tc;
+        const double bSpan = v + R_ * omegaSpan;
+        const double need = bSpan * left + 0.5 * amax * left * left;
         const double c = world_.clearance(pose, need * (1.0 + 1e-9) + 1e-9);
         ++r.queries;
         if (c <= eps) {
           r.samples.clear();
           return r;
         }
-        certified = c > need ? std::numeric_limits<double>::infinity() : tq + c / V;
+        if (c > need) {
+          certified = std::numeric_limits<double>::infinity();
+        } else {
+          // Certified step: the span-wide bound is always valid; the local one is tried by
+          // fixed-point iteration and kept once it validates itself (d <= Dinv(omega(d))).
+          double best = Dinv(bSpan, c);
+          const double a = s.derivative(tc, 2).norm();
+          double d = Dinv(v + R_ * omegaLocal(v, a, 0.0), c);
+          for (int it = 0; it < 4 && d > best; ++it) {
+            const double dd = Dinv(v + R_ * omegaLocal(v, a, d), c);
+            if (d <= dd) {
+              best = d;
+              break;
+            }
+            d = dd;
+          }
+          certified = tc + best;
+          omegaNow = omegaLocal(v, a, best);
+        }
         haveCert = true;
-        if (tn >= certified) tn = tq + 0.9 * (certified - tq);  // refine near obstacles
+        // Advancement towards a contact at a shallow angle converges slowly; a probe further
+        // ahead ends it at once when the curve really runs into the obstacle.
+        if (c < kProbeClearance) {
+          const double tp = std::min(t1, tc + kProbeFactor * (certified - tc));
+          const P pp = s.evaluate(tp);
+          ++r.queries;
+          if (world_.inCollision(Pose2(pp.x(), pp.y(), headingOf(s.derivative(tp, 1))))) {
+            r.samples.clear();
+            return r;
+          }
+        }
+        if (tn >= certified) tn = tc + 0.9 * (certified - tc);  // refine near obstacles
       }
       tc = tn;
     }
@@ -524,6 +586,9 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
     auto appendPoses = [&](const std::vector<Pose2>& v) {
       out.path.insert(out.path.end(), v.begin(), v.end());
     };
+    auto samePose = [](const Pose2& a, const Pose2& b) {
+      return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+    };
     while (at < m || (ii < intervals.size() && intervals[ii].lo == at)) {
       if (ii < intervals.size() && intervals[ii].lo == at) {
         const Interval& iv = intervals[ii++];
@@ -550,6 +615,8 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
       out.pieces.push_back(pr.spline);
       at = r.second;
     }
+    // Seams where nothing turns leave identical neighbours; drop them.
+    out.path.erase(std::unique(out.path.begin(), out.path.end(), samePose), out.path.end());
     for (const auto& kv : pieces) {
       out.repairs += kv.second.repairs;
       out.repairRounds += kv.second.rounds;

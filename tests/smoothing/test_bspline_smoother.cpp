@@ -64,6 +64,13 @@ void expectSound(const SmoothingResult& r, const std::vector<Pose2>& raw, const 
     EXPECT_GT(p.yaw, -kPi);
     EXPECT_LE(p.yaw, kPi);
   }
+  // No repeated poses (zero-length motions).
+  int repeated = 0;
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+    const Pose2 &a = r.path[i], &b = r.path[i + 1];
+    repeated += a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+  }
+  EXPECT_EQ(repeated, 0);
   // Independent check of the returned path (consecutive poses joined linearly, as a consumer
   // such as OMPL's motion validator reads it).
   Pose2 at;

@@ -9,26 +9,34 @@
 //     yaw (after the start) and one against the goal yaw (before the goal), so the clamped curve
 //     leaves the start and reaches the goal with exactly those headings. Knots: clamped uniform
 //     (eq. 26).
-//  3. Verification, per knot span, continuous (no sampling gaps): conservative advancement
-//     along the curve. The pose is (P(t), tangent heading). With hull bounds on the span's
-//     derivative control points, |P'| <= vmax, |P''| <= amax and |P'| >= vmin (distance from
-//     the origin to the hull of the first-derivative control points), every footprint point
-//     moves at most V = vmax + R * amax / vmin per unit of t (R = circumscribed radius). From t
-//     with clearance c the curve is therefore free up to t + c / V; a span collides when a
-//     visited clearance is <= CollisionWorld::kContactEpsilon (or after kMaxAdvanceSteps
-//     steps, conservatively, or when vmin = 0, i.e. a possible cusp). Planning bounds are
-//     covered by the convex hull property (all control points of the span inside the bounds).
+//  3. Verification, per knot span, continuous (no sampling gaps), and of the returned poses as
+//     a consumer reads them (consecutive poses joined linearly in x, y and yaw): conservative
+//     advancement along the curve. The pose is (P(t), tangent heading). From the derivative
+//     control points (convex hull property) the span gives |P''| <= amax, |P'''| <= jmax and
+//     |P'| >= vmin > 0 (distance from the origin to the hull of the first-derivative control
+//     points), hence a turn-rate bound omega on [tc, tc + d] (|P''| / |P'| and
+//     |P' x P''| / |P'|^2). Every footprint point then moves at most
+//     D(d) = (|P'(tc)| + R omega) d + amax d^2 / 2 (R = circumscribed radius), along the curve
+//     and along the chords between samples in that interval alike. One FCL clearance query c
+//     at tc thus certifies everything up to D(d) = c; the output samples (<= sampleStep apart)
+//     are placed so that every chord lies inside a certified interval (finer near obstacles).
+//     A span collides when a clearance is <= CollisionWorld::kContactEpsilon, a probe ahead
+//     (taken when the clearance drops below 2 cm) is in collision, vmin = 0 (possible cusp),
+//     or after 20000 samples (grazing; conservative). The planning bounds are covered by the
+//     convex hull property: all control points of the span inside the bounds.
 //  4. Repair by local control: the corner vertices whose control points govern a colliding
 //     span get k - 1 extra control points on each adjacent leg, at distances shrinking by
 //     repairShrink per round, which pulls that piece of the curve towards the polyline; start
 //     and goal heading points move closer. Only spans whose control points or knots changed
 //     are checked again. Up to maxRepairIterations rounds.
-//  5. Fallback: spans still colliding are replaced by the input path between the vertices
-//     around them (the input's own motion: linear x, y, shortest-angle yaw, checked with
-//     motionInCollision), the rest is smoothed again as separate clamped pieces that begin and
-//     end exactly at those vertices; the seams are turns on the spot (checked). A colliding
-//     seam widens the stretch. If the input itself collides there, the input is returned with
-//     valid = false: the smoother never returns a path it has not proven collision-free.
+//  5. Fallback (counted in fallbackStretches): the path is split at the corner still blamed
+//     and smoothed as separate clamped pieces that end / begin exactly at that vertex, joined
+//     by a turn on the spot there (checked with motionInCollision). If that turn collides, or
+//     an end point is blamed, the input path between the neighbouring vertices is spliced in
+//     instead (the input's own motion: linear x, y, shortest-angle yaw, checked with
+//     motionInCollision), with turns on the spot at both seams; a colliding seam widens the
+//     stretch by one vertex. If the input itself collides where it is needed, the input is
+//     returned with valid = false: the smoother never returns a path it has not proven free.
 #pragma once
 
 #include <cstddef>
@@ -85,7 +93,7 @@ struct SmoothingResult {
   int repairRounds = 0;
   /// Input stretches spliced in because no smoothing of them verified.
   int fallbackStretches = 0;
-  /// Max |curvature| of the spline pieces (dense sampling, 32 points per span), 0 without.
+  /// Max |curvature| of the spline pieces (sampled: 33 points per knot span), 0 without.
   double maxCurvature = 0.0;
   bool curvatureLimitExceeded = false;
   /// Wall-clock time of smooth() [s].
@@ -95,7 +103,8 @@ struct SmoothingResult {
   bool valid = false;
   /// Control points after collinear removal / shortcut (the vertices the spline was built on).
   std::size_t vertices = 0;
-  /// Clearance queries made by the verification (diagnostics, benchmarks).
+  /// FCL queries (clearance and probes) made by the curve verification (diagnostics,
+  /// benchmarks); input stretches and seams checked for a fallback are not counted.
   std::size_t clearanceQueries = 0;
   /// Arc length of the returned path [m].
   double length = 0.0;
