@@ -24,12 +24,15 @@ struct Stats {
   std::vector<double> times;
 };
 
-Stats run(const std::shared_ptr<const wmrnav::Scene>& scene, bool fuzzy, int runs, double limit) {
+// mode 0: OMPL default, 1: fuzzy only, 2: fuzzy + one random candidate (the default sampler)
+Stats run(const std::shared_ptr<const wmrnav::Scene>& scene, int mode, int runs, double limit) {
   Stats st;
   for (int i = 0; i < runs; ++i) {
     auto ss = wmrnav::makeControlSetup(scene);
     const auto& si = ss->getSpaceInformation();
-    if (fuzzy) si->setDirectedControlSamplerAllocator(wmrnav::FuzzySteeringSampler::allocator(scene->robot));
+    if (mode > 0)
+      si->setDirectedControlSamplerAllocator(
+          wmrnav::FuzzySteeringSampler::allocator(scene->robot, wmrnav::Gains(), mode == 2));
     auto rrt = std::make_shared<oc::RRT>(si);
     rrt->setGoalBias(0.1);
     ss->setPlanner(rrt);
@@ -55,17 +58,20 @@ int main(int argc, char** argv) {
   const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(1);
-  std::printf("| scene | sampler | solved | median time [s] | fuzzy speed-up (median) |\n");
+  std::printf("| scene | sampler | solved | median time [s] | speed-up vs default (median) |\n");
   std::printf("|---|---|---:|---:|---:|\n");
   for (const char* name : {"default.yaml", "office.yaml", "narrow_passage.yaml"}) {
     auto scene = std::make_shared<const wmrnav::Scene>(
         wmrnav::loadScene(wmrnav::bench::projectMap(name).string()));
-    const Stats base = run(scene, false, runs, limit);
-    const Stats fz = run(scene, true, runs, limit);
+    const Stats base = run(scene, 0, runs, limit);
     std::printf("| %s | OMPL default | %d/%d | %.3f | |\n", name, base.solved, base.runs,
                 median(base.times));
-    std::printf("| %s | FuzzySteeringSampler | %d/%d | %.3f | %.1fx |\n", name, fz.solved,
-                fz.runs, median(fz.times), median(base.times) / median(fz.times));
+    for (int mode : {1, 2}) {
+      const Stats fz = run(scene, mode, runs, limit);
+      std::printf("| %s | %s | %d/%d | %.3f | %.1fx |\n", name,
+                  mode == 1 ? "FuzzySteeringSampler (fuzzy only)" : "FuzzySteeringSampler (default)",
+                  fz.solved, fz.runs, median(fz.times), median(base.times) / median(fz.times));
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -75,11 +75,12 @@ std::shared_ptr<oc::SimpleSetup> makeControlSetup(std::shared_ptr<const Scene> s
 
 FuzzySteeringSampler::FuzzySteeringSampler(const oc::SpaceInformation* si,
                                            const RobotDescription& robot, const Gains& gains,
-                                           unsigned int attempts)
+                                           unsigned int attempts, bool randomCandidate)
     : oc::DirectedControlSampler(si),
       csi_(si),
       flc_(robot, FuzzyController::defaultEngine(), gains),
-      attempts_(std::max(1u, attempts)) {}
+      attempts_(std::max(1u, attempts)),
+      randomCandidate_(randomCandidate) {}
 
 unsigned int FuzzySteeringSampler::steer(oc::Control* control, const ob::State* source,
                                          ob::State* dest, double scale) {
@@ -122,10 +123,7 @@ unsigned int FuzzySteeringSampler::sampleTo(oc::Control* control, const ob::Stat
   oc::Control* trial = csi_->allocControl();
   unsigned int bestSteps = 0;
   double bestDist = std::numeric_limits<double>::infinity();
-  for (unsigned int a = 0; a < attempts_; ++a) {
-    const double scale = 1.0 / static_cast<double>(1u << a);  // 1, 1/2, 1/4, ...
-    ob::State* reached = csi_->cloneState(target);
-    const unsigned int steps = steer(trial, source, reached, scale);
+  auto consider = [&](unsigned int steps, const ob::State* reached) {
     const double d = space.distance(reached, target);
     if (steps > 0 && d < bestDist) {
       bestDist = d;
@@ -133,9 +131,26 @@ unsigned int FuzzySteeringSampler::sampleTo(oc::Control* control, const ob::Stat
       csi_->copyState(bestState, reached);
       csi_->copyControl(control, trial);
     }
-    csi_->freeState(reached);
+  };
+  ob::State* reached = csi_->allocState();
+  for (unsigned int a = 0; a < attempts_; ++a) {
+    const double scale = 1.0 / static_cast<double>(1u << (2 * a));  // 1, 1/4, 1/16, ...
+    csi_->copyState(reached, target);
+    const unsigned int steps = steer(trial, source, reached, scale);
+    consider(steps, reached);
+  }
+  if (randomCandidate_) {
+    // One random control as OMPL's SimpleDirectedControlSampler draws it: the fuzzy rules head
+    // for the target, which alone explores poorly where the way there is not straight.
+    if (!controlSampler_) controlSampler_ = csi_->allocControlSampler();
+    controlSampler_->sample(trial);
+    const unsigned int duration = csi_->getMinControlDuration() +
+        rng_.uniformInt(0, static_cast<int>(csi_->getMaxControlDuration() - csi_->getMinControlDuration()));
+    const unsigned int steps = csi_->propagateWhileValid(source, trial, duration, reached);
+    consider(steps, reached);
   }
   if (bestSteps > 0) csi_->copyState(dest, bestState);
+  csi_->freeState(reached);
   csi_->freeState(target);
   csi_->freeState(bestState);
   csi_->freeControl(trial);
@@ -148,9 +163,10 @@ unsigned int FuzzySteeringSampler::sampleTo(oc::Control* control, const oc::Cont
 }
 
 oc::DirectedControlSamplerAllocator FuzzySteeringSampler::allocator(const RobotDescription& robot,
-                                                                    const Gains& gains) {
-  return [robot, gains](const oc::SpaceInformation* si) {
-    return std::make_shared<FuzzySteeringSampler>(si, robot, gains);
+                                                                    const Gains& gains,
+                                                                    bool randomCandidate) {
+  return [robot, gains, randomCandidate](const oc::SpaceInformation* si) {
+    return std::make_shared<FuzzySteeringSampler>(si, robot, gains, 2, randomCandidate);
   };
 }
 

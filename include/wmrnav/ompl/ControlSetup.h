@@ -9,6 +9,7 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SimpleSetup.h>
 #include <ompl/control/StatePropagator.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/control/FuzzyController.h"
@@ -48,13 +49,16 @@ std::shared_ptr<ompl::control::SimpleSetup> makeControlSetup(
 /// A DirectedControlSampler that steers with the fuzzy tracker: the FLC's inputs (eq. 31) are
 /// computed from the source state toward the target state, its (v, omega) command becomes wheel
 /// speeds (saturated, curvature kept), and the control is applied for as many propagation steps
-/// as bring the robot closer to the target (stopping at the first invalid state). Several
-/// look-ahead scalings are tried and the closest end state wins, as OMPL's
-/// SimpleDirectedControlSampler does with random controls.
+/// as bring the robot closer to the target (stopping at the first invalid state). Candidates:
+/// `attempts` distance scalings of the FLC inputs (1, 1/4, ...: a smaller apparent distance turns
+/// harder), plus — unless disabled — one random control as OMPL's SimpleDirectedControlSampler
+/// draws it; the candidate ending closest to the target wins. The random candidate keeps RRT's
+/// exploration where heading straight for samples is poor (docs/BENCHMARKS.md compares both).
 class FuzzySteeringSampler : public ompl::control::DirectedControlSampler {
  public:
   FuzzySteeringSampler(const ompl::control::SpaceInformation* si, const RobotDescription& robot,
-                       const Gains& gains = Gains(), unsigned int attempts = 3);
+                       const Gains& gains = Gains(), unsigned int attempts = 2,
+                       bool randomCandidate = true);
 
   unsigned int sampleTo(ompl::control::Control* control, const ompl::base::State* source,
                         ompl::base::State* dest) override;
@@ -63,7 +67,8 @@ class FuzzySteeringSampler : public ompl::control::DirectedControlSampler {
 
   /// Allocator for oc::SpaceInformation::setDirectedControlSamplerAllocator.
   static ompl::control::DirectedControlSamplerAllocator allocator(const RobotDescription& robot,
-                                                                  const Gains& gains = Gains());
+                                                                  const Gains& gains = Gains(),
+                                                                  bool randomCandidate = true);
 
  private:
   unsigned int steer(ompl::control::Control* control, const ompl::base::State* source,
@@ -71,6 +76,9 @@ class FuzzySteeringSampler : public ompl::control::DirectedControlSampler {
   const ompl::control::SpaceInformation* csi_;
   FuzzyController flc_;
   unsigned int attempts_;
+  bool randomCandidate_;
+  ompl::control::ControlSamplerPtr controlSampler_;
+  ompl::RNG rng_;
 };
 
 /// The executed trajectory of a tracking run as an oc::PathControl: the applied wheel speeds of
