@@ -35,9 +35,10 @@ simulation:
   yaw_tolerance: 0.1      # [rad]
 
 cost:                     # per path, averaged; see TrackingCost.h
-  wheel_speed: 0.1        # per rad/s of rms wheel-speed error
-  cross_track: 10.0       # per m of rms cross-track error
-  time: 1.0               # per T / T_ref
+  wheel_speed: 0.5        # per rad/s of rms wheel-speed error
+  cross_track: 20.0       # per m of rms cross-track error
+  max_cross_track: 0.0    # per m of peak cross-track error (20 did not fix the slot, RESULTS.md)
+  time: 1.0               # per unit of lateness max(0, T / T_ref - 1)
   collision: 100.0
   timeout: 50.0
   not_reached: 50.0

@@ -63,7 +63,7 @@ TrackingCost::TrackingCost(std::vector<TrackingCase> cases, TrackingCostWeights 
   if (cases_.empty()) throw InvalidArgument("TrackingCost: no cases");
   for (const auto& c : cases_)
     if (!c.path) throw InvalidArgument("TrackingCost: case '" + c.name + "' has no path");
-  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.time, weights_.collision,
+  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.maxCrossTrack, weights_.time, weights_.collision,
                    weights_.timeout, weights_.notReached, weights_.remaining})
     if (!(w >= 0.0) || !std::isfinite(w))
       throw InvalidArgument("TrackingCost: weights must be finite and >= 0");
@@ -91,7 +91,8 @@ double TrackingCost::caseCost(const TrackingMetrics& m, double referenceTime,
       sim_.timeoutFactor * referenceTime + sim_.timeoutSlack;  // same as simOptions()
   const double t = m.success && std::isfinite(m.timeToGoal) ? m.timeToGoal : timeout;
   double cost = weights_.wheelSpeed * m.rmsWheelSpeedError + weights_.crossTrack * m.rmsCrossTrack +
-                weights_.time * t / referenceTime;
+                weights_.maxCrossTrack * m.maxCrossTrack +
+                weights_.time * std::max(0.0, t / referenceTime - 1.0);
   if (!m.success) {
     if (m.collided || m.leftBounds)
       cost += weights_.collision;

@@ -142,10 +142,11 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   }
   if (const YAML::Node w = root["cost"]) {
     requireMap(file, w, "cost",
-               {"wheel_speed", "cross_track", "time", "collision", "timeout", "not_reached",
+               {"wheel_speed", "cross_track", "max_cross_track", "time", "collision", "timeout", "not_reached",
                 "remaining"});
     const std::pair<const char*, double*> keys[] = {
         {"wheel_speed", &c.cost.wheelSpeed}, {"cross_track", &c.cost.crossTrack},
+        {"max_cross_track", &c.cost.maxCrossTrack},
         {"time", &c.cost.time},              {"collision", &c.cost.collision},
         {"timeout", &c.cost.timeout},        {"not_reached", &c.cost.notReached},
         {"remaining", &c.cost.remaining}};

@@ -68,20 +68,31 @@ TEST(TrackingCost, CaseCostFormula) {
   m.timeToGoal = 24.0;
   m.rmsWheelSpeedError = 2.0;
   m.rmsCrossTrack = 0.03;
-  EXPECT_NEAR(tc.caseCost(m, tRef, 10.0), 0.1 * 2.0 + 10.0 * 0.03 + 24.0 / 20.0, 1e-12);
+  EXPECT_NEAR(tc.caseCost(m, tRef, 10.0), 0.5 * 2.0 + 20.0 * 0.03 + (24.0 / 20.0 - 1), 1e-12);
+  TrackingMetrics early = m;
+  early.timeToGoal = 15.0;  // faster than T_ref: no time term, only lateness counts
+  EXPECT_NEAR(tc.caseCost(early, tRef, 10.0), 0.5 * 2.0 + 20.0 * 0.03, 1e-12);
   TrackingMetrics f = m;
   f.success = false;
   f.collided = true;
   f.finalPositionError = 4.0;
   const double timeout = sim.timeoutFactor * tRef + sim.timeoutSlack;
   EXPECT_NEAR(tc.caseCost(f, tRef, 10.0),
-              0.1 * 2.0 + 10.0 * 0.03 + timeout / tRef + w.collision + w.remaining * 0.4, 1e-12);
+              0.5 * 2.0 + 20.0 * 0.03 + timeout / tRef - 1 + w.collision + w.remaining * 0.4,
+              1e-12);
   f.collided = false;
   f.timedOut = true;
   EXPECT_NEAR(tc.caseCost(f, tRef, 10.0),
-              0.1 * 2.0 + 10.0 * 0.03 + timeout / tRef + w.timeout + w.remaining * 0.4, 1e-12);
+              0.5 * 2.0 + 20.0 * 0.03 + timeout / tRef - 1 + w.timeout + w.remaining * 0.4,
+              1e-12);
   EXPECT_DOUBLE_EQ(tc.simOptions(c).timeout, timeout);
   EXPECT_DOUBLE_EQ(tc.simOptions(c).nominalSpeed, sim.referenceSpeed);
+  TrackingCostWeights wm;
+  wm.maxCrossTrack = 5.0;
+  TrackingMetrics mm = m;
+  mm.maxCrossTrack = 0.08;
+  EXPECT_NEAR(TrackingCost({c}, wm, sim).caseCost(mm, tRef, 10.0) - tc.caseCost(mm, tRef, 10.0),
+              5.0 * 0.08, 1e-12);
   TrackingCostWeights bad;
   bad.time = -1;
   EXPECT_THROW(TrackingCost({c}, bad), InvalidArgument);

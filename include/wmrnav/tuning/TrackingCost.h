@@ -4,13 +4,17 @@
 // Per case (path in a scene), with T_ref = path length / reference speed:
 //   cost = w_u * rms(u_applied - u_ideal)          [rad/s]  wheel speeds vs the ideal profile
 //        + w_d * rms(cross-track error)            [m]
-//        + w_t * T / T_ref                         (T = time to goal; T = time-out on failure)
+//        + w_m * max |cross-track error|           [m]  peaks are what collide in narrow gaps
+//        + w_t * max(0, T / T_ref - 1)             lateness (T = time to goal; time-out on failure)
 //        + penalties on failure: collision (or leaving the bounds), time-out, or stopping
 //          outside the goal tolerance, each plus w_r * (distance left to the goal) / length so
 //          that among failures the GA still prefers the ones that got further.
 // The ideal profile is the simulator's v_ref (1 +- kappa L) / r at the projection with v_ref the
 // configured reference speed, NOT the controller's own nominal speed: otherwise a controller
-// could lower its error by simply driving slower. The training cost is the mean over the cases.
+// could lower its error by simply driving slower. Only lateness counts, not speed: a first version
+// rewarded T / T_ref itself, and the GA then bought a few percent of time with faster, looser
+// tracking that failed the 0.42 m slot of the held-out narrow passage. The training cost is the
+// mean over the cases.
 #pragma once
 
 #include <functional>
@@ -30,9 +34,10 @@ namespace wmrnav {
 class CollisionWorld;
 
 struct TrackingCostWeights {
-  double wheelSpeed = 0.1;  ///< w_u [s/rad]
-  double crossTrack = 10.0; ///< w_d [1/m]
-  double time = 1.0;        ///< w_t
+  double wheelSpeed = 0.5;  ///< w_u [s/rad]
+  double crossTrack = 20.0; ///< w_d [1/m]
+  double maxCrossTrack = 0.0; ///< w_m [1/m]
+  double time = 1.0;        ///< w_t, on lateness
   double collision = 100.0; ///< collision or reference point out of bounds
   double timeout = 50.0;
   double notReached = 50.0; ///< stopped, but outside the goal tolerance
