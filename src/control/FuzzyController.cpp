@@ -1,5 +1,7 @@
 #include "wmrnav/control/FuzzyController.h"
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -34,7 +36,10 @@ FuzzyController::FuzzyController(const RobotDescription& robot,
 std::string FuzzyController::configPath(const std::string& relative) {
   if (const char* env = std::getenv("WMRNAV_CONFIG_DIR"); env && *env)
     return std::string(env) + "/" + relative;
-  return std::string(WMRNAV_SOURCE_DIR) + "/config/" + relative;
+  // The source tree while developing; the installed share/wmrnav/config for installed users.
+  const std::string source = std::string(WMRNAV_SOURCE_DIR) + "/config/" + relative;
+  if (std::ifstream(source).good()) return source;
+  return std::string(WMRNAV_INSTALL_CONFIG_DIR) + "/" + relative;
 }
 
 std::shared_ptr<const CompiledFuzzyEngine> FuzzyController::defaultEngine() {
