@@ -1,6 +1,7 @@
 // End-to-end tests of the wmrnav executable's basic subcommands (info, check, render).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -33,16 +34,24 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
+// Per process: ctest runs each test case as its own process, possibly in parallel.
 fs::path tmpDir() {
-  const auto d = fs::temp_directory_path() / "wmrnav_cli_test";
+  const auto d = fs::temp_directory_path() / ("wmrnav_cli_test_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
 
+// Removes this process's scratch folder at exit.
+struct TmpCleanup {
+  ~TmpCleanup() {
+    std::error_code ec;
+    fs::remove_all(tmpDir(), ec);
+  }
+} tmpCleanup;
+
 Result run(const std::vector<std::string>& args) {
   static int counter = 0;
-  const fs::path errFile = tmpDir() / ("stderr_" + std::to_string(::getpid()) + "_" +
-                                       std::to_string(counter++) + ".txt");
+  const fs::path errFile = tmpDir() / ("stderr_" + std::to_string(counter++) + ".txt");
   std::string cmd = quote(WMRNAV_CLI_EXE);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " 2>" + quote(errFile.string());
