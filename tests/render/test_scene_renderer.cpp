@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "TestData.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/render/SceneRenderer.h"
+#include "wmrnav/scene/SceneLoader.h"
 
 namespace wmrnav {
 namespace {
@@ -198,6 +200,41 @@ TEST(SceneRenderer, OneCellWallsSurviveDownscaling) {
     EXPECT_LE(dark, 2) << "y = " << y;
     EXPECT_GE(white, 6) << "y = " << y;
   }
+}
+
+TEST(SceneRenderer, RosMapPixelsMatchCellStates) {
+  WMRNAV_REQUIRE_DATA("ros/warehouse.yaml");
+  const Scene s = loadScene((test::dataDir() / "ros/warehouse.yaml").string());
+  const OccupancyGrid& g = *s.grid;
+  SceneRenderer r(s);
+  const auto path = tmpPng("ros_warehouse");
+  r.writePng(path);
+  Png png(path);
+  ASSERT_TRUE(png.ok());
+  // Cells in the middle of a uniform 9 x 9 patch: whatever the block reduction, the pixel over
+  // them shows that state.
+  auto uniform = [&](int cx, int cy) {
+    const CellState st = g.at(cx, cy);
+    for (int dy = -4; dy <= 4; ++dy)
+      for (int dx = -4; dx <= 4; ++dx)
+        if (!g.inside(cx + dx, cy + dy) || g.at(cx + dx, cy + dy) != st) return false;
+    return true;
+  };
+  int checked[3] = {0, 0, 0};
+  for (int cy = 4; cy < g.height() - 4; cy += 7)
+    for (int cx = 4; cx < g.width() - 4; cx += 7) {
+      if (!uniform(cx, cy)) continue;
+      const CellState st = g.at(cx, cy);
+      const Colour want = st == CellState::Free       ? palette::kFree
+                          : st == CellState::Occupied ? palette::kOccupied
+                                                      : palette::kUnknown;
+      const Rgb got = png.at(r.toPixel(g.cellCenter(cx, cy)));
+      ASSERT_NEAR(got.r, to255(want.r), 1) << cx << "," << cy;
+      ASSERT_NEAR(got.g, to255(want.g), 1) << cx << "," << cy;
+      ++checked[static_cast<int>(st)];
+    }
+  EXPECT_GT(checked[0], 100);  // free
+  EXPECT_GT(checked[2], 100);  // unknown (rack interiors)
 }
 
 TEST(SceneRenderer, ExactSizeAndTallScenes) {
