@@ -437,22 +437,40 @@ std::vector<std::size_t> BSplineSmoother::removeCollinear(const std::vector<Pose
     idx.push_back(i);
   }
   if (idx.size() <= 2) return idx;
-  auto within = [&](std::size_t a, std::size_t b, std::size_t c) {  // vertex b near chord a-c
-    const P A = raw[a].position(), Bp = raw[b].position(), C = raw[c].position();
-    const P d = C - A;
-    const double l2 = d.squaredNorm();
-    const double u = l2 > 0.0 ? std::clamp((Bp - A).dot(d) / l2, 0.0, 1.0) : 0.0;
-    return (A + u * d - Bp).norm() <= tolerance;
-  };
+  // One pass (A* paths have long runs): from the anchor, each vertex m passed over confines the
+  // chord's direction to within asin(tol / d_m) of its own, so that m stays within tol of the
+  // chord line; a later vertex ends the run when its direction leaves the intersection of
+  // those cones, or when it is not beyond all of them (then the projection could fall off the
+  // chord's end, e.g. a reversal).
   std::vector<std::size_t> keep = {idx[0]};
   std::size_t anchor = 0;  // position in idx
-  for (std::size_t j = 2; j < idx.size(); ++j) {
-    bool ok = true;  // every vertex between anchor and j within tolerance of the chord
-    for (std::size_t m = anchor + 1; m < j && ok; ++m) ok = within(idx[anchor], idx[m], idx[j]);
-    if (!ok) {
+  double ref = 0.0, lo = 0.0, hi = 0.0, reach = 0.0;
+  auto startRun = [&](std::size_t a) {
+    anchor = a;
+    const P d = raw[idx[a + 1]].position() - raw[idx[a]].position();
+    ref = std::atan2(d.y(), d.x());
+    lo = -kPi / 2;
+    hi = kPi / 2;
+    reach = 0.0;
+  };
+  auto cone = [&](std::size_t m, double& ang, double& dist) {
+    const P d = raw[idx[m]].position() - raw[idx[anchor]].position();
+    dist = d.norm();
+    ang = angleDiff(std::atan2(d.y(), d.x()), ref);
+  };
+  startRun(0);
+  for (std::size_t j = anchor + 1; j < idx.size(); ++j) {
+    double ang, dist;
+    cone(j, ang, dist);
+    if (j > anchor + 1 && !(ang >= lo && ang <= hi && dist >= reach)) {
       keep.push_back(idx[j - 1]);
-      anchor = j - 1;
+      startRun(j - 1);
+      cone(j, ang, dist);  // j is the new run's first vertex
     }
+    const double half = tolerance >= dist ? kPi / 2 : std::asin(tolerance / dist);
+    lo = std::max(lo, ang - half);
+    hi = std::min(hi, ang + half);
+    reach = std::max(reach, dist);
   }
   keep.push_back(idx.back());
   return keep;

@@ -244,6 +244,11 @@ TEST(BSplineSmoother, CollinearRunsAreRemoved) {
   EXPECT_EQ(idx[0], 0u);
   EXPECT_EQ(idx[1], 10u);
   EXPECT_EQ(idx[2], raw.size() - 1);
+  // Long runs (a fine-grid A* path): still 3 vertices.
+  std::vector<Pose2> fine;
+  for (int i = 0; i <= 20000; ++i) fine.emplace_back(0.001 * i, 0.002 * i, 0);
+  for (int i = 1; i <= 20000; ++i) fine.emplace_back(20.0 - 0.001 * i, 40.0, 0);
+  EXPECT_EQ(BSplineSmoother::removeCollinear(fine, 1e-6).size(), 3u);
   // A reversal is not a collinear run.
   const auto rev = BSplineSmoother::removeCollinear({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}}, 1e-9);
   EXPECT_EQ(rev.size(), 3u);
