@@ -8,7 +8,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "wmrnav/collision/CollisionWorld.h"
@@ -310,7 +309,7 @@ class Engine {
       r.samples.push_back(pose);
       const double v = d1.norm();
       // Next sample: spacing <= sampleStep (same bound with R = 0) and turn ~<= kMaxSampleTurn.
-      double dt = Dinv(v, o_.sampleStep);
+      double dt = Dinv(v, o_.sampleStep * (1.0 - 1e-5));  // margin for the end snap
       if (omegaNow > 0.0) dt = std::min(dt, kMaxSampleTurn / omegaNow);
       double tn = std::min(tc + dt, t1);
       // No sliver segments at the span end (rounding): a near-zero motion would duplicate the
