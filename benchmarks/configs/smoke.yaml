@@ -1,20 +1,24 @@
 # Smoke sweep run by the test suite (tests/bench): two shipped scenes, A*, A* + B-spline and
 # three stock planners, a few short runs. Must finish well under two minutes on 2 cores.
 name: smoke
-time_limit: 0.5
+time_limit: 1.0
 memory_limit: 2048
 runs: 2
 seed: 7
 planner_configs:
+  AStar:
+    type: wmrnav::AStar
+    resolution: 0.1
+  AStarBSpline:
+    type: wmrnav::Smoothed(wmrnav::AStar)
+    resolution: 0.1
   RRTConnect:
-    type: geometric::RRTConnect
-  RRTConnectSimplified:
     type: wmrnav::Simplified(geometric::RRTConnect)
   RRTstar:
     type: geometric::RRTstar
     range: 1.0
-  PRMstar:
-    type: geometric::PRMstar
+  kBITstar:
+    type: geometric::BITstar
 scenes:
   - file: ../../maps/default.yaml
   - file: ../../maps/office.yaml

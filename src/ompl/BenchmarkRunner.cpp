@@ -222,6 +222,14 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
         throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name + ": " + e.what());
       }
       p->setName(pc.name);
+      // Some OMPL planners rename themselves in setup() (BIT* with k-nearest turns "BITstar"
+      // into "kBITstar"); the log must carry the config name, so catch that here.
+      p->setProblemDefinition(ss->getProblemDefinition());
+      p->setup();
+      if (p->getName() != pc.name)
+        throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name +
+                              ": OMPL renames this planner to '" + p->getName() +
+                              "' during setup; choose another config name");
       bench.addPlanner(p);
       names.push_back(pc.name);
     }
