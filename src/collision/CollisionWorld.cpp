@@ -313,8 +313,10 @@ bool CollisionWorld::motionInCollision(const Pose2& a, const Pose2& b) const {
     const Pose2 p = interpolate(a, b, t);
     const double remaining = speed * (1.0 - t);
     const double c = impl_->distance(p, remaining);
-    if (c <= kContactEpsilon) return true;
+    // Reach before contact: with the distance capped at `remaining`, a tiny remaining sweep
+    // (or a tiny motion) would otherwise read as contact.
     if (c >= remaining) return false;  // nothing reachable before b, and b is free
+    if (c <= kContactEpsilon) return true;
     t += c / speed;
     if (t >= 1.0) return false;
   }
