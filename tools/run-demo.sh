@@ -7,4 +7,4 @@ build=${WMRNAV_BUILD_DIR:-$root/build}
 "$root/tools/build.sh"
 out=${WMRNAV_OUT_DIR:-$root/out}
 mkdir -p "$out"
-"$build/wmrnav" demo "${1:-$root/maps/default.yaml}" --png "$out/demo.png" --json "$out/demo.json"
+"$build/wmrnav" track "${1:-$root/maps/default.yaml}" --controller fuzzy --png "$out/demo.png" --json "$out/demo.json"

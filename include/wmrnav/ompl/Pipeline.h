@@ -1,0 +1,63 @@
+// The paper's whole chain as one call: plan (A* by default, or any registered OMPL planner) →
+// B-spline smoothing verified with the footprint → closed-loop tracking with a controller.
+// The CLI's plan / track / demo subcommands and the examples are thin layers over this.
+#pragma once
+
+#include <memory>
+#include <map>
+#include <optional>
+#include <ompl/base/PlannerStatus.h>
+#include <string>
+#include <vector>
+
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/control/Gains.h"
+#include "wmrnav/control/Simulator.h"
+#include "wmrnav/metrics/PathMetrics.h"
+#include "wmrnav/smoothing/BSplineSmoother.h"
+
+namespace wmrnav {
+
+struct PipelineOptions {
+  /// "astar" (wmrnav::AStar, built in) or any PlannerRegistry name ("geometric::RRTConnect", ...).
+  std::string planner = "astar";
+  /// Planner parameters (ParamSet names, e.g. {"resolution", "0.1"}).
+  std::map<std::string, std::string> plannerParams;
+  double planningTime = 10.0;  ///< [s] termination condition for the planner
+  bool smooth = true;
+  BSplineSmootherOptions smoother;
+  bool track = true;
+  /// "fuzzy", "pure_pursuit" or "kanayama".
+  std::string controller = "fuzzy";
+  std::optional<Gains> gains;  ///< fuzzy controller scaling factors (default: Gains())
+  SimOptions sim;
+  /// Keep A*'s expanded cell centres for pictures.
+  bool recordExpanded = false;
+};
+
+struct PipelineResult {
+  ompl::base::PlannerStatus status;
+  std::string plannerName;
+  double planningTimeSeconds = 0.0;
+  std::uint64_t expansions = 0;  ///< A* only
+  std::vector<Pose2> rawPath;    ///< the planner's path (A*: lattice vertices, rotations)
+  PathMetrics rawMetrics;
+  std::optional<SmoothingResult> smoothing;
+  PathMetrics smoothedMetrics;
+  std::optional<SimResult> tracking;
+  std::string controllerName;
+  std::vector<Eigen::Vector2d> expandedCells;  ///< A* expanded cell centres (if recorded)
+  double expandedCellSize = 0.0;               ///< lattice spacing [m]
+  /// The path the controller tracked (smoothed if smoothing ran and was valid, else raw).
+  const std::vector<Pose2>& trackedPath() const {
+    return smoothing && smoothing->valid ? smoothing->path : rawPath;
+  }
+  bool solved() const { return status == ompl::base::PlannerStatus::EXACT_SOLUTION; }
+};
+
+/// Runs the chain on the scene's start and goal. Planner failures are reported in `status`
+/// (smoothing and tracking are then skipped); bad options throw InvalidArgument.
+PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOptions& options,
+                           std::shared_ptr<const CollisionWorld> world = nullptr);
+
+}  // namespace wmrnav

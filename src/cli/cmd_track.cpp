@@ -1,0 +1,70 @@
+// wmrnav track SCENE: plan (A*), smooth (B-spline, footprint-verified), track (fuzzy / pure
+// pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
+#include <cstdio>
+
+#include "Command.h"
+#include "Report.h"
+#include "SceneOptions.h"
+#include "wmrnav/control/Gains.h"
+#include "wmrnav/ompl/Pipeline.h"
+
+namespace {
+using namespace wmrnav;
+
+std::function<int()> setupTrack(CLI::App& app) {
+  struct Opts {
+    cli::SceneOptions scene;
+    std::string planner = "astar";
+    double time = 10.0;
+    int order = 3;
+    bool noSmooth = false;
+    std::string controller = "fuzzy";
+    std::string gains, json, png;
+    double rate = 50.0, timeout = 300.0;
+  };
+  auto o = std::make_shared<Opts>();
+  o->scene.add(app);
+  app.add_option("--planner", o->planner, "astar or a registered OMPL planner name")
+      ->capture_default_str();
+  app.add_option("--time", o->time, "planning time limit [s]")
+      ->check(cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--order", o->order, "B-spline order k (3: the paper, 4: continuous curvature)")
+      ->check(CLI::Range(3, 8))
+      ->capture_default_str();
+  app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
+  app.add_option("--controller", o->controller, "fuzzy, pure_pursuit or kanayama")
+      ->check(CLI::IsMember({"fuzzy", "pure_pursuit", "kanayama"}))
+      ->capture_default_str();
+  app.add_option("--gains", o->gains, "fuzzy scaling factors (YAML, e.g. from wmrnav tune)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--rate", o->rate, "control rate [Hz]")->check(cli::positiveNumber())->capture_default_str();
+  app.add_option("--timeout", o->timeout, "simulated time limit [s]")
+      ->check(cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
+  app.add_option("--png", o->png, "write a picture here");
+  return [o]() {
+    auto scene = std::make_shared<const Scene>(o->scene.load());
+    PipelineOptions po;
+    po.planner = o->planner;
+    po.planningTime = o->time;
+    po.smooth = !o->noSmooth;
+    po.smoother.order = o->order;
+    po.controller = o->controller;
+    if (!o->gains.empty()) po.gains = Gains::fromYamlFile(o->gains);
+    po.sim.rate = o->rate;
+    po.sim.timeout = o->timeout;
+    po.recordExpanded = !o->png.empty();
+    const PipelineResult r = runPipeline(scene, po);
+    cli::printPipelineSummary(*scene, r);
+    if (!o->json.empty()) cli::writePipelineJson(o->json, *scene, r);
+    if (!o->png.empty()) cli::renderPipeline(o->png, *scene, r);
+    if (!r.solved()) return 1;
+    return r.tracking && r.tracking->metrics.success ? 0 : 1;
+  };
+}
+
+WMRNAV_COMMAND("track", "Plan, smooth and track on a scene; print metrics, write JSON and PNG",
+               setupTrack);
+}  // namespace

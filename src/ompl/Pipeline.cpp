@@ -1,0 +1,104 @@
+#include "wmrnav/ompl/Pipeline.h"
+
+#include <chrono>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "wmrnav/control/ControllerFactory.h"
+#include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/planning/AStar.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace wmrnav {
+namespace {
+std::vector<Pose2> toPoses(const og::PathGeometric& path) {
+  std::vector<Pose2> out;
+  out.reserve(path.getStateCount());
+  const auto& space = *path.getSpaceInformation()->getStateSpace();
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(stateToPose(space, path.getState(i)));
+  return out;
+}
+}  // namespace
+
+PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOptions& options,
+                           std::shared_ptr<const CollisionWorld> world) {
+  if (!scene) throw InvalidArgument("runPipeline: null scene");
+  if (!scene->start || !scene->goal)
+    throw InvalidArgument("scene '" + scene->name + "' has no start or goal (give --start/--goal)");
+  if (!(options.planningTime > 0.0)) throw InvalidArgument("planning time must be > 0");
+  if (!world) world = std::make_shared<const CollisionWorld>(*scene);
+
+  SimpleSetupOptions so;
+  so.realVector = scene->robot.isPoint() && options.planner == "astar";
+  auto ss = makeSimpleSetup(scene, so, world);
+  const auto& si = ss->getSpaceInformation();
+
+  ob::PlannerPtr planner;
+  if (options.planner == "astar" || options.planner == "wmrnav::AStar") {
+    planner = std::make_shared<AStar>(si);
+    PlannerRegistry::setParams(*planner, options.plannerParams);
+  } else {
+    planner = PlannerRegistry::instance().create(options.planner, si, options.plannerParams);
+  }
+  ss->setPlanner(planner);
+
+  PipelineResult r;
+  r.plannerName = planner->getName();
+  r.status = ss->solve(options.planningTime);
+  r.planningTimeSeconds = ss->getLastPlanComputationTime();
+  if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
+    r.expansions = astar->expansions();
+    if (options.recordExpanded) {
+      ob::PlannerData data(si);
+      astar->getPlannerData(data);
+      r.expandedCells.reserve(data.numVertices());
+      for (unsigned int i = 0; i < data.numVertices(); ++i) {
+        const Pose2 p = stateToPose(*si->getStateSpace(), data.getVertex(i).getState());
+        r.expandedCells.emplace_back(p.x, p.y);
+      }
+      r.expandedCellSize = astar->getResolution();
+    }
+  }
+  if (!r.solved()) return r;
+
+  r.rawPath = toPoses(ss->getSolutionPath());
+  r.rawMetrics = computePathMetrics(r.rawPath, world.get());
+  std::vector<Pose2> toTrack = r.rawPath;
+  if (options.smooth) {
+    BSplineSmoother smoother(options.smoother);
+    r.smoothing = smoother.smooth(r.rawPath, *world);
+    r.smoothedMetrics = computePathMetrics(r.smoothing->path, world.get());
+    if (r.smoothing->valid) toTrack = r.smoothing->path;
+  }
+  if (options.track) {
+    std::unique_ptr<Controller> controller;
+    if (options.controller == "fuzzy") {
+      controller = std::make_unique<FuzzyController>(scene->robot, FuzzyController::defaultEngine(),
+                                                     options.gains.value_or(Gains()));
+    } else {
+      if (options.gains) throw InvalidArgument("--gains applies to the fuzzy controller only");
+      controller = makeController(options.controller, scene->robot);
+    }
+    r.controllerName = controller->name();
+    // Reference paths want distinct consecutive positions; rotations in place are for the
+    // planner's own motions (the trackers turn where the path turns).
+    std::vector<Pose2> ref;
+    for (const auto& p : toTrack)
+      if (ref.empty() || (p.position() - ref.back().position()).norm() > 1e-9) ref.push_back(p);
+    if (ref.size() >= 2) {
+      ref.back().yaw = scene->goal->yaw;
+      SimOptions sim = options.sim;
+      if (!sim.start) sim.start = *scene->start;
+      r.tracking = simulateTrace(ReferencePath(ref), *controller, sim, world.get());
+    }
+  }
+  return r;
+}
+
+}  // namespace wmrnav
