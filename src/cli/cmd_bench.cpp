@@ -107,3 +107,38 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
 };
 
 WMRNAV_COMMAND("bench", "OMPL benchmark sweep (ompl::tools::Benchmark logs, report)", setupBench);
+
+// `wmrnav bench-track CONFIG [--out DIR] [--report DIR]`: every controller on the same smoothed
+// paths (the config's tracking: section), CSV + JSON traces, plots by python/track_report.py.
+static auto setupBenchTrack = [](CLI::App& sub) -> std::function<int()> {
+  struct Opts {
+    std::string config, out = "bench-out", report;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Opts>();
+  sub.add_option("config", o->config, "benchmark config with a tracking: section")->required();
+  sub.add_option("--out", o->out, "folder for the CSV and the traces")->capture_default_str();
+  sub.add_option("--report", o->report, "write plots and a Markdown summary here");
+  sub.add_flag("--quiet", o->quiet, "no progress output");
+  return [o]() -> int {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ::setenv("WMRNAV_DATA_DIR", (std::string(WMRNAV_SOURCE_DIR) + "/../shared/maps").c_str(), 0);
+    const wmrnav::BenchmarkConfig cfg = wmrnav::loadBenchmarkConfig(o->config);
+    if (cfg.hasSeed) ompl::RNG::setSeed(cfg.seed);
+    const auto res = wmrnav::runTrackingBenchmark(cfg, o->out, !o->quiet);
+    std::cout << "bench-track: " << res.runs << " runs on " << (res.queries - res.failedPlans)
+              << " of " << res.queries << " paths\n  csv    " << res.csvFile << "\n  traces "
+              << res.tracesFile << "\n";
+    if (o->report.empty()) return 0;
+    const std::string py = envOr("WMRNAV_PYTHON", "/usr/bin/python3");
+    std::string script = reportScript();
+    script = (fs::path(script).parent_path() / "track_report.py").string();
+    if (runShell(quote(py) + " " + quote(script) + " " + quote(res.csvFile) + " " +
+                 quote(res.tracesFile) + " " + quote(o->report)) != 0)
+      throw wmrnav::Error("bench-track: report script failed");
+    return 0;
+  };
+};
+
+WMRNAV_COMMAND("bench-track", "path-tracking benchmark: every controller on the same smoothed paths",
+               setupBenchTrack);

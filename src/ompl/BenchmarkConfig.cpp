@@ -231,7 +231,7 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
   }
   if (!root.IsMap()) r.failTop("expected a mapping at the top level");
   r.onlyKeys(root, {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs",
-                    "planners", "scenes"},
+                    "planners", "scenes", "tracking"},
              "benchmark config");
   BenchmarkConfig c;
   c.sourcePath = path;
@@ -304,6 +304,40 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     c.scenes.push_back(readScene(r, scenes[i], i));
     if (!names.insert(c.scenes.back().name).second)
       r.fail(scenes[i], "scenes: duplicate name '" + c.scenes.back().name + "' (set name:)");
+  }
+  if (const auto& t = root["tracking"]) {
+    r.onlyKeys(t, {"path_planner", "plan_time", "controllers", "runs", "wheel_speed_noise",
+                   "initial_offset", "plan_inflation"},
+               "tracking");
+    auto& tc = c.tracking;
+    tc.enabled = true;
+    if (!t["path_planner"]) r.fail(t, "tracking: missing path_planner");
+    tc.pathPlanner = r.string(t["path_planner"], "tracking.path_planner");
+    if (std::none_of(all.begin(), all.end(),
+                     [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; }))
+      r.fail(t["path_planner"], "tracking.path_planner: '" + tc.pathPlanner +
+                                    "' is not in planner_configs");
+    if (t["plan_time"]) tc.planTime = r.number(t["plan_time"], "tracking.plan_time");
+    if (tc.planTime <= 0) r.fail(t, "tracking.plan_time: must be > 0");
+    if (const auto& cs = t["controllers"]) {
+      if (!cs.IsSequence() || cs.size() == 0) r.fail(cs, "tracking.controllers: expected a list");
+      tc.controllers.clear();
+      for (const auto& x : cs) tc.controllers.push_back(r.string(x, "tracking.controllers"));
+    }
+    if (t["runs"]) {
+      const double v = r.number(t["runs"], "tracking.runs");
+      if (v < 1 || v != std::floor(v)) r.fail(t["runs"], "tracking.runs: expected a positive integer");
+      tc.runs = static_cast<unsigned>(v);
+    }
+    if (t["wheel_speed_noise"]) {
+      tc.wheelSpeedNoise = r.number(t["wheel_speed_noise"], "tracking.wheel_speed_noise");
+      if (tc.wheelSpeedNoise < 0) r.fail(t["wheel_speed_noise"], "tracking.wheel_speed_noise: must be >= 0");
+    }
+    if (t["plan_inflation"]) {
+      tc.planInflation = r.number(t["plan_inflation"], "tracking.plan_inflation");
+      if (tc.planInflation < 0) r.fail(t["plan_inflation"], "tracking.plan_inflation: must be >= 0");
+    }
+    if (t["initial_offset"]) tc.initialOffset = r.pose(t["initial_offset"], "tracking.initial_offset");
   }
   return c;
 }

@@ -17,6 +17,9 @@
 #include <sstream>
 
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/control/ReferencePath.h"
+#include "wmrnav/control/Simulator.h"
+#include "wmrnav/ompl/ControllerRegistry.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/metrics/PathMetrics.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
@@ -112,14 +115,18 @@ std::string fmtClock(double s) {
 struct Progress {
   bool enabled = true, tty = false;
   std::size_t total = 0, done = 0;
+  // ETA from the time budget (sum of time limits), since 1 s and 5 s runs differ by 5x.
+  double budgetTotal = 0.0, budgetDone = 0.0;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 
-  void show(const std::string& exp, const std::string& planner, unsigned run, unsigned runs) {
+  void show(const std::string& exp, const std::string& planner, unsigned run, unsigned runs,
+            double budget) {
     if (!enabled) return;
     ++done;
     const double el =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = done > 1 ? el / (done - 1) * (total - done + 1) : NAN;
+    const double eta = budgetDone > 0 ? el / budgetDone * (budgetTotal - budgetDone) : NAN;
+    budgetDone += budget;
     std::ostringstream line;
     line << "[" << done << "/" << total << "] " << exp << " | " << planner << " run " << run
          << "/" << runs << " | elapsed " << fmtClock(el) << " ETA " << fmtClock(eta);
@@ -177,6 +184,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
   progress.enabled = opt.progress;
   progress.tty = ::isatty(STDERR_FILENO) != 0;
   progress.total = tasks.size() * runs;
+  for (const auto& t : tasks) progress.budgetTotal += config.timeLimits[t.timeLimit] * runs;
 
   std::map<std::size_t, std::shared_ptr<const CollisionWorld>> worlds;
   std::map<std::size_t, std::shared_ptr<const Scene>> scenes;
@@ -239,7 +247,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
     std::string current;
     bench.setPlannerSwitchEvent([&](const ob::PlannerPtr&) { runNo = 0; });
     bench.setPreRunEvent([&](const ob::PlannerPtr& p) {
-      progress.show(expName, p->getName(), ++runNo, runs);
+      progress.show(expName, p->getName(), ++runNo, runs, tl);
     });
     bench.setPostRunEvent([&](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& run) {
       auto& b = best[p->getName()];
@@ -335,6 +343,113 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
   js << "},\n\"experiments\":[\n" << expJson.str() << "\n]}\n";
   if (!js) throw Error("bench: cannot write '" + result.pathsFile + "'");
   return result;
+}
+
+TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std::string& outDir,
+                                       bool progress) {
+  const auto& tc = config.tracking;
+  if (!tc.enabled) throw InvalidArgument(config.sourcePath + ": no tracking: section");
+  auto& controllers = ControllerRegistry::instance();
+  for (const auto& c : tc.controllers)
+    if (!controllers.contains(c) && (controllers.loadPlugins(), !controllers.contains(c)))
+      (void)controllers.create(c, RobotDescription{});  // throws, listing the known names
+  const auto pc = std::find_if(config.planners.begin(), config.planners.end(),
+                               [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; });
+  if (pc == config.planners.end())
+    throw InvalidArgument("tracking.path_planner '" + tc.pathPlanner + "' is not a selected planner");
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  TrackingRunResult res;
+  res.csvFile = (fs::path(outDir) / (sanitizeFileName(config.name) + ".tracking.csv")).string();
+  res.tracesFile = (fs::path(outDir) / (sanitizeFileName(config.name) + ".tracking.json")).string();
+  std::ofstream csv(res.csvFile);
+  csv << "scene,query,controller,run,success,goal_reached,collided,timed_out,time_to_goal,"
+         "rms_cross_track,max_cross_track,rms_heading_error,control_effort,executed_length,"
+         "reference_length,final_position_error,wall_time\n";
+  std::ostringstream js;
+  js << "{\"format\":\"wmrnav-tracking/1\",\"config\":" << jstr(config.name)
+     << ",\"path_planner\":" << jstr(tc.pathPlanner) << ",\"scenes\":{";
+  for (std::size_t i = 0; i < config.scenes.size(); ++i)
+    js << (i ? ",\n" : "") << jstr(config.scenes[i].name) << ":" << sceneJson(config.scenes[i].scene);
+  js << "},\n\"experiments\":[\n";
+  bool firstExp = true;
+  for (const auto& sc : config.scenes) {
+    const auto world = std::make_shared<const CollisionWorld>(sc.scene);
+    for (std::size_t qi = 0; qi < sc.queries.size(); ++qi) {
+      const auto& q = sc.queries[qi];
+      ++res.queries;
+      auto scene = std::make_shared<Scene>(sc.scene);
+      scene->start = q.start;
+      scene->goal = q.goal;
+      std::shared_ptr<const CollisionWorld> planWorld = world;
+      if (tc.planInflation > 0 && !scene->robot.footprint.empty()) {
+        std::vector<Polygon::Point> grown;
+        for (const auto& v : scene->robot.footprint.vertices())
+          grown.push_back(v.norm() > 0 ? Eigen::Vector2d(v * (1.0 + tc.planInflation / v.norm()))
+                                       : v);
+        scene->robot.footprint = Polygon(grown);
+        planWorld = std::make_shared<const CollisionWorld>(*scene);
+      }
+      SimpleSetupOptions so;
+      so.realVector = sc.realVector;
+      so.goalThreshold = sc.goalThreshold;
+      auto ss = makeSimpleSetup(scene, so, planWorld);
+      ss->setPlanner(PlannerRegistry::instance().create(pc->type, ss->getSpaceInformation(), pc->params));
+      const bool planned = ss->solve(tc.planTime) == ob::PlannerStatus::EXACT_SOLUTION;
+      if (progress)
+        std::cerr << "track: " << sc.name << " " << q.label << " path by " << pc->name << ": "
+                  << (planned ? "found" : "NOT FOUND") << "\n";
+      if (!planned) {
+        ++res.failedPlans;
+        continue;
+      }
+      const std::vector<Pose2> ref = pathToPoses(ss->getSolutionPath());
+      const ReferencePath path(ref);
+      js << (firstExp ? "" : ",\n") << "{\"scene\":" << jstr(sc.name) << ",\"query\":"
+         << jstr(q.label) << ",\"start\":" << jpose(q.start) << ",\"goal\":" << jpose(q.goal)
+         << ",\"reference\":[";
+      firstExp = false;
+      for (std::size_t i = 0; i < ref.size(); ++i) js << (i ? "," : "") << jpose(ref[i]);
+      js << "],\"traces\":{";
+      for (std::size_t ci = 0; ci < tc.controllers.size(); ++ci) {
+        const std::string& cname = tc.controllers[ci];
+        auto ctrl = controllers.create(cname, sc.scene.robot);
+        for (unsigned run = 0; run < tc.runs; ++run) {
+          SimOptions opt;
+          opt.disturbances.seed = run + 1;
+          opt.disturbances.wheelSpeedNoise = tc.wheelSpeedNoise;
+          opt.disturbances.initialOffset = tc.initialOffset;
+          opt.recordTrace = run == 0;
+          const auto t0 = std::chrono::steady_clock::now();
+          const SimResult r = simulateTrace(path, *ctrl, opt, world.get());
+          const double wall =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const auto& m = r.metrics;
+          csv << sc.name << "," << q.label << "," << cname << "," << run << "," << m.success << ","
+              << m.goalReached << "," << m.collided << "," << m.timedOut << ","
+              << jnum(m.timeToGoal) << "," << jnum(m.rmsCrossTrack) << "," << jnum(m.maxCrossTrack)
+              << "," << jnum(m.rmsHeadingError) << "," << jnum(m.controlEffort) << ","
+              << jnum(m.pathLength) << "," << jnum(path.length()) << ","
+              << jnum(m.finalPositionError) << "," << jnum(wall) << "\n";
+          ++res.runs;
+          if (run == 0) {
+            js << (ci ? "," : "") << jstr(cname) << ":{\"success\":" << (m.success ? "true" : "false")
+               << ",\"trace\":[";
+            // Every 5th sample (10 Hz at the default 50 Hz) keeps the file small.
+            for (std::size_t i = 0; i < r.trace.size(); i += 5)
+              js << (i ? "," : "") << "[" << jnum(r.trace[i].pose.x) << "," << jnum(r.trace[i].pose.y) << "]";
+            js << "," << "[" << jnum(r.finalPose.x) << "," << jnum(r.finalPose.y) << "]]}";
+          }
+        }
+        if (progress) std::cerr << "track:   " << cname << ": " << tc.runs << " runs\n";
+      }
+      js << "}}";
+    }
+  }
+  js << "\n]}\n";
+  std::ofstream(res.tracesFile) << js.str();
+  if (!csv) throw Error("bench-track: cannot write '" + res.csvFile + "'");
+  return res;
 }
 
 }  // namespace wmrnav

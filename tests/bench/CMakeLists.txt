@@ -24,3 +24,11 @@ if(TARGET wmrnav_cli AND EXISTS /usr/bin/ompl_benchmark_statistics)
   set_tests_properties(bench_shards_merge PROPERTIES
     ENVIRONMENT "WMRNAV_PLUGIN_PATH=${WMRNAV_PLUGIN_BUILD_DIR}")
 endif()
+
+if(TARGET wmrnav_cli)
+  add_test(NAME bench_track_smoke
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_track.py $<TARGET_FILE:wmrnav_cli>
+            ${PROJECT_SOURCE_DIR}/benchmarks/configs/tracking.yaml ${CMAKE_CURRENT_BINARY_DIR}/track 3 5)
+  set_tests_properties(bench_track_smoke PROPERTIES LABELS integration TIMEOUT 300
+    ENVIRONMENT "WMRNAV_PLUGIN_PATH=${WMRNAV_PLUGIN_BUILD_DIR}")
+endif()

@@ -52,6 +52,24 @@ struct BenchmarkSceneConfig {
   std::vector<BenchmarkQuery> queries;
 };
 
+/// Optional `tracking:` section: every controller tracks the same smoothed path per query
+/// (`wmrnav bench-track`). Keys: path_planner (a planner_configs name), plan_time [s],
+/// controllers (ControllerRegistry names), runs, wheel_speed_noise [rad/s], initial_offset
+/// [x, y, yaw] in the path start frame, plan_inflation [m].
+struct TrackingBenchmarkConfig {
+  bool enabled = false;
+  std::string pathPlanner;
+  double planTime = 5.0;
+  std::vector<std::string> controllers{"wmrnav::FuzzyController", "wmrnav::PurePursuit",
+                                       "wmrnav::KanayamaController"};
+  unsigned runs = 5;
+  double wheelSpeedNoise = 0.0;
+  Pose2 initialOffset;
+  /// Plan with the footprint's vertices pushed this far [m] outward from the reference point,
+  /// track with the real one: shortest paths graze obstacles, so tracking needs a margin.
+  double planInflation = 0.0;
+};
+
 struct BenchmarkConfig {
   std::string name;
   std::string sourcePath;
@@ -62,6 +80,7 @@ struct BenchmarkConfig {
   unsigned long seed = 0;
   std::vector<BenchmarkPlannerConfig> planners;  ///< in run order
   std::vector<BenchmarkSceneConfig> scenes;
+  TrackingBenchmarkConfig tracking;
 };
 
 /// Loads and validates a config; scenes are loaded too. Throws ParseError (file:line:column)

@@ -38,6 +38,19 @@ struct BenchmarkRunResult {
 /// anything), Error when the output cannot be written.
 BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRunOptions& options);
 
+struct TrackingRunResult {
+  std::string csvFile;    ///< one row per (scene, query, controller, run)
+  std::string tracesFile; ///< JSON: scenes, reference paths, one executed trace per controller
+  std::size_t queries = 0, failedPlans = 0, runs = 0;
+};
+
+/// The `tracking:` section: per scene and query, plans once with tracking.pathPlanner
+/// (plan_time), then runs every controller `runs` times on that same path in the closed-loop
+/// Simulator (wheel-speed noise seeded by run index, collisions against the footprint). Throws
+/// InvalidArgument when the config has no tracking section or names unknown controllers.
+TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std::string& outDir,
+                                       bool progress = true);
+
 /// File-name-safe form of a label (letters, digits, '-', '_', '.' kept; the rest -> '_').
 std::string sanitizeFileName(const std::string& s);
 
