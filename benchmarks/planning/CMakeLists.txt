@@ -6,3 +6,11 @@ target_compile_definitions(bench_astar PRIVATE
   WMRNAV_DEFAULT_DATA_DIR="${WMRNAV_DATA_DIR}" WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(bench_astar PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/common)
 target_compile_options(bench_astar PRIVATE ${WMRNAV_WARNINGS})
+
+# wmrnav::AStar through OMPL on the shipped scenes: fast (footprint checker) vs generic path.
+add_executable(bench_astar_ompl ${CMAKE_CURRENT_SOURCE_DIR}/bench_astar_ompl.cpp)
+target_link_libraries(bench_astar_ompl PRIVATE wmrnav_ompl benchmark::benchmark)
+target_compile_definitions(bench_astar_ompl PRIVATE
+  WMRNAV_DEFAULT_DATA_DIR="${WMRNAV_DATA_DIR}" WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_astar_ompl PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/common)
+target_compile_options(bench_astar_ompl PRIVATE ${WMRNAV_WARNINGS})
