@@ -108,7 +108,10 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
     const double headingErr = angleDiff(pr.pose.yaw, pose.yaw);
     WheelSpeeds ideal{};
     if (controller.phase() == TrackingPhase::kTracking)
-      ideal = {vNominal * (1.0 + pr.curvature * L) / r, vNominal * (1.0 - pr.curvature * L) / r};
+      // Saturated like any command (curvature kept): where the path bends tighter than the
+      // wheels allow at the nominal speed, the ideal is the fastest feasible exact following.
+      ideal = plant.saturate(
+          {vNominal * (1.0 + pr.curvature * L) / r, vNominal * (1.0 - pr.curvature * L) / r});
     sumCt2 += pr.lateral * pr.lateral;
     m.maxCrossTrack = std::max(m.maxCrossTrack, std::abs(pr.lateral));
     sumTh2 += headingErr * headingErr;

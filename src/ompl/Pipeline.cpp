@@ -34,36 +34,55 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   if (!(options.planningTime > 0.0)) throw InvalidArgument("planning time must be > 0");
   if (!world) world = std::make_shared<const CollisionWorld>(*scene);
 
-  SimpleSetupOptions so;
-  so.realVector = scene->robot.isPoint() && options.planner == "astar";
-  auto ss = makeSimpleSetup(scene, so, world);
-  const auto& si = ss->getSpaceInformation();
-
-  ob::PlannerPtr planner;
-  if (options.planner == "astar" || options.planner == "wmrnav::AStar") {
-    planner = std::make_shared<AStar>(si);
-    PlannerRegistry::setParams(*planner, options.plannerParams);
-  } else {
-    planner = PlannerRegistry::instance().create(options.planner, si, options.plannerParams);
-  }
-  ss->setPlanner(planner);
-
+  if (!(options.safetyMargin >= 0.0)) throw InvalidArgument("safety margin must be >= 0");
   PipelineResult r;
-  r.plannerName = planner->getName();
-  r.status = ss->solve(options.planningTime);
-  r.planningTimeSeconds = ss->getLastPlanComputationTime();
-  if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
-    r.expansions = astar->expansions();
-    if (options.recordExpanded) {
-      ob::PlannerData data(si);
-      astar->getPlannerData(data);
-      r.expandedCells.reserve(data.numVertices());
-      for (unsigned int i = 0; i < data.numVertices(); ++i) {
-        const Pose2 p = stateToPose(*si->getStateSpace(), data.getVertex(i).getState());
-        r.expandedCells.emplace_back(p.x, p.y);
-      }
-      r.expandedCellSize = astar->getResolution();
+  std::shared_ptr<const CollisionWorld> planWorld = world;
+  std::shared_ptr<ompl::geometric::SimpleSetup> ss;
+  double margin = scene->robot.isPoint() ? 0.0 : options.safetyMargin;
+  while (true) {
+    std::shared_ptr<const Scene> planScene = scene;
+    planWorld = world;
+    if (margin > 0.0) {
+      auto inflated = std::make_shared<Scene>(*scene);
+      inflated->robot.footprint = scene->robot.footprint.buffered(margin);
+      planScene = inflated;
+      planWorld = std::make_shared<const CollisionWorld>(*inflated);
     }
+    SimpleSetupOptions so;
+    so.realVector = scene->robot.isPoint() && options.planner == "astar";
+    ss = makeSimpleSetup(planScene, so, planWorld);
+    const auto& si = ss->getSpaceInformation();
+    ob::PlannerPtr planner;
+    if (options.planner == "astar" || options.planner == "wmrnav::AStar") {
+      planner = std::make_shared<AStar>(si);
+      PlannerRegistry::setParams(*planner, options.plannerParams);
+    } else {
+      planner = PlannerRegistry::instance().create(options.planner, si, options.plannerParams);
+    }
+    ss->setPlanner(planner);
+    r.plannerName = planner->getName();
+    r.safetyMargin = margin;
+    ++r.planningAttempts;
+    r.status = ss->solve(options.planningTime);
+    r.planningTimeSeconds += ss->getLastPlanComputationTime();
+    if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
+      r.expansions += astar->expansions();
+      if (options.recordExpanded) {
+        ob::PlannerData data(si);
+        astar->getPlannerData(data);
+        r.expandedCells.clear();
+        r.expandedCells.reserve(data.numVertices());
+        for (unsigned int i = 0; i < data.numVertices(); ++i) {
+          const Pose2 p = stateToPose(*si->getStateSpace(), data.getVertex(i).getState());
+          r.expandedCells.emplace_back(p.x, p.y);
+        }
+        r.expandedCellSize = astar->getResolution();
+      }
+    }
+    // Start/goal invalid with the margin, or no path with it: relax. Invalid start/goal with
+    // the real footprint (margin 0) is final.
+    if (r.solved() || !options.relaxMargin || margin == 0.0) break;
+    margin = margin > 0.02 ? 0.5 * margin : 0.0;
   }
   if (!r.solved()) return r;
 
@@ -72,7 +91,8 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   std::vector<Pose2> toTrack = r.rawPath;
   if (options.smooth) {
     BSplineSmoother smoother(options.smoother);
-    r.smoothing = smoother.smooth(r.rawPath, *world);
+    // Smooth against the same (inflated) world the path was planned in, so the margin holds.
+    r.smoothing = smoother.smooth(r.rawPath, *planWorld);
     r.smoothedMetrics = computePathMetrics(r.smoothing->path, world.get());
     if (r.smoothing->valid) toTrack = r.smoothing->path;
   }

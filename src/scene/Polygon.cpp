@@ -162,6 +162,25 @@ Polygon Polygon::transformed(const Pose2& pose) const {
   return Polygon(std::move(out));
 }
 
+Polygon Polygon::buffered(double margin) const {
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw InvalidArgument("Polygon::buffered: margin must be finite and >= 0");
+  if (margin == 0.0 || v_.size() < 3) return *this;
+  std::vector<Point> ccw = v_;
+  if (signedArea() < 0.0) std::reverse(ccw.begin(), ccw.end());
+  bg::model::multi_polygon<BgPolygon> out;
+  // Mitre limit large enough that corners up to ~170 deg stay sharp (an exact offset).
+  bg::buffer(toBoost(ccw), out, bg::strategy::buffer::distance_symmetric<double>(margin),
+             bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(100.0),
+             bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
+  if (out.empty()) throw GeometryError("Polygon::buffered: empty result");
+  std::vector<Point> r;
+  for (const auto& q : out.front().outer()) r.emplace_back(q.x(), q.y());
+  Polygon p(std::move(r));
+  p.normalise();
+  return p;
+}
+
 Polygon Polygon::translated(const Point& d) const {
   std::vector<Point> out;
   out.reserve(v_.size());

@@ -23,9 +23,22 @@ struct PipelineOptions {
   std::string planner = "astar";
   /// Planner parameters (ParamSet names, e.g. {"resolution", "0.1"}).
   std::map<std::string, std::string> plannerParams;
-  double planningTime = 10.0;  ///< [s] termination condition for the planner
+  double planningTime = 10.0;  ///< [s] termination condition for the planner (per attempt)
+  /// Plan and smooth with the footprint grown by this margin [m] (Polygon::buffered), so the
+  /// path keeps room for tracking error; tracking is checked against the real footprint.
+  /// Shortest paths otherwise graze obstacles, which no real tracker follows without touching.
+  double safetyMargin = 0.15;
+  /// When no path exists with the margin, retry with half of it, down to zero (a narrow passage
+  /// may only be passable without margin). The margin used is reported.
+  bool relaxMargin = true;
   bool smooth = true;
-  BSplineSmootherOptions smoother;
+  /// Shortcutting on by default: A*'s lattice path has staircase vertices that would become
+  /// control points and put tight, useless wiggles into the spline.
+  BSplineSmootherOptions smoother = [] {
+    BSplineSmootherOptions o;
+    o.shortcut = true;
+    return o;
+  }();
   bool track = true;
   /// "fuzzy", "pure_pursuit" or "kanayama".
   std::string controller = "fuzzy";
@@ -38,6 +51,8 @@ struct PipelineOptions {
 struct PipelineResult {
   ompl::base::PlannerStatus status;
   std::string plannerName;
+  double safetyMargin = 0.0;  ///< the margin the path was planned with [m]
+  int planningAttempts = 0;
   double planningTimeSeconds = 0.0;
   std::uint64_t expansions = 0;  ///< A* only
   std::vector<Pose2> rawPath;    ///< the planner's path (A*: lattice vertices, rotations)

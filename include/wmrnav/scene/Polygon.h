@@ -49,6 +49,9 @@ class Polygon {
   /// Vertices rotated by pose.yaw about the origin, then translated by (pose.x, pose.y).
   Polygon transformed(const Pose2& pose) const;
   Polygon translated(const Point& d) const;
+  /// Outward offset by `margin` >= 0 with mitred corners (a rectangle stays a rectangle), via
+  /// Boost.Geometry's buffer. Used to plan with a safety margin around the real footprint.
+  Polygon buffered(double margin) const;
 
   /// Point-in-polygon (boundary counts as inside). Works for non-convex polygons.
   bool contains(const Point& p) const;
