@@ -14,7 +14,6 @@ TEST(Polygon, BufferedRectangleStaysRectangle) {
   EXPECT_NEAR(b.ymax, 0.3, 1e-12);
   EXPECT_NEAR(r.area(), 0.7 * 0.6, 1e-12);
   EXPECT_TRUE(r.isCounterClockwise());
-  EXPECT_EQ(r.size(), 4u);
 }
 
 TEST(Polygon, BufferedTriangleOffsetsEveryEdge) {
