@@ -6,10 +6,10 @@
 // whose validity caches survive clear() (they depend on the map, not the query).
 // Counter "expansions" per solve; compare the two rows of a scene for the generic/fast ratio.
 #include <benchmark/benchmark.h>
+#include <ompl/util/Console.h>
 
 #include <chrono>
 #include <filesystem>
-#include <ompl/util/Console.h>
 
 #include "BenchData.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"

@@ -52,8 +52,9 @@ int run(const Options& o) {
   double total = 0.0;
   std::uint64_t totalExp = 0;
   int bad = 0;
-  if (!o.quiet) std::printf("%6s %12s %12s %10s %10s %10s\n", "line", "length", "optimal", "|diff|",
-                            "expansions", "time_ms");
+  if (!o.quiet)
+    std::printf("%6s %12s %12s %10s %10s %10s\n", "line", "length", "optimal", "|diff|",
+                "expansions", "time_ms");
   for (const auto& q : queries) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridSearchResult r = astar.search({q.startX, q.startY}, {q.goalX, q.goalY}, p);
@@ -66,8 +67,8 @@ int run(const Options& o) {
     totalExp += r.expansions;
     rows.push_back({q.line, len, q.optimalLength, dt, r.expansions, ok});
     if (!o.quiet || !ok)
-      std::printf("%6d %12.6f %12.6f %10.3g %10llu %10.4f%s\n", q.line, len, q.optimalLength,
-                  diff, static_cast<unsigned long long>(r.expansions), dt * 1e3,
+      std::printf("%6d %12.6f %12.6f %10.3g %10llu %10.4f%s\n", q.line, len, q.optimalLength, diff,
+                  static_cast<unsigned long long>(r.expansions), dt * 1e3,
                   ok ? "" : (r.found() ? "  MISMATCH" : "  NOT FOUND"));
   }
   std::printf("total: %zu queries, %d mismatches, %llu expansions, %.4f s search time",

@@ -1,10 +1,11 @@
 // wmrnav plan SCENE: plans start -> goal with wmrnav::AStar (OMPL planner, fast footprint path)
 // and reports status, time, length, expansions; optional JSON and PNG.
+#include <ompl/util/Console.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <ompl/util/Console.h>
 
 #include "Command.h"
 #include "SceneOptions.h"
@@ -30,7 +31,8 @@ int runPlan(const PlanOptions& o) {
   if (o.planner != "astar") throw InvalidArgument("--planner: only 'astar' is available here");
   auto scene = std::make_shared<const Scene>(o.scene.load());
   if (!scene->start || !scene->goal)
-    throw InvalidArgument(o.scene.scenePath + ": the scene needs a start and a goal (or --start/--goal)");
+    throw InvalidArgument(o.scene.scenePath +
+                          ": the scene needs a start and a goal (or --start/--goal)");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   auto ss = makeSimpleSetup(scene);
   auto astar = std::make_shared<AStar>(ss->getSpaceInformation());
@@ -41,10 +43,12 @@ int runPlan(const PlanOptions& o) {
   ss->setPlanner(astar);
   const auto t0 = std::chrono::steady_clock::now();
   ss->setup();
-  const double setupTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double setupTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = ss->solve(o.time);
-  const double solveTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const double solveTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const bool solved = ss->haveSolutionPath();
   std::vector<Pose2> poses;
   if (solved)
@@ -60,8 +64,9 @@ int runPlan(const PlanOptions& o) {
     std::ofstream f(o.json);
     if (!f) throw Error("cannot write " + o.json);
     f.precision(10);
-    f << "{\"status\":\"" << status.asString() << "\",\"planner\":\"wmrnav::AStar\",\"time_s\":"
-      << solveTime << ",\"length\":" << (solved ? astar->lastPathLength() : 0.0)
+    f << "{\"status\":\"" << status.asString()
+      << "\",\"planner\":\"wmrnav::AStar\",\"time_s\":" << solveTime
+      << ",\"length\":" << (solved ? astar->lastPathLength() : 0.0)
       << ",\"expansions\":" << astar->expansions() << ",\"path\":[";
     for (std::size_t i = 0; i < poses.size(); ++i)
       f << (i ? "," : "") << "[" << poses[i].x << "," << poses[i].y << "," << poses[i].yaw << "]";

@@ -134,10 +134,14 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
     }
     for (const Polygon& poly : scene.obstacles) {
       const Bounds b = poly.bounds();
-      const int px0 = std::max(0, int(std::floor((b.xmin - halfDiag - lattice_.origin.x()) / res)) + m);
-      const int px1 = std::min(pw - 1, int(std::floor((b.xmax + halfDiag - lattice_.origin.x()) / res)) + m);
-      const int py0 = std::max(0, int(std::floor((b.ymin - halfDiag - lattice_.origin.y()) / res)) + m);
-      const int py1 = std::min(ph - 1, int(std::floor((b.ymax + halfDiag - lattice_.origin.y()) / res)) + m);
+      const int px0 =
+          std::max(0, int(std::floor((b.xmin - halfDiag - lattice_.origin.x()) / res)) + m);
+      const int px1 =
+          std::min(pw - 1, int(std::floor((b.xmax + halfDiag - lattice_.origin.x()) / res)) + m);
+      const int py0 =
+          std::max(0, int(std::floor((b.ymin - halfDiag - lattice_.origin.y()) / res)) + m);
+      const int py1 =
+          std::min(ph - 1, int(std::floor((b.ymax + halfDiag - lattice_.origin.y()) / res)) + m);
       for (int py = py0; py <= py1; ++py)
         for (int px = px0; px <= px1; ++px) {
           const std::size_t i = std::size_t(py) * pw + px;
@@ -157,8 +161,10 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
         const double lower = dT[pi] * res - halfDiag;
         const double upper = dI[pi] * res;
         CellClass c = CellClass::Uncertain;
-        if (inside[pi] || upper < rIn) c = CellClass::Blocked;
-        else if (lower > rCirc + 2.0 * halfDiag * (1.0 + 1e-9)) c = CellClass::Free;
+        if (inside[pi] || upper < rIn)
+          c = CellClass::Blocked;
+        else if (lower > rCirc + 2.0 * halfDiag * (1.0 + 1e-9))
+          c = CellClass::Free;
         cls_[lattice_.index(x, y)] = static_cast<std::uint8_t>(c);
       }
   }

@@ -8,7 +8,8 @@ namespace wmrnav {
 
 Lattice Lattice::over(const Bounds& b, double resolution) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw InvalidArgument("Lattice: resolution must be positive, got " + std::to_string(resolution));
+    throw InvalidArgument("Lattice: resolution must be positive, got " +
+                          std::to_string(resolution));
   if (b.empty() || !std::isfinite(b.width()) || !std::isfinite(b.height()))
     throw InvalidArgument("Lattice: empty or unbounded bounds");
   Lattice l;

@@ -1,6 +1,5 @@
 #include "wmrnav/planning/AStar.h"
 
-#include <cmath>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -9,6 +8,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
+
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <unordered_map>
@@ -54,16 +55,16 @@ struct AStar::Impl {
   };
   struct GoalLink {
     GridCell cell;
-    int goal = 0;        // index into goals
-    double yaw = 0.0;    // heading of the connecting move (or the goal's yaw if zero-length)
+    int goal = 0;      // index into goals
+    double yaw = 0.0;  // heading of the connecting move (or the goal's yaw if zero-length)
   };
   std::vector<Source> sources;
-  std::vector<Pose2> starts;     // start poses (index = sources' start)
+  std::vector<Pose2> starts;  // start poses (index = sources' start)
   std::vector<Pose2> goals;
   std::vector<GoalLink> links;
   std::optional<GoalLink> reachedLink;  // set by the goal test
   bool hadSearch = false;
-  std::vector<ob::State*> scratch;      // temporary states for checks
+  std::vector<ob::State*> scratch;  // temporary states for checks
 
   // Progress / termination.
   const ob::PlannerTerminationCondition* ptc = nullptr;
@@ -298,8 +299,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         }
     }
     if (seeds.empty()) {
-      OMPL_ERROR("%s: the start state cannot reach any lattice node around it",
-                 getName().c_str());
+      OMPL_ERROR("%s: the start state cannot reach any lattice node around it", getName().c_str());
       return ob::PlannerStatus::INVALID_START;
     }
 
@@ -355,8 +355,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         auto it = m.rotCache.find(key);
         if (it != m.rotCache.end()) return it->second;
         expensiveCheck();
-        const bool ok = motionOk(centre(x, y, griddir::heading(dirIn)),
-                                 centre(x, y, griddir::heading(dirOut)));
+        const bool ok =
+            motionOk(centre(x, y, griddir::heading(dirIn)), centre(x, y, griddir::heading(dirOut)));
         m.rotCache.emplace(key, ok);
         return ok;
       }
@@ -424,8 +424,10 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         }
       }
       double yaw = 0.0;
-      if (dirIn >= 0) yaw = griddir::heading(dirIn);
-      else if (const Impl::Source* s = sourceOf(x, y)) yaw = s->entryYaw;
+      if (dirIn >= 0)
+        yaw = griddir::heading(dirIn);
+      else if (const Impl::Source* s = sourceOf(x, y))
+        yaw = s->entryYaw;
       setPose(m.st(1), centre(x, y, yaw));
       return region->isSatisfied(m.st(1));
     };
@@ -471,15 +473,15 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     if (!found) {
       const char* why = m.timedOut || r.status == GridSearchStatus::Terminated
                             ? "time limit reached"
-                            : r.status == GridSearchStatus::ExpansionLimit
-                                  ? "max_expansions reached"
-                                  : "open list exhausted: the goal is unreachable on the lattice";
+                        : r.status == GridSearchStatus::ExpansionLimit
+                            ? "max_expansions reached"
+                            : "open list exhausted: the goal is unreachable on the lattice";
       OMPL_INFORM("%s: no solution after %llu expansions (%s)", getName().c_str(),
                   static_cast<unsigned long long>(r.expansions), why);
     }
-    ob::PlannerStatus failStatus =
-        (m.timedOut || r.status == GridSearchStatus::Terminated) ? ob::PlannerStatus::TIMEOUT
-                                                                 : ob::PlannerStatus::ABORT;
+    ob::PlannerStatus failStatus = (m.timedOut || r.status == GridSearchStatus::Terminated)
+                                       ? ob::PlannerStatus::TIMEOUT
+                                       : ob::PlannerStatus::ABORT;
     if (!found && !(approximate_ && !r.path.empty())) return failStatus;
 
     // ---- path ------------------------------------------------------------------------------
@@ -580,9 +582,10 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     if (!verified(*path)) {
       path = toPath(poses);  // a validator that samples may judge merged segments differently
       if (!verified(*path)) {
-        OMPL_ERROR("%s: the lattice path failed verification with si->checkMotion; no path "
-                   "returned",
-                   getName().c_str());
+        OMPL_ERROR(
+            "%s: the lattice path failed verification with si->checkMotion; no path "
+            "returned",
+            getName().c_str());
         return ob::PlannerStatus::ABORT;
       }
     }

@@ -18,22 +18,32 @@ GridHeuristic parseGridHeuristic(const std::string& name) {
 
 const char* toString(GridHeuristic h) {
   switch (h) {
-    case GridHeuristic::Octile: return "octile";
-    case GridHeuristic::Euclidean: return "euclidean";
-    case GridHeuristic::Manhattan: return "manhattan";
-    case GridHeuristic::Zero: return "zero";
+    case GridHeuristic::Octile:
+      return "octile";
+    case GridHeuristic::Euclidean:
+      return "euclidean";
+    case GridHeuristic::Manhattan:
+      return "manhattan";
+    case GridHeuristic::Zero:
+      return "zero";
   }
   return "?";
 }
 
 const char* toString(GridSearchStatus s) {
   switch (s) {
-    case GridSearchStatus::Found: return "found";
-    case GridSearchStatus::NoPath: return "no path";
-    case GridSearchStatus::ExpansionLimit: return "expansion limit";
-    case GridSearchStatus::Terminated: return "terminated";
-    case GridSearchStatus::InvalidStart: return "invalid start";
-    case GridSearchStatus::InvalidGoal: return "invalid goal";
+    case GridSearchStatus::Found:
+      return "found";
+    case GridSearchStatus::NoPath:
+      return "no path";
+    case GridSearchStatus::ExpansionLimit:
+      return "expansion limit";
+    case GridSearchStatus::Terminated:
+      return "terminated";
+    case GridSearchStatus::InvalidStart:
+      return "invalid start";
+    case GridSearchStatus::InvalidGoal:
+      return "invalid goal";
   }
   return "?";
 }
@@ -89,8 +99,7 @@ void GridAStar::checkParams(const GridSearchParams& p) {
   if (!(p.weight >= 1.0) || !std::isfinite(p.weight))
     throw InvalidArgument("GridAStar: weight must be finite and >= 1, got " +
                           std::to_string(p.weight));
-  if (!(p.hOffset >= 0.0))
-    throw InvalidArgument("GridAStar: hOffset must be >= 0");
+  if (!(p.hOffset >= 0.0)) throw InvalidArgument("GridAStar: hOffset must be >= 0");
 }
 
 void GridAStar::beginQuery() {

@@ -1,16 +1,16 @@
 // wmrnav::AStar as an ompl::base::Planner: generic (lambda checker) and fast (footprint
 // checker) validity paths, statuses, time-out, clear(), heuristics, planner data.
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <ctime>
-#include <cmath>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
 
 #include "TestData.h"
 #include "wmrnav/core/Angle.h"
@@ -65,13 +65,13 @@ void expectValidPath(og::SimpleSetup& ss, bool se2 = true) {
     }
   }
   const ob::State* start = ss.getProblemDefinition()->getStartState(0);
-  const ob::State* goal =
-      ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+  const ob::State* goal = ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
   EXPECT_EQ(space.distance(path.getState(0), start), 0.0);
   EXPECT_LT(space.distance(path.getState(path.getStateCount() - 1), goal), 1e-9);
   if (!se2) return;
   for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
-    const Pose2 a = stateToPose(space, path.getState(i - 1)), b = stateToPose(space, path.getState(i));
+    const Pose2 a = stateToPose(space, path.getState(i - 1)),
+                b = stateToPose(space, path.getState(i));
     if (std::hypot(b.x - a.x, b.y - a.y) > 1e-9) {  // a translation: heading along it
       const double dir = std::atan2(b.y - a.y, b.x - a.x);
       EXPECT_NEAR(angleDiff(a.yaw, dir), 0.0, 1e-9) << i;
@@ -198,9 +198,8 @@ TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
   auto world = std::make_shared<const CollisionWorld>(*scene);
   auto gs = makeSimpleSetup(scene, {}, world);
   auto space = gs->getStateSpace();
-  gs->setStateValidityChecker([world, space](const ob::State* s) {
-    return world->isValid(stateToPose(*space, s));
-  });
+  gs->setStateValidityChecker(
+      [world, space](const ob::State* s) { return world->isValid(stateToPose(*space, s)); });
   auto generic = addAStar(*gs);
   generic->setResolution(0.1);
   ASSERT_EQ(gs->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);

@@ -234,8 +234,10 @@ TEST(GridAStar, ForEachExpandedMatchesCounter) {
     std::uint64_t n = 0, roots = 0;
     astar.forEachExpanded([&](GridCell c, GridCell parent) {
       ++n;
-      if (c == parent) ++roots;
-      else EXPECT_LE(std::abs(c.x - parent.x) + std::abs(c.y - parent.y), 2);
+      if (c == parent)
+        ++roots;
+      else
+        EXPECT_LE(std::abs(c.x - parent.x) + std::abs(c.y - parent.y), 2);
     });
     EXPECT_EQ(n, r.expansions);
     EXPECT_EQ(roots, 1u);
@@ -272,8 +274,8 @@ TEST(GridAStar, EdgeHookAndGoalTest) {
   ASSERT_TRUE(astar.search(src, {9, 9}, p, edgeHook(checkIn)).found());
   EXPECT_EQ(sourceCalls, 8);
   // Goal test: any cell with x >= 25; the heuristic target only steers the search.
-  const auto gr =
-      astar.search(src, {25, 5}, p, NoEdgeHook{}, goalTest([](int x, int, int) { return x >= 25; }));
+  const auto gr = astar.search(src, {25, 5}, p, NoEdgeHook{},
+                               goalTest([](int x, int, int) { return x >= 25; }));
   ASSERT_TRUE(gr.found());
   EXPECT_EQ(gr.path.back().x, 25);
   EXPECT_NEAR(gr.cost, 20.0, 1e-9);

@@ -24,9 +24,10 @@
 //    not part of A*'s ordering (suboptimal by at most ~1.5 cells).
 #pragma once
 
+#include <ompl/base/Planner.h>
+
 #include <atomic>
 #include <memory>
-#include <ompl/base/Planner.h>
 #include <string>
 
 #include "wmrnav/grid/Lattice.h"

@@ -83,7 +83,7 @@ inline double baseCost(int d) { return (d & 1) ? kSqrt2 : 1.0; }
 struct GridSearchParams {
   int connectivity = 8;  ///< 4 or 8
   GridHeuristic heuristic = GridHeuristic::Octile;
-  double weight = 1.0;             ///< f = g + weight * h, weight >= 1
+  double weight = 1.0;              ///< f = g + weight * h, weight >= 1
   std::uint64_t maxExpansions = 0;  ///< 0 = unlimited
   /// Polled every `checkInterval` expansions; returning true stops the search (Terminated).
   std::function<bool()> terminate;
@@ -186,8 +186,8 @@ class GridAStar {
   /// It returns the move's cost, which must be >= base (so the heuristic stays admissible), or
   /// +infinity to forbid the move. Results may depend on dirIn (e.g. rotation in place); the
   /// search stays on cells, so a cell's entry direction is the one of its best parent.
-  /// `isGoal(x, y, dirIn)` (when Goal::kActive) replaces the "cell == target" goal test; `target` then
-  /// only steers the heuristic. Sources on blocked cells are ignored.
+  /// `isGoal(x, y, dirIn)` (when Goal::kActive) replaces the "cell == target" goal test; `target`
+  /// then only steers the heuristic. Sources on blocked cells are ignored.
   template <class Hook = NoEdgeHook, class Goal = TargetGoal>
   GridSearchResult search(const std::vector<GridSource>& sources, GridCell target,
                           const GridSearchParams& params, Hook&& hook = Hook{},
@@ -477,18 +477,26 @@ GridSearchResult GridAStar::search(const std::vector<GridSource>& sources, GridC
   GridSearchResult r;
   beginQuery();
   const bool c8 = p.connectivity == 8;
-#define WMRNAV_GRID_RUN(HH)                                                       \
-  do {                                                                            \
-    if (c8)                                                                       \
-      run<HH, true>(sources, target, p, hook, isGoal, r);                         \
-    else                                                                          \
-      run<HH, false>(sources, target, p, hook, isGoal, r);                        \
+#define WMRNAV_GRID_RUN(HH)                                \
+  do {                                                     \
+    if (c8)                                                \
+      run<HH, true>(sources, target, p, hook, isGoal, r);  \
+    else                                                   \
+      run<HH, false>(sources, target, p, hook, isGoal, r); \
   } while (0)
   switch (p.heuristic) {
-    case GridHeuristic::Octile: WMRNAV_GRID_RUN(GridHeuristic::Octile); break;
-    case GridHeuristic::Euclidean: WMRNAV_GRID_RUN(GridHeuristic::Euclidean); break;
-    case GridHeuristic::Manhattan: WMRNAV_GRID_RUN(GridHeuristic::Manhattan); break;
-    case GridHeuristic::Zero: WMRNAV_GRID_RUN(GridHeuristic::Zero); break;
+    case GridHeuristic::Octile:
+      WMRNAV_GRID_RUN(GridHeuristic::Octile);
+      break;
+    case GridHeuristic::Euclidean:
+      WMRNAV_GRID_RUN(GridHeuristic::Euclidean);
+      break;
+    case GridHeuristic::Manhattan:
+      WMRNAV_GRID_RUN(GridHeuristic::Manhattan);
+      break;
+    case GridHeuristic::Zero:
+      WMRNAV_GRID_RUN(GridHeuristic::Zero);
+      break;
   }
 #undef WMRNAV_GRID_RUN
   return r;
