@@ -210,7 +210,7 @@ def paths_figure(scene, exps, planners, cmap, title, path):
     rows = (n + cols - 1) // cols
     b = scene["bounds"]
     aspect = (b[3] - b[1]) / max(b[2] - b[0], 1e-9)
-    w = 7.0
+    w = 7.0 if n > 1 else 9.5
     fig, axes = plt.subplots(rows, cols, figsize=(w * cols, max(3.5, w * aspect) * rows + 0.8),
                              squeeze=False)
     handles = {}

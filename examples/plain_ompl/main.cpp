@@ -1,12 +1,13 @@
 // Plain OMPL with a planner from wmrnav's registry: SE(2) space, our own validity checker (a
 // lambda: a 10 m x 6 m room with two round pillars and a wall), wmrnav::AStar loaded by name.
-#include <cmath>
-#include <iostream>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 #include <wmrnav/ompl/PlannerRegistry.h>
 #include <wmrnav/ompl/PluginLoader.h>
+
+#include <cmath>
+#include <iostream>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -10,7 +10,9 @@ void addTracker(wmrnav::ControllerRegistry& r, const std::string& name, const st
   // makeController knows the control module's short names; the registry adds namespaced ones.
   r.add(
       name,
-      [alias](const wmrnav::RobotDescription& robot) { return wmrnav::makeController(alias, robot); },
+      [alias](const wmrnav::RobotDescription& robot) {
+        return wmrnav::makeController(alias, robot);
+      },
       description);
   r.addAlias(alias, name);
 }

@@ -2,8 +2,8 @@
 #include <boost/config.hpp>
 
 #include "wmrnav/ompl/PlannerRegistry.h"
-#include "wmrnav/planning/AStar.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/planning/AStar.h"
 
 namespace ob = ompl::base;
 
@@ -13,7 +13,8 @@ extern "C" BOOST_SYMBOL_EXPORT void wmrnav_register_planners(wmrnav::PlannerRegi
       [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
         return std::make_shared<wmrnav::AStar>(si);
       },
-      "A* on a lattice over the bounds (paper section 3.1); footprint fast path with makeSimpleSetup");
+      "A* on a lattice over the bounds (paper section 3.1); footprint fast path with "
+      "makeSimpleSetup");
   registry.addWrapper(
       "wmrnav::Simplified",
       [](const ob::SpaceInformationPtr& si, ob::PlannerPtr inner) -> ob::PlannerPtr {

@@ -1,11 +1,12 @@
 // `wmrnav bench CONFIG [--out DIR] [--report DIR] [--shard i/N] [--runs N]`: OMPL benchmark sweep
 // (docs/bench-format.md). Logs go to --out; --report also builds the SQLite database with
 // ompl_benchmark_statistics and runs python/bench_report.py on it.
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #include <sstream>
 
 #include "Command.h"
@@ -27,7 +28,8 @@ std::string envOr(const char* var, const std::string& dflt) {
   return v && *v ? v : dflt;
 }
 
-// Installed layout first (<prefix>/bin/wmrnav -> <prefix>/share/wmrnav/python), then the source tree.
+// Installed layout first (<prefix>/bin/wmrnav -> <prefix>/share/wmrnav/python), then the source
+// tree.
 std::string reportScript() {
   if (const char* v = std::getenv("WMRNAV_REPORT_SCRIPT"); v && *v) return v;
   std::error_code ec;
@@ -92,8 +94,8 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
     fs::create_directories(o->report);
     const std::string db = (fs::path(o->report) / "benchmark.db").string();
     const std::string py = envOr("WMRNAV_PYTHON", "/usr/bin/python3");
-    const std::string stats = envOr("WMRNAV_OMPL_BENCHMARK_STATISTICS",
-                                    "/usr/bin/ompl_benchmark_statistics");
+    const std::string stats =
+        envOr("WMRNAV_OMPL_BENCHMARK_STATISTICS", "/usr/bin/ompl_benchmark_statistics");
     std::string cmd = quote(py) + " " + quote(stats) + " -d " + quote(db);
     for (const auto& l : res.logFiles) cmd += " " + quote(l);
     cmd += " >/dev/null";
@@ -140,5 +142,6 @@ static auto setupBenchTrack = [](CLI::App& sub) -> std::function<int()> {
   };
 };
 
-WMRNAV_COMMAND("bench-track", "path-tracking benchmark: every controller on the same smoothed paths",
+WMRNAV_COMMAND("bench-track",
+               "path-tracking benchmark: every controller on the same smoothed paths",
                setupBenchTrack);

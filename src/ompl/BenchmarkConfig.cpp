@@ -118,12 +118,15 @@ Polygon readFootprint(const Reader& r, const YAML::Node& n) {
   if (n.IsMap()) {
     r.onlyKeys(n, {"rectangle"}, "footprint");
     const auto& rect = n["rectangle"];
-    if (!rect.IsSequence() || rect.size() != 2) r.fail(rect, "footprint.rectangle: expected [l, w]");
-    const double l = r.number(rect[0], "footprint length"), w = r.number(rect[1], "footprint width");
+    if (!rect.IsSequence() || rect.size() != 2)
+      r.fail(rect, "footprint.rectangle: expected [l, w]");
+    const double l = r.number(rect[0], "footprint length"),
+                 w = r.number(rect[1], "footprint width");
     if (l <= 0 || w <= 0) r.fail(rect, "footprint.rectangle: sizes must be positive");
     return Polygon::rectangle(l, w);
   }
-  if (!n.IsSequence()) r.fail(n, "footprint: expected a file, 'point', {rectangle: [l, w]} or a list");
+  if (!n.IsSequence())
+    r.fail(n, "footprint: expected a file, 'point', {rectangle: [l, w]} or a list");
   std::vector<Polygon::Point> pts;
   for (const auto& v : n) {
     if (!v.IsSequence() || v.size() != 2) r.fail(v, "footprint: expected [x, y] pairs");
@@ -135,8 +138,8 @@ Polygon readFootprint(const Reader& r, const YAML::Node& n) {
   return poly;
 }
 
-void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world,
-               const Pose2& p, const std::string& what) {
+void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world, const Pose2& p,
+               const std::string& what) {
   if (!world.isValid(p))
     r.fail(n, what + " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
                   std::to_string(p.yaw) + ") is out of bounds or in collision");
@@ -144,8 +147,9 @@ void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world
 
 BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "scenes[" + std::to_string(index) + "]";
-  r.onlyKeys(n, {"file", "name", "footprint", "state_space", "goal_threshold", "queries",
-                 "movingai_scenarios"},
+  r.onlyKeys(n,
+             {"file", "name", "footprint", "state_space", "goal_threshold", "queries",
+              "movingai_scenarios"},
              what);
   if (!n["file"]) r.fail(n, what + ": missing 'file'");
   BenchmarkSceneConfig sc;
@@ -199,8 +203,8 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
       const auto& g = *sc.scene.grid;
       const Eigen::Vector2d s = g.cellCenter(it->startX, it->startY);
       const Eigen::Vector2d t = g.cellCenter(it->goalX, it->goalY);
-      BenchmarkQuery q{{s.x(), s.y(), 0.0}, {t.x(), t.y(), 0.0},
-                       "scen line " + std::to_string(line)};
+      BenchmarkQuery q{
+          {s.x(), s.y(), 0.0}, {t.x(), t.y(), 0.0}, "scen line " + std::to_string(line)};
       checkPose(r, ln, world, q.start, mw + " line " + std::to_string(line) + " start");
       checkPose(r, ln, world, q.goal, mw + " line " + std::to_string(line) + " goal");
       sc.queries.push_back(q);
@@ -226,12 +230,13 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
   } catch (const YAML::BadFile&) {
     r.failTop("cannot read benchmark config");
   } catch (const YAML::ParserException& e) {
-    throw ParseError(path, std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-                     e.msg);
+    throw ParseError(
+        path, std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
   }
   if (!root.IsMap()) r.failTop("expected a mapping at the top level");
-  r.onlyKeys(root, {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs",
-                    "planners", "scenes", "tracking"},
+  r.onlyKeys(root,
+             {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs", "planners",
+              "scenes", "tracking"},
              "benchmark config");
   BenchmarkConfig c;
   c.sourcePath = path;
@@ -271,7 +276,8 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     BenchmarkPlannerConfig pc;
     pc.name = kv.first.as<std::string>();
     if (pc.name.empty() || pc.name.find_first_of(" \t;|") != std::string::npos)
-      r.fail(kv.first, "planner_configs: name '" + pc.name + "' must be non-empty, no spaces or ;|");
+      r.fail(kv.first,
+             "planner_configs: name '" + pc.name + "' must be non-empty, no spaces or ;|");
     if (!kv.second.IsMap() || !kv.second["type"])
       r.fail(kv.second, "planner_configs." + pc.name + ": expected a mapping with 'type'");
     for (const auto& p : kv.second) {
@@ -306,8 +312,9 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
       r.fail(scenes[i], "scenes: duplicate name '" + c.scenes.back().name + "' (set name:)");
   }
   if (const auto& t = root["tracking"]) {
-    r.onlyKeys(t, {"path_planner", "plan_time", "controllers", "runs", "wheel_speed_noise",
-                   "initial_offset", "plan_inflation"},
+    r.onlyKeys(t,
+               {"path_planner", "plan_time", "controllers", "runs", "wheel_speed_noise",
+                "initial_offset", "plan_inflation"},
                "tracking");
     auto& tc = c.tracking;
     tc.enabled = true;
@@ -315,8 +322,8 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     tc.pathPlanner = r.string(t["path_planner"], "tracking.path_planner");
     if (std::none_of(all.begin(), all.end(),
                      [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; }))
-      r.fail(t["path_planner"], "tracking.path_planner: '" + tc.pathPlanner +
-                                    "' is not in planner_configs");
+      r.fail(t["path_planner"],
+             "tracking.path_planner: '" + tc.pathPlanner + "' is not in planner_configs");
     if (t["plan_time"]) tc.planTime = r.number(t["plan_time"], "tracking.plan_time");
     if (tc.planTime <= 0) r.fail(t, "tracking.plan_time: must be > 0");
     if (const auto& cs = t["controllers"]) {
@@ -326,18 +333,22 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     }
     if (t["runs"]) {
       const double v = r.number(t["runs"], "tracking.runs");
-      if (v < 1 || v != std::floor(v)) r.fail(t["runs"], "tracking.runs: expected a positive integer");
+      if (v < 1 || v != std::floor(v))
+        r.fail(t["runs"], "tracking.runs: expected a positive integer");
       tc.runs = static_cast<unsigned>(v);
     }
     if (t["wheel_speed_noise"]) {
       tc.wheelSpeedNoise = r.number(t["wheel_speed_noise"], "tracking.wheel_speed_noise");
-      if (tc.wheelSpeedNoise < 0) r.fail(t["wheel_speed_noise"], "tracking.wheel_speed_noise: must be >= 0");
+      if (tc.wheelSpeedNoise < 0)
+        r.fail(t["wheel_speed_noise"], "tracking.wheel_speed_noise: must be >= 0");
     }
     if (t["plan_inflation"]) {
       tc.planInflation = r.number(t["plan_inflation"], "tracking.plan_inflation");
-      if (tc.planInflation < 0) r.fail(t["plan_inflation"], "tracking.plan_inflation: must be >= 0");
+      if (tc.planInflation < 0)
+        r.fail(t["plan_inflation"], "tracking.plan_inflation: must be >= 0");
     }
-    if (t["initial_offset"]) tc.initialOffset = r.pose(t["initial_offset"], "tracking.initial_offset");
+    if (t["initial_offset"])
+      tc.initialOffset = r.pose(t["initial_offset"], "tracking.initial_offset");
   }
   return c;
 }

@@ -1,5 +1,7 @@
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include <unistd.h>
 
 #include <array>
@@ -12,16 +14,14 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/tools/benchmark/Benchmark.h>
 #include <sstream>
 
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/control/Simulator.h"
-#include "wmrnav/ompl/ControllerRegistry.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/metrics/PathMetrics.h"
+#include "wmrnav/ompl/ControllerRegistry.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
@@ -35,8 +35,9 @@ namespace wmrnav {
 
 std::string sanitizeFileName(const std::string& s) {
   std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
-                           c == '.') ? c : '_';
+  for (char c : s)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return out;
 }
 
@@ -52,16 +53,20 @@ std::string jnum(double v) {
 std::string jstr(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
+    if (c == '"' || c == '\\')
+      o += '\\', o += c;
     else if (static_cast<unsigned char>(c) < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       o += buf;
-    } else o += c;
+    } else
+      o += c;
   }
   return o + "\"";
 }
-std::string jpose(const Pose2& p) { return "[" + jnum(p.x) + "," + jnum(p.y) + "," + jnum(p.yaw) + "]"; }
+std::string jpose(const Pose2& p) {
+  return "[" + jnum(p.x) + "," + jnum(p.y) + "," + jnum(p.yaw) + "]";
+}
 std::string jpoly(const Polygon& poly) {
   std::string o = "[";
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -123,13 +128,12 @@ struct Progress {
             double budget) {
     if (!enabled) return;
     ++done;
-    const double el =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double eta = budgetDone > 0 ? el / budgetDone * (budgetTotal - budgetDone) : NAN;
     budgetDone += budget;
     std::ostringstream line;
-    line << "[" << done << "/" << total << "] " << exp << " | " << planner << " run " << run
-         << "/" << runs << " | elapsed " << fmtClock(el) << " ETA " << fmtClock(eta);
+    line << "[" << done << "/" << total << "] " << exp << " | " << planner << " run " << run << "/"
+         << runs << " | elapsed " << fmtClock(el) << " ETA " << fmtClock(eta);
     if (tty)
       std::cerr << "\r\033[K" << line.str() << std::flush;
     else if (run == 1)
@@ -165,11 +169,11 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
   BenchmarkRunResult result;
   std::error_code ec;
   fs::create_directories(opt.outDir, ec);
-  if (!fs::is_directory(opt.outDir)) throw Error("bench: cannot create output folder '" + opt.outDir + "'");
-  const std::string shardTag =
-      opt.shardCount > 1
-          ? ".shard-" + std::to_string(opt.shardIndex) + "-of-" + std::to_string(opt.shardCount)
-          : "";
+  if (!fs::is_directory(opt.outDir))
+    throw Error("bench: cannot create output folder '" + opt.outDir + "'");
+  const std::string shardTag = opt.shardCount > 1 ? ".shard-" + std::to_string(opt.shardIndex) +
+                                                        "-of-" + std::to_string(opt.shardCount)
+                                                  : "";
   auto& registry = PlannerRegistry::instance();
 
   // Group the shard's tasks by experiment (scene, query, time limit), keeping order.
@@ -246,9 +250,8 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
     unsigned runNo = 0;
     std::string current;
     bench.setPlannerSwitchEvent([&](const ob::PlannerPtr&) { runNo = 0; });
-    bench.setPreRunEvent([&](const ob::PlannerPtr& p) {
-      progress.show(expName, p->getName(), ++runNo, runs, tl);
-    });
+    bench.setPreRunEvent(
+        [&](const ob::PlannerPtr& p) { progress.show(expName, p->getName(), ++runNo, runs, tl); });
     bench.setPostRunEvent([&](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& run) {
       auto& b = best[p->getName()];
       ++b.runs;
@@ -307,21 +310,22 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
             << ",\"scene\":" << jstr(sc.name) << ",\"scene_file\":" << jstr(sc.file)
             << ",\"query\":" << jstr(q.label) << ",\"query_index\":" << key[1]
             << ",\"time_limit\":" << jnum(tl) << ",\"start\":" << jpose(q.start)
-            << ",\"goal\":" << jpose(q.goal) << ",\"log\":" << jstr(fs::path(log).filename().string())
-            << ",\"planners\":{";
+            << ",\"goal\":" << jpose(q.goal)
+            << ",\"log\":" << jstr(fs::path(log).filename().string()) << ",\"planners\":{";
     firstExp = false;
     bool firstP = true;
     for (const auto& n : names) {
       const auto& b = best[n];
-      expJson << (firstP ? "" : ",") << jstr(n) << ":{\"type\":"
-              << jstr(config.planners[plannerIdx[&n - &names[0]]].type) << ",\"runs\":" << b.runs
-              << ",\"solved\":" << b.solved;
+      expJson << (firstP ? "" : ",") << jstr(n)
+              << ":{\"type\":" << jstr(config.planners[plannerIdx[&n - &names[0]]].type)
+              << ",\"runs\":" << b.runs << ",\"solved\":" << b.solved;
       firstP = false;
       if (b.have) {
         expJson << ",\"best_run\":" << b.run << ",\"exact\":" << (b.exact ? "true" : "false")
                 << ",\"collides\":" << (b.collides ? "true" : "false")
                 << ",\"length\":" << jnum(b.length) << ",\"path\":[";
-        for (std::size_t i = 0; i < b.path.size(); ++i) expJson << (i ? "," : "") << jpose(b.path[i]);
+        for (std::size_t i = 0; i < b.path.size(); ++i)
+          expJson << (i ? "," : "") << jpose(b.path[i]);
         expJson << "]";
       }
       expJson << "}";
@@ -333,8 +337,8 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
   result.pathsFile =
       (fs::path(opt.outDir) / (sanitizeFileName(config.name) + shardTag + ".paths.json")).string();
   std::ofstream js(result.pathsFile);
-  js << "{\"format\":\"wmrnav-bench-paths/1\",\"config\":" << jstr(config.name)
-     << ",\"shard\":[" << opt.shardIndex << "," << opt.shardCount << "],\"scenes\":{";
+  js << "{\"format\":\"wmrnav-bench-paths/1\",\"config\":" << jstr(config.name) << ",\"shard\":["
+     << opt.shardIndex << "," << opt.shardCount << "],\"scenes\":{";
   bool firstS = true;
   for (const auto& [idx, s] : scenes) {
     js << (firstS ? "" : ",\n") << jstr(config.scenes[idx].name) << ":" << sceneJson(*s);
@@ -353,10 +357,12 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   for (const auto& c : tc.controllers)
     if (!controllers.contains(c) && (controllers.loadPlugins(), !controllers.contains(c)))
       (void)controllers.create(c, RobotDescription{});  // throws, listing the known names
-  const auto pc = std::find_if(config.planners.begin(), config.planners.end(),
-                               [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; });
+  const auto pc =
+      std::find_if(config.planners.begin(), config.planners.end(),
+                   [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; });
   if (pc == config.planners.end())
-    throw InvalidArgument("tracking.path_planner '" + tc.pathPlanner + "' is not a selected planner");
+    throw InvalidArgument("tracking.path_planner '" + tc.pathPlanner +
+                          "' is not a selected planner");
   std::error_code ec;
   fs::create_directories(outDir, ec);
   TrackingRunResult res;
@@ -370,7 +376,8 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   js << "{\"format\":\"wmrnav-tracking/1\",\"config\":" << jstr(config.name)
      << ",\"path_planner\":" << jstr(tc.pathPlanner) << ",\"scenes\":{";
   for (std::size_t i = 0; i < config.scenes.size(); ++i)
-    js << (i ? ",\n" : "") << jstr(config.scenes[i].name) << ":" << sceneJson(config.scenes[i].scene);
+    js << (i ? ",\n" : "") << jstr(config.scenes[i].name) << ":"
+       << sceneJson(config.scenes[i].scene);
   js << "},\n\"experiments\":[\n";
   bool firstExp = true;
   for (const auto& sc : config.scenes) {
@@ -394,7 +401,8 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
       so.realVector = sc.realVector;
       so.goalThreshold = sc.goalThreshold;
       auto ss = makeSimpleSetup(scene, so, planWorld);
-      ss->setPlanner(PlannerRegistry::instance().create(pc->type, ss->getSpaceInformation(), pc->params));
+      ss->setPlanner(
+          PlannerRegistry::instance().create(pc->type, ss->getSpaceInformation(), pc->params));
       const bool planned = ss->solve(tc.planTime) == ob::PlannerStatus::EXACT_SOLUTION;
       if (progress)
         std::cerr << "track: " << sc.name << " " << q.label << " path by " << pc->name << ": "
@@ -405,9 +413,9 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
       }
       const std::vector<Pose2> ref = pathToPoses(ss->getSolutionPath());
       const ReferencePath path(ref);
-      js << (firstExp ? "" : ",\n") << "{\"scene\":" << jstr(sc.name) << ",\"query\":"
-         << jstr(q.label) << ",\"start\":" << jpose(q.start) << ",\"goal\":" << jpose(q.goal)
-         << ",\"reference\":[";
+      js << (firstExp ? "" : ",\n") << "{\"scene\":" << jstr(sc.name)
+         << ",\"query\":" << jstr(q.label) << ",\"start\":" << jpose(q.start)
+         << ",\"goal\":" << jpose(q.goal) << ",\"reference\":[";
       firstExp = false;
       for (std::size_t i = 0; i < ref.size(); ++i) js << (i ? "," : "") << jpose(ref[i]);
       js << "],\"traces\":{";
@@ -433,12 +441,14 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
               << jnum(m.finalPositionError) << "," << jnum(wall) << "\n";
           ++res.runs;
           if (run == 0) {
-            js << (ci ? "," : "") << jstr(cname) << ":{\"success\":" << (m.success ? "true" : "false")
-               << ",\"trace\":[";
+            js << (ci ? "," : "") << jstr(cname)
+               << ":{\"success\":" << (m.success ? "true" : "false") << ",\"trace\":[";
             // Every 5th sample (10 Hz at the default 50 Hz) keeps the file small.
             for (std::size_t i = 0; i < r.trace.size(); i += 5)
-              js << (i ? "," : "") << "[" << jnum(r.trace[i].pose.x) << "," << jnum(r.trace[i].pose.y) << "]";
-            js << "," << "[" << jnum(r.finalPose.x) << "," << jnum(r.finalPose.y) << "]]}";
+              js << (i ? "," : "") << "[" << jnum(r.trace[i].pose.x) << ","
+                 << jnum(r.trace[i].pose.y) << "]";
+            js << ","
+               << "[" << jnum(r.finalPose.x) << "," << jnum(r.finalPose.y) << "]]}";
           }
         }
         if (progress) std::cerr << "track:   " << cname << ": " << tc.runs << " runs\n";

@@ -29,7 +29,8 @@ void ControllerRegistry::addAlias(const std::string& alias, const std::string& t
   std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (alias.empty()) throw InvalidArgument("controller registry: empty alias");
   if (!entries_.count(target))
-    throw InvalidArgument("controller registry: alias '" + alias + "' for unknown '" + target + "'");
+    throw InvalidArgument("controller registry: alias '" + alias + "' for unknown '" + target +
+                          "'");
   if (entries_.count(alias) || aliases_.count(alias)) {
     if (loadingPlugins_) return;
     throw InvalidArgument("controller registry: '" + alias + "' is already registered");

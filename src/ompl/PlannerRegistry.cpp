@@ -34,6 +34,7 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
@@ -66,7 +67,8 @@ std::pair<std::string, std::string> splitWrapped(const std::string& name) {
 
 template <class T>
 PlannerFactory make() {
-  return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<T>(si); };
+  return
+      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<T>(si); };
 }
 }  // namespace
 

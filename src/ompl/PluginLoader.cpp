@@ -31,7 +31,7 @@ struct PluginLoader::Impl {
   };
   // Libraries stay loaded for the life of the process: registered factories point into them.
   std::vector<Plugin> plugins;
-  std::set<std::string> fileNames;  // first directory wins for a file name
+  std::set<std::string> fileNames;                        // first directory wins for a file name
   std::set<std::pair<const void*, std::string>> offered;  // (consumer, path)
 };
 
@@ -73,8 +73,7 @@ std::vector<std::string> PluginLoader::searchPath() {
     }
   }
   const std::string self = locationOfThisCode();
-  if (!self.empty())
-    dirs.push_back((fs::path(self).parent_path() / "wmrnav" / "plugins").string());
+  if (!self.empty()) dirs.push_back((fs::path(self).parent_path() / "wmrnav" / "plugins").string());
   if (std::string(WMRNAV_INSTALL_PLUGIN_DIR).size()) dirs.push_back(WMRNAV_INSTALL_PLUGIN_DIR);
   if (std::string(WMRNAV_BUILD_PLUGIN_DIR).size() && isUnder(self, WMRNAV_BUILD_ROOT))
     dirs.push_back(WMRNAV_BUILD_PLUGIN_DIR);
@@ -87,8 +86,7 @@ void PluginLoader::load(const std::string& file) {
   const std::string canon = fs::weakly_canonical(file, fec).string();
   for (const auto& p : impl_->plugins)
     if (p.path == canon) return;
-  if (!fs::is_regular_file(canon))
-    throw InvalidArgument("plugin '" + file + "': no such file");
+  if (!fs::is_regular_file(canon)) throw InvalidArgument("plugin '" + file + "': no such file");
   boost::system::error_code ec;
   boost::dll::shared_library lib(canon, boost::dll::load_mode::rtld_now, ec);
   if (ec || !lib.is_loaded())

@@ -1,8 +1,9 @@
 #include "wmrnav/ompl/SmoothedPlanner.h"
 
-#include <chrono>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathSimplifier.h>
+
+#include <chrono>
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -44,8 +45,8 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
           ")");
   specs_ = inner_->getSpecs();
   // Post-processing needs the path in state order; approximate solutions pass through as well.
-  declareParam<bool>("simplify", this, &SmoothedPlanner::setSimplify,
-                     &SmoothedPlanner::getSimplify, "0,1");
+  declareParam<bool>("simplify", this, &SmoothedPlanner::setSimplify, &SmoothedPlanner::getSimplify,
+                     "0,1");
   declareParam<bool>("bspline", this, &SmoothedPlanner::setBSpline, &SmoothedPlanner::getBSpline,
                      "0,1");
   params_.declareParam<int>(
@@ -147,8 +148,7 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
     ok = status == ob::PlannerStatus::EXACT_SOLUTION ? inGoal : d <= diff + 1e-9;
     if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) diff = d;
   }
-  lastPostTime_ =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  lastPostTime_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ok) return status;
   lastApplied_ = true;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;

@@ -44,15 +44,16 @@ std::string errorOf(const std::string& text) {
 }  // namespace
 
 TEST(BenchmarkConfig, ReadsPlannersScenesQueriesAndLimits) {
-  const auto c = wmrnav::loadBenchmarkConfig(writeConfig(
-      "ok.yaml", base("  - file: " + maps() +
-                      "/office.yaml\n"
-                      "    name: office_box\n"
-                      "    footprint: {rectangle: [0.6, 0.5]}\n"
-                      "    queries:\n"
-                      "      - {start: [2, 2, 0], goal: [23, 17, 1.5708]}\n"
-                      "      - {start: [2, 10, 0], goal: [23, 10, 3.5]}\n"
-                      "  - file: " + maps() + "/default.yaml\n")));
+  const auto c = wmrnav::loadBenchmarkConfig(
+      writeConfig("ok.yaml", base("  - file: " + maps() +
+                                  "/office.yaml\n"
+                                  "    name: office_box\n"
+                                  "    footprint: {rectangle: [0.6, 0.5]}\n"
+                                  "    queries:\n"
+                                  "      - {start: [2, 2, 0], goal: [23, 17, 1.5708]}\n"
+                                  "      - {start: [2, 10, 0], goal: [23, 10, 3.5]}\n"
+                                  "  - file: " +
+                                  maps() + "/default.yaml\n")));
   EXPECT_EQ(c.name, "t");
   EXPECT_EQ(c.runs, 3u);
   ASSERT_EQ(c.timeLimits.size(), 2u);
@@ -76,9 +77,9 @@ TEST(BenchmarkConfig, ReadsPlannersScenesQueriesAndLimits) {
 TEST(BenchmarkConfig, ErrorsNameFileAndPosition) {
   const std::string scene = "  - file: " + maps() + "/office.yaml\n";
   std::string e = errorOf(base(scene) + "colour: red\n");
-  EXPECT_NE(e.find("bad.yaml:9:1: benchmark config: unknown key 'colour'"), std::string::npos)
-      << e;
-  e = errorOf(base("  - file: " + maps() + "/office.yaml\n    queries:\n"
+  EXPECT_NE(e.find("bad.yaml:9:1: benchmark config: unknown key 'colour'"), std::string::npos) << e;
+  e = errorOf(base("  - file: " + maps() +
+                   "/office.yaml\n    queries:\n"
                    "      - {start: [8.1, 4.0, 0], goal: [23, 17, 0]}\n"));
   EXPECT_NE(e.find("is out of bounds or in collision"), std::string::npos) << e;
   EXPECT_NE(e.find("bad.yaml:10:"), std::string::npos) << e;
@@ -112,8 +113,7 @@ TEST(BenchmarkConfig, ShardsPartitionTheTasks) {
       for (const auto& t : wmrnav::shardTasks(all, i, n))
         seen.insert({t.scene, t.query, t.timeLimit, t.planner});
     EXPECT_EQ(seen.size(), all.size()) << n;
-    for (const auto& t : all)
-      EXPECT_EQ(seen.count({t.scene, t.query, t.timeLimit, t.planner}), 1u);
+    for (const auto& t : all) EXPECT_EQ(seen.count({t.scene, t.query, t.timeLimit, t.planner}), 1u);
   }
   // Deterministic: the same call gives the same slice.
   const auto a = wmrnav::shardTasks(all, 1, 4), b = wmrnav::shardTasks(all, 1, 4);

@@ -1,18 +1,17 @@
 // PlannerRegistry: every registered name builds a planner that solves a problem; parameters go
 // through OMPL's ParamSet; unknown names/parameters are errors that list the alternatives.
 #include <gtest/gtest.h>
-
-#include <cmath>
-
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
-#include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/PlannerRegistry.h"
+#include <cmath>
+
 #include "TestData.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/PluginLoader.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
@@ -59,10 +58,10 @@ bool contains(const std::string& hay, const std::string& needle) {
 
 TEST(PlannerRegistry, StockPlannersUseOmplNames) {
   auto& r = wmrnav::PlannerRegistry::instance();
-  for (const char* n : {"geometric::RRTConnect", "geometric::RRTstar", "geometric::InformedRRTstar",
-                        "geometric::BITstar", "geometric::PRMstar", "geometric::LazyPRMstar",
-                        "geometric::KPIECE1", "geometric::FMT", "geometric::RRT", "geometric::PRM",
-                        "geometric::SBL", "geometric::EST"})
+  for (const char* n :
+       {"geometric::RRTConnect", "geometric::RRTstar", "geometric::InformedRRTstar",
+        "geometric::BITstar", "geometric::PRMstar", "geometric::LazyPRMstar", "geometric::KPIECE1",
+        "geometric::FMT", "geometric::RRT", "geometric::PRM", "geometric::SBL", "geometric::EST"})
     EXPECT_TRUE(r.contains(n)) << n;
 }
 

@@ -39,8 +39,8 @@ struct BenchmarkRunResult {
 BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRunOptions& options);
 
 struct TrackingRunResult {
-  std::string csvFile;    ///< one row per (scene, query, controller, run)
-  std::string tracesFile; ///< JSON: scenes, reference paths, one executed trace per controller
+  std::string csvFile;     ///< one row per (scene, query, controller, run)
+  std::string tracesFile;  ///< JSON: scenes, reference paths, one executed trace per controller
   std::size_t queries = 0, failedPlans = 0, runs = 0;
 };
 

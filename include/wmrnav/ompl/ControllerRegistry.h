@@ -26,7 +26,8 @@ class ControllerRegistry {
 
   /// Throws InvalidArgument for an empty or taken name (while loading plugins a taken name is
   /// skipped: the first plugin on the search path wins).
-  void add(const std::string& name, ControllerFactoryFn factory, const std::string& description = "");
+  void add(const std::string& name, ControllerFactoryFn factory,
+           const std::string& description = "");
   /// Another name for a registered controller.
   void addAlias(const std::string& alias, const std::string& target);
 

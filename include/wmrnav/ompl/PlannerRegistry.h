@@ -3,10 +3,11 @@
 // wrappers applied by name ("wmrnav::Smoothed(geometric::RRTConnect)").
 #pragma once
 
+#include <ompl/base/Planner.h>
+
 #include <functional>
 #include <map>
 #include <mutex>
-#include <ompl/base/Planner.h>
 #include <string>
 #include <vector>
 

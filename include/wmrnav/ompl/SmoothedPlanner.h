@@ -11,6 +11,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
+
 #include <string>
 #include <vector>
 

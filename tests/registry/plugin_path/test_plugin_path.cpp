@@ -27,7 +27,8 @@ TEST(PluginPath, EnvironmentDirectoriesComeFirst) {
 TEST(PluginPath, PluginInEnvDirectoryIsLoadedFirst) {
   const fs::path src = fs::path(WMRNAV_TEST_PLUGIN_DIR) / "wmrnav_planners.so";
   ASSERT_TRUE(fs::exists(src)) << src;
-  const fs::path dir = fs::temp_directory_path() / ("wmrnav_plugin_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("wmrnav_plugin_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   fs::copy_file(src, dir / "wmrnav_planners.so", fs::copy_options::overwrite_existing);
   ::setenv("WMRNAV_PLUGIN_PATH", dir.c_str(), 1);
