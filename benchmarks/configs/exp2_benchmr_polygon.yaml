@@ -22,8 +22,8 @@ planner_configs:
     type: geometric::RRTstar
   InformedRRTstar:
     type: geometric::InformedRRTstar
-  kBITstar:
-    type: geometric::BITstar
+  # kBITstar (geometric::BITstar) left out: it segfaulted inside libompl 1.5.2 on these maps
+  # (first 5 s run on parking1 and first run on 8room_000), taking the sweep down with it.
   PRMstar:
     type: geometric::PRMstar
   LazyPRMstar:

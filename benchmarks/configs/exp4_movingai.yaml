@@ -14,8 +14,8 @@ planner_configs:
     type: wmrnav::Simplified(geometric::RRTConnect)
   RRTstar:
     type: geometric::RRTstar
-  kBITstar:
-    type: geometric::BITstar
+  # kBITstar (geometric::BITstar) left out: it segfaulted inside libompl 1.5.2 on these maps
+  # (first 5 s run on parking1 and first run on 8room_000), taking the sweep down with it.
 scenes:
   - file: "${WMRNAV_DATA_DIR}/movingai/8room_000.map"
     state_space: realvector
