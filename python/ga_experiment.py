@@ -4,8 +4,11 @@
 Runs `wmrnav tune` for G = 20 and G = 100 with the same population and seeds, then
 `wmrnav tune-eval` on the HELD-OUT paths of the tuning config (scenes not used for training)
 for: the untuned FLC (config/gains/default.yaml), every tuned FLC, pure pursuit and Kanayama.
+Then Fig. 15 a/c: `wmrnav track` on the held-out --fig15-scene with the untuned gains and with the
+first seed's G = 100 gains, wheel speeds against the ideal ones over time (python/plot_tracking.py
+when it is in the repository, else a small plot here).
 Writes the GA section of docs/RESULTS.md (between markers, the rest of the file is kept),
-fitness-curve and comparison PNGs under docs/img/, and the raw CSVs under the work folder.
+fitness-curve and comparison PNGs under docs/img/, and the raw CSVs/JSONs under the work folder.
 
   python/ga_experiment.py [--wmrnav build/wmrnav] [--seeds 1 2 3] [--population 30]
                           [--work /tmp/wmrnav-ga] [--threads 0]
@@ -17,7 +20,10 @@ import statistics
 import subprocess
 import sys
 
+import json
+
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -65,7 +71,18 @@ def main():
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--work", default="/tmp/wmrnav-ga")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "RESULTS.md"))
+    ap.add_argument("--fig15-scene", default=os.path.join(ROOT, "maps", "narrow_passage.yaml"),
+                    help="held-out scene for the wheel-speed-over-time figure (Fig. 15 a/c)")
     a = ap.parse_args()
+    with open(a.config) as f:
+        cfg = yaml.safe_load(f)
+    cfg_dir = os.path.dirname(os.path.abspath(a.config))
+    scene_of = lambda c: os.path.relpath(os.path.normpath(os.path.join(cfg_dir, c["scene"])), ROOT)
+    train_scenes = sorted({scene_of(c) for c in cfg["training"]})
+    held_scenes = sorted({scene_of(c) for c in cfg.get("held_out", [])})
+    # The comparison is only honest if no held-out scene was seen in training.
+    if set(train_scenes) & set(held_scenes):
+        sys.exit("held-out scenes also used for training: %s" % (set(train_scenes) & set(held_scenes)))
     os.makedirs(a.work, exist_ok=True)
     img = os.path.join(ROOT, "docs", "img")
     os.makedirs(img, exist_ok=True)
@@ -108,8 +125,49 @@ def main():
               (f"GA-FLC G={g_long}", [f"G{g_long}_s{s}" for s in a.seeds]),
               ("pure pursuit", ["pure_pursuit"]), ("Kanayama", ["kanayama"])]
 
-    # 3. plots: fitness curves (Fig. 15 b/d) for the first seed, and held-out comparison
+    # 3. Fig. 15 a/c: wheel speeds over time on a held-out scene, untuned vs tuned (G = long)
+    fig15 = os.path.join(img, "ga_wheel_speeds.png")
     s0 = a.seeds[0]
+    reports = {}
+    for tag, gains in (("untuned", None), (f"G{g_long}_s{s0}", runs[(g_long, s0)]["gains"])):
+        rep_path = os.path.join(a.work, f"track_{tag}.json")
+        cmd = [exe, "track", a.fig15_scene, "--json", rep_path] + (["--gains", gains] if gains else [])
+        print("+", " ".join(cmd), flush=True)
+        # Exit status 1 is a failed tracking run, which is a result to report, not an error.
+        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if r.returncode not in (0, 1) or not os.path.exists(rep_path):
+            sys.exit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
+        with open(rep_path) as f:
+            reports[tag] = json.load(f)["tracking"]
+    tuned_tag = f"G{g_long}_s{s0}"
+    plotter = os.path.join(ROOT, "python", "plot_tracking.py")
+    in_repo = subprocess.run(["git", "-C", ROOT, "ls-files", "--error-unmatch", plotter],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
+    if in_repo:
+        run([sys.executable, plotter, os.path.join(a.work, f"track_{tuned_tag}.json"), "--compare",
+             os.path.join(a.work, "track_untuned.json"), "--labels",
+             f"GA G={g_long} seed {s0},untuned", "--out", fig15,
+             "--title", "wheel speeds vs ideal on " + os.path.basename(a.fig15_scene)])
+    else:
+        fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+        for ax, tag, title in ((axes[0], "untuned", "untuned FLC"),
+                               (axes[1], tuned_tag, f"GA-FLC G={g_long}, seed {s0}")):
+            tr = reports[tag]["trace"]
+            col = {c: i for i, c in enumerate(tr["columns"])}
+            rows_ = tr["rows"]
+            t = [r[col["t"]] for r in rows_]
+            ax.plot(t, [r[col["ideal_u_R"]] for r in rows_], "k--", lw=1, label="ideal u_R")
+            ax.plot(t, [r[col["u_R"]] for r in rows_], "tab:blue", lw=1.2, label="u_R")
+            ax.set_title(title)
+            ax.set_ylabel("right wheel [rad/s]")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize="small")
+        axes[1].set_xlabel("time [s]")
+        fig.tight_layout()
+        fig.savefig(fig15, dpi=110)
+        plt.close(fig)
+
+    # 4. plots: fitness curves (Fig. 15 b/d) for the first seed, and held-out comparison
     fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
     for ax, G in zip(axes, (g_short, g_long)):
         h = runs[(G, s0)]["hist"]
@@ -161,24 +219,33 @@ def main():
     fig.savefig(os.path.join(img, "ga_heldout.png"), dpi=110)
     plt.close(fig)
 
-    # 4. report
+    # 5. report
     L = []
     L.append("## GA-tuned fuzzy tracker: G = %d vs G = %d (paper section 6, Fig. 15)" %
              (g_short, g_long))
     L.append("")
-    L.append("Regenerate: `cmake --build build --target wmrnav_cli && python/ga_experiment.py "
+    L.append("Regenerate: `cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release && "
+             "ninja -C build wmrnav_cli && /usr/bin/python3 python/ga_experiment.py "
              "--wmrnav build/wmrnav --seeds %s --population %d`" %
              (" ".join(map(str, a.seeds)), a.population))
     L.append("")
-    L.append("Setup: `config/tuning/default.yaml` — 5 genes (K_d, K_theta, K_vartheta, K_v, "
-             "K_omega, 8 bits each), roulette selection, single-point crossover P_c = 0.8, "
-             "per-chromosome mutation P_m = 0.08, elitism 1, population N = %d, seeds %s. "
-             "Cost per path (TrackingCost.h): 0.5·RMS wheel-speed error [rad/s] + "
-             "20·RMS cross-track [m] + max(0, T/T_ref − 1) + penalties (collision 100, time-out 50, "
-             "not reached 50, + 10·fraction left); T_ref = length / 0.5 m/s; fitness "
-             "1/(1 + mean cost). Training: 3 paths on `maps/default.yaml`; held out: "
-             "`maps/office.yaml` and `maps/narrow_passage.yaml` (%s)." %
-             (a.population, ", ".join(map(str, a.seeds)), ", ".join(held)))
+    w = cfg["cost"]
+    genes = ", ".join("%s [%g, %g]" % (g["name"], g["min"], g["max"]) for g in cfg["genes"])
+    L.append("Setup: `%s` — %d genes of %d bits (%s), roulette selection, single-point "
+             "crossover P_c = %g, per-chromosome mutation P_m = %g, elitism %d, population N = %d, "
+             "seeds %s. Cost per path (TrackingCost.h): %g·RMS wheel-speed error [rad/s] + "
+             "%g·RMS cross-track [m] + %g·max cross-track [m] + %g·max(0, T/T_ref − 1) + "
+             "penalties (collision %g, time-out %g, not reached %g, + %g·fraction left); "
+             "T_ref = length / %g m/s; fitness 1/(1 + mean cost). Training: %d paths (%s) on %s; "
+             "held out: %d paths (%s) on %s — no held-out scene is used in training." %
+             (os.path.relpath(a.config, ROOT), len(cfg["genes"]), cfg["genes"][0]["bits"], genes,
+              cfg["ga"]["crossover"], cfg["ga"]["mutation"], cfg["ga"]["elitism"], a.population,
+              ", ".join(map(str, a.seeds)), w["wheel_speed"], w["cross_track"],
+              w.get("max_cross_track", 0.0), w["time"], w["collision"], w["timeout"],
+              w["not_reached"], w["remaining"], cfg["simulation"]["reference_speed"],
+              len(cfg["training"]), ", ".join(c["name"] for c in cfg["training"]),
+              ", ".join("`%s`" % x for x in train_scenes), len(held), ", ".join(held),
+              ", ".join("`%s`" % x for x in held_scenes)))
     L.append("")
     L.append("### Training (GA) results")
     L.append("")
@@ -233,6 +300,23 @@ def main():
                                for r in rs)))
     L.append("")
     L.append("![held-out errors](img/ga_heldout.png)")
+    L.append("")
+    L.append("### Wheel speeds over time (Fig. 15 a/c)")
+    L.append("")
+    L.append("`wmrnav track %s` (plan with A*, smooth, track; held-out scene) with the untuned "
+             "gains and with the G = %d gains of seed %d:" %
+             (os.path.relpath(a.fig15_scene, ROOT), g_long, s0))
+    L.append("")
+    L.append("| gains | success | time [s] | RMS wheel-speed err [rad/s] | RMS cross-track [m] |")
+    L.append("|---|---|---|---|---|")
+    for tag, name in (("untuned", "untuned"), (tuned_tag, f"G={g_long} seed {s0}")):
+        m = reports[tag].get("metrics", {})
+        fmt = lambda k, f: (f % m[k]) if isinstance(m.get(k), (int, float)) else "—"
+        L.append("| %s | %s | %s | %s | %s |" %
+                 (name, "yes" if m.get("success") else "no", fmt("time_to_goal_s", "%.1f"),
+                  fmt("rms_wheel_speed_error", "%.3f"), fmt("rms_cross_track_error", "%.4f")))
+    L.append("")
+    L.append("![wheel speeds vs ideal](img/ga_wheel_speeds.png)")
     L.append("")
     un = summary(rows_of("untuned", "held_out"))
     tl = summary([r for l in groups[2][1] for r in rows_of(l, "held_out")])

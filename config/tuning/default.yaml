@@ -37,7 +37,8 @@ simulation:
 cost:                     # per path, averaged; see TrackingCost.h
   wheel_speed: 0.5        # per rad/s of rms wheel-speed error
   cross_track: 20.0       # per m of rms cross-track error
-  max_cross_track: 0.0    # per m of peak cross-track error (20 did not fix the slot, RESULTS.md)
+  max_cross_track: 20.0   # per m of peak cross-track error: peaks are what collide in a tight
+                          # gap, so the GA must see them before they become a collision
   time: 1.0               # per unit of lateness max(0, T / T_ref - 1)
   collision: 100.0
   timeout: 50.0
@@ -60,7 +61,20 @@ training:
     waypoints: [[4.5, 1.0], [4.5, 3.5], [4.6, 5.0], [4.6, 7.5], [3.0, 8.5], [1.2, 9.5],
                 [0.9, 11.0], [0.9, 13.5], [3.0, 14.2], [5.0, 14.0]]
 
-held_out:
+  # Synthetic tight slots (config/tuning/scenes/slots.yaml, training only): without them no
+  # training gap is under 1 m and the GA's gains cut corners into the held-out 0.42 m slot.
+  - name: slots_east_north  # 0.40 m slot along +x after a bend, then the 0.45 m slot along +y
+    scene: scenes/slots.yaml
+    waypoints: [[1.0, 1.0], [2.0, 1.0], [3.0, 2.2], [3.8, 3.0], [4.5, 3.0], [5.4, 3.0], [6.3, 3.0],
+                [7.0, 3.0], [9.0, 2.6], [11.0, 3.6], [12.0, 5.0], [12.0, 6.3], [12.0, 7.4],
+                [12.0, 8.5], [12.0, 9.3], [13.5, 10.5], [15.0, 10.5]]
+  - name: slots_south_west  # the same slots the other way, with tighter approach bends
+    scene: scenes/slots.yaml
+    waypoints: [[16.5, 10.5], [15.0, 10.5], [13.0, 9.8], [12.0, 9.0], [12.0, 8.2], [12.0, 7.4],
+                [12.0, 6.6], [12.0, 5.8], [11.5, 4.2], [9.0, 3.0], [7.5, 3.0], [6.2, 3.0],
+                [5.4, 3.0], [4.6, 3.0], [3.8, 3.0], [2.5, 3.8], [1.5, 5.0]]
+
+held_out:                 # scenes that no training case uses (tests/tuning checks it)
   - name: office_main     # lower-left room, corridor, upper-right room (1.2 m doorways)
     scene: ../../maps/office.yaml
     waypoints: [[2.0, 2.0], [3.0, 2.2], [3.6, 4.0], [3.6, 7.0], [3.6, 8.0], [3.6, 9.0],
