@@ -91,8 +91,26 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   std::vector<Pose2> toTrack = r.rawPath;
   if (options.smooth) {
     BSplineSmoother smoother(options.smoother);
-    // Smooth against the same (inflated) world the path was planned in, so the margin holds.
-    r.smoothing = smoother.smooth(r.rawPath, *planWorld);
+    // When the planner needed a smaller margin than asked (a lattice rotation in place that only
+    // fits without it), the spline, which has no rotations in place, often still fits with one:
+    // try the asked margins first. Otherwise a margin-0 spline grazes obstacles (parking1: 1 mm)
+    // and any tracking error collides.
+    const double asked = scene->robot.isPoint() ? 0.0 : options.safetyMargin;
+    for (double m = asked; m > r.safetyMargin && m >= 0.01; m *= 0.5) {
+      auto inflated = std::make_shared<Scene>(*scene);
+      inflated->robot.footprint = scene->robot.footprint.buffered(m);
+      SmoothingResult s = smoother.smooth(r.rawPath, CollisionWorld(*inflated));
+      if (s.valid) {
+        r.smoothing = std::move(s);
+        r.smoothingMargin = m;
+        break;
+      }
+    }
+    // Else smooth against the same (inflated) world the path was planned in, so its margin holds.
+    if (!r.smoothing) {
+      r.smoothing = smoother.smooth(r.rawPath, *planWorld);
+      r.smoothingMargin = r.safetyMargin;
+    }
     r.smoothedMetrics = computePathMetrics(r.smoothing->path, world.get());
     if (r.smoothing->valid) toTrack = r.smoothing->path;
   }

@@ -52,6 +52,9 @@ struct PipelineResult {
   ompl::base::PlannerStatus status;
   std::string plannerName;
   double safetyMargin = 0.0;  ///< the margin the path was planned with [m]
+  /// The margin the smoothed path was verified with [m]; may exceed safetyMargin when the
+  /// planner had to relax it (the spline needs less room than lattice rotations in place).
+  double smoothingMargin = 0.0;
   int planningAttempts = 0;
   double planningTimeSeconds = 0.0;
   std::uint64_t expansions = 0;  ///< A* only

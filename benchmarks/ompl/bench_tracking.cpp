@@ -1,0 +1,295 @@
+// Plan → smooth → track on real scenes: for every shipped scene and the Bench-MR parking maps
+// (5 start/goal queries each, BENCHMR.md 3.6), plan once with A* + B-spline (runPipeline, track
+// off) and run each controller with its default parameters on the SAME smoothed path, no
+// disturbances. Prints a Markdown table (success, time to goal, RMS / max cross-track error, RMS
+// wheel-speed error, failure cause); --csv writes the same rows, --json-dir one report per run in
+// the shape of `wmrnav track --json` (python/plot_tracking.py plots it).
+// Then times a full tracked run of the default scene with the fuzzy controller (simulate() with
+// collision checks, no trace; median of repetitions, acceptance: <= 10 ms wall).
+//
+//   bench_tracking [--csv FILE] [--json-dir DIR] [--reps N] [--only SUBSTRING]
+//                  [--plan-time S (per attempt, default 10)] [--margin M (default: Pipeline's)]
+//
+// Car parameters for the parking maps (car.svg is 4.25 m x 2.43 m; the Bench-MR scenes do not
+// carry wheel data): wheel radius 0.3 m, half axle 0.8 m (1.6 m track), 6 rad/s (1.8 m/s top
+// speed), 6 rad/s^2 (1.8 m/s^2). Reference point = footprint vertex mean, as Bench-MR centres it.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ompl/util/Console.h>
+#include <string>
+#include <vector>
+
+#include "BenchData.h"
+#include "wmrnav/control/ControllerFactory.h"
+#include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/core/JsonWriter.h"
+#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace fs = std::filesystem;
+using namespace wmrnav;
+
+namespace {
+
+struct Case {
+  std::string label;  // scene/query
+  std::shared_ptr<const Scene> scene;
+};
+
+struct Query {
+  const char* map;
+  int index;
+  Pose2 start, goal;
+};
+
+// BENCHMR.md 3.6: the notebook's poses shifted into the current frame.
+const Query kParking[] = {
+    {"parking1", 0, {1.34, -7.01, 0.0}, {9.06, -12.46, -1.58}},
+    {"parking1", 1, {9.06, -12.46, -1.58}, {1.34, -7.01, 3.14}},
+    {"parking1", 2, {9.06, -12.46, -1.58}, {11.34, -12.46, 1.58}},
+    {"parking1", 3, {9.06, -12.46, -1.58}, {16.34, -7.01, 0.0}},
+    {"parking1", 4, {16.34, -7.01, 3.14}, {9.06, -12.46, -1.58}},
+    {"parking2", 0, {1.32, -6.99, 0.0}, {12.23, -1.99, 1.57}},
+    {"parking2", 1, {12.23, -1.99, 1.57}, {1.32, -6.99, 3.14}},
+    {"parking2", 2, {1.32, -6.99, 0.0}, {14.82, -11.72, 1.57}},
+    {"parking2", 3, {14.82, -11.72, 1.57}, {1.32, -6.99, 3.14}},
+    {"parking2", 4, {14.82, -11.72, 1.57}, {12.23, -1.99, 1.57}},
+    {"parking3", 0, {24.47, -11.72, 0.0}, {12.42, -9.11, 0.0}},
+    {"parking3", 1, {14.02, -11.72, 0.0}, {28.52, -15.45, 0.0}},
+    {"parking3", 2, {28.52, -15.45, 3.14}, {14.02, -11.72, 3.14}},
+    {"parking3", 3, {28.52, -11.95, 3.14}, {13.52, -8.95, 3.14}},
+    {"parking3", 4, {13.52, -8.95, 0.0}, {28.52, -11.95, 0.0}},
+};
+
+RobotDescription carRobot(const Polygon& footprint) {
+  RobotDescription r;
+  r.footprint = footprint;
+  r.wheelRadius = 0.3;
+  r.halfAxle = 0.8;
+  r.maxWheelSpeed = 6.0;
+  r.maxWheelAccel = 6.0;
+  return r;
+}
+
+std::vector<Case> loadCases(const std::string& only) {
+  std::vector<Case> cases;
+  for (const char* name : {"default", "office", "narrow_passage"}) {
+    if (!only.empty() && std::string(name).find(only) == std::string::npos) continue;
+    cases.push_back({name, std::make_shared<const Scene>(
+                               loadScene(bench::projectMap((std::string(name) + ".yaml").c_str())))});
+  }
+  const fs::path poly = bench::dataDir() / "polygon";
+  if (!fs::exists(poly / "car.svg")) {
+    std::fprintf(stderr, "shared data not found under %s: parking maps skipped\n",
+                 poly.string().c_str());
+    return cases;
+  }
+  const Polygon car = loadFootprint((poly / "car.svg").string());
+  std::string loaded;
+  std::shared_ptr<Scene> base;
+  for (const auto& q : kParking) {
+    const std::string label = std::string(q.map) + "/" + std::to_string(q.index);
+    if (!only.empty() && label.find(only) == std::string::npos) continue;
+    if (loaded != q.map) {
+      base = std::make_shared<Scene>(loadScene((poly / (std::string(q.map) + ".svg")).string()));
+      base->robot = carRobot(car);
+      loaded = q.map;
+    }
+    auto s = std::make_shared<Scene>(*base);
+    s->start = q.start;
+    s->goal = q.goal;
+    cases.push_back({label, s});
+  }
+  return cases;
+}
+
+// The reference runPipeline builds from the tracked path: distinct consecutive positions (the
+// planner's in-place rotations dropped), the last pose carrying the goal yaw.
+std::vector<Pose2> referencePoses(const std::vector<Pose2>& path, const Pose2& goal) {
+  std::vector<Pose2> ref;
+  for (const auto& p : path)
+    if (ref.empty() || (p.position() - ref.back().position()).norm() > 1e-9) ref.push_back(p);
+  if (!ref.empty()) ref.back().yaw = goal.yaw;
+  return ref;
+}
+
+std::string failureCause(const TrackingMetrics& m) {
+  char buf[96];
+  if (m.collided) {
+    std::snprintf(buf, sizeof buf, "collision at %.1f s", m.collisionTime);
+    return buf;
+  }
+  if (m.leftBounds) return "left bounds";
+  if (m.timedOut) return "timeout";
+  if (!m.success) {
+    std::snprintf(buf, sizeof buf, "goal error %.2f m / %.2f rad", m.finalPositionError,
+                  m.finalYawError);
+    return buf;
+  }
+  return "";
+}
+
+void writeRunJson(const fs::path& file, const Case& c, const std::string& controller,
+                  const std::vector<Pose2>& path, const SimResult& r) {
+  std::ofstream out(file);
+  JsonWriter w(out, 0);
+  const auto& m = r.metrics;
+  w.beginObject().field("scene", c.label).field("status", "Exact solution");
+  w.key("smoothed_path").beginArray();
+  for (const auto& p : path) w.numbers({p.x, p.y, p.yaw});
+  w.endArray();
+  w.key("tracking").beginObject().field("controller", controller);
+  w.key("metrics")
+      .beginObject()
+      .field("success", m.success)
+      .field("collision", m.collided)
+      .field("timed_out", m.timedOut)
+      .field("time_to_goal_s", m.timeToGoal)
+      .field("rms_cross_track_error", m.rmsCrossTrack)
+      .field("max_cross_track_error", m.maxCrossTrack)
+      .field("rms_wheel_speed_error", m.rmsWheelSpeedError)
+      .endObject();
+  w.key("trace").beginObject().key("columns").beginArray();
+  for (const char* col : {"t", "x", "y", "yaw", "u_R", "u_L", "ideal_u_R", "ideal_u_L",
+                          "cross_track_error", "heading_error"})
+    w.value(col);
+  w.endArray().key("rows").beginArray();
+  for (const auto& s : r.trace)
+    w.numbers({s.t, s.pose.x, s.pose.y, s.pose.yaw, s.applied.uR, s.applied.uL, s.ideal.uR,
+               s.ideal.uL, s.crossTrack, s.headingError});
+  w.endArray().endObject().endObject().endObject();
+  out << "\n";
+}
+
+std::string fileSafe(std::string s) {
+  std::replace(s.begin(), s.end(), '/', '_');
+  return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csvFile, jsonDir, only;
+  int reps = 31;
+  PipelineOptions po;
+  po.track = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--csv") csvFile = next();
+    else if (a == "--json-dir") jsonDir = next();
+    else if (a == "--reps") reps = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--only") only = next();
+    else if (a == "--plan-time") po.planningTime = std::atof(next().c_str());
+    else if (a == "--margin") po.safetyMargin = std::atof(next().c_str());
+    else {
+      std::fprintf(stderr, "usage: %s [--csv FILE] [--json-dir DIR] [--reps N] [--only TEXT]\n"
+                   "  [--plan-time S] [--margin M]\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  if (!jsonDir.empty()) fs::create_directories(jsonDir);
+  std::FILE* csv = nullptr;
+  if (!csvFile.empty()) {
+    csv = std::fopen(csvFile.c_str(), "w");
+    if (!csv) {
+      std::fprintf(stderr, "cannot write %s\n", csvFile.c_str());
+      return 2;
+    }
+    std::fprintf(csv,
+                 "case,plan_margin_m,smooth_margin_m,raw_length_m,smoothed_length_m,smoothed_valid,controller,success,"
+                 "collision,timed_out,time_to_goal_s,rms_cte_m,max_cte_m,rms_wheel_err_rad_s,"
+                 "final_pos_err_m,final_yaw_err_rad\n");
+  }
+
+  std::printf("| scene/query | path [m] (raw → smoothed, plan / smooth margin [m]) | controller | success | "
+              "time to goal [s] | RMS CTE [cm] | max CTE [cm] | RMS wheel err [rad/s] | "
+              "failure |\n|---|---|---|---|---|---|---|---|---|\n");
+  int runs = 0, successes = 0;
+  std::shared_ptr<const CollisionWorld> defaultWorld;
+  std::shared_ptr<const Scene> defaultScene;
+  std::vector<Pose2> defaultRef;
+  for (const auto& c : loadCases(only)) {
+    auto world = std::make_shared<const CollisionWorld>(*c.scene);
+    const PipelineResult pr = runPipeline(c.scene, po, world);
+    if (!pr.solved()) {
+      std::printf("| %s | not solved (%s) | – | – | – | – | – | – | planning |\n", c.label.c_str(),
+                  pr.status.asString().c_str());
+      continue;
+    }
+    const auto ref = referencePoses(pr.trackedPath(), *c.scene->goal);
+    if (c.label == "default") defaultWorld = world, defaultScene = c.scene, defaultRef = ref;
+    const bool smoothedValid = pr.smoothing && pr.smoothing->valid;
+    char pathCol[96];
+    std::snprintf(pathCol, sizeof pathCol, "%.2f → %.2f%s, %.3f / %.3f", pr.rawMetrics.length,
+                  pr.smoothedMetrics.length, smoothedValid ? "" : " (INVALID, raw tracked)",
+                  pr.safetyMargin, pr.smoothingMargin);
+    for (const auto& name : controllerNames()) {
+      auto controller = makeController(name, c.scene->robot);
+      SimOptions sim;
+      sim.start = *c.scene->start;
+      sim.timeout = 300.0;
+      sim.recordTrace = !jsonDir.empty();
+      const SimResult r = simulateTrace(ReferencePath(ref), *controller, sim, world.get());
+      const auto& m = r.metrics;
+      ++runs;
+      successes += m.success;
+      std::printf("| %s | %s | %s | %s | %.1f | %.1f | %.1f | %.2f | %s |\n", c.label.c_str(),
+                  pathCol, name.c_str(), m.success ? "yes" : "**no**", m.timeToGoal,
+                  100.0 * m.rmsCrossTrack, 100.0 * m.maxCrossTrack, m.rmsWheelSpeedError,
+                  failureCause(m).c_str());
+      std::fflush(stdout);
+      if (csv)
+        std::fprintf(csv, "%s,%.3f,%.3f,%.4f,%.4f,%d,%s,%d,%d,%d,%.3f,%.5f,%.5f,%.5f,%.4f,%.4f\n",
+                     c.label.c_str(), pr.safetyMargin, pr.smoothingMargin, pr.rawMetrics.length,
+                     pr.smoothedMetrics.length, smoothedValid, name.c_str(), m.success, m.collided,
+                     m.timedOut, m.timeToGoal, m.rmsCrossTrack, m.maxCrossTrack,
+                     m.rmsWheelSpeedError, m.finalPositionError, m.finalYawError);
+      if (!jsonDir.empty())
+        writeRunJson(fs::path(jsonDir) / (fileSafe(c.label) + "-" + name + ".json"), c, name, ref,
+                     r);
+    }
+  }
+  if (csv) std::fclose(csv);
+  std::printf("\n%d / %d runs reached the goal without collision\n", successes, runs);
+
+  // Acceptance 5: wall time of one full tracked run of the default scene (fuzzy, 50 Hz, collision
+  // checks on, metrics only). The path and world are prepared outside the timed region.
+  if (defaultWorld) {
+    const ReferencePath path(defaultRef);
+    auto controller = makeController("fuzzy", defaultScene->robot);
+    SimOptions sim;
+    sim.start = *defaultScene->start;
+    sim.timeout = 300.0;
+    std::vector<double> wall;
+    TrackingMetrics m;
+    for (int i = 0; i < reps; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      m = simulate(*defaultWorld, path, *controller, sim);
+      wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::printf("\ndefault scene, fuzzy, %d steps (%.1f s simulated at %.0f Hz, %s): median %.2f "
+                "ms, min %.2f ms wall over %d runs (acceptance: <= 10 ms)\n",
+                m.steps, m.steps / sim.rate, sim.rate, m.success ? "success" : "FAILED",
+                1e3 * median(wall), 1e3 * *std::min_element(wall.begin(), wall.end()), reps);
+  }
+  return 0;
+}
