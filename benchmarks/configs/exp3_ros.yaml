@@ -19,8 +19,8 @@ planner_configs:
     type: geometric::RRTstar
   InformedRRTstar:
     type: geometric::InformedRRTstar
-  kBITstar:
-    type: geometric::BITstar
+  # kBITstar (geometric::BITstar) left out: it segfaulted inside libompl 1.5.2 on
+  # ros_warehouse (query 1, first 1 s run), taking the sweep down with it.
   PRMstar:
     type: geometric::PRMstar
   LazyPRMstar:

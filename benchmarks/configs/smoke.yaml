@@ -17,8 +17,10 @@ planner_configs:
   RRTstar:
     type: geometric::RRTstar
     range: 1.0
-  kBITstar:
-    type: geometric::BITstar
+  # Not BIT*: Debian's libompl 1.5.2 BIT* segfaulted in longer sweeps (docs/bench/planners.md);
+  # a crash here would make CI flaky.
+  InformedRRTstar:
+    type: geometric::InformedRRTstar
 scenes:
   - file: ../../maps/default.yaml
   - file: ../../maps/office.yaml

@@ -234,14 +234,18 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
         throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name + ": " + e.what());
       }
       p->setName(pc.name);
-      // Some OMPL planners rename themselves in setup() (BIT* with k-nearest turns "BITstar"
-      // into "kBITstar"); the log must carry the config name, so catch that here.
-      p->setProblemDefinition(ss->getProblemDefinition());
-      p->setup();
-      if (p->getName() != pc.name)
-        throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name +
-                              ": OMPL renames this planner to '" + p->getName() +
-                              "' during setup; choose another config name");
+      // OMPL's BIT*/ABIT* rename themselves in setup() when k-nearest and named "BITstar" /
+      // "ABITstar" (to "kBITstar" / "kABITstar"); the log must carry the config name. Checked
+      // by name: calling setup() here before Benchmark does corrupts BIT*'s state.
+      {
+        std::string knn;
+        if ((pc.name == "BITstar" || pc.name == "ABITstar") &&
+            p->params().hasParam("use_k_nearest") && p->params().getParam("use_k_nearest", knn) &&
+            knn == "1")
+          throw InvalidArgument(config.sourcePath + ": planner_configs." + pc.name +
+                                ": OMPL renames a k-nearest " + pc.name + " to 'k" + pc.name +
+                                "' during setup; choose another config name");
+      }
       bench.addPlanner(p);
       names.push_back(pc.name);
     }

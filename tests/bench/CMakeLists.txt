@@ -1,5 +1,5 @@
 # Planner config names of benchmarks/configs/smoke.yaml (checked in the database and report).
-set(WMRNAV_SMOKE_PLANNERS "AStar,AStarBSpline,RRTConnect,RRTstar,kBITstar")
+set(WMRNAV_SMOKE_PLANNERS "AStar,AStarBSpline,RRTConnect,RRTstar,InformedRRTstar")
 
 # Benchmark runner: config parsing (unit) and `wmrnav bench` end to end (integration): the OMPL
 # logs go through /usr/bin/ompl_benchmark_statistics, shards merge to the unsharded totals, the
