@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <ompl/util/Console.h>
@@ -171,6 +172,19 @@ std::string fileSafe(std::string s) {
   return s;
 }
 
+// OMPL 1.5.2's asString() has no name for ABORT ("Unknown status"); wmrnav::AStar returns it
+// when the open list is exhausted (the goal is unreachable on the lattice).
+std::string statusName(const ompl::base::PlannerStatus& s) {
+  if (s == ompl::base::PlannerStatus::ABORT) return "ABORT: unreachable on the lattice";
+  return s.asString();
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? NAN : v[v.size() / 2];
@@ -232,7 +246,7 @@ int main(int argc, char** argv) {
     const PipelineResult pr = runPipeline(c.scene, po, world);
     if (!pr.solved()) {
       std::printf("| %s | not solved (%s) | – | – | – | – | – | – | planning |\n", c.label.c_str(),
-                  pr.status.asString().c_str());
+                  statusName(pr.status).c_str());
       continue;
     }
     const auto ref = referencePoses(pr.trackedPath(), *c.scene->goal);
@@ -279,17 +293,21 @@ int main(int argc, char** argv) {
     SimOptions sim;
     sim.start = *defaultScene->start;
     sim.timeout = 300.0;
-    std::vector<double> wall;
+    std::vector<double> wall, cpu;
     TrackingMetrics m;
     for (int i = 0; i < reps; ++i) {
+      const double c0 = threadCpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       m = simulate(*defaultWorld, path, *controller, sim);
       wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      cpu.push_back(threadCpuSeconds() - c0);
     }
-    std::printf("\ndefault scene, fuzzy, %d steps (%.1f s simulated at %.0f Hz, %s): median %.2f "
-                "ms, min %.2f ms wall over %d runs (acceptance: <= 10 ms)\n",
-                m.steps, m.steps / sim.rate, sim.rate, m.success ? "success" : "FAILED",
-                1e3 * median(wall), 1e3 * *std::min_element(wall.begin(), wall.end()), reps);
+    // Thread CPU time as well: on a shared machine wall time includes waiting for a core.
+    std::printf("\ndefault scene, fuzzy, %d steps (%.1f s simulated at %.0f Hz, %s), %d runs: "
+                "wall median %.2f ms (min %.2f), thread CPU median %.2f ms (acceptance: <= 10 ms)\n",
+                m.steps, m.steps / sim.rate, sim.rate, m.success ? "success" : "FAILED", reps,
+                1e3 * median(wall), 1e3 * *std::min_element(wall.begin(), wall.end()),
+                1e3 * median(cpu));
   }
   return 0;
 }
