@@ -2,7 +2,7 @@
 if(NOT TARGET wmrnav_cli)
   return()
 endif()
-add_executable(test_cli test_cli.cpp)
+add_executable(test_cli test_cli.cpp test_cli_pipeline.cpp)
 target_link_libraries(test_cli PRIVATE wmrnav_testutil GTest::gtest GTest::gtest_main)
 target_compile_options(test_cli PRIVATE ${WMRNAV_WARNINGS})
 target_compile_definitions(test_cli PRIVATE WMRNAV_CLI_EXE="$<TARGET_FILE:wmrnav_cli>")
