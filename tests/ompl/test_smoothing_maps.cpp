@@ -28,6 +28,7 @@
 #include <utility>
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,6 +60,9 @@ struct MapCase {
   double resolution = 0.0;                          // A* lattice [m], 0 = A*'s default
   std::vector<std::pair<Pose2, Pose2>> queries;     // empty = the scene's own start/goal
 };
+
+// gtest prints parameters in failure messages and ctest names; the raw bytes say nothing.
+void PrintTo(const MapCase& m, std::ostream* os) { *os << m.name; }
 
 std::vector<MapCase> allMaps() {
   std::vector<MapCase> maps;
@@ -307,6 +311,23 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
   }
   if (!skips.empty()) RecordProperty("skipped_queries", skips);
   if (checked == 0) GTEST_SKIP() << "no query with a valid start, goal and A* path: " << skips;
+}
+
+// Teeth of the dense check and its broad phase: the straight start-goal line of the default scene
+// crosses wall W1 (x 5.5..6.5, y -0.5..10); a drive beside W1 with the footprint 1 mm into it is
+// caught, the same drive 1 mm clear of it passes.
+TEST(SmoothingMapsCheck, DenseCheckCatchesCrossingsAndGrazes) {
+  const Scene scene = loadScene(test::projectMap("default.yaml").string());
+  const Polygon hull = scene.robot.footprint.convexHull();
+  ASSERT_NE(denseCheck({*scene.start, *scene.goal}, hull, scene.obstacles, scene.bounds), "");
+  // Footprint 0.5 x 0.4 centred; heading +y it spans x +- 0.2, so its east edge is at 5.5 - gap.
+  for (double gap : {0.001, -0.001}) {
+    const double x = 5.5 - 0.2 - gap;
+    const std::vector<Pose2> side = {{x, 2.0, kPi / 2}, {x, 2.5, kPi / 2}};
+    EXPECT_EQ(denseCheck(side, hull, scene.obstacles, scene.bounds).empty(), gap > 0) << gap;
+  }
+  // Out of bounds is reported too.
+  EXPECT_NE(denseCheck({{-0.1, 1.5, 0}, {1.5, 1.5, 0}}, hull, scene.obstacles, scene.bounds), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, SmoothingMaps, ::testing::ValuesIn(allMaps()),
