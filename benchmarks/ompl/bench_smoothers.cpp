@@ -295,7 +295,27 @@ int main(int argc, char** argv) {
                 warehouse0.size(), pathLength(warehouse0), timingRuns);
     std::printf("| smoother | wall median [ms] | CPU median [ms] | output | vertices | FCL queries |\n");
     std::printf("|---|---:|---:|---|---:|---:|\n");
-    for (int variant = 0; variant < 3; ++variant) {
+    // Variant 3: the same query planned by A* with the footprint grown by runPipeline's default
+    // 0.15 m margin, smoothed against the real footprint: the raw path keeps >= 0.15 m clearance,
+    // so the verification's conservative advancement takes long steps (the grazing margin-0 path
+    // forces short ones near every obstacle it touches).
+    std::vector<Pose2> marginPath;
+    {
+      Scene ws = loadScene((bench::dataDir() / "polygon/warehouse.svg").string());
+      ws.robot.footprint =
+          loadFootprint((bench::dataDir() / "polygon/warehouse_robot.svg").string()).buffered(0.15);
+      ws.start = warehouse0.front();
+      ws.goal = warehouse0.back();
+      auto mss = makeSimpleSetup(std::make_shared<const Scene>(ws));
+      auto astar = std::make_shared<AStar>(mss->getSpaceInformation());
+      astar->setResolution(0.2);
+      mss->setPlanner(astar);
+      if (mss->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION)
+        marginPath = pathToPoses(mss->getSolutionPath());
+    }
+    for (int variant = 0; variant < 4; ++variant) {
+      if (variant == 3 && marginPath.empty()) continue;
+      const std::vector<Pose2>& input = variant == 3 ? marginPath : warehouse0;
       BSplineSmootherOptions o;
       o.shortcut = variant != 1;
       o.order = variant == 2 ? 4 : 3;
@@ -304,13 +324,14 @@ int main(int argc, char** argv) {
       SmoothingResult r;
       for (int i = 0; i < timingRuns; ++i) {
         const double c0 = cpuNow(), w0 = now();
-        r = smoother.smooth(warehouse0, *warehouseWorld);
+        r = smoother.smooth(input, *warehouseWorld);
         wall.push_back(1e3 * (now() - w0));
         cpu.push_back(1e3 * (cpuNow() - c0));
       }
-      std::printf("| k=%d, shortcut %s | %.2f | %.2f | %.2f m, %zu poses, valid %d, %d repairs, "
+      std::printf("| k=%d, shortcut %s%s | %.2f | %.2f | %.2f m, %zu poses, valid %d, %d repairs, "
                   "%d fallbacks, kappa_max %.3f | %zu | %zu |\n",
-                  o.order, o.shortcut ? "on" : "off", median(wall), median(cpu), r.length,
+                  o.order, o.shortcut ? "on" : "off",
+                  variant == 3 ? ", A* path planned with 0.15 m margin" : "", median(wall), median(cpu), r.length,
                   r.path.size(), r.valid ? 1 : 0, r.repairs, r.fallbackStretches, r.maxCurvature,
                   r.vertices, r.clearanceQueries);
     }
