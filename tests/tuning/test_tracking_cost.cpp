@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "TestData.h"
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/tuning/FuzzyTuner.h"
@@ -111,6 +114,41 @@ TEST(TuningConfig, DefaultConfigLoadsWithValidPaths) {
     for (const auto& t : cfg.training) EXPECT_NE(h.scene, t.scene) << h.name;
   EXPECT_EQ(loadTrackingCases(cfg.training).size(), cfg.training.size());
   EXPECT_EQ(loadTrackingCases(cfg.heldOut).size(), cfg.heldOut.size());
+}
+
+// The GA generalised badly when no training gap was as tight as the held-out 0.42 m slot
+// (docs/RESULTS.md): keep a training path whose lateral room is at most the tightest held-out
+// one, and keep the peak cross-track term weighted so swings cost before they collide.
+// Lateral room at a pose: how far the footprint can slide sideways (both ways, capped at kCap)
+// before touching an obstacle; the walk steps by the clearance, so it cannot step over a wall.
+TEST(TuningConfig, DefaultTrainingIsAsTightAsHeldOut) {
+  const TuningConfig cfg = TuningConfig::fromYamlFile(configDir() + "/default.yaml");
+  EXPECT_GT(cfg.cost.maxCrossTrack, 0.0);
+  constexpr double kCap = 0.5;
+  auto slide = [&](const CollisionWorld& w, Pose2 p, double dir) {
+    const double nx = -std::sin(p.yaw) * dir, ny = std::cos(p.yaw) * dir;
+    double off = 0.0;
+    while (off < kCap) {
+      const Pose2 q{p.x + off * nx, p.y + off * ny, p.yaw};
+      const double c = w.clearance(q, kCap);
+      if (c < 1e-3) break;
+      off += c;
+    }
+    return std::min(off, kCap);
+  };
+  auto minRoom = [&](const std::vector<TrackingCase>& cases) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& c : cases) {
+      const auto& poses = c.path->poses();
+      for (std::size_t i = 0; i < poses.size(); i += 5)  // 10 cm apart: slots are 0.8-1 m deep
+        m = std::min(m, slide(*c.world, poses[i], 1.0) + slide(*c.world, poses[i], -1.0));
+    }
+    return m;
+  };
+  const double train = minRoom(loadTrackingCases(cfg.training));
+  const double held = minRoom(loadTrackingCases(cfg.heldOut));
+  EXPECT_NEAR(held, 0.42 - 0.3, 0.01);  // the narrow slot minus the robot's width
+  EXPECT_LE(train, held + 0.005) << "no training gap as tight as the held-out slot";
 }
 
 TEST(TuningConfig, ErrorsNamePosition) {

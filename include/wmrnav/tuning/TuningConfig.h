@@ -6,7 +6,8 @@
 //   genes:  [{name: K_d, bits: 8, min: 0.2, max: 5.0}, ...]   # names: K_d K_theta K_vartheta K_v K_omega
 //   ga:     {population: 30, generations: 100, ...}           # see GaConfig.h
 //   simulation: {rate, reference_speed, timeout_factor, timeout_slack, goal_tolerance, yaw_tolerance}
-//   cost:   {wheel_speed, cross_track, time, collision, timeout, not_reached, remaining}
+//   cost:   {wheel_speed, cross_track, max_cross_track, time, collision, timeout, not_reached,
+//            remaining}
 //   training: [{name, scene, waypoints: [[x, y], ...], order}]  # B-spline control points
 //   held_out: [...]                                             # same form, for evaluation only
 // Relative file names resolve against the config file's folder. Errors: ParseError.
