@@ -204,7 +204,7 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
       const Eigen::Vector2d s = g.cellCenter(it->startX, it->startY);
       const Eigen::Vector2d t = g.cellCenter(it->goalX, it->goalY);
       BenchmarkQuery q{
-          {s.x(), s.y(), 0.0}, {t.x(), t.y(), 0.0}, "scen line " + std::to_string(line)};
+          {s.x(), s.y(), 0.0}, {t.x(), t.y(), 0.0}, "scen-line-" + std::to_string(line)};
       checkPose(r, ln, world, q.start, mw + " line " + std::to_string(line) + " start");
       checkPose(r, ln, world, q.goal, mw + " line " + std::to_string(line) + " goal");
       sc.queries.push_back(q);

@@ -40,7 +40,9 @@ struct BenchmarkPlannerConfig {
 
 struct BenchmarkQuery {
   Pose2 start, goal;
-  std::string label;  ///< "q0", or "scen line 12" for MovingAI scenarios
+  /// "q0", or "scen-line-12" for MovingAI scenarios. No spaces: ompl_benchmark_statistics
+  /// takes the last word of the experiment line as the experiment name.
+  std::string label;
 };
 
 struct BenchmarkSceneConfig {
