@@ -4,6 +4,7 @@
 // disturbances. Prints a Markdown table (success, time to goal, RMS / max cross-track error, RMS
 // wheel-speed error, failure cause); --csv writes the same rows, --json-dir one report per run in
 // the shape of `wmrnav track --json` (python/plot_tracking.py plots it).
+// Figures: docs/bench/tracking_pipeline.md.
 // Then times a full tracked run of the default scene with the fuzzy controller (simulate() with
 // collision checks, no trace; median of repetitions, acceptance: <= 10 ms wall).
 //

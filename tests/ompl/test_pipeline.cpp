@@ -80,7 +80,7 @@ TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) {
 INSTANTIATE_TEST_SUITE_P(Pipeline, ShippedScene,
                          ::testing::Values("default", "office", "narrow_passage"));
 
-// Car parameters as in benchmarks/ompl/bench_tracking.cpp (docs/bench/tracking.md).
+// Car parameters as in benchmarks/ompl/bench_tracking.cpp (docs/bench/tracking_pipeline.md).
 TEST(Pipeline, FuzzyTracksParking1Query0WithCar) {
   WMRNAV_REQUIRE_DATA("polygon/parking1.svg");
   WMRNAV_REQUIRE_DATA("polygon/car.svg");
