@@ -7,4 +7,5 @@ add_test(NAME install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consume
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallAndConsume.cmake)
-set_tests_properties(install_and_consume PROPERTIES LABELS "integration" TIMEOUT 900)
+set_tests_properties(install_and_consume PROPERTIES LABELS "integration" TIMEOUT 900
+  RESOURCE_LOCK wmrnav_install)
