@@ -157,6 +157,7 @@ TEST(PlannerRegistry, NamesAreUniqueAndValidated) {
 }
 
 TEST(PlannerRegistry, SimplifiedWrapperShortensPath) {
+  ompl::RNG::setSeed(1);  // RRT + simplifyMax are randomised: keep the test deterministic
   auto& r = wmrnav::PlannerRegistry::instance();
   r.loadPlugins();
   ASSERT_TRUE(r.contains("wmrnav::Simplified(geometric::RRT)"))
