@@ -1,7 +1,6 @@
 // wmrnav plan SCENE: plans start -> goal with wmrnav::AStar (or any registered OMPL planner) on
 // the real footprint, optionally smooths with the verified B-spline, and reports status, time,
 // length, expansions and the path metrics; optional JSON and PNG (the Pipeline's report).
-#include <ompl/util/Console.h>
 
 #include <cstdio>
 
@@ -26,7 +25,6 @@ int runPlan(const PlanOptions& o) {
   if (!scene->start || !scene->goal)
     throw InvalidArgument(o.scene.scenePath +
                           ": the scene needs a start and a goal (or --start/--goal)");
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   PipelineOptions po;
   po.planner = o.planner;
   po.planningTime = o.time;

@@ -1,6 +1,7 @@
 // wmrnav command-line tool: thin front end over the library (one file per subcommand).
 #include <algorithm>
 #include <iostream>
+#include <ompl/util/Console.h>
 
 #include "Command.h"
 #include "wmrnav/core/Error.h"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   CLI::App app{"wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
                "mobile robots, on OMPL and FCL"};
   app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "show OMPL's info and debug messages");
   // Parse errors are one line on stderr like library errors (CLI11's default adds a second).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("wmrnav: error: ") + e.what() + "\n";
@@ -34,6 +37,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // OMPL logs planner internals at info/debug level; the CLI's own output says what matters.
+  ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
