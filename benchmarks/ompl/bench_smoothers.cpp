@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "BenchData.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/metrics/PathMetrics.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -63,39 +64,12 @@ std::vector<Query> queries() {
   for (const char* m : {"default", "office", "narrow_passage"})
     q.push_back({m, bench::projectMap((std::string(m) + ".yaml").c_str()).string(), false, "", false,
                  {}, {}});
-  struct P {
-    const char* env;
-    double sx, sy, st, gx, gy, gt;
-  };
-  const P table[] = {
-      {"parking1", 1.34, -7.01, 0, 9.06, -12.46, -1.58},
-      {"parking1", 9.06, -12.46, -1.58, 1.34, -7.01, 3.14},
-      {"parking1", 9.06, -12.46, -1.58, 11.34, -12.46, 1.58},
-      {"parking1", 9.06, -12.46, -1.58, 16.34, -7.01, 0},
-      {"parking1", 16.34, -7.01, 3.14, 9.06, -12.46, -1.58},
-      {"parking2", 1.32, -6.99, 0, 12.23, -1.99, 1.57},
-      {"parking2", 12.23, -1.99, 1.57, 1.32, -6.99, 3.14},
-      {"parking2", 1.32, -6.99, 0, 14.82, -11.72, 1.57},
-      {"parking2", 14.82, -11.72, 1.57, 1.32, -6.99, 3.14},
-      {"parking2", 14.82, -11.72, 1.57, 12.23, -1.99, 1.57},
-      {"parking3", 24.47, -11.72, 0, 12.42, -9.11, 0},
-      {"parking3", 14.02, -11.72, 0, 28.52, -15.45, 0},
-      {"parking3", 28.52, -15.45, 3.14, 14.02, -11.72, 3.14},
-      {"parking3", 28.52, -11.95, 3.14, 13.52, -8.95, 3.14},
-      {"parking3", 13.52, -8.95, 0, 28.52, -11.95, 0},
-      {"warehouse", 8.63, -7.62, -1.58, 76.13, -9.67, -1.58},
-      {"warehouse", 8.63, -67.17, 0, 66.13, -6.67, 0},
-      {"warehouse", 25.63, -40.17, 1.58, 59.13, -40.17, 1.58},
-      {"warehouse", 76.13, -67.17, 3.14, 25.63, -12.17, 1.58},
-      {"warehouse", 14.13, -17.17, 3.14, 77.13, -17.17, 1.58},
-  };
-  for (const auto& p : table) {
-    const std::string env = p.env;
+  for (const auto& p : benchmr::polygonQueries()) {
+    if (std::string(p.map) == "warehouse2") continue;  // the comparison covers parking1-3 + warehouse
+    const std::string env = p.map;
     q.push_back({env, (bench::dataDir() / ("polygon/" + env + ".svg")).string(), true,
-                 (bench::dataDir() / (env == "warehouse" ? "polygon/warehouse_robot.svg"
-                                                         : "polygon/car.svg"))
-                     .string(),
-                 true, Pose2(p.sx, p.sy, p.st), Pose2(p.gx, p.gy, p.gt)});
+                 (bench::dataDir() / ("polygon/" + benchmr::footprintFor(env))).string(), true,
+                 p.start, p.goal});
   }
   return q;
 }

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "BenchData.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/JsonWriter.h"
@@ -41,31 +42,6 @@ namespace {
 struct Case {
   std::string label;  // scene/query
   std::shared_ptr<const Scene> scene;
-};
-
-struct Query {
-  const char* map;
-  int index;
-  Pose2 start, goal;
-};
-
-// BENCHMR.md 3.6: the notebook's poses shifted into the current frame.
-const Query kParking[] = {
-    {"parking1", 0, {1.34, -7.01, 0.0}, {9.06, -12.46, -1.58}},
-    {"parking1", 1, {9.06, -12.46, -1.58}, {1.34, -7.01, 3.14}},
-    {"parking1", 2, {9.06, -12.46, -1.58}, {11.34, -12.46, 1.58}},
-    {"parking1", 3, {9.06, -12.46, -1.58}, {16.34, -7.01, 0.0}},
-    {"parking1", 4, {16.34, -7.01, 3.14}, {9.06, -12.46, -1.58}},
-    {"parking2", 0, {1.32, -6.99, 0.0}, {12.23, -1.99, 1.57}},
-    {"parking2", 1, {12.23, -1.99, 1.57}, {1.32, -6.99, 3.14}},
-    {"parking2", 2, {1.32, -6.99, 0.0}, {14.82, -11.72, 1.57}},
-    {"parking2", 3, {14.82, -11.72, 1.57}, {1.32, -6.99, 3.14}},
-    {"parking2", 4, {14.82, -11.72, 1.57}, {12.23, -1.99, 1.57}},
-    {"parking3", 0, {24.47, -11.72, 0.0}, {12.42, -9.11, 0.0}},
-    {"parking3", 1, {14.02, -11.72, 0.0}, {28.52, -15.45, 0.0}},
-    {"parking3", 2, {28.52, -15.45, 3.14}, {14.02, -11.72, 3.14}},
-    {"parking3", 3, {28.52, -11.95, 3.14}, {13.52, -8.95, 3.14}},
-    {"parking3", 4, {13.52, -8.95, 0.0}, {28.52, -11.95, 0.0}},
 };
 
 RobotDescription carRobot(const Polygon& footprint) {
@@ -94,7 +70,8 @@ std::vector<Case> loadCases(const std::string& only) {
   const Polygon car = loadFootprint((poly / "car.svg").string());
   std::string loaded;
   std::shared_ptr<Scene> base;
-  for (const auto& q : kParking) {
+  for (const auto& q : benchmr::polygonQueries()) {
+    if (std::string(q.map).rfind("parking", 0) != 0) continue;
     const std::string label = std::string(q.map) + "/" + std::to_string(q.index);
     if (!only.empty() && label.find(only) == std::string::npos) continue;
     if (loaded != q.map) {

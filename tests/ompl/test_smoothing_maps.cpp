@@ -35,6 +35,7 @@
 
 #include "../smoothing/IndependentCheck.h"
 #include "TestData.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/metrics/PathMetrics.h"
@@ -68,44 +69,14 @@ std::vector<MapCase> allMaps() {
   std::vector<MapCase> maps;
   for (const char* m : {"default", "office", "narrow_passage"})
     maps.push_back({m, std::string(m) + ".yaml", false, "", 0.0, {}});
-  // BENCHMR.md 3.6 (notebook poses shifted into the current frame).
-  struct P {
-    const char* env;
-    double sx, sy, st, gx, gy, gt;
-  };
-  const P table[] = {
-      {"parking1", 1.34, -7.01, 0, 9.06, -12.46, -1.58},
-      {"parking1", 9.06, -12.46, -1.58, 1.34, -7.01, 3.14},
-      {"parking1", 9.06, -12.46, -1.58, 11.34, -12.46, 1.58},
-      {"parking1", 9.06, -12.46, -1.58, 16.34, -7.01, 0},
-      {"parking1", 16.34, -7.01, 3.14, 9.06, -12.46, -1.58},
-      {"parking2", 1.32, -6.99, 0, 12.23, -1.99, 1.57},
-      {"parking2", 12.23, -1.99, 1.57, 1.32, -6.99, 3.14},
-      {"parking2", 1.32, -6.99, 0, 14.82, -11.72, 1.57},
-      {"parking2", 14.82, -11.72, 1.57, 1.32, -6.99, 3.14},
-      {"parking2", 14.82, -11.72, 1.57, 12.23, -1.99, 1.57},
-      {"parking3", 24.47, -11.72, 0, 12.42, -9.11, 0},
-      {"parking3", 14.02, -11.72, 0, 28.52, -15.45, 0},
-      {"parking3", 28.52, -15.45, 3.14, 14.02, -11.72, 3.14},
-      {"parking3", 28.52, -11.95, 3.14, 13.52, -8.95, 3.14},
-      {"parking3", 13.52, -8.95, 0, 28.52, -11.95, 0},
-      {"warehouse", 8.63, -7.62, -1.58, 76.13, -9.67, -1.58},
-      {"warehouse", 8.63, -67.17, 0, 66.13, -6.67, 0},
-      {"warehouse", 25.63, -40.17, 1.58, 59.13, -40.17, 1.58},
-      {"warehouse", 76.13, -67.17, 3.14, 25.63, -12.17, 1.58},
-      {"warehouse", 14.13, -17.17, 3.14, 77.13, -17.17, 1.58},
-      // Bench-MR's own warehouse2 pair (3.6, first list).
-      {"warehouse2", 7.5, -10, -1.58, 116, -70, -1.58},
-  };
-  for (const auto& p : table) {
-    const std::string env = p.env;
+  for (const auto& p : benchmr::polygonQueries()) {
+    const std::string env = p.map;
     if (maps.back().name != env) {
       const bool parking = env.rfind("parking", 0) == 0;
       maps.push_back({env, "polygon/" + env + ".svg", true,
-                      parking ? "polygon/car.svg" : "polygon/warehouse_robot.svg",
-                      parking ? 0.1 : 0.2, {}});
+                      "polygon/" + benchmr::footprintFor(env), parking ? 0.1 : 0.2, {}});
     }
-    maps.back().queries.push_back({Pose2(p.sx, p.sy, p.st), Pose2(p.gx, p.gy, p.gt)});
+    maps.back().queries.push_back({p.start, p.goal});
   }
   return maps;
 }
