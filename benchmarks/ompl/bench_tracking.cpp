@@ -87,16 +87,6 @@ std::vector<Case> loadCases(const std::string& only) {
   return cases;
 }
 
-// The reference runPipeline builds from the tracked path: distinct consecutive positions (the
-// planner's in-place rotations dropped), the last pose carrying the goal yaw.
-std::vector<Pose2> referencePoses(const std::vector<Pose2>& path, const Pose2& goal) {
-  std::vector<Pose2> ref;
-  for (const auto& p : path)
-    if (ref.empty() || (p.position() - ref.back().position()).norm() > 1e-9) ref.push_back(p);
-  if (!ref.empty()) ref.back().yaw = goal.yaw;
-  return ref;
-}
-
 std::string failureCause(const TrackingMetrics& m) {
   char buf[96];
   if (m.collided) {
@@ -227,7 +217,7 @@ int main(int argc, char** argv) {
                   statusName(pr.status).c_str());
       continue;
     }
-    const auto ref = referencePoses(pr.trackedPath(), *c.scene->goal);
+    const auto ref = trackingReference(pr.trackedPath(), *c.scene->goal);
     if (c.label == "default") defaultWorld = world, defaultScene = c.scene, defaultRef = ref;
     const bool smoothedValid = pr.smoothing && pr.smoothing->valid;
     char pathCol[96];

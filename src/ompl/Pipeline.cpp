@@ -10,21 +10,21 @@
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/planning/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace wmrnav {
-namespace {
-std::vector<Pose2> toPoses(const og::PathGeometric& path) {
-  std::vector<Pose2> out;
-  out.reserve(path.getStateCount());
-  const auto& space = *path.getSpaceInformation()->getStateSpace();
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(stateToPose(space, path.getState(i)));
-  return out;
+
+std::vector<Pose2> trackingReference(const std::vector<Pose2>& path, const Pose2& goal) {
+  std::vector<Pose2> ref;
+  for (const auto& p : path)
+    if (ref.empty() || (p.position() - ref.back().position()).norm() > 1e-9) ref.push_back(p);
+  if (!ref.empty()) ref.back().yaw = goal.yaw;
+  return ref;
 }
-}  // namespace
 
 PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOptions& options,
                            std::shared_ptr<const CollisionWorld> world) {
@@ -86,7 +86,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   }
   if (!r.solved()) return r;
 
-  r.rawPath = toPoses(ss->getSolutionPath());
+  r.rawPath = pathToPoses(ss->getSolutionPath());
   r.rawMetrics = computePathMetrics(r.rawPath, world.get());
   std::vector<Pose2> toTrack = r.rawPath;
   if (options.smooth) {
@@ -124,13 +124,8 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
       controller = makeController(options.controller, scene->robot);
     }
     r.controllerName = controller->name();
-    // Reference paths want distinct consecutive positions; rotations in place are for the
-    // planner's own motions (the trackers turn where the path turns).
-    std::vector<Pose2> ref;
-    for (const auto& p : toTrack)
-      if (ref.empty() || (p.position() - ref.back().position()).norm() > 1e-9) ref.push_back(p);
+    const std::vector<Pose2> ref = trackingReference(toTrack, *scene->goal);
     if (ref.size() >= 2) {
-      ref.back().yaw = scene->goal->yaw;
       SimOptions sim = options.sim;
       if (!sim.start) sim.start = *scene->start;
       r.tracking = simulateTrace(ReferencePath(ref), *controller, sim, world.get());

@@ -73,6 +73,11 @@ struct PipelineResult {
   bool solved() const { return status == ompl::base::PlannerStatus::EXACT_SOLUTION; }
 };
 
+/// The reference a tracker follows along a planned path: distinct consecutive positions (the
+/// planner's rotations in place dropped — trackers turn where the path turns), the last pose
+/// carrying the goal yaw.
+std::vector<Pose2> trackingReference(const std::vector<Pose2>& path, const Pose2& goal);
+
 /// Runs the chain on the scene's start and goal. Planner failures are reported in `status`
 /// (smoothing and tracking are then skipped); bad options throw InvalidArgument.
 PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOptions& options,
