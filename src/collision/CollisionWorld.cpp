@@ -136,6 +136,71 @@ BoxedObject& scratchQuery() {
   return query;
 }
 
+// Convex hull of pts (Andrew's monotone chain), counter-clockwise, collinear points dropped.
+void convexHull2(std::vector<Vec2>& pts, std::vector<Vec2>& hull) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& p, const Vec2& q) {
+    return p.x() != q.x() ? p.x() < q.x() : p.y() < q.y();
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  hull.clear();
+  if (pts.size() <= 2) {
+    hull = pts;
+    return;
+  }
+  auto cross = [](const Vec2& o, const Vec2& p, const Vec2& q) {
+    return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x());
+  };
+  hull.resize(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);
+  if (hull.size() < 3) {  // all collinear: the two extremes
+    hull = {pts.front(), pts.back()};
+  }
+}
+
+// A flat fcl::Convex of kSize vertices whose coordinates are rewritten per query, so that the
+// swept-hull query does not build (and validate) a new FCL mesh each time (~5 us). Safe because
+// the prism topology never changes and, with <= 32 vertices, FCL's GJK support function scans
+// the vertex array directly (no precomputed data depends on the coordinates); hulls with fewer
+// vertices are padded by repeating their first vertex. One per thread.
+struct HullBuffer {
+  static constexpr std::size_t kSize = 32;
+  std::shared_ptr<std::vector<fcl::Vector3d>> verts;
+  std::unique_ptr<fcl::Convexd> convex;
+  HullBuffer() : verts(std::make_shared<std::vector<fcl::Vector3d>>(kSize)) {
+    for (std::size_t i = 0; i < kSize; ++i)
+      (*verts)[i] = fcl::Vector3d(std::cos(2.0 * M_PI * i / kSize), std::sin(2.0 * M_PI * i / kSize), 0.0);
+    auto faces = std::make_shared<std::vector<int>>();
+    const int n = static_cast<int>(kSize);
+    faces->push_back(n);
+    for (int i = 0; i < n; ++i) faces->push_back(i);
+    faces->push_back(n);
+    for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+    convex = std::make_unique<fcl::Convexd>(verts, 2, faces);
+  }
+  const fcl::Convexd* set(const std::vector<Vec2>& hull) {
+    for (std::size_t i = 0; i < kSize; ++i) {
+      const Vec2& p = hull[i < hull.size() ? i : 0];
+      (*verts)[i] = fcl::Vector3d(p.x(), p.y(), 0.0);
+    }
+    return convex.get();
+  }
+};
+static_assert(HullBuffer::kSize <= 32, "FCL walks vertex neighbours above 32 vertices");
+
+HullBuffer& hullBuffer() {
+  thread_local HullBuffer b;
+  return b;
+}
+
 void checkPose(const Pose2& p, const char* what) {
   if (!p.isFinite())
     throw InvalidArgument(std::string("CollisionWorld::") + what + ": non-finite pose (" +
@@ -207,6 +272,51 @@ struct CollisionWorld::Impl {
       if (data.hit) return true;
     }
     return false;
+  }
+
+  // Distance from the obstacles to hull(piece at a, piece at b), minimised over the pieces.
+  double hullDistance(const Pose2& a, const Pose2& b, double bound) const {
+    double best = bound;
+    if (outsideBlocked)  // a convex set's margin in a rectangle is its vertices' minimum
+      best = std::min(best, std::max(0.0, std::min(gridEdgeMargin(a), gridEdgeMargin(b))));
+    if (best <= kContactEpsilon || objects.empty()) return best;
+    const double ca = std::cos(a.yaw), sa = std::sin(a.yaw);
+    const double cb = std::cos(b.yaw), sb = std::sin(b.yaw);
+    thread_local std::vector<Vec2> pts, hull;
+    BoxedObject& query = scratchQuery();
+    for (const auto& fp : foot) {
+      pts.clear();
+      for (const auto& v : fp.vertices) {
+        pts.emplace_back(a.x + ca * v.x() - sa * v.y(), a.y + sa * v.x() + ca * v.y());
+        pts.emplace_back(b.x + cb * v.x() - sb * v.y(), b.y + sb * v.x() + cb * v.y());
+      }
+      convexHull2(pts, hull);
+      Bounds box;
+      for (const Vec2& p : hull) box.expand(p.x(), p.y());
+      const fcl::CollisionGeometryd* geom;
+      fcl::Transform3d local = fcl::Transform3d::Identity();
+      Shape owned;  // only for hulls larger than the reusable buffer (rare)
+      if (hull.size() <= 2) {
+        // A point or a segment (point robot): a flat box along it.
+        const Vec2 d = hull.back() - hull.front(), c = 0.5 * (hull.front() + hull.back());
+        owned.geom = std::make_shared<fcl::Boxd>(d.norm(), 0.0, 0.0);
+        local = planarTransform(c.x(), c.y(), std::atan2(d.y(), d.x()));
+        geom = owned.geom.get();
+      } else if (hull.size() <= HullBuffer::kSize) {
+        geom = hullBuffer().set(hull);
+      } else {
+        owned = makeShape(Polygon(hull));
+        local = owned.local;
+        geom = owned.geom.get();
+      }
+      const PlacedPiece placed{geom, local, aabbOf(box)};
+      query.setAabb(placed.box);
+      DistanceData data{&placed, best};
+      manager.distance(&query, &data, distanceCallback);
+      best = data.best;
+      if (best <= kContactEpsilon) return 0.0;
+    }
+    return best;
   }
 
   double distance(const Pose2& pose, double bound) const {
@@ -305,6 +415,9 @@ bool CollisionWorld::motionInCollision(const Pose2& a, const Pose2& b) const {
   checkPose(b, "motionInCollision");
   if (impl_->collides(a) || impl_->collides(b)) return true;
   const double dTheta = angleDiff(b.yaw, a.yaw);
+  // A pure translation sweeps each convex footprint piece over exactly the hull of its two
+  // placements: one exact query instead of many advancement steps along a wall.
+  if (dTheta == 0.0) return impl_->hullDistance(a, b, 2.0 * kContactEpsilon) <= kContactEpsilon;
   // Upper bound on any footprint point's speed with respect to the motion parameter.
   const double speed = std::hypot(b.x - a.x, b.y - a.y) + impl_->circumscribed * std::abs(dTheta);
   if (!(speed > 0.0)) return false;
@@ -321,6 +434,16 @@ bool CollisionWorld::motionInCollision(const Pose2& a, const Pose2& b) const {
     if (t >= 1.0) return false;
   }
   return true;  // grazing too closely to resolve: conservatively a collision
+}
+
+double CollisionWorld::sweptHullClearance(const Pose2& a, const Pose2& b,
+                                          double maxDistance) const {
+  checkPose(a, "sweptHullClearance");
+  checkPose(b, "sweptHullClearance");
+  if (std::isnan(maxDistance))
+    throw InvalidArgument("CollisionWorld::sweptHullClearance: NaN bound");
+  const double d = impl_->hullDistance(a, b, std::max(0.0, maxDistance));
+  return d <= kContactEpsilon ? 0.0 : d;
 }
 
 const Bounds& CollisionWorld::bounds() const { return impl_->bounds; }

@@ -25,6 +25,14 @@ constexpr double kMaxSampleTurn = 0.1;
 /// Samples per span of a piece before it counts as grazing an obstacle (conservatively, as a
 /// collision), like CollisionWorld::kMaxAdvanceSteps.
 constexpr int kMaxSamplesPerSpan = 20000;
+/// Clearance [m] at or below which the curve counts as touching. Larger than the collision
+/// world's contact epsilon on purpose: advancement towards a tangential contact takes ever
+/// smaller steps (Zeno), and 10 um is nothing for a robot; conservative, never unsafe.
+constexpr double kGrazeClearance = 2e-3;
+/// Shortcut chords keep at least this clearance [m] (the raw path's own segments need not):
+/// a chord that merely grazes an obstacle makes the spline through it graze too, which is
+/// slow to verify and leaves no room for the repair.
+constexpr double kShortcutClearance = 0.02;
 /// Below this clearance [m] the verification probes ahead (see verifySpan) ...
 constexpr double kProbeClearance = 0.02;
 /// ... at this many times the certified step.
@@ -89,9 +97,10 @@ struct PieceResult {
 
 class Engine {
  public:
+  /// flip = pi for a stretch driven backwards: the robot's yaw is the curve's tangent + flip.
   Engine(const BSplineSmootherOptions& o, const CollisionWorld& w, const std::vector<Pose2>& raw,
-         const std::vector<std::size_t>& verts)
-      : o_(o), world_(w), raw_(raw), W_(verts), R_(w.circumscribedRadius()) {
+         const std::vector<std::size_t>& verts, double flip)
+      : o_(o), world_(w), raw_(raw), W_(verts), R_(w.circumscribedRadius()), flip_(flip) {
     for (std::size_t i : verts) X_.push_back(raw[i].position());
   }
 
@@ -145,7 +154,7 @@ class Engine {
         res.ok = true;
         for (const SpanResult* sp : spans)
           res.samples.insert(res.samples.end(), sp->samples.begin(), sp->samples.end());
-        Pose2 end(X_[b].x(), X_[b].y(), s.heading(s.tMax()));
+        Pose2 end(X_[b].x(), X_[b].y(), wrapAngle(s.heading(s.tMax()) + flip_));
         if (gYaw) end.yaw = raw_[W_[b]].yaw;
         res.samples.push_back(end);
         res.samples.front().x = X_[a].x();  // exact start (the clamped curve's first point)
@@ -198,7 +207,7 @@ class Engine {
     const int k = o_.order;
     std::vector<Ctrl> c;
     c.push_back({X_[a], a});
-    if (sYaw) c.push_back({headingPoint(a, a + 1, raw_[W_[a]].yaw, level[0]), a});
+    if (sYaw) c.push_back({headingPoint(a, a + 1, raw_[W_[a]].yaw - flip_, level[0]), a});
     for (int v = a + 1; v < b; ++v) {
       const int L = level[static_cast<std::size_t>(v - a)];
       // Capped below half a leg so that neighbouring corners' points never meet or cross.
@@ -212,7 +221,7 @@ class Engine {
           c.push_back({X_[v] + (f * j / (k - 1)) * (X_[v + 1] - X_[v]), v});
     }
     if (gYaw) {
-      const double yaw = raw_[W_[b]].yaw + kPi;  // placed behind the goal
+      const double yaw = raw_[W_[b]].yaw - flip_ + kPi;  // placed behind the goal
       c.push_back({headingPoint(b, b - 1, yaw, level.back()), b});
     }
     c.push_back({X_[b], b});
@@ -290,6 +299,24 @@ class Engine {
       const double lo = v - amax * d;
       return lo > 0.0 ? std::min(omegaSpan, (a + jmax * d) / lo) : omegaSpan;
     };
+    // Second-order bound for sweptHullClearance: over [tc, tc + H] every footprint vertex
+    // w = P + Rot(theta) p (|p| <= R) has |w''| <= |P''| + R (|theta''| + theta'^2), with
+    // theta'' = P' x P''' / |P'|^2 - 2 (P' x P'')(P' . P'') / |P'|^4 (span-wide with
+    // |P' x P''| <= xmax, zero on straight spans; locally with |P' x P''| <= |P'||P''|), so it stays within
+    // H^2 / 8 max |w''| of its chord; a chord between output samples (yaw linear) adds the
+    // sagitta R dtheta^2 / 8. Local bounds from |P'| >= v - amax H, |P''| <= a + jmax H.
+    const double thetaDDSpan = jmax / vmin + 2.0 * xmax * amax / (vmin * vmin * vmin);
+    auto hullDeviation = [&](double v, double a, double H) {
+      const double vloc = v - amax * H;
+      const double aloc = std::min(amax, a + jmax * H);
+      double w = omegaSpan, tdd = thetaDDSpan;
+      if (vloc > 0.0) {
+        w = std::min(omegaSpan, aloc / vloc);
+        tdd = std::min(thetaDDSpan, jmax / vloc + 2.0 * aloc * aloc / (vloc * vloc));  // |P' x P''| <= |P'| |P''|
+      }
+      const double turn = std::min(kPi, w * H);
+      return H * H * (aloc + R_ * (tdd + w * w)) / 8.0 + R_ * turn * turn / 8.0;
+    };
     const double t0 = t[mu], t1 = t[mu + 1];
     // From tc, footprint points move at most D(d) = (|P'(tc)| + R omega) d + amax d^2 / 2 up to
     // tc + d (|P'| grows by at most amax per unit of t); Dinv solves D(d) = c.
@@ -305,7 +332,7 @@ class Engine {
       if (steps >= kMaxSamplesPerSpan) return r;
       const P pos = s.evaluate(tc);
       const P d1 = s.derivative(tc, 1);
-      const Pose2 pose(pos.x(), pos.y(), headingOf(d1));
+      const Pose2 pose(pos.x(), pos.y(), wrapAngle(headingOf(d1) + flip_));
       r.samples.push_back(pose);
       const double v = d1.norm();
       // Next sample: spacing <= sampleStep (same bound with R = 0) and turn ~<= kMaxSampleTurn.
@@ -322,19 +349,22 @@ class Engine {
         const double left = t1 - tc;
         const double bSpan = v + R_ * omegaSpan;
         const double need = bSpan * left + 0.5 * amax * left * left;
-        const double c = world_.clearance(pose, need * (1.0 + 1e-9) + 1e-9);
+        // (Bounded below: near the span end `need` gets tiny, and a capped answer must not
+        // read as grazing.)
+        const double c =
+            world_.clearance(pose, std::max(need * (1.0 + 1e-9) + 1e-9, 2.0 * kGrazeClearance));
         ++r.queries;
-        if (c <= eps) {
+        if (c <= kGrazeClearance) {
           r.samples.clear();
           return r;
         }
+        const double a = s.derivative(tc, 2).norm();
         if (c > need) {
           certified = std::numeric_limits<double>::infinity();
         } else {
           // Certified step: the span-wide bound is always valid; the local one is tried by
           // fixed-point iteration and kept once it validates itself (d <= Dinv(omega(d))).
           double best = Dinv(bSpan, c);
-          const double a = s.derivative(tc, 2).norm();
           double d = Dinv(v + R_ * omegaLocal(v, a, 0.0), c);
           for (int it = 0; it < 4 && d > best; ++it) {
             const double dd = Dinv(v + R_ * omegaLocal(v, a, d), c);
@@ -348,13 +378,45 @@ class Engine {
           omegaNow = omegaLocal(v, a, best);
         }
         haveCert = true;
+        bool hullOk = false;
+        // Second order: the first-order step above is about the clearance, which vanishes
+        // where the curve runs close beside an obstacle. The hull of the footprints at tc and
+        // tc + H, widened by the vertices' deviation from their chords (O(H^2)), certifies
+        // [tc, tc + H] in one query however small the clearance, as long as the hull keeps
+        // more than that deviation away from the obstacles (see hullDeviation).
+        if (certified < t1) {
+          const double firstOrder = certified - tc;
+          const double target = 0.5 * c;
+          double H = left;
+          // The hull of two rotated footprints also bulges beyond the swept area by up to
+          // ~R dtheta / 2 (long edges crossing): aim below that too, or the query is wasted.
+          auto guess = [&](double h) {
+            return hullDeviation(v, a, h) + 0.5 * R_ * omegaLocal(v, a, h) * h;
+          };
+          while (H > firstOrder && guess(H) > target) H *= 0.5;
+          for (int attempt = 0; attempt < 2 && H > 2.0 * firstOrder; ++attempt, H *= 0.25) {
+            const double dev = hullDeviation(v, a, H);
+            const double te = tc + H >= t1 ? t1 : tc + H;
+            const P pe = s.evaluate(te);
+            const Pose2 end(pe.x(), pe.y(), wrapAngle(headingOf(s.derivative(te, 1)) + flip_));
+            ++r.queries;
+            if (world_.sweptHullClearance(pose, end, dev * (1.0 + 1e-6) + 2.0 * eps) >
+                dev + eps) {
+              certified = te;
+              omegaNow = omegaLocal(v, a, H);
+              hullOk = true;
+              break;
+            }
+          }
+        }
         // Advancement towards a contact at a shallow angle converges slowly; a probe further
         // ahead ends it at once when the curve really runs into the obstacle.
-        if (c < kProbeClearance) {
+        if (c < kProbeClearance && !hullOk) {
           const double tp = std::min(t1, tc + kProbeFactor * (certified - tc));
           const P pp = s.evaluate(tp);
           ++r.queries;
-          if (world_.inCollision(Pose2(pp.x(), pp.y(), headingOf(s.derivative(tp, 1))))) {
+          const Pose2 probe(pp.x(), pp.y(), wrapAngle(headingOf(s.derivative(tp, 1)) + flip_));
+          if (world_.clearance(probe, 2.0 * kGrazeClearance) <= kGrazeClearance) {
             r.samples.clear();
             return r;
           }
@@ -373,6 +435,7 @@ class Engine {
   std::vector<std::size_t> W_;
   std::vector<P> X_;
   double R_;
+  double flip_;
   std::vector<signed char> rawFree_;
 };
 
@@ -475,38 +538,30 @@ std::vector<std::size_t> BSplineSmoother::removeCollinear(const std::vector<Pose
   return keep;
 }
 
-SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
-                                        const CollisionWorld& world) const {
-  const auto tStart = std::chrono::steady_clock::now();
-  if (raw.empty()) throw InvalidArgument("BSplineSmoother::smooth: empty path");
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    if (!raw[i].isFinite())
-      throw InvalidArgument("BSplineSmoother::smooth: pose " + std::to_string(i) + " of " +
-                            std::to_string(raw.size()) + " is not finite");
-  SmoothingResult out;
-  auto finish = [&]() {
-    out.length = pathLen(out.path);
-    out.timeSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
-    return out;
-  };
+namespace {
 
-  std::vector<std::size_t> verts = removeCollinear(raw, options_.collinearTolerance);
+/// One stretch driven in a single direction (flip = pi: backwards): vertices, shortcut, pieces
+/// with repair, fallbacks, assembly. Sets everything but length, time and curvature.
+SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::vector<Pose2>& raw,
+                              const CollisionWorld& world, double flip) {
+  SmoothingResult out;
+  std::vector<std::size_t> verts = BSplineSmoother::removeCollinear(raw, options.collinearTolerance);
   if (verts.size() < 2) {
     out.path = raw;
     out.valid = true;
     for (const Pose2& p : raw) out.valid = out.valid && world.isValid(p);
     for (std::size_t i = 0; out.valid && i + 1 < raw.size(); ++i)
       out.valid = !world.motionInCollision(raw[i], raw[i + 1]);
-    return finish();
+    return out;
   }
-  if (options_.shortcut && verts.size() > 2) {
+  if (options.shortcut && verts.size() > 2) {
     // Greedy: from each kept vertex, the farthest later one reachable by a straight
     // translation along the chord's heading.
     auto free = [&](std::size_t i, std::size_t j) {
-      const double h = std::atan2(raw[j].y - raw[i].y, raw[j].x - raw[i].x);
+      const double h = wrapAngle(std::atan2(raw[j].y - raw[i].y, raw[j].x - raw[i].x) + flip);
       const Pose2 a(raw[i].x, raw[i].y, h), b(raw[j].x, raw[j].y, h);
-      return world.isValid(a) && world.isValid(b) && !world.motionInCollision(a, b);
+      return world.isValid(a) && world.isValid(b) &&
+             world.sweptHullClearance(a, b, kShortcutClearance) >= kShortcutClearance;
     };
     std::vector<std::size_t> sc = {verts[0]};
     std::size_t i = 0;
@@ -520,7 +575,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   }
   out.vertices = verts.size();
 
-  Engine eng(options_, world, raw, verts);
+  Engine eng(options, world, raw, verts, flip);
   const int m = eng.lastVertex();
   std::vector<Interval> intervals;
   std::map<std::pair<int, int>, PieceResult> pieces;  // solved pieces by vertex range
@@ -529,7 +584,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
     out.path = raw;
     out.valid = false;
     out.vertices = verts.size();
-    return finish();
+    return out;
   };
 
   for (;;) {
@@ -614,7 +669,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
           for (std::size_t i = W[iv.lo]; i < W[iv.hi]; ++i) {
             const Pose2 &a = raw[i], &b = raw[i + 1];
             const double L = std::hypot(b.x - a.x, b.y - a.y);
-            const int n = std::max(1, static_cast<int>(std::ceil(L / options_.sampleStep)));
+            const int n = std::max(1, static_cast<int>(std::ceil(L / options.sampleStep)));
             for (int j = 0; j < n; ++j) out.path.push_back(interpolate(a, b, double(j) / n));
           }
           // The stretch's last input pose; a following piece starts with a turn on the spot.
@@ -641,7 +696,110 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
     }
     break;
   }
-  if (out.pieces.size() == 1 && out.fallbackStretches == 0) out.spline = out.pieces.front();
+  out.valid = true;
+  return out;
+}
+
+/// Direction of travel of each input motion raw[i] -> raw[i + 1]: +1 forwards (displacement
+/// along the yaw), -1 backwards, 0 a turn on the spot. A lattice planner with reversing (or any
+/// Reeds-Shepp-like path) is read this way: its poses keep the robot's yaw.
+std::vector<int> gears(const std::vector<Pose2>& raw) {
+  std::vector<int> g(raw.size() > 0 ? raw.size() - 1 : 0, 0);
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i) {
+    const double dx = raw[i + 1].x - raw[i].x, dy = raw[i + 1].y - raw[i].y;
+    if (dx == 0.0 && dy == 0.0) continue;
+    // Either end's yaw: a lattice's moves keep it, a sampled path turns slowly.
+    const double along = dx * (std::cos(raw[i].yaw) + std::cos(raw[i + 1].yaw)) +
+                         dy * (std::sin(raw[i].yaw) + std::sin(raw[i + 1].yaw));
+    g[i] = along < 0.0 ? -1 : 1;
+  }
+  return g;
+}
+
+}  // namespace
+
+SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
+                                        const CollisionWorld& world) const {
+  const auto tStart = std::chrono::steady_clock::now();
+  if (raw.empty()) throw InvalidArgument("BSplineSmoother::smooth: empty path");
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    if (!raw[i].isFinite())
+      throw InvalidArgument("BSplineSmoother::smooth: pose " + std::to_string(i) + " of " +
+                            std::to_string(raw.size()) + " is not finite");
+  // Split at cusps (changes of the direction of travel): each stretch is smoothed on its own,
+  // backwards ones with the robot's yaw = tangent + pi, and they meet at the cusp, where the
+  // robot stops (and turns on the spot if the input does; that turn is the input's own).
+  const std::vector<int> g = gears(raw);
+  struct Stretch {
+    std::size_t lo, hi;  // raw indices, inclusive
+    int gear;            // +1 / -1, or 0 for a turn on the spot between stretches
+  };
+  std::vector<Stretch> stretches;
+  {
+    std::size_t lo = 0;
+    int cur = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (g[i] == 0 || g[i] == cur) continue;
+      if (cur == 0) {
+        cur = g[i];
+        continue;
+      }
+      // Cusp at raw[i]'s position: the previous stretch ends at the first pose there.
+      std::size_t e = i;
+      while (e > lo && g[e - 1] == 0) --e;
+      stretches.push_back({lo, e, cur});
+      if (e < i) stretches.push_back({e, i, 0});
+      lo = i;
+      cur = g[i];
+    }
+    stretches.push_back({lo, raw.size() - 1, cur >= 0 ? 1 : -1});
+  }
+  SmoothingResult out;
+  if (stretches.size() == 1) {
+    out = smoothStretch(options_, raw, world, stretches[0].gear < 0 ? kPi : 0.0);
+    out.pieceDirections.assign(out.pieces.size(), stretches[0].gear);
+  } else {
+    out.valid = true;
+    for (const Stretch& st : stretches) {
+      const std::vector<Pose2> sub(raw.begin() + static_cast<long>(st.lo),
+                                   raw.begin() + static_cast<long>(st.hi) + 1);
+      SmoothingResult r;
+      if (st.gear == 0) {  // the input's turn on the spot at a cusp
+        r.path = sub;
+        r.valid = true;
+        for (std::size_t i = 0; r.valid && i + 1 < sub.size(); ++i)
+          r.valid = !world.motionInCollision(sub[i], sub[i + 1]);
+      } else {
+        r = smoothStretch(options_, sub, world, st.gear < 0 ? kPi : 0.0);
+        ++out.gearStretches;
+        if (st.gear < 0) ++out.reverseStretches;
+      }
+      if (!r.valid) {  // the input collides where it is needed: return it, as for one stretch
+        out = SmoothingResult{};
+        out.path = raw;
+        out.vertices = removeCollinear(raw, options_.collinearTolerance).size();
+        out.length = pathLen(out.path);
+        out.timeSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
+        return out;
+      }
+      const bool joint = !out.path.empty() && out.path.back().x == r.path.front().x &&
+                         out.path.back().y == r.path.front().y &&
+                         out.path.back().yaw == r.path.front().yaw;
+      out.path.insert(out.path.end(), r.path.begin() + (joint ? 1 : 0), r.path.end());
+      out.pieces.insert(out.pieces.end(), r.pieces.begin(), r.pieces.end());
+      out.pieceDirections.insert(out.pieceDirections.end(), r.pieces.size(), st.gear);
+      out.repairs += r.repairs;
+      out.repairRounds += r.repairRounds;
+      out.fallbackStretches += r.fallbackStretches;
+      out.vertices += r.vertices;
+      out.clearanceQueries += r.clearanceQueries;
+    }
+  }
+  if (out.gearStretches == 0) out.gearStretches = out.valid ? 1 : 0;
+  if (stretches.size() == 1 && stretches[0].gear < 0) out.reverseStretches = 1;
+  if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0 && stretches.size() == 1)
+    out.spline = out.pieces.front();
   for (const BSpline& s : out.pieces) {
     for (int mu : s.spans()) {
       const double a = s.knots()[mu], b = s.knots()[mu + 1];
@@ -651,8 +809,10 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
     }
   }
   out.curvatureLimitExceeded = out.maxCurvature > options_.curvatureLimit;
-  out.valid = true;
-  return finish();
+  out.length = pathLen(out.path);
+  out.timeSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
+  return out;
 }
 
 }  // namespace wmrnav

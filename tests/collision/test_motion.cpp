@@ -77,16 +77,62 @@ TEST(CollisionMotion, NearMissesAreFree) {
 }
 
 TEST(CollisionMotion, GrazingTooCloseToResolveIsConservative) {
-  // 2 m along a wall 1e-7 m away: resolving it would take ~2e7 advancement steps, so the
-  // iteration cap ends it and the motion is reported in collision (conservatively).
+  // 2 m along a wall 1e-7 m away. As a pure translation it is decided exactly (one swept-hull
+  // query): free. With a turn of 1e-9 rad on the way it takes conservative advancement, which
+  // would need ~2e7 steps: the iteration cap ends it and reports a collision (conservatively).
   const Polygon fp = Polygon::rectangle(1.0, 0.5);
   const CollisionWorld world(
       sceneWith({Polygon::rectangle(6.0, 0.01, 0.0, 0.25 + 1e-7 + 0.005)}, fp));
   EXPECT_FALSE(world.inCollision({-1, 0, 0}));
   EXPECT_FALSE(world.inCollision({1, 0, 0}));
-  EXPECT_TRUE(world.motionInCollision({-1, 0, 0}, {1, 0, 0}));
+  EXPECT_FALSE(world.motionInCollision({-1, 0, 0}, {1, 0, 0}));
+  EXPECT_TRUE(world.motionInCollision({-1, 0, 0}, {1, 0, 1e-9}));
+  // The same translation 1e-10 m from the wall (below the contact epsilon) touches it.
+  const CollisionWorld touching(
+      sceneWith({Polygon::rectangle(6.0, 0.01, 0.0, 0.25 + 1e-10 + 0.005)}, fp));
+  EXPECT_TRUE(touching.motionInCollision({-1, 0, 0}, {1, 0, 0}));
   // Zero-length motion of a valid pose is free.
   EXPECT_FALSE(world.motionInCollision({-1, 0, 0.0}, {-1, 0, 0.0}));
+}
+
+// sweptHullClearance: equals clearance() for one pose; for a translation it is the exact
+// clearance of the swept area (the minimum over dense samples, up to the sample spacing's
+// effect); for a turning motion it exceeds no sampled pose's clearance by more than the
+// vertices' sagitta R dtheta^2 / 8 (what the smoother's second-order certificate adds).
+TEST(CollisionMotion, SweptHullClearanceAgreesWithDenseSampling) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Polygon fp({{-0.3, -0.2}, {0.4, -0.25}, {0.5, 0.0}, {0.4, 0.25}, {-0.3, 0.2}});
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Polygon> obs;
+    for (int i = 0; i < 6; ++i)
+      obs.push_back(Polygon(rotatedRect({-4 + 8 * u(rng), -4 + 8 * u(rng)}, 0.2 + u(rng),
+                                        0.2 + u(rng), 2 * kPi * u(rng))));
+    const CollisionWorld world(sceneWith(obs, fp));
+    const Pose2 a(-3 + 6 * u(rng), -3 + 6 * u(rng), -kPi + 2 * kPi * u(rng));
+    EXPECT_NEAR(world.sweptHullClearance(a, a, 50.0), world.clearance(a, 50.0), 1e-12);
+    const double dir = 2 * kPi * u(rng), len = 0.2 + 2.0 * u(rng);
+    Pose2 b(a.x + len * std::cos(dir), a.y + len * std::sin(dir), a.yaw);
+    const double h = world.sweptHullClearance(a, b, 50.0);
+    double dense = 50.0;
+    const int n = 2000;
+    for (int i = 0; i <= n; ++i) dense = std::min(dense, world.clearance(interpolate(a, b, double(i) / n), 50.0));
+    EXPECT_LE(h, dense + 1e-12);
+    // Between samples a footprint point moves len / n: the true minimum is at most that lower.
+    EXPECT_GE(h, dense - len / n - 1e-12) << trial;
+    EXPECT_EQ(world.motionInCollision(a, b), h == 0.0);
+    // Turning by up to 0.1 rad: each vertex leaves its chord by at most the sagitta
+    // R dtheta^2 / 8, so no pose in between is more than that closer than the hull.
+    b.yaw = a.yaw + 0.2 * (u(rng) - 0.5);
+    const double ht = world.sweptHullClearance(a, b, 50.0);
+    const double sagitta =
+        world.circumscribedRadius() * std::pow(angleDiff(b.yaw, a.yaw), 2) / 8.0;
+    for (int i = 0; i <= 200; ++i)
+      EXPECT_LE(ht, world.clearance(interpolate(a, b, i / 200.0), 50.0) + sagitta + 1e-12);
+    checked += dense > 0.0;
+  }
+  EXPECT_GT(checked, 10);
 }
 
 TEST(CollisionMotion, RotationInPlaceSweepsCorners) {

@@ -77,13 +77,16 @@ void expectSound(const SmoothingResult& r, const std::vector<Pose2>& raw, const 
   EXPECT_EQ(test::firstCollision(r.path, scene.robot.footprint, scene.obstacles, kCheckStep, &at),
             -1)
       << "collides at " << at.x << ", " << at.y << ", " << at.yaw;
-  // And of each spline piece itself at 1 mm arc-length steps, yaw = tangent.
-  for (const BSpline& s : r.pieces) {
+  // And of each spline piece itself at 1 mm arc-length steps, yaw = tangent (+ pi backwards).
+  ASSERT_EQ(r.pieceDirections.size(), r.pieces.size());
+  for (std::size_t i = 0; i < r.pieces.size(); ++i) {
+    const BSpline& s = r.pieces[i];
+    const double flip = r.pieceDirections[i] < 0 ? kPi : 0.0;
     std::vector<Pose2> curve;
     for (double d = 0; d < s.length(); d += kCheckStep) {
       const double t = s.parameterAtLength(d);
       const auto p = s.evaluate(t);
-      curve.emplace_back(p.x(), p.y(), s.heading(t));
+      curve.emplace_back(p.x(), p.y(), wrapAngle(s.heading(t) + flip));
     }
     EXPECT_EQ(test::firstCollision(curve, scene.robot.footprint, scene.obstacles, 1.0), -1);
   }
@@ -197,16 +200,16 @@ TEST_P(SmootherOrder, SpotTurnFallbackWhenRepairIsNotAllowed) {
 
 /// A dead-end slot 0.5 m wide (the 0.6 x 0.4 robot needs 0.72 to turn): the input drives in
 /// forwards and backs out. No tangent-following curve can reverse in there (the heading would
-/// have to flip by pi), and a turn on the spot does not fit, so the input's stretch is spliced
-/// in.
-TEST_P(SmootherOrder, DeadEndSlotFallsBackToInput) {
+/// have to flip by pi), and a turn on the spot does not fit: the smoother splits at the cusp
+/// and smooths the way out as a stretch driven backwards.
+TEST_P(SmootherOrder, DeadEndSlotIsLeftBackwards) {
   Scene scene;
   scene.bounds = Bounds(0, -3, 8.5, 3);
   scene.robot.footprint = Polygon::rectangle(0.6, 0.4);
   const double h = 0.25;  // slot half-width
   scene.obstacles = {box(6, h, 8.5, 3), box(6, -3, 8.5, -h), box(8, -h, 8.5, h)};
   const CollisionWorld world(scene);
-  const std::vector<Pose2> raw = {{1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 2.5, kPi / 2}};
+  const std::vector<Pose2> raw = {{1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 0, kPi / 2}, {3, 2.5, kPi / 2}};
   for (std::size_t i = 0; i + 1 < raw.size(); ++i)
     ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
   ASSERT_TRUE(world.motionInCollision({7.5, 0, 0}, {7.5, 0, kPi / 2}));
@@ -214,11 +217,58 @@ TEST_P(SmootherOrder, DeadEndSlotFallsBackToInput) {
   o.order = GetParam();
   const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
   expectSound(r, raw, scene, o);
-  EXPECT_GE(r.fallbackStretches, 1);
-  // The slot's deepest point is reached with yaw 0, as in the input.
-  bool deep = false;
-  for (const Pose2& p : r.path) deep = deep || (p.x == 7.5 && p.y == 0 && p.yaw == 0);
-  EXPECT_TRUE(deep);
+  // In (forwards), out (backwards), the input's turn on the spot at (3, 0), away (forwards).
+  EXPECT_EQ(r.gearStretches, 3);
+  EXPECT_EQ(r.reverseStretches, 1);
+  EXPECT_EQ(r.fallbackStretches, 0);
+  EXPECT_EQ(r.pieceDirections, (std::vector<int>{1, -1, 1}));
+  // The slot's deepest point is reached with yaw 0, as in the input, and left with yaw 0.
+  int deep = 0;
+  for (const Pose2& p : r.path) deep += (p.x == 7.5 && p.y == 0 && p.yaw == 0);
+  EXPECT_EQ(deep, 1);
+  // Between the cusps the robot moves against its yaw; elsewhere along it.
+  int backwards = 0;
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+    const Pose2 &a = r.path[i], &b = r.path[i + 1];
+    const double along = (b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw);
+    const bool out = std::abs(a.y) < 1e-9 && std::abs(b.y) < 1e-9 && b.x < a.x;
+    if (out) {
+      EXPECT_LT(along, 0.0) << i;
+      ++backwards;
+    }
+  }
+  EXPECT_GT(backwards, 50);  // 4.5 m at <= 5 cm
+}
+
+/// A stretch driven backwards round a corner, with a footprint whose reference point is off
+/// its centre (so yaw and yaw + pi occupy different areas): the piece is smoothed with
+/// yaw = tangent + pi, verified with that yaw, and honours the input's start and goal yaw.
+TEST_P(SmootherOrder, ReverseStretchIsSmoothedWithFlippedYaw) {
+  Scene scene;
+  scene.bounds = Bounds(-1, -6, 8, 2);
+  scene.robot.footprint = Polygon::rectangle(0.6, 0.4, 0.25, 0.0);  // reference at the rear
+  scene.obstacles = {box(-1, -6, 1.2, -0.5)};                       // the inner corner
+  const CollisionWorld world(scene);
+  // Backwards west along y = 0 (yaw 0), turn on the spot at (2, 0), backwards south (yaw pi/2).
+  const std::vector<Pose2> raw = {{6, 0, 0}, {2, 0, 0}, {2, 0, kPi / 2}, {2, -5, kPi / 2}};
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i)
+    ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
+  BSplineSmootherOptions o;
+  o.order = GetParam();
+  const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
+  expectSound(r, raw, scene, o);
+  EXPECT_EQ(r.gearStretches, 1);
+  EXPECT_EQ(r.reverseStretches, 1);
+  EXPECT_EQ(r.fallbackStretches, 0);
+  ASSERT_EQ(r.pieces.size(), 1u);
+  EXPECT_EQ(r.pieceDirections, (std::vector<int>{-1}));
+  expectContinuity(r.pieces[0]);
+  // Shorter than the input (the corner is rounded) and every motion against the yaw.
+  EXPECT_LT(r.length, polyLength(raw));
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+    const Pose2 &a = r.path[i], &b = r.path[i + 1];
+    EXPECT_LT((b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw), 0.0) << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, SmootherOrder, ::testing::Values(3, 4),

@@ -76,7 +76,19 @@ class CollisionWorld {
   double clearance(const Pose2& pose, double maxDistance) const;
   /// True when the footprint swept from a to b (linear in x, y; shortest-angle yaw) touches an
   /// obstacle anywhere, including at a and b. No collision between samples can be missed.
+  /// A pure translation (equal yaw) is decided exactly by one swept-hull query; motions that
+  /// turn by conservative advancement (FCL distance queries, at most kMaxAdvanceSteps).
   bool motionInCollision(const Pose2& a, const Pose2& b) const;
+
+  /// min(maxDistance, distance from the obstacles to the convex hull of the footprint placed
+  /// at a and at b), per convex footprint piece (the hull of piece(a) and piece(b)), 0 when it
+  /// touches. A second-order certificate for curved motions: when every footprint vertex stays
+  /// within delta of its chord from a to b (for a C^2 motion, delta <= L^2 / 8 * max |vertex
+  /// acceleration| over a parameter interval of length L), the whole motion is free if the
+  /// result exceeds delta. Unlike clearance(pose), it does not shrink to zero when the motion
+  /// merely runs close beside an obstacle (the B-spline smoother's verification uses it there).
+  /// Does not look at the planning bounds.
+  double sweptHullClearance(const Pose2& a, const Pose2& b, double maxDistance) const;
 
   const Bounds& bounds() const;
   /// The footprint used (robot frame). Empty for a point robot.

@@ -2,6 +2,11 @@
 // (paper section 3.2: A*'s corners cannot be followed by a robot of real size, a B-spline can).
 //
 // Pipeline (details in BSplineSmoother.cpp):
+//  0. Cusps: the input is split where its direction of travel changes (a motion whose
+//     displacement points against the yaw is driven backwards: lattice planners with reversing
+//     and Reeds-Shepp paths look like that). Each stretch is smoothed alone, a backwards one
+//     with yaw = tangent + pi; they meet at the cusp poses, with the input's own turn on the
+//     spot there if it has one. Steps 1-5 are per stretch.
 //  1. Vertices: consecutive duplicates and collinear runs (within collinearTolerance) dropped;
 //     optionally a greedy shortcut first (straight translations checked with
 //     CollisionWorld::motionInCollision).
@@ -57,7 +62,7 @@ struct BSplineSmootherOptions {
   /// A vertex is dropped when it lies within this distance [m] of the chord spanning its run.
   double collinearTolerance = 1e-6;
   /// Greedy shortcutting of the vertices before smoothing (each shortcut a straight translation
-  /// along its own heading, checked with motionInCollision).
+  /// along its own heading that keeps >= 2 cm clearance, one exact swept-hull query each).
   bool shortcut = false;
   /// Leave the start along start.yaw / arrive along goal.yaw (extra control points).
   bool honourStartYaw = true;
@@ -85,14 +90,20 @@ struct SmoothingResult {
   std::vector<Pose2> path;
   /// The curve when a single spline covers the whole path (no fallback); empty otherwise.
   BSpline spline;
-  /// Every spline piece in path order (one without fallbacks).
+  /// Every spline piece in path order (one without fallbacks and cusps).
   std::vector<BSpline> pieces;
+  /// Per piece: +1 driven forwards (yaw = tangent heading), -1 backwards (yaw = tangent + pi).
+  std::vector<int> pieceDirections;
   /// Corner tightenings (one per vertex per repair round).
   int repairs = 0;
   /// Repair rounds run (over all pieces).
   int repairRounds = 0;
   /// Input stretches spliced in because no smoothing of them verified.
   int fallbackStretches = 0;
+  /// Stretches of one direction of travel the input was split into at its cusps (1 for a
+  /// path without reversing), and how many of them are driven backwards.
+  int gearStretches = 0;
+  int reverseStretches = 0;
   /// Max |curvature| of the spline pieces (sampled: 33 points per knot span), 0 without.
   double maxCurvature = 0.0;
   bool curvatureLimitExceeded = false;
