@@ -25,9 +25,12 @@ constexpr double kMaxSampleTurn = 0.1;
 /// Samples per span of a piece before it counts as grazing an obstacle (conservatively, as a
 /// collision), like CollisionWorld::kMaxAdvanceSteps.
 constexpr int kMaxSamplesPerSpan = 20000;
-/// Clearance [m] at or below which the curve counts as touching. Larger than the collision
-/// world's contact epsilon on purpose: advancement towards a tangential contact takes ever
-/// smaller steps (Zeno), and 10 um is nothing for a robot; conservative, never unsafe.
+/// Clearance [m] at or below which the curve counts as touching (and gets repaired, which
+/// pulls it back towards the input). Far above the collision world's contact epsilon on
+/// purpose: advancement along or towards a tangential contact takes steps proportional to the
+/// clearance (thousands of queries per metre at 1 mm), and a spline that passes a shelf 2 mm
+/// away has cut the corner anyway. Conservative, never unsafe: the input itself is still
+/// accepted down to the contact epsilon where a fallback needs it.
 constexpr double kGrazeClearance = 2e-3;
 /// Shortcut chords keep at least this clearance [m] (the raw path's own segments need not):
 /// a chord that merely grazes an obstacle makes the spline through it graze too, which is
