@@ -12,13 +12,16 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/HeadingLatticeAStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -34,6 +37,74 @@ int stepDir(const GridCell& a, const GridCell& b) {
     if (b.x - a.x == griddir::kDx[d] && b.y - a.y == griddir::kDy[d]) return d;
   return -1;
 }
+
+/// Appends q unless it repeats the last pose; splits half turns in place so every
+/// interpolation agrees on the turning direction (CCW).
+void appendPose(std::vector<Pose2>& poses, const Pose2& q, bool se2) {
+  if (!poses.empty()) {
+    const Pose2& b = poses.back();
+    if (std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12 &&
+        (!se2 || std::abs(angleDiff(q.yaw, b.yaw)) < 1e-12))
+      return;
+    if (se2 && std::abs(angleDiff(q.yaw, b.yaw)) > 0.75 * kPi + 1e-9 &&
+        std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12) {
+      const double half = 0.5 * angleDiff(q.yaw, b.yaw);
+      poses.push_back(Pose2(b.x, b.y, wrapAngle(b.yaw + half)));
+    }
+  }
+  poses.push_back(q);
+}
+
+/// Merges straight runs (same yaw, collinear, same direction of travel) into one segment.
+std::vector<Pose2> mergeStraightRuns(const std::vector<Pose2>& poses, bool se2, double res) {
+  std::vector<Pose2> merged;
+  for (const Pose2& q : poses) {
+    if (merged.size() >= 2) {
+      const Pose2& a = merged[merged.size() - 2];
+      const Pose2& b = merged.back();
+      const double ux = b.x - a.x, uy = b.y - a.y, vx = q.x - b.x, vy = q.y - b.y;
+      const bool translating = std::hypot(ux, uy) > 1e-12 && std::hypot(vx, vy) > 1e-12;
+      const bool sameYaw = !se2 || (std::abs(angleDiff(a.yaw, b.yaw)) < 1e-12 &&
+                                    std::abs(angleDiff(b.yaw, q.yaw)) < 1e-12);
+      if (translating && sameYaw && std::abs(ux * vy - uy * vx) < 1e-12 * res * res &&
+          ux * vx + uy * vy > 0.0) {
+        merged.back() = q;
+        continue;
+      }
+    }
+    merged.push_back(q);
+  }
+  return merged;
+}
+
+// Validity cache bits per (cell, heading) of the "heading" lattice.
+constexpr std::uint8_t kFwdKnown = 1, kFwdOk = 2, kRotKnown = 4, kRotOk = 8, kNodeKnown = 16,
+                       kNodeOk = 32;
+// How far along the start's / goal's heading line connections reach [m].
+constexpr double kLineReach = 3.0;
+
+/// Zero-initialised bytes allocated in 4 KiB chunks on first touch: the per-(cell, heading)
+/// validity cache of a large map then costs memory only where the search goes, and a solve with
+/// a short time limit does not start by clearing tens of megabytes.
+class LazyBytes {
+ public:
+  void reset(std::size_t n) {
+    chunks_.clear();
+    chunks_.resize((n >> kBits) + 1);
+    size_ = n;
+  }
+  std::size_t size() const { return size_; }
+  std::uint8_t& operator[](std::size_t i) {
+    auto& c = chunks_[i >> kBits];
+    if (!c) c.reset(new std::uint8_t[std::size_t(1) << kBits]());
+    return c[i & ((std::size_t(1) << kBits) - 1)];
+  }
+
+ private:
+  static constexpr std::size_t kBits = 12;
+  std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
+  std::size_t size_ = 0;
+};
 
 }  // namespace
 
@@ -66,6 +137,30 @@ struct AStar::Impl {
   bool hadSearch = false;
   std::vector<ob::State*> scratch;  // temporary states for checks
 
+  // "heading" lattice.
+  HeadingLatticeAStar hsearch;
+  LazyBytes hcache;          // per (cell, heading): k* bits above; survives clear()
+  bool lastHeading = false;  // the last search was on the heading lattice
+  struct Drive {             // start: turn at S, drive to the cell; goal: the reverse
+    Pose2 a, b, c;           // a -> b (turn), b -> c (drive) [-> final turn for goals]
+    int known = 0;           // 0 unknown, 1 free, -1 collides
+  };
+  struct HSource {
+    int start = 0;
+    int drive = 0;
+    bool backward = false;
+    HeadingState state;
+  };
+  struct HLink {
+    int goal = 0;
+    int drive = 0;
+    bool backward = false;
+  };
+  std::vector<Drive> drives;
+  std::vector<HSource> hsources;
+  std::vector<HLink> hlinks;
+  std::vector<HeadingGoalLink> hlinkSpecs;
+
   // Progress / termination.
   const ob::PlannerTerminationCondition* ptc = nullptr;
   bool timedOut = false;
@@ -88,6 +183,12 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
                               &AStar::getMaxExpansions);
   declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
                      &AStar::getApproximateSolutions, "0,1");
+  declareParam<std::string>("lattice", this, &AStar::setLattice, &AStar::getLattice);
+  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "8:8:16");
+  declareParam<bool>("reverse", this, &AStar::setReverse, &AStar::getReverse, "0,1");
+  declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
+                       "1.:0.1:10.");
+  declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -129,6 +230,33 @@ void AStar::setWeight(double w) {
   if (!(w >= 1.0) || !std::isfinite(w))
     throw std::invalid_argument("wmrnav::AStar: weight must be finite and >= 1");
   weight_ = w;
+}
+
+void AStar::setLattice(const std::string& l) {
+  if (l == "cell")
+    headingLattice_ = false;
+  else if (l == "heading")
+    headingLattice_ = true;
+  else
+    throw std::invalid_argument("wmrnav::AStar: lattice must be 'cell' or 'heading', got '" + l +
+                                "'");
+}
+
+void AStar::setHeadings(int n) {
+  if (n != 8 && n != 16) throw std::invalid_argument("wmrnav::AStar: headings must be 8 or 16");
+  headings_ = n;
+}
+
+void AStar::setReverseCost(double c) {
+  if (!(c >= 1.0) || !std::isfinite(c))
+    throw std::invalid_argument("wmrnav::AStar: reverse_cost must be finite and >= 1");
+  reverseCost_ = c;
+}
+
+void AStar::setTurnCost(double c) {
+  if (!(c >= 0.0) || !std::isfinite(c))
+    throw std::invalid_argument("wmrnav::AStar: turn_cost must be finite and >= 0");
+  turnCost_ = c;
 }
 
 bool AStar::usesFastPath() const { return impl_->fast; }
@@ -187,6 +315,7 @@ void AStar::setup() {
   }
   if (m.scratch.empty())
     for (int i = 0; i < 4; ++i) m.scratch.push_back(si_->allocState());
+  m.hcache.reset(0);  // the lattice may have changed
 }
 
 void AStar::clear() {
@@ -198,6 +327,12 @@ void AStar::clear() {
   m.goals.clear();
   m.links.clear();
   m.reachedLink.reset();
+  m.lastHeading = false;
+  m.drives.clear();
+  m.hsources.clear();
+  m.hlinks.clear();
+  m.hlinkSpecs.clear();
+  lastBackward_ = 0;
   expansions_ = 0;
   maxOpen_ = 0;
   openSize_ = 0;
@@ -253,6 +388,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       OMPL_ERROR("%s: no valid start state", getName().c_str());
       return ob::PlannerStatus::INVALID_START;
     }
+    if (m.se2 && headingLattice_) return solveHeading(ptc);
+    m.lastHeading = false;
 
     auto setPose = [&](ob::State* s, const Pose2& p) { poseToState(space, p, s); };
     auto motionOk = [&](const Pose2& a, const Pose2& b) {
@@ -505,21 +642,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       }
     }
     std::vector<Pose2> poses;
-    auto push = [&](const Pose2& q) {
-      if (!poses.empty()) {
-        const Pose2& b = poses.back();
-        if (std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12 &&
-            (!m.se2 || std::abs(angleDiff(q.yaw, b.yaw)) < 1e-12))
-          return;
-        // Split half turns so every interpolation agrees on the turning direction (CCW).
-        if (m.se2 && std::abs(angleDiff(q.yaw, b.yaw)) > 0.75 * kPi + 1e-9 &&
-            std::abs(b.x - q.x) < 1e-12 && std::abs(b.y - q.y) < 1e-12) {
-          const double half = 0.5 * angleDiff(q.yaw, b.yaw);
-          poses.push_back(Pose2(b.x, b.y, wrapAngle(b.yaw + half)));
-        }
-      }
-      poses.push_back(q);
-    };
+    auto push = [&](const Pose2& q) { appendPose(poses, q, m.se2); };
     push(start);
     double yaw = src->entryYaw;
     push(Pose2(start.x, start.y, m.se2 ? yaw : 0.0));
@@ -542,23 +665,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       exact = true;  // a lattice node inside the goal region
     }
     // Merge straight runs (same heading, no turn): the union of the cell moves.
-    std::vector<Pose2> merged;
-    for (const Pose2& q : poses) {
-      if (merged.size() >= 2) {
-        const Pose2& a = merged[merged.size() - 2];
-        const Pose2& b = merged.back();
-        const double ux = b.x - a.x, uy = b.y - a.y, vx = q.x - b.x, vy = q.y - b.y;
-        const bool translating = std::hypot(ux, uy) > 1e-12 && std::hypot(vx, vy) > 1e-12;
-        const bool sameYaw = !m.se2 || (std::abs(angleDiff(a.yaw, b.yaw)) < 1e-12 &&
-                                        std::abs(angleDiff(b.yaw, q.yaw)) < 1e-12);
-        if (translating && sameYaw && std::abs(ux * vy - uy * vx) < 1e-12 * res * res &&
-            ux * vx + uy * vy > 0.0) {
-          merged.back() = q;
-          continue;
-        }
-      }
-      merged.push_back(q);
-    }
+    const std::vector<Pose2> merged = mergeStraightRuns(poses, m.se2, res);
     auto toPath = [&](const std::vector<Pose2>& ps) {
       auto path = std::make_shared<og::PathGeometric>(si_);
       ob::State* s = si_->allocState();
@@ -611,6 +718,45 @@ void AStar::getPlannerData(ob::PlannerData& data) const {
   if (!m.hadSearch) return;
   const ob::StateSpace& space = *si_->getStateSpace();
   const Lattice& lat = m.lattice;
+  if (m.lastHeading) {
+    // Vertices: the starts, then every expanded (cell, heading) state; edges: parent -> state,
+    // and start -> state for states entered through a start connection.
+    const HeadingSet& hs = m.hsearch.headings();
+    std::vector<ob::State*> owned;
+    std::vector<unsigned> startIdx;
+    for (const Pose2& s : m.starts) {
+      ob::State* st = si_->allocState();
+      poseToState(space, s, st);
+      owned.push_back(st);
+      startIdx.push_back(data.addStartVertex(ob::PlannerDataVertex(st)));
+    }
+    std::unordered_map<std::size_t, unsigned> vertexOf;
+    std::vector<std::tuple<HeadingState, HeadingState, int>> expanded;
+    m.hsearch.forEachExpanded([&](const HeadingState& s, const HeadingState& parent, int src) {
+      expanded.emplace_back(s, parent, src);
+    });
+    for (const auto& [s, parent, src] : expanded) {
+      const Eigen::Vector2d c = lat.centre(s.x, s.y);
+      ob::State* st = si_->allocState();
+      poseToState(space, Pose2(c.x(), c.y(), hs.yaw(s.h)), st);
+      owned.push_back(st);
+      vertexOf[m.hsearch.index(s)] = data.addVertex(ob::PlannerDataVertex(st));
+    }
+    for (const auto& [s, parent, src] : expanded) {
+      const unsigned v = vertexOf.at(m.hsearch.index(s));
+      if (src >= 0) {
+        const std::size_t i = static_cast<std::size_t>(src);
+        data.addEdge(startIdx[i < m.hsources.size() ? m.hsources[i].start : 0], v);
+      } else {
+        auto it = vertexOf.find(m.hsearch.index(parent));
+        if (it != vertexOf.end()) data.addEdge(it->second, v);
+      }
+    }
+    data.decoupleFromPlanner();
+    for (ob::State* s : owned) si_->freeState(s);
+    data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
+    return;
+  }
   std::vector<ob::State*> owned;
   std::unordered_map<std::size_t, unsigned> vertexOf;
   std::vector<std::pair<GridCell, GridCell>> expanded;
@@ -658,6 +804,387 @@ void AStar::getPlannerData(ob::PlannerData& data) const {
   data.decoupleFromPlanner();
   for (ob::State* s : owned) si_->freeState(s);
   data.properties["expansions INTEGER"] = std::to_string(expansions_.load());
+}
+
+ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc) {
+  Impl& m = *impl_;
+  const ob::StateSpace& space = *si_->getStateSpace();
+  const Lattice& lat = m.lattice;
+  const double res = lat.resolution;
+  const auto* region = pdef_->getGoal()->as<ob::GoalRegion>();
+  using CC = ConfigurationGrid::CellClass;
+  try {
+    m.hsearch.setSize(lat.width, lat.height, headings_);
+    const HeadingSet& hs = m.hsearch.headings();
+    if (m.hcache.size() != m.hsearch.stateCount()) m.hcache.reset(m.hsearch.stateCount());
+    m.lastHeading = true;
+    m.drives.clear();
+    m.hsources.clear();
+    m.hlinks.clear();
+    m.hlinkSpecs.clear();
+    lastBackward_ = 0;
+
+    auto setPose = [&](ob::State* s, const Pose2& p) { poseToState(space, p, s); };
+    auto motionOk = [&](const Pose2& a, const Pose2& b) {
+      setPose(m.st(2), a);
+      setPose(m.st(3), b);
+      return si_->checkMotion(m.st(2), m.st(3));
+    };
+    auto statePose = [&](const HeadingState& s) {
+      const Eigen::Vector2d c = lat.centre(s.x, s.y);
+      return Pose2(c.x(), c.y(), hs.yaw(s.h));
+    };
+    auto cellPose = [&](int x, int y, double yaw) {
+      const Eigen::Vector2d c = lat.centre(x, y);
+      return Pose2(c.x(), c.y(), yaw);
+    };
+    auto cls = [&](int x, int y) { return m.cgrid->cellClass(x, y); };
+    auto cellUsable = [&](int x, int y) {
+      return lat.inside(x, y) && !(m.fast && cls(x, y) == CC::Blocked);
+    };
+    m.ptc = &ptc;
+    m.timedOut = false;
+    m.expensive = 0;
+    auto expensiveCheck = [&]() {
+      // Poll the ptc every 16 exact checks: these can cost tens of microseconds each.
+      if ((++m.expensive & 15u) == 0 && ptc()) m.timedOut = true;
+    };
+    const double tc = turnCost_ / res;  // cell units per rad
+    const double rc = reverseCost_;
+
+    // ---- lattice moves ---------------------------------------------------------------------
+    const CollisionWorld* world = m.fast ? &m.cgrid->world() : nullptr;
+    auto nodeValid = [&](const HeadingState& s) -> bool {  // generic path
+      std::uint8_t& c = m.hcache[m.hsearch.index(s)];
+      if (c & kNodeKnown) return (c & kNodeOk) != 0;
+      expensiveCheck();
+      setPose(m.st(1), statePose(s));
+      const bool ok = si_->isValid(m.st(1));
+      c |= kNodeKnown | (ok ? kNodeOk : 0);
+      return ok;
+    };
+    // One step forward from a (backward moves are the same segment from the other end).
+    auto segmentFree = [&](const HeadingState& a) -> bool {
+      const HeadingState b = m.hsearch.apply(a, HeadingMove::Forward);
+      if (!lat.inside(a.x, a.y) || !lat.inside(b.x, b.y)) return false;
+      if (m.fast) {
+        const CC ca = cls(a.x, a.y), cb = cls(b.x, b.y);
+        if (ca == CC::Blocked || cb == CC::Blocked) return false;
+        if (ca == CC::Free && cb == CC::Free) {
+          const int dx = hs.dx(a.h), dy = hs.dy(a.h);
+          if (std::abs(dx) <= 1 && std::abs(dy) <= 1) return true;
+          // Knight move: every point of it lies within 0.56 cell of a, b or one of the two
+          // cells it passes between, so with those Free too the footprint is free all along.
+          const int x1 = std::abs(dx) == 2 ? a.x + dx / 2 : a.x;
+          const int y1 = std::abs(dx) == 2 ? a.y : a.y + dy / 2;
+          const int x2 = std::abs(dx) == 2 ? a.x + dx / 2 : a.x + dx;
+          const int y2 = std::abs(dx) == 2 ? a.y + dy : a.y + dy / 2;
+          if (cls(x1, y1) == CC::Free && cls(x2, y2) == CC::Free) return true;
+        }
+      }
+      std::uint8_t& c = m.hcache[m.hsearch.index(a)];
+      if (c & kFwdKnown) return (c & kFwdOk) != 0;
+      bool ok;
+      if (m.fast) {
+        expensiveCheck();
+        ok = !world->motionInCollision(statePose(a), statePose(b));
+      } else {
+        ok = nodeValid(a) && nodeValid(b);
+        if (ok) {
+          expensiveCheck();
+          ok = motionOk(statePose(a), statePose(b));
+        }
+      }
+      c |= kFwdKnown | (ok ? kFwdOk : 0);
+      return ok;
+    };
+    // Turning in place from a.h to the next heading (CCW).
+    auto rotationFree = [&](const HeadingState& a) -> bool {
+      if (m.fast) {
+        const CC ca = cls(a.x, a.y);
+        if (ca == CC::Blocked) return false;
+        if (ca == CC::Free) return true;
+      }
+      std::uint8_t& c = m.hcache[m.hsearch.index(a)];
+      if (c & kRotKnown) return (c & kRotOk) != 0;
+      const HeadingState b{a.x, a.y, hs.next(a.h)};
+      bool ok;
+      if (m.fast) {
+        expensiveCheck();
+        ok = !world->motionInCollision(statePose(a), statePose(b));
+      } else {
+        ok = nodeValid(a) && nodeValid(b);
+        if (ok) {
+          expensiveCheck();
+          ok = motionOk(statePose(a), statePose(b));
+        }
+      }
+      c |= kRotKnown | (ok ? kRotOk : 0);
+      return ok;
+    };
+    HeadingSearchCallbacks cb;
+    cb.moveValid = [&](const HeadingState& s, HeadingMove mv) -> bool {
+      if (m.timedOut) return false;
+      switch (mv) {
+        case HeadingMove::Forward:
+          return segmentFree(s);
+        case HeadingMove::Backward:
+          return segmentFree(m.hsearch.apply(s, HeadingMove::Backward));
+        case HeadingMove::TurnLeft:
+          return rotationFree(s);
+        case HeadingMove::TurnRight:
+          return rotationFree(HeadingState{s.x, s.y, hs.prev(s.h)});
+      }
+      return false;
+    };
+    // A turn in place at a cell centre between two yaws (connections).
+    auto turnOk = [&](int x, int y, double from, double to) {
+      if (std::abs(angleDiff(to, from)) < 1e-12) return true;
+      if (m.fast && cls(x, y) == CC::Free) return true;
+      expensiveCheck();
+      return motionOk(cellPose(x, y, from), cellPose(x, y, to));
+    };
+    auto driveOk = [&](Impl::Drive& d) {
+      if (d.known == 0) {
+        bool ok = true;
+        for (const auto& [p, q] : {std::make_pair(d.a, d.b), std::make_pair(d.b, d.c)}) {
+          if (!ok) break;
+          if (std::abs(p.x - q.x) < 1e-12 && std::abs(p.y - q.y) < 1e-12 &&
+              std::abs(angleDiff(p.yaw, q.yaw)) < 1e-12)
+            continue;
+          expensiveCheck();
+          ok = motionOk(p, q);
+        }
+        d.known = ok ? 1 : -1;
+      }
+      return d.known > 0;
+    };
+
+    // ---- start and goal connections --------------------------------------------------------
+    // Cells around p and along its heading line (centres within one cell of it, up to
+    // kLineReach ahead and behind); `line` tells which.
+    auto connectionCells = [&](const Pose2& p, std::vector<std::pair<GridCell, bool>>& out) {
+      out.clear();
+      std::unordered_set<std::size_t> seen;
+      int px, py;
+      lat.cellOf(p.x, p.y, px, py);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (cellUsable(px + dx, py + dy) && seen.insert(lat.index(px + dx, py + dy)).second)
+            out.push_back({{px + dx, py + dy}, false});
+      const double ux = std::cos(p.yaw), uy = std::sin(p.yaw);
+      int x0, y0, x1, y1;
+      lat.cellOf(p.x - kLineReach * std::abs(ux) - res, p.y - kLineReach * std::abs(uy) - res, x0,
+                 y0);
+      lat.cellOf(p.x + kLineReach * std::abs(ux) + res, p.y + kLineReach * std::abs(uy) + res, x1,
+                 y1);
+      x0 = std::max(x0, 0);
+      y0 = std::max(y0, 0);
+      x1 = std::min(x1, lat.width - 1);
+      y1 = std::min(y1, lat.height - 1);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const Eigen::Vector2d c = lat.centre(x, y);
+          const double vx = c.x() - p.x, vy = c.y() - p.y;
+          const double along = vx * ux + vy * uy, perp = std::abs(vx * uy - vy * ux);
+          if (std::abs(along) > kLineReach || perp > res * (1.0 + 1e-9)) continue;
+          if (cellUsable(x, y) && seen.insert(lat.index(x, y)).second)
+            out.push_back({{x, y}, true});
+        }
+    };
+    std::vector<HeadingSource> sources;
+    std::vector<std::pair<GridCell, bool>> cells;
+    for (std::size_t si = 0; si < m.starts.size(); ++si) {
+      const Pose2& s = m.starts[si];
+      connectionCells(s, cells);
+      for (const auto& [cell, line] : cells) {
+        const Eigen::Vector2d c = lat.centre(cell.x, cell.y);
+        const double d = std::hypot(c.x() - s.x, c.y() - s.y);
+        std::vector<std::pair<double, bool>> options;  // (drive yaw, backward)
+        if (d < 1e-9 * res) {
+          options.push_back({s.yaw, false});
+        } else {
+          const double fwd = std::atan2(c.y() - s.y, c.x() - s.x), bwd = wrapAngle(fwd + kPi);
+          const double rf = std::abs(angleDiff(fwd, s.yaw)), rb = std::abs(angleDiff(bwd, s.yaw));
+          // Around the start both ways; along the heading line the smaller turn only.
+          if (!reverse_ || !line || rf <= rb) options.push_back({fwd, false});
+          if (reverse_ && (!line || rb < rf)) options.push_back({bwd, true});
+        }
+        for (const auto& [yaw, backward] : options) {
+          const int drive = static_cast<int>(m.drives.size());
+          m.drives.push_back({s, Pose2(s.x, s.y, yaw), Pose2(c.x(), c.y(), yaw), 0});
+          int lo, hi;
+          hs.bracket(yaw, lo, hi);
+          const std::vector<int> hsList =
+              lo == hi ? std::vector<int>{lo} : std::vector<int>{lo, hi};
+          for (int h : hsList) {
+            const double turn =
+                std::abs(angleDiff(yaw, s.yaw)) + std::abs(angleDiff(hs.yaw(h), yaw));
+            sources.push_back(
+                {{cell.x, cell.y, h}, d / res * (backward ? rc : 1.0) + tc * turn, turn});
+            m.hsources.push_back({static_cast<int>(si), drive, backward, {cell.x, cell.y, h}});
+          }
+        }
+      }
+    }
+    for (std::size_t gi = 0; gi < m.goals.size(); ++gi) {
+      const Pose2& g = m.goals[gi];
+      connectionCells(g, cells);
+      for (const auto& [cell, line] : cells) {
+        const Eigen::Vector2d c = lat.centre(cell.x, cell.y);
+        const double d = std::hypot(g.x - c.x(), g.y - c.y());
+        std::vector<std::pair<double, bool>> options;
+        if (d < 1e-9 * res) {
+          options.push_back({g.yaw, false});
+        } else {
+          const double fwd = std::atan2(g.y - c.y(), g.x - c.x()), bwd = wrapAngle(fwd + kPi);
+          const double rf = std::abs(angleDiff(g.yaw, fwd)), rb = std::abs(angleDiff(g.yaw, bwd));
+          if (!reverse_ || !line || rf <= rb) options.push_back({fwd, false});
+          if (reverse_ && (!line || rb < rf)) options.push_back({bwd, true});
+        }
+        for (const auto& [yaw, backward] : options) {
+          const int drive = static_cast<int>(m.drives.size());
+          m.drives.push_back({Pose2(c.x(), c.y(), yaw), Pose2(g.x, g.y, yaw), g, 0});
+          const double turn = std::abs(angleDiff(g.yaw, yaw));
+          m.hlinkSpecs.push_back(
+              {cell.x, cell.y, yaw, d / res * (backward ? rc : 1.0) + tc * turn, turn});
+          m.hlinks.push_back({static_cast<int>(gi), drive, backward});
+        }
+      }
+    }
+    cb.sourceValid = [&](std::size_t i) -> bool {
+      if (m.timedOut) return false;
+      const Impl::HSource& src = m.hsources[i];
+      Impl::Drive& d = m.drives[src.drive];
+      if (!driveOk(d)) return false;
+      return turnOk(src.state.x, src.state.y, d.c.yaw, hs.yaw(src.state.h));
+    };
+    cb.linkValid = [&](const HeadingState& s, std::size_t k) -> bool {
+      if (m.timedOut) return false;
+      Impl::Drive& d = m.drives[m.hlinks[k].drive];
+      return turnOk(s.x, s.y, hs.yaw(s.h), d.a.yaw) && driveOk(d);
+    };
+    cb.isGoal = [&](const HeadingState& s) -> bool {
+      if (m.timedOut) return false;
+      setPose(m.st(1), statePose(s));
+      return region->isSatisfied(m.st(1));
+    };
+
+    // ---- search ----------------------------------------------------------------------------
+    HeadingSearchParams p;
+    p.headings = headings_;
+    p.reverse = reverse_;
+    p.reverseCost = reverseCost_;
+    p.turnCost = tc;
+    p.heuristic = static_cast<GridHeuristic>(heuristic_);
+    p.weight = weight_;
+    p.maxExpansions = maxExpansions_;
+    p.checkInterval = 128;
+    p.terminate = [&] { return m.timedOut || ptc(); };
+    p.progress = [&](std::uint64_t e, std::size_t open) {
+      expansions_ = e;
+      openSize_ = open;
+    };
+    if (m.goals.size() == 1) {
+      p.hasGoalPoint = true;
+      p.goalX = (m.goals[0].x - lat.origin.x()) / res - 0.5;
+      p.goalY = (m.goals[0].y - lat.origin.y()) / res - 0.5;
+      p.goalRadius = std::max(0.0, region->getThreshold()) / res;
+    } else if (p.heuristic != GridHeuristic::Zero) {
+      OMPL_INFORM("%s: goal is not a single state; searching with the zero heuristic",
+                  getName().c_str());
+    }
+    expansions_ = 0;
+    openSize_ = 0;
+    const HeadingSearchResult r = m.hsearch.search(sources, m.hlinkSpecs, p, cb);
+    m.hadSearch = true;
+    expansions_ = r.expansions;
+    maxOpen_ = r.maxOpenSize;
+    openSize_ = 0;
+
+    const bool found = r.found() && !m.timedOut;
+    const bool timeout = m.timedOut || r.status == HeadingSearchStatus::Terminated;
+    if (!found) {
+      const char* why =
+          timeout                                           ? "time limit reached"
+          : r.status == HeadingSearchStatus::ExpansionLimit ? "max_expansions reached"
+          : r.status == HeadingSearchStatus::NoSource
+              ? "the start is valid but no start connection to the lattice is collision-free"
+              : "open list exhausted: the goal is unreachable on the heading lattice";
+      OMPL_INFORM("%s: no solution after %llu expansions (%s)", getName().c_str(),
+                  static_cast<unsigned long long>(r.expansions), why);
+    }
+    const ob::PlannerStatus failStatus =
+        timeout ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+    if (!found && !(approximate_ && !r.path.empty() && r.source >= 0)) return failStatus;
+
+    // ---- path ------------------------------------------------------------------------------
+    const Impl::HSource& src = m.hsources.at(static_cast<std::size_t>(r.source));
+    const Impl::Drive& sd = m.drives[src.drive];
+    std::vector<Pose2> poses;
+    appendPose(poses, sd.a, true);
+    appendPose(poses, sd.b, true);
+    appendPose(poses, sd.c, true);
+    for (const HeadingState& s : r.path) appendPose(poses, statePose(s), true);
+    bool exact = false;
+    if (found && r.link >= 0) {
+      const Impl::Drive& gd = m.drives[m.hlinks[static_cast<std::size_t>(r.link)].drive];
+      appendPose(poses, gd.a, true);
+      appendPose(poses, gd.b, true);
+      appendPose(poses, gd.c, true);
+      exact = true;
+    } else if (found) {
+      exact = true;  // a lattice state inside the goal region
+    }
+    const std::vector<Pose2> merged = mergeStraightRuns(poses, true, res);
+    auto toPath = [&](const std::vector<Pose2>& ps) {
+      auto path = std::make_shared<og::PathGeometric>(si_);
+      ob::State* s = si_->allocState();
+      for (const Pose2& q : ps) {
+        setPose(s, q);
+        path->append(s);
+      }
+      si_->freeState(s);
+      return path;
+    };
+    auto verified = [&](og::PathGeometric& path) {
+      const auto& states = path.getStates();
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        if (!si_->isValid(states[i])) return false;
+        if (i > 0 && !si_->checkMotion(states[i - 1], states[i])) return false;
+      }
+      return true;
+    };
+    std::shared_ptr<og::PathGeometric> path = toPath(merged);
+    if (!verified(*path)) {
+      path = toPath(poses);
+      if (!verified(*path)) {
+        OMPL_ERROR(
+            "%s: the lattice path failed verification with si->checkMotion; no path returned",
+            getName().c_str());
+        return ob::PlannerStatus::ABORT;
+      }
+    }
+    lastLength_ = 0.0;
+    lastBackward_ = 0;
+    for (std::size_t i = 1; i < merged.size(); ++i) {
+      const double dx = merged[i].x - merged[i - 1].x, dy = merged[i].y - merged[i - 1].y;
+      lastLength_ += std::hypot(dx, dy);
+      if (std::cos(merged[i - 1].yaw) * dx + std::sin(merged[i - 1].yaw) * dy < -1e-12)
+        ++lastBackward_;
+    }
+    if (exact) {
+      pdef_->addSolutionPath(path, false, 0.0, getName());
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    const double difference = r.closestDistance * res;
+    pdef_->addSolutionPath(path, true, difference, getName());
+    OMPL_INFORM("%s: approximate solution, %g m from the goal", getName().c_str(), difference);
+    return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+  } catch (const std::exception& e) {
+    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+    return ob::PlannerStatus::CRASH;
+  }
 }
 
 }  // namespace wmrnav

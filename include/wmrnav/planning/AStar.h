@@ -22,6 +22,35 @@
 //  * diagonal moves also need both orthogonal neighbour cells not Blocked (no corner cutting);
 //  * start/goal connect only to the 3 x 3 lattice cells around them; the goal-connection cost is
 //    not part of A*'s ordering (suboptimal by at most ~1.5 cells).
+//
+// "lattice" = "heading" (SE2 only; on a 2-D RealVector space it is the same as "cell"): A* over
+// (cell, heading) states (HeadingLatticeAStar, module planning), the kinematically correct lattice
+// of a differential drive. Moves: one lattice step forward or (reverse = true) backward along the
+// heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ... for the odd
+// headings, yaw = atan2 of the step), cost = its length (x reverse_cost backward); turning in
+// place to the next heading, cost = turn_cost [m per rad] x the angle (0: A* minimises the x-y
+// length; equal-length paths are ordered by total rotation). The octile heuristic becomes the
+// 16-grid distance with 16 headings (the 8-grid octile overestimates a knight move: 1 + sqrt2 >
+// sqrt5); "euclidean" and "zero" as usual.
+//  * validity, fast path: a move between two Free cells (and, for a knight move, the two cells
+//    it passes between) and a rotation in a Free cell need no check (Free = footprint free at
+//    any heading within half a diagonal step of the centre); Blocked cells are never entered;
+//    everything else is one CollisionWorld::motionInCollision, cached per (cell, heading, move).
+//    Generic path: si->isValid per (cell, heading) and si->checkMotion per move, cached.
+//  * start: the 3 x 3 cells around it (turn to face the cell centre, or with reverse to face away,
+//    whichever turn is smaller; drive; turn to the two lattice headings around that direction)
+//    and the cells whose centres lie within one cell of the start's heading line up to 3 m ahead
+//    and behind (so the turn is only atan(lateral / distance): what a car parked in a bay can
+//    do). Goal: the same cells around the goal and its heading line, arriving forward or
+//    backward, then the final turn to the goal's yaw. Connections are checked with
+//    si->checkMotion lazily, when A* pops them, and their costs are part of A*'s ordering (the
+//    result is optimal over lattice paths plus connections with weight 1). A valid start whose
+//    connections all collide gives ABORT (or TIMEOUT), never INVALID_START.
+//  * the path: states (x, y, yaw) in order; rotations are consecutive states at the same
+//    position; a backward move is two consecutive states with the same yaw whose displacement
+//    points against the yaw (cos(yaw) dx + sin(yaw) dy < 0): that is how consumers detect
+//    reversal. Straight runs with the same yaw and direction of travel are merged.
+//  * getPlannerData: vertices = expanded (cell, heading) states + starts.
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -67,6 +96,19 @@ class AStar : public ompl::base::Planner {
   unsigned long getMaxExpansions() const { return maxExpansions_; }
   void setApproximateSolutions(bool b) { approximate_ = b; }
   bool getApproximateSolutions() const { return approximate_; }
+  /// "cell" (default: the search over cells above) or "heading" (the (cell, heading) lattice).
+  void setLattice(const std::string& l);
+  std::string getLattice() const { return headingLattice_ ? "heading" : "cell"; }
+  void setHeadings(int n);  ///< 8 or 16 (default 16); "heading" lattice only
+  int getHeadings() const { return headings_; }
+  void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
+  bool getReverse() const { return reverse_; }
+  void setReverseCost(double c);  ///< >= 1 (default 1), multiplies the length of backward moves
+  double getReverseCost() const { return reverseCost_; }
+  void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
+  double getTurnCost() const { return turnCost_; }
+  /// Backward moves (lattice and connections) in the last solution ("heading" lattice).
+  std::size_t lastBackwardMoves() const { return lastBackward_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -89,6 +131,14 @@ class AStar : public ompl::base::Planner {
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
   double lastLength_ = 0.0;
+  bool headingLattice_ = false;
+  int headings_ = 16;
+  bool reverse_ = true;
+  double reverseCost_ = 1.0;
+  double turnCost_ = 0.0;
+  std::size_t lastBackward_ = 0;
+
+  ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc);
 };
 
 }  // namespace wmrnav

@@ -1,0 +1,195 @@
+// A* over (cell, heading) states of a regular lattice: the kinematically correct lattice for a
+// differential-drive robot, which can only drive along its heading (forward or backward) and
+// turn in place. No OMPL inside: edge validity, the lazily checked start/goal connections and
+// the goal test come in through callbacks; costs and coordinates are in cell units.
+//
+// State (x, y, h), h an index into a HeadingSet. Moves:
+//   Forward / Backward  to (x +- dx(h), y +- dy(h), h), cost |(dx, dy)| (x reverseCost backward);
+//   TurnLeft / TurnRight to (x, y, h +- 1), cost turnCost x the angle.
+// With turnCost 0 A* minimises the x-y length (the paper's criterion); equal-length paths are
+// then ordered by their total rotation (secondary key), so the search does not pick arbitrary
+// turns.
+//
+// Start and goal: sources are (state, initial cost) pairs, verified lazily (sourceValid) when
+// popped, so only connections that could be part of an optimal path are checked. Goal links
+// (cell, drive yaw, cost) are pushed as entries of a virtual goal node when their cell is
+// expanded, with the turn from the state's heading to the link's yaw added, and verified when
+// popped (linkValid): the connection costs are part of A*'s ordering, so with weight 1 the result
+// is optimal over lattice paths plus connections.
+//
+// Heuristic: h = max(0, N(centre - goal) - offset) x weight with N a norm under which no move is
+// shorter than its cost, so h is admissible and consistent:
+//   octile     on 8 headings the 8-grid octile distance; on 16 headings the 16-grid distance
+//              (exact on an empty 16-connected grid). The 8-grid octile is NOT admissible for
+//              knight moves: octile(2, 1) = 1 + sqrt2 = 2.414 > sqrt5 = 2.236.
+//   euclidean  admissible for every move; manhattan is not admissible (as in GridAStar); zero.
+// offset = max over links of (N(link cell - goal) - link cost), and N's bound for nodes within
+// goalRadius, so nodes that reach the goal through a link or the region stay admissible.
+//
+// Memory: node records (24 B) are allocated in chunks of 1024 states when first touched, so a
+// large map costs memory only where the search goes; chunks are reused by later queries.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "wmrnav/planning/GridAStar.h"
+
+namespace wmrnav {
+
+struct HeadingState {
+  int x = 0, y = 0, h = 0;
+  bool operator==(const HeadingState& o) const { return x == o.x && y == o.y && h == o.h; }
+  bool operator!=(const HeadingState& o) const { return !(*this == o); }
+};
+
+enum class HeadingMove : std::uint8_t { Forward = 0, Backward = 1, TurnLeft = 2, TurnRight = 3 };
+
+/// The lattice headings: 8 (the 8 neighbours, 45 deg apart) or 16 (plus the knight moves (2, 1),
+/// (1, 2), ... for the odd headings). Heading h steps by (dx(h), dy(h)) and its yaw is
+/// atan2(dy, dx), so the robot always heads along its move; with 16 the turn steps are therefore
+/// 26.6 and 18.4 deg, not 22.5. Index 2k of 16 is direction k of griddir.
+class HeadingSet {
+ public:
+  explicit HeadingSet(int n = 16);  ///< throws InvalidArgument unless n is 8 or 16
+  int size() const { return n_; }
+  int dx(int h) const { return dx_[h]; }
+  int dy(int h) const { return dy_[h]; }
+  double yaw(int h) const { return yaw_[h]; }  ///< in (-pi, pi]
+  double length(int h) const { return len_[h]; }
+  int next(int h) const { return h + 1 == n_ ? 0 : h + 1; }
+  int prev(int h) const { return h == 0 ? n_ - 1 : h - 1; }
+  /// Rotation from h to next(h) [rad].
+  double turnAngle(int h) const { return turn_[h]; }
+  /// The headings just clockwise (lo) and counter-clockwise (hi) of yaw; lo == hi when yaw is a
+  /// lattice heading (within 1e-9 rad).
+  void bracket(double yaw, int& lo, int& hi) const;
+
+ private:
+  int n_ = 0;
+  int dx_[16] = {}, dy_[16] = {};
+  double yaw_[16] = {}, len_[16] = {}, turn_[16] = {};
+};
+
+struct HeadingSearchParams {
+  int headings = 16;  ///< 8 or 16
+  bool reverse = true;
+  double reverseCost = 1.0;  ///< >= 1, multiplies backward moves
+  double turnCost = 0.0;     ///< >= 0, cell units per rad
+  GridHeuristic heuristic = GridHeuristic::Octile;
+  double weight = 1.0;  ///< >= 1; without re-opening the result stays within weight x optimal
+  std::uint64_t maxExpansions = 0;  ///< 0 = unlimited
+  /// Polled every `checkInterval` expansions; true stops the search (Terminated).
+  std::function<bool()> terminate;
+  std::uint32_t checkInterval = 128;
+  std::function<void(std::uint64_t, std::size_t)> progress;
+  /// Goal point in cell coordinates (cell (x, y) is centred at (x, y)) for the heuristic; without
+  /// it the heuristic is zero.
+  bool hasGoalPoint = false;
+  double goalX = 0.0, goalY = 0.0;
+  /// Nodes within this x-y distance [cells] of the goal point may satisfy isGoal.
+  double goalRadius = 0.0;
+};
+
+/// A start connection ending at `state` with cost g (verified by sourceValid when popped).
+struct HeadingSource {
+  HeadingState state;
+  double g = 0.0;
+  double turn = 0.0;  ///< its rotation [rad], for the secondary key
+};
+
+/// A goal connection from cell (x, y): turn in place to `yaw`, then the rest (drive to the goal,
+/// final turn), whose cost is `cost` (>= the straight distance to the goal).
+struct HeadingGoalLink {
+  int x = 0, y = 0;
+  double yaw = 0.0;
+  double cost = 0.0;
+  double turn = 0.0;  ///< its rotation after the first turn [rad], for the secondary key
+};
+
+struct HeadingSearchCallbacks {
+  /// Required: the move from `from` is collision-free (the target is inside the lattice).
+  std::function<bool(const HeadingState& from, HeadingMove m)> moveValid;
+  /// Optional: source i's connection is collision-free (default: yes).
+  std::function<bool(std::size_t i)> sourceValid;
+  /// Optional: link k taken from state s (including the turn from s.h to the link's yaw) is
+  /// collision-free (default: yes).
+  std::function<bool(const HeadingState& s, std::size_t k)> linkValid;
+  /// Optional: an expanded state satisfies the goal by itself (e.g. a goal region).
+  std::function<bool(const HeadingState& s)> isGoal;
+};
+
+enum class HeadingSearchStatus { Found, NoPath, ExpansionLimit, Terminated, NoSource };
+const char* toString(HeadingSearchStatus s);
+
+struct HeadingSearchResult {
+  HeadingSearchStatus status = HeadingSearchStatus::NoPath;
+  /// Found: from a source's state to the state the goal was reached from. Otherwise the path to
+  /// the expanded state closest to the goal point (empty if nothing was expanded).
+  std::vector<HeadingState> path;
+  int source = -1;  ///< index of the source path.front() came from
+  int link = -1;    ///< goal link used; -1 when isGoal accepted path.back() (or not found)
+  double cost = std::numeric_limits<double>::infinity();  ///< including the connections
+  std::uint64_t expansions = 0;
+  std::size_t maxOpenSize = 0;
+  std::size_t sourcesAccepted = 0;  ///< sources that passed sourceValid
+  /// Euclidean distance [cells] of path.back() to the goal point (approximate solutions).
+  double closestDistance = std::numeric_limits<double>::infinity();
+  bool found() const { return status == HeadingSearchStatus::Found; }
+};
+
+class HeadingLatticeAStar {
+ public:
+  /// Throws InvalidArgument for a non-positive size, headings not 8/16 or too many states.
+  void setSize(int width, int height, int headings);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const HeadingSet& headings() const { return set_; }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  std::size_t stateCount() const { return std::size_t(width_) * height_ * set_.size(); }
+  std::size_t index(const HeadingState& s) const {
+    return (std::size_t(s.y) * width_ + s.x) * set_.size() + s.h;
+  }
+  /// The state a move leads to (may be outside the lattice).
+  HeadingState apply(const HeadingState& s, HeadingMove m) const;
+
+  /// Throws InvalidArgument for bad params (headings differing from setSize, weight < 1,
+  /// reverseCost < 1, turnCost < 0) or a missing moveValid.
+  HeadingSearchResult search(const std::vector<HeadingSource>& sources,
+                             const std::vector<HeadingGoalLink>& links,
+                             const HeadingSearchParams& params,
+                             const HeadingSearchCallbacks& callbacks);
+
+  /// Visits every state expanded by the last search: f(state, parent, sourceIndex) where
+  /// sourceIndex >= 0 (and parent == state) for states entered from a source.
+  void forEachExpanded(
+      const std::function<void(const HeadingState&, const HeadingState&, int)>& f) const;
+
+  /// The heuristic's norm of (dx, dy) [cells] for the given heuristic and heading count.
+  static double norm(GridHeuristic h, int headings, double dx, double dy);
+
+ private:
+  struct Node {
+    double g;
+    std::uint32_t stamp;   // == open_: open this query; == open_ + 1: closed
+    std::uint32_t parent;  // move code 0..3, or kFromSource | source index
+    float turn;            // total rotation [rad] (secondary key)
+  };
+  static constexpr std::uint32_t kFromSource = 0x80000000u;
+  static constexpr std::size_t kChunkBits = 10;
+  Node& node(std::size_t id);
+  const Node* findNode(std::size_t id) const;
+  HeadingState stateOf(std::size_t id) const;
+  HeadingState parentOf(const HeadingState& s, std::uint32_t move) const;
+
+  int width_ = 0, height_ = 0;
+  HeadingSet set_{16};
+  std::vector<std::unique_ptr<Node[]>> chunks_;
+  std::uint32_t open_ = 0;
+};
+
+}  // namespace wmrnav
