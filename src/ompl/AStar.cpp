@@ -184,7 +184,7 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
                      &AStar::getApproximateSolutions, "0,1");
   declareParam<std::string>("lattice", this, &AStar::setLattice, &AStar::getLattice);
-  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "8:8:16");
+  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "8:8:32");
   declareParam<bool>("reverse", this, &AStar::setReverse, &AStar::getReverse, "0,1");
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
@@ -243,7 +243,8 @@ void AStar::setLattice(const std::string& l) {
 }
 
 void AStar::setHeadings(int n) {
-  if (n != 8 && n != 16) throw std::invalid_argument("wmrnav::AStar: headings must be 8 or 16");
+  if (n != 8 && n != 16 && n != 32)
+    throw std::invalid_argument("wmrnav::AStar: headings must be 8, 16 or 32");
   headings_ = n;
 }
 
@@ -851,6 +852,8 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     };
     const double tc = turnCost_ / res;  // cell units per rad
     const double rc = reverseCost_;
+    // Tie-break (secondary key only): 1 m of backward travel weighs like 0.1 rad of turning.
+    const double reverseTie = 0.1 * res;  // rad per cell
 
     // ---- lattice moves ---------------------------------------------------------------------
     const CollisionWorld* world = m.fast ? &m.cgrid->world() : nullptr;
@@ -871,15 +874,18 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
         const CC ca = cls(a.x, a.y), cb = cls(b.x, b.y);
         if (ca == CC::Blocked || cb == CC::Blocked) return false;
         if (ca == CC::Free && cb == CC::Free) {
-          const int dx = hs.dx(a.h), dy = hs.dy(a.h);
-          if (std::abs(dx) <= 1 && std::abs(dy) <= 1) return true;
-          // Knight move: every point of it lies within 0.56 cell of a, b or one of the two
-          // cells it passes between, so with those Free too the footprint is free all along.
-          const int x1 = std::abs(dx) == 2 ? a.x + dx / 2 : a.x;
-          const int y1 = std::abs(dx) == 2 ? a.y : a.y + dy / 2;
-          const int x2 = std::abs(dx) == 2 ? a.x + dx / 2 : a.x + dx;
-          const int y2 = std::abs(dx) == 2 ? a.y + dy : a.y + dy / 2;
-          if (cls(x1, y1) == CC::Free && cls(x2, y2) == CC::Free) return true;
+          // Every point of the move lies in one of the cells it passes through, i.e. within
+          // half a cell diagonal of a centre: with all of them Free the footprint is free all
+          // along (for an 8-neighbour move these are just a and b).
+          bool allFree = true;
+          for (const auto& [ox, oy] : hs.passedCells(a.h)) {
+            const int x = a.x + ox, y = a.y + oy;
+            if (!lat.inside(x, y) || cls(x, y) != CC::Free) {
+              allFree = false;
+              break;
+            }
+          }
+          if (allFree) return true;
         }
       }
       std::uint8_t& c = m.hcache[m.hsearch.index(a)];
@@ -1020,8 +1026,9 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
           for (int h : hsList) {
             const double turn =
                 std::abs(angleDiff(yaw, s.yaw)) + std::abs(angleDiff(hs.yaw(h), yaw));
-            sources.push_back(
-                {{cell.x, cell.y, h}, d / res * (backward ? rc : 1.0) + tc * turn, turn});
+            sources.push_back({{cell.x, cell.y, h},
+                               d / res * (backward ? rc : 1.0) + tc * turn,
+                               turn + (backward ? d / res * reverseTie : 0.0)});
             m.hsources.push_back({static_cast<int>(si), drive, backward, {cell.x, cell.y, h}});
           }
         }
@@ -1046,8 +1053,8 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
           const int drive = static_cast<int>(m.drives.size());
           m.drives.push_back({Pose2(c.x(), c.y(), yaw), Pose2(g.x, g.y, yaw), g, 0});
           const double turn = std::abs(angleDiff(g.yaw, yaw));
-          m.hlinkSpecs.push_back(
-              {cell.x, cell.y, yaw, d / res * (backward ? rc : 1.0) + tc * turn, turn});
+          m.hlinkSpecs.push_back({cell.x, cell.y, yaw, d / res * (backward ? rc : 1.0) + tc * turn,
+                                  turn + (backward ? d / res * reverseTie : 0.0)});
           m.hlinks.push_back({static_cast<int>(gi), drive, backward});
         }
       }
@@ -1076,6 +1083,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     p.reverse = reverse_;
     p.reverseCost = reverseCost_;
     p.turnCost = tc;
+    p.reverseTieBreak = reverseTie;
     p.heuristic = static_cast<GridHeuristic>(heuristic_);
     p.weight = weight_;
     p.maxExpansions = maxExpansions_;

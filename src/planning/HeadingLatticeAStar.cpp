@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
-constexpr double kSqrt5 = 2.23606797749978969641;
 // Equal-cost tolerance [cells]: sums of sqrt2 / sqrt5 steps in different orders differ by
 // rounding only.
 constexpr double kCostEps = 1e-9;
@@ -48,17 +47,44 @@ bool better(double g, float turn, double og, float oturn) {
 }  // namespace
 
 HeadingSet::HeadingSet(int n) : n_(n) {
-  static const int dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-  static const int dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-  static const int dx16[16] = {1, 2, 1, 1, 0, -1, -1, -2, -1, -2, -1, -1, 0, 1, 1, 2};
-  static const int dy16[16] = {0, 1, 1, 2, 1, 2, 1, 1, 0, -1, -1, -2, -1, -2, -1, -1};
-  if (n != 8 && n != 16)
-    throw InvalidArgument("HeadingSet: headings must be 8 or 16, got " + std::to_string(n));
+  if (n != 8 && n != 16 && n != 32)
+    throw InvalidArgument("HeadingSet: headings must be 8, 16 or 32, got " + std::to_string(n));
+  // First quadrant, counter-clockwise from +x; the other quadrants are rotations by 90 deg.
+  static const int q8[2][2] = {{1, 0}, {1, 1}};
+  static const int q16[4][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}};
+  static const int q32[8][2] = {{1, 0}, {4, 1}, {2, 1}, {4, 3}, {1, 1}, {3, 4}, {1, 2}, {1, 4}};
+  const int perQuadrant = n / 4;
   for (int h = 0; h < n; ++h) {
-    dx_[h] = n == 8 ? dx8[h] : dx16[h];
-    dy_[h] = n == 8 ? dy8[h] : dy16[h];
-    yaw_[h] = wrapAngle(std::atan2(double(dy_[h]), double(dx_[h])));
-    len_[h] = std::hypot(double(dx_[h]), double(dy_[h]));
+    const int k = h % perQuadrant;
+    int x = n == 8 ? q8[k][0] : n == 16 ? q16[k][0] : q32[k][0];
+    int y = n == 8 ? q8[k][1] : n == 16 ? q16[k][1] : q32[k][1];
+    for (int r = 0; r < h / perQuadrant; ++r) {
+      const int t = x;
+      x = -y;
+      y = t;
+    }
+    dx_[h] = x;
+    dy_[h] = y;
+    yaw_[h] = wrapAngle(std::atan2(double(y), double(x)));
+    len_[h] = std::hypot(double(x), double(y));
+    // Squares [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5] met by the segment (0,0)-(x,y) over a
+    // parameter interval of positive length (Liang-Barsky clipping).
+    for (int j = std::min(0, y); j <= std::max(0, y); ++j)
+      for (int i = std::min(0, x); i <= std::max(0, x); ++i) {
+        double t0 = 0.0, t1 = 1.0;
+        auto clip = [&](double p, double q) {  // p t <= q
+          if (p == 0.0) return q >= 0.0;
+          const double t = q / p;
+          if (p < 0.0)
+            t0 = std::max(t0, t);
+          else
+            t1 = std::min(t1, t);
+          return true;
+        };
+        const bool in =
+            clip(-x, 0.5 - i) && clip(x, i + 0.5) && clip(-y, 0.5 - j) && clip(y, j + 0.5);
+        if (in && t1 - t0 > 1e-9) passed_[h].push_back({i, j});
+      }
   }
   for (int h = 0; h < n; ++h) turn_[h] = std::abs(angleDiff(yaw_[next(h)], yaw_[h]));
 }
@@ -100,12 +126,24 @@ double HeadingLatticeAStar::norm(GridHeuristic h, int headings, double dx, doubl
   dy = std::abs(dy);
   switch (h) {
     case GridHeuristic::Octile: {
-      const double mx = std::max(dx, dy), mn = std::min(dx, dy);
-      if (headings == 8) return mx + (kSqrt2 - 1.0) * mn;
-      // 16-grid distance: the gauge of the convex hull of the moves (1,0), (2,1)/sqrt5,
-      // (1,1)/sqrt2 and their mirrors; a norm, and exact for every move.
-      if (2.0 * mn <= mx) return mn * kSqrt5 + (mx - 2.0 * mn);
-      return (mx - mn) * kSqrt5 + (2.0 * mn - mx) * kSqrt2;
+      // The gauge of the convex hull of the moves (each scaled to unit length): a norm, exact
+      // for every move and for any mix of the two moves around a direction. By symmetry only the
+      // first octant's moves are needed.
+      static const std::vector<std::pair<int, int>> oct8 = {{1, 0}, {1, 1}};
+      static const std::vector<std::pair<int, int>> oct16 = {{1, 0}, {2, 1}, {1, 1}};
+      static const std::vector<std::pair<int, int>> oct32 = {
+          {1, 0}, {4, 1}, {2, 1}, {4, 3}, {1, 1}};
+      const auto& oct = headings == 8 ? oct8 : headings == 16 ? oct16 : oct32;
+      const double vx = std::max(dx, dy), vy = std::min(dx, dy);
+      for (std::size_t k = 0; k + 1 < oct.size(); ++k) {
+        const double ax = oct[k].first, ay = oct[k].second;
+        const double bx = oct[k + 1].first, by = oct[k + 1].second;
+        if (k + 2 < oct.size() && bx * vy - by * vx > 0.0) continue;  // v beyond b
+        const double det = ax * by - ay * bx;
+        const double alpha = (vx * by - vy * bx) / det, beta = (ax * vy - ay * vx) / det;
+        return alpha * std::hypot(ax, ay) + beta * std::hypot(bx, by);
+      }
+      return 0.0;
     }
     case GridHeuristic::Euclidean:
       return std::sqrt(dx * dx + dy * dy);
@@ -198,6 +236,8 @@ HeadingSearchResult HeadingLatticeAStar::search(const std::vector<HeadingSource>
     throw InvalidArgument("HeadingLatticeAStar: reverseCost must be finite and >= 1");
   if (!(p.turnCost >= 0.0) || !std::isfinite(p.turnCost))
     throw InvalidArgument("HeadingLatticeAStar: turnCost must be finite and >= 0");
+  if (!(p.reverseTieBreak >= 0.0) || !std::isfinite(p.reverseTieBreak))
+    throw InvalidArgument("HeadingLatticeAStar: reverseTieBreak must be finite and >= 0");
   if (!cb.moveValid) throw InvalidArgument("HeadingLatticeAStar: moveValid callback missing");
 
   HeadingSearchResult r;
@@ -346,6 +386,7 @@ HeadingSearchResult HeadingLatticeAStar::search(const std::vector<HeadingSource>
         cost = set_.length(s.h);
       } else if (m == HeadingMove::Backward) {
         cost = set_.length(s.h) * p.reverseCost;
+        dturn = float(set_.length(s.h) * p.reverseTieBreak);
       } else {
         const double a = m == HeadingMove::TurnLeft ? set_.turnAngle(s.h) : set_.turnAngle(t.h);
         cost = p.turnCost * a;

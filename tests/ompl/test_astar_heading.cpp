@@ -153,6 +153,57 @@ TEST(AStarHeading, ParkingStartsInABayConnect) {
   }
 }
 
+// parking3 #4 starts in a parallel spot where the car can only turn about -0.2..+0.3 rad: the
+// 16-heading turn steps (26.6 / 18.4 deg) are too coarse, 32 headings (8-14 deg) get it out.
+TEST(AStarHeading, ThirtyTwoHeadingsLeaveTheParallelSpot) {
+  WMRNAV_REQUIRE_DATA("polygon/car.svg");
+  const auto& q = benchmr::polygonQueries()[14];
+  ASSERT_EQ(std::string(q.map) + "#" + std::to_string(q.index), "parking3#4");
+  auto ss = makeSimpleSetup(parkingScene(q));
+  auto astar = headingAStar(*ss, 0.1);
+  EXPECT_TRUE(astar->params().setParam("headings", "32"));
+  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GE(checkPath(*ss, q.start, q.goal), 1);  // backs and forths out of the spot
+  EXPECT_GE(astar->lastPathLength(), std::hypot(q.goal.x - q.start.x, q.goal.y - q.start.y));
+}
+
+// max_expansions and approximate solutions on a goal enclosed by a ring.
+TEST(AStarHeading, ExpansionLimitAndApproximate) {
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0.0);
+  b.setHigh(10.0);
+  space->setBounds(b);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([](const ob::State* s) {
+    const auto* q = s->as<ob::SE2StateSpace::StateType>();
+    const double r = std::hypot(q->getX() - 7.0, q->getY() - 7.0);
+    return r < 1.0 || r > 1.5;
+  });
+  ob::ScopedState<ob::SE2StateSpace> a(space), g(space);
+  a->setXY(1.0, 1.0);
+  g->setXY(7.0, 7.0);
+  ss.setStartAndGoalStates(a, g);
+  auto astar = headingAStar(ss, 0.2);
+  astar->setHeadings(8);
+  EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);
+  EXPECT_FALSE(ss.haveSolutionPath());
+  const auto all = astar->expansions();
+  EXPECT_GT(all, 1000u);
+  ss.clear();
+  astar->setMaxExpansions(100);
+  EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(astar->expansions(), 100u);
+  astar->setMaxExpansions(0);
+  astar->setApproximateSolutions(true);
+  ss.clear();
+  EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  ASSERT_TRUE(ss.haveSolutionPath());
+  auto& path = ss.getSolutionPath();
+  const auto* last = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+  EXPECT_NEAR(std::hypot(last->getX() - 7.0, last->getY() - 7.0), 1.5, 0.3);
+}
+
 // (b): the dead end needs a backward move; the cell lattice and the heading lattice without
 // reverse cannot leave it.
 TEST(AStarHeading, DeadEndNeedsReversing) {

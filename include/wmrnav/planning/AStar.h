@@ -26,14 +26,16 @@
 // "lattice" = "heading" (SE2 only; on a 2-D RealVector space it is the same as "cell"): A* over
 // (cell, heading) states (HeadingLatticeAStar, module planning), the kinematically correct lattice
 // of a differential drive. Moves: one lattice step forward or (reverse = true) backward along the
-// heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ... for the odd
-// headings, yaw = atan2 of the step), cost = its length (x reverse_cost backward); turning in
-// place to the next heading, cost = turn_cost [m per rad] x the angle (0: A* minimises the x-y
-// length; equal-length paths are ordered by total rotation). The octile heuristic becomes the
-// 16-grid distance with 16 headings (the 8-grid octile overestimates a knight move: 1 + sqrt2 >
-// sqrt5); "euclidean" and "zero" as usual.
-//  * validity, fast path: a move between two Free cells (and, for a knight move, the two cells
-//    it passes between) and a rotation in a Free cell need no check (Free = footprint free at
+// heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ...; 32: also
+// (4, 1), (4, 3), ...; yaw = atan2 of the step), cost = its length (x reverse_cost backward);
+// turning in place to the next heading, cost = turn_cost [m per rad] x the angle (0: A*
+// minimises the x-y length; equal-length paths are ordered by total rotation). The octile
+// heuristic becomes the 16- / 32-grid distance with 16 / 32 headings (the 8-grid octile
+// overestimates a knight move: 1 + sqrt2 > sqrt5); "euclidean" and "zero" as usual. 32 headings
+// (turn steps 8-14 deg) get a car out of a parallel parking spot where it can turn only
+// ~0.2 rad (Bench-MR parking3 #4), which 16 (steps 18-27 deg) cannot.
+//  * validity, fast path: a move whose cells passed through are all Free (for an 8-neighbour
+//    move: both ends) and a rotation in a Free cell need no check (Free = footprint free at
 //    any heading within half a diagonal step of the centre); Blocked cells are never entered;
 //    everything else is one CollisionWorld::motionInCollision, cached per (cell, heading, move).
 //    Generic path: si->isValid per (cell, heading) and si->checkMotion per move, cached.
@@ -99,7 +101,7 @@ class AStar : public ompl::base::Planner {
   /// "cell" (default: the search over cells above) or "heading" (the (cell, heading) lattice).
   void setLattice(const std::string& l);
   std::string getLattice() const { return headingLattice_ ? "heading" : "cell"; }
-  void setHeadings(int n);  ///< 8 or 16 (default 16); "heading" lattice only
+  void setHeadings(int n);  ///< 8, 16 (default) or 32; "heading" lattice only
   int getHeadings() const { return headings_; }
   void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
   bool getReverse() const { return reverse_; }

@@ -7,8 +7,8 @@
 //   Forward / Backward  to (x +- dx(h), y +- dy(h), h), cost |(dx, dy)| (x reverseCost backward);
 //   TurnLeft / TurnRight to (x, y, h +- 1), cost turnCost x the angle.
 // With turnCost 0 A* minimises the x-y length (the paper's criterion); equal-length paths are
-// then ordered by their total rotation (secondary key), so the search does not pick arbitrary
-// turns.
+// then ordered by a secondary key, total rotation plus reverseTieBreak x backward travel, so the
+// search does not pick arbitrary turns or reversals.
 //
 // Start and goal: sources are (state, initial cost) pairs, verified lazily (sourceValid) when
 // popped, so only connections that could be part of an optimal path are checked. Goal links
@@ -19,9 +19,10 @@
 //
 // Heuristic: h = max(0, N(centre - goal) - offset) x weight with N a norm under which no move is
 // shorter than its cost, so h is admissible and consistent:
-//   octile     on 8 headings the 8-grid octile distance; on 16 headings the 16-grid distance
-//              (exact on an empty 16-connected grid). The 8-grid octile is NOT admissible for
-//              knight moves: octile(2, 1) = 1 + sqrt2 = 2.414 > sqrt5 = 2.236.
+//   octile     the shortest distance on an empty grid with the lattice's moves (8 headings: the
+//              8-grid octile distance; 16 / 32: the 16- / 32-grid distance, the gauge of the
+//              convex hull of the moves scaled to unit length). The 8-grid octile is NOT
+//              admissible for knight moves: octile(2, 1) = 1 + sqrt2 = 2.414 > sqrt5 = 2.236.
 //   euclidean  admissible for every move; manhattan is not admissible (as in GridAStar); zero.
 // offset = max over links of (N(link cell - goal) - link cost), and N's bound for nodes within
 // goalRadius, so nodes that reach the goal through a link or the region stay admissible.
@@ -35,6 +36,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "wmrnav/planning/GridAStar.h"
@@ -49,13 +51,14 @@ struct HeadingState {
 
 enum class HeadingMove : std::uint8_t { Forward = 0, Backward = 1, TurnLeft = 2, TurnRight = 3 };
 
-/// The lattice headings: 8 (the 8 neighbours, 45 deg apart) or 16 (plus the knight moves (2, 1),
-/// (1, 2), ... for the odd headings). Heading h steps by (dx(h), dy(h)) and its yaw is
-/// atan2(dy, dx), so the robot always heads along its move; with 16 the turn steps are therefore
-/// 26.6 and 18.4 deg, not 22.5. Index 2k of 16 is direction k of griddir.
+/// The lattice headings: 8 (the 8 neighbours, 45 deg apart), 16 (plus the knight moves (2, 1),
+/// (1, 2), ...) or 32 (plus (4, 1), (4, 3), ...). Heading h steps by (dx(h), dy(h)) and its yaw is
+/// atan2(dy, dx), so the robot always heads along its move; the turn steps are therefore uneven
+/// (16: 26.6 / 18.4 deg; 32: 14.0 / 12.5 / 10.3 / 8.1 deg). Index 2k of 16 is direction k of
+/// griddir, index 2k of 32 is heading k of 16.
 class HeadingSet {
  public:
-  explicit HeadingSet(int n = 16);  ///< throws InvalidArgument unless n is 8 or 16
+  explicit HeadingSet(int n = 16);  ///< throws InvalidArgument unless n is 8, 16 or 32
   int size() const { return n_; }
   int dx(int h) const { return dx_[h]; }
   int dy(int h) const { return dy_[h]; }
@@ -68,18 +71,27 @@ class HeadingSet {
   /// The headings just clockwise (lo) and counter-clockwise (hi) of yaw; lo == hi when yaw is a
   /// lattice heading (within 1e-9 rad).
   void bracket(double yaw, int& lo, int& hi) const;
+  /// Cells (relative to the start cell) whose closed squares the move of heading h meets in a
+  /// segment of positive length, both ends included: every point of the move lies in one of
+  /// them, so it is within half a cell diagonal of that cell's centre.
+  const std::vector<std::pair<int, int>>& passedCells(int h) const { return passed_[h]; }
 
  private:
   int n_ = 0;
-  int dx_[16] = {}, dy_[16] = {};
-  double yaw_[16] = {}, len_[16] = {}, turn_[16] = {};
+  int dx_[32] = {}, dy_[32] = {};
+  double yaw_[32] = {}, len_[32] = {}, turn_[32] = {};
+  std::vector<std::pair<int, int>> passed_[32];
 };
 
 struct HeadingSearchParams {
-  int headings = 16;  ///< 8 or 16
+  int headings = 16;  ///< 8, 16 or 32
   bool reverse = true;
   double reverseCost = 1.0;  ///< >= 1, multiplies backward moves
   double turnCost = 0.0;     ///< >= 0, cell units per rad
+  /// Secondary key only (ties in cost): backward travel counts as this much rotation [rad per
+  /// cell], so among equal-cost paths the one with less turning wins and, at equal turning, the
+  /// one that drives forward (without it, 90-degree turns pick forward or backward arbitrarily).
+  double reverseTieBreak = 0.0;
   GridHeuristic heuristic = GridHeuristic::Octile;
   double weight = 1.0;  ///< >= 1; without re-opening the result stays within weight x optimal
   std::uint64_t maxExpansions = 0;  ///< 0 = unlimited
@@ -99,7 +111,7 @@ struct HeadingSearchParams {
 struct HeadingSource {
   HeadingState state;
   double g = 0.0;
-  double turn = 0.0;  ///< its rotation [rad], for the secondary key
+  double turn = 0.0;  ///< its secondary key (rotation [rad], reverseTieBreak x backward)
 };
 
 /// A goal connection from cell (x, y): turn in place to `yaw`, then the rest (drive to the goal,
@@ -108,7 +120,7 @@ struct HeadingGoalLink {
   int x = 0, y = 0;
   double yaw = 0.0;
   double cost = 0.0;
-  double turn = 0.0;  ///< its rotation after the first turn [rad], for the secondary key
+  double turn = 0.0;  ///< its secondary key after the first turn (as HeadingSource::turn)
 };
 
 struct HeadingSearchCallbacks {
@@ -144,7 +156,7 @@ struct HeadingSearchResult {
 
 class HeadingLatticeAStar {
  public:
-  /// Throws InvalidArgument for a non-positive size, headings not 8/16 or too many states.
+  /// Throws InvalidArgument for a non-positive size, headings not 8/16/32 or too many states.
   void setSize(int width, int height, int headings);
   int width() const { return width_; }
   int height() const { return height_; }
