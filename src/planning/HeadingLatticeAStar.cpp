@@ -30,13 +30,16 @@ struct Entry {
   std::size_t id;       // state id
 };
 
-// Heap order (std heap is a max-heap: "less" = worse): smaller f, then larger g (deeper, so
-// equal-f ties finish a path instead of widening), then less rotation.
+// Heap order (std heap is a max-heap: "less" = worse): smaller f, then smaller secondary key,
+// then larger g (deeper, so equal ties finish a path instead of widening). (f, secondary)
+// never decreases along a path with a consistent heuristic, so popping in this order closes
+// every state with the least secondary key among its cost-optimal paths; with g before the
+// secondary key it would not (equal-length paths would keep arbitrary turns and reversals).
 struct Worse {
   bool operator()(const Entry& a, const Entry& b) const {
     if (a.key != b.key) return a.key > b.key;
-    if (a.g != b.g) return a.g < b.g;
-    return a.turn > b.turn;
+    if (a.turn != b.turn) return a.turn > b.turn;
+    return a.g < b.g;
   }
 };
 
@@ -45,65 +48,6 @@ bool better(double g, float turn, double og, float oturn) {
 }
 
 }  // namespace
-
-HeadingSet::HeadingSet(int n) : n_(n) {
-  if (n != 8 && n != 16 && n != 32)
-    throw InvalidArgument("HeadingSet: headings must be 8, 16 or 32, got " + std::to_string(n));
-  // First quadrant, counter-clockwise from +x; the other quadrants are rotations by 90 deg.
-  static const int q8[2][2] = {{1, 0}, {1, 1}};
-  static const int q16[4][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}};
-  static const int q32[8][2] = {{1, 0}, {4, 1}, {2, 1}, {4, 3}, {1, 1}, {3, 4}, {1, 2}, {1, 4}};
-  const int perQuadrant = n / 4;
-  for (int h = 0; h < n; ++h) {
-    const int k = h % perQuadrant;
-    int x = n == 8 ? q8[k][0] : n == 16 ? q16[k][0] : q32[k][0];
-    int y = n == 8 ? q8[k][1] : n == 16 ? q16[k][1] : q32[k][1];
-    for (int r = 0; r < h / perQuadrant; ++r) {
-      const int t = x;
-      x = -y;
-      y = t;
-    }
-    dx_[h] = x;
-    dy_[h] = y;
-    yaw_[h] = wrapAngle(std::atan2(double(y), double(x)));
-    len_[h] = std::hypot(double(x), double(y));
-    // Squares [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5] met by the segment (0,0)-(x,y) over a
-    // parameter interval of positive length (Liang-Barsky clipping).
-    for (int j = std::min(0, y); j <= std::max(0, y); ++j)
-      for (int i = std::min(0, x); i <= std::max(0, x); ++i) {
-        double t0 = 0.0, t1 = 1.0;
-        auto clip = [&](double p, double q) {  // p t <= q
-          if (p == 0.0) return q >= 0.0;
-          const double t = q / p;
-          if (p < 0.0)
-            t0 = std::max(t0, t);
-          else
-            t1 = std::min(t1, t);
-          return true;
-        };
-        const bool in =
-            clip(-x, 0.5 - i) && clip(x, i + 0.5) && clip(-y, 0.5 - j) && clip(y, j + 0.5);
-        if (in && t1 - t0 > 1e-9) passed_[h].push_back({i, j});
-      }
-  }
-  for (int h = 0; h < n; ++h) turn_[h] = std::abs(angleDiff(yaw_[next(h)], yaw_[h]));
-}
-
-void HeadingSet::bracket(double yaw, int& lo, int& hi) const {
-  for (int h = 0; h < n_; ++h) {
-    const double d = angleDiff(yaw, yaw_[h]);  // CCW from h to yaw
-    if (std::abs(d) < 1e-9) {
-      lo = hi = h;
-      return;
-    }
-    if (d > 0.0 && d < turn_[h]) {
-      lo = h;
-      hi = next(h);
-      return;
-    }
-  }
-  lo = hi = 0;  // unreachable for finite yaw
-}
 
 const char* toString(HeadingSearchStatus s) {
   switch (s) {

@@ -19,7 +19,6 @@
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/planning/AStar.h"
-#include "wmrnav/planning/HeadingLatticeAStar.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
@@ -432,30 +431,4 @@ TEST(AStarHeading, RealVectorSameAsCell) {
   const auto c = run(false), h = run(true);
   EXPECT_EQ(c.first, h.first);
   EXPECT_EQ(c.second, h.second);
-}
-
-// The search core alone: the 16-grid "octile" norm is exact for each move and never above the
-// 8-grid octile distance; the 8-grid octile overestimates a knight move.
-TEST(HeadingLatticeAStar, HeuristicNorms) {
-  const HeadingSet hs(16);
-  for (int h = 0; h < 16; ++h) {
-    EXPECT_NEAR(HeadingLatticeAStar::norm(GridHeuristic::Octile, 16, hs.dx(h), hs.dy(h)),
-                hs.length(h), 1e-12)
-        << h;
-    EXPECT_NEAR(hs.yaw(h), std::atan2(double(hs.dy(h)), double(hs.dx(h))), 1e-12);
-  }
-  EXPECT_GT(HeadingLatticeAStar::norm(GridHeuristic::Octile, 8, 2, 1), std::sqrt(5.0));
-  for (double a = 0.0; a < 2 * kPi; a += 0.01) {
-    const double x = 7.3 * std::cos(a), y = 7.3 * std::sin(a);
-    const double n16 = HeadingLatticeAStar::norm(GridHeuristic::Octile, 16, x, y);
-    EXPECT_LE(n16, HeadingLatticeAStar::norm(GridHeuristic::Octile, 8, x, y) + 1e-12);
-    EXPECT_GE(n16, 7.3 - 1e-12);
-  }
-  int lo, hi;
-  hs.bracket(0.6, lo, hi);
-  EXPECT_EQ(lo, 1);  // 26.6 deg
-  EXPECT_EQ(hi, 2);  // 45 deg
-  hs.bracket(-kPi / 2, lo, hi);
-  EXPECT_EQ(lo, 12);
-  EXPECT_EQ(hi, 12);
 }

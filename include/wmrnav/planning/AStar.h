@@ -29,7 +29,8 @@
 // heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ...; 32: also
 // (4, 1), (4, 3), ...; yaw = atan2 of the step), cost = its length (x reverse_cost backward);
 // turning in place to the next heading, cost = turn_cost [m per rad] x the angle (0: A*
-// minimises the x-y length; equal-length paths are ordered by total rotation). The octile
+// minimises the x-y length; equal-cost paths are ordered by total rotation, 1 m of backward
+// travel counting as 0.1 rad, so forward is preferred when it turns no more). The octile
 // heuristic becomes the 16- / 32-grid distance with 16 / 32 headings (the 8-grid octile
 // overestimates a knight move: 1 + sqrt2 > sqrt5); "euclidean" and "zero" as usual. 32 headings
 // (turn steps 8-14 deg) get a car out of a parallel parking spot where it can turn only
