@@ -7,7 +7,8 @@
 // (Bench-MR definitions), min footprint clearance, time, and collisions found by an
 // independent re-check of the output with FCL: every pose with isValid, every consecutive pair
 // with motionInCollision (continuous). Then the timing of smoothing + full verification of
-// warehouse query 0's A* path (the smoothing issue's target: <= 2 ms median).
+// each warehouse query's A* path (the smoothing issue's target: <= 2 ms median for ~100 m),
+// against re-checking the same output pose to pose with motionInCollision (baseline).
 //
 //   bench_smoothers [timing_runs=25] [benchmr_resolution] [only_map]
 // A* lattice: shipped scenes at A*'s default (0.05 m), parking maps 0.1 m and the warehouse
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::array<std::vector<Sample>, kNumMethods>> perMap;
   std::vector<std::string> order;
   std::map<std::string, int> skipped;
-  std::vector<Pose2> warehouse0;
+  std::vector<std::vector<Pose2>> warehousePaths;  // A*'s raw path per warehouse query
   std::shared_ptr<const CollisionWorld> warehouseWorld;
   Pose2 queryStart, queryGoal;  // a shipped scene's own start and goal
 
@@ -199,8 +200,8 @@ int main(int argc, char** argv) {
     const std::vector<Pose2> raw = pathToPoses(rawPath);
     const auto& si = ss->getSpaceInformation();
     const auto& siDiscrete = mc.ssDiscrete->getSpaceInformation();
-    if (q.map == "warehouse" && warehouse0.empty()) {
-      warehouse0 = raw;
+    if (q.map == "warehouse") {
+      warehousePaths.push_back(raw);
       warehouseWorld = world;
     }
 
@@ -263,51 +264,51 @@ int main(int argc, char** argv) {
     }
   }
 
-  if (!warehouse0.empty()) {
-    std::printf("\nwarehouse query 0 A* path: %zu states, %.2f m; smoothing + full verification, "
-                "%d runs\n\n",
-                warehouse0.size(), pathLength(warehouse0), timingRuns);
-    std::printf("| smoother | wall median [ms] | CPU median [ms] | output | vertices | FCL queries |\n");
-    std::printf("|---|---:|---:|---|---:|---:|\n");
-    // Variant 3: the same query planned by A* with the footprint grown by runPipeline's default
-    // 0.15 m margin, smoothed against the real footprint: the raw path keeps >= 0.15 m clearance,
-    // so the verification's conservative advancement takes long steps (the grazing margin-0 path
-    // forces short ones near every obstacle it touches).
-    std::vector<Pose2> marginPath;
-    {
-      Scene ws = loadScene((bench::dataDir() / "polygon/warehouse.svg").string());
-      ws.robot.footprint =
-          loadFootprint((bench::dataDir() / "polygon/warehouse_robot.svg").string()).buffered(0.15);
-      ws.start = warehouse0.front();
-      ws.goal = warehouse0.back();
-      auto mss = makeSimpleSetup(std::make_shared<const Scene>(ws));
-      auto astar = std::make_shared<AStar>(mss->getSpaceInformation());
-      astar->setResolution(0.2);
-      mss->setPlanner(astar);
-      if (mss->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION)
-        marginPath = pathToPoses(mss->getSolutionPath());
-    }
-    for (int variant = 0; variant < 4; ++variant) {
-      if (variant == 3 && marginPath.empty()) continue;
-      const std::vector<Pose2>& input = variant == 3 ? marginPath : warehouse0;
-      BSplineSmootherOptions o;
-      o.shortcut = variant != 1;
-      o.order = variant == 2 ? 4 : 3;
-      const BSplineSmoother smoother(o);
-      std::vector<double> wall, cpu;
-      SmoothingResult r;
+  if (!warehousePaths.empty()) {
+    std::printf("\nwarehouse A* paths: smoothing + full verification, %d runs each; baseline: "
+                "re-checking the k = 3 output pose to pose with motionInCollision\n\n",
+                timingRuns);
+    std::printf("| query | A* path | smoother | wall median [ms] | CPU median [ms] | ratio to "
+                "baseline (CPU) | output | FCL queries |\n");
+    std::printf("|---|---|---|---:|---:|---:|---|---:|\n");
+    for (std::size_t qi = 0; qi < warehousePaths.size(); ++qi) {
+      const std::vector<Pose2>& input = warehousePaths[qi];
+      // Baseline first: what a naive verification of the same output alone costs.
+      BSplineSmootherOptions o3;
+      o3.shortcut = true;
+      const SmoothingResult ref = BSplineSmoother(o3).smooth(input, *warehouseWorld);
+      std::vector<double> bw, bc;
       for (int i = 0; i < timingRuns; ++i) {
         const double c0 = cpuNow(), w0 = now();
-        r = smoother.smooth(input, *warehouseWorld);
-        wall.push_back(1e3 * (now() - w0));
-        cpu.push_back(1e3 * (cpuNow() - c0));
+        bool any = false;
+        for (std::size_t j = 0; j + 1 < ref.path.size(); ++j)
+          any = any || warehouseWorld->motionInCollision(ref.path[j], ref.path[j + 1]);
+        bw.push_back(1e3 * (now() - w0));
+        bc.push_back(1e3 * (cpuNow() - c0));
+        if (any) std::printf("warning: baseline found a collision in query %zu\n", qi);
       }
-      std::printf("| k=%d, shortcut %s%s | %.2f | %.2f | %.2f m, %zu poses, valid %d, %d repairs, "
-                  "%d fallbacks, kappa_max %.3f | %zu | %zu |\n",
-                  o.order, o.shortcut ? "on" : "off",
-                  variant == 3 ? ", A* path planned with 0.15 m margin" : "", median(wall), median(cpu), r.length,
-                  r.path.size(), r.valid ? 1 : 0, r.repairs, r.fallbackStretches, r.maxCurvature,
-                  r.vertices, r.clearanceQueries);
+      const double base = median(bc);
+      for (int k : {3, 4}) {
+        BSplineSmootherOptions o = o3;
+        o.order = k;
+        const BSplineSmoother smoother(o);
+        std::vector<double> wall, cpu;
+        SmoothingResult r;
+        for (int i = 0; i < timingRuns; ++i) {
+          const double c0 = cpuNow(), w0 = now();
+          r = smoother.smooth(input, *warehouseWorld);
+          wall.push_back(1e3 * (now() - w0));
+          cpu.push_back(1e3 * (cpuNow() - c0));
+        }
+        std::printf("| %zu | %.2f m, %zu states | k=%d, shortcut on | %.2f | %.2f | %.2f | %.2f m, "
+                    "%zu poses, valid %d, %d repairs, %d fallbacks, kappa_max %.3f | %zu |\n",
+                    qi, pathLength(input), input.size(), k, median(wall), median(cpu),
+                    median(cpu) / base, r.length, r.path.size(), r.valid ? 1 : 0, r.repairs,
+                    r.fallbackStretches, r.maxCurvature, r.clearanceQueries);
+      }
+      std::printf("| %zu | | baseline: pose-to-pose motionInCollision of the k=3 output | %.2f | "
+                  "%.2f | 1 | %zu poses | |\n",
+                  qi, median(bw), base, ref.path.size());
     }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());

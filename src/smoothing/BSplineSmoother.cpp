@@ -453,6 +453,7 @@ void validateOptions(const BSplineSmootherOptions& o) {
     bad("headingDistance must be finite and > 0");
   if (!(o.sampleStep > 0.0) || !(o.sampleStep <= 0.05)) bad("sampleStep must be in (0, 0.05]");
   if (o.maxRepairIterations < 0) bad("maxRepairIterations must be >= 0");
+  if (!(o.endTurnThreshold >= 0.0)) bad("endTurnThreshold must be >= 0 (infinity = never)");
   if (!(o.repairShrink > 0.0 && o.repairShrink < 1.0)) bad("repairShrink must be in (0, 1)");
   if (!(o.curvatureLimit > 0.0)) bad("curvatureLimit must be > 0 (infinity = none)");
 }
@@ -756,6 +757,31 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
       cur = g[i];
     }
     stretches.push_back({lo, raw.size() - 1, cur >= 0 ? 1 : -1});
+    // A large turn on the spot at the very start or end of the input stays one: honouring the
+    // start / goal yaw with the curve instead would swing out (a loop as long as the turn is
+    // wide, too much on a short path, e.g. out of one parking bay into the next).
+    auto samePos = [&](std::size_t i, std::size_t j) {
+      return raw[i].x == raw[j].x && raw[i].y == raw[j].y;
+    };
+    auto big = [&](std::size_t i, std::size_t j) {
+      return std::abs(angleDiff(raw[j].yaw, raw[i].yaw)) > options_.endTurnThreshold;
+    };
+    Stretch& first = stretches.front();
+    std::size_t j = first.lo;
+    while (j < first.hi && samePos(j + 1, first.lo)) ++j;
+    if (j > first.lo && j < first.hi && big(first.lo, j)) {
+      const Stretch turn{first.lo, j, 0};
+      first.lo = j;
+      stretches.insert(stretches.begin(), turn);
+    }
+    Stretch& last = stretches.back();
+    std::size_t e = last.hi;
+    while (e > last.lo && samePos(e - 1, last.hi)) --e;
+    if (last.gear != 0 && e < last.hi && e > last.lo && big(e, last.hi)) {
+      const Stretch turn{e, last.hi, 0};
+      last.hi = e;
+      stretches.push_back(turn);
+    }
   }
   SmoothingResult out;
   if (stretches.size() == 1) {
@@ -801,8 +827,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   }
   if (out.gearStretches == 0) out.gearStretches = out.valid ? 1 : 0;
   if (stretches.size() == 1 && stretches[0].gear < 0) out.reverseStretches = 1;
-  if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0 && stretches.size() == 1)
-    out.spline = out.pieces.front();
+  if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0) out.spline = out.pieces.front();
   for (const BSpline& s : out.pieces) {
     for (int mu : s.spans()) {
       const double a = s.knots()[mu], b = s.knots()[mu + 1];

@@ -12,13 +12,15 @@
 //  * length: at most 5 % longer than A*'s raw path;
 //  * ends: exactly at the start and goal poses.
 // Max curvature is recorded (RecordProperty "max_curvature_k3"/"_k4", and printed).
-// Queries with an invalid start or goal (real footprint) or no A* path are skipped with the
-// reason (printed; a map with no usable query is skipped). Lattice resolution: parking maps
-// 0.1 m, warehouses 0.2 m (A*'s default is 0.05 m): with the 4.25 m car and the 3.78 m warehouse
-// robot the finer lattices cost seconds per query (warehouse ~2 s per query at 0.1 m), and the
-// smoother is what is under test here, not A*'s resolution. Many parking queries have no A*
-// path at any resolution: A*'s robot turns on the spot, and the car, parked in a bay, cannot
-// (Bench-MR drives it with Reeds-Shepp curves); the skip message says whether the start can turn.
+// Queries with an invalid start or goal (real footprint) would be skipped with the reason
+// (printed); every Bench-MR query has a valid start and goal, and every one must get an A* path
+// (a failure, not a skip). Lattice resolution: parking maps 0.1 m, warehouses 0.2 m (A*'s
+// default is 0.05 m): with the 4.25 m car and the 3.78 m warehouse robot the finer lattices cost
+// seconds per query, and the smoother is what is under test here, not A*'s resolution. The
+// parking maps use A*'s (cell, heading) lattice with reversing and 32 headings: the car is
+// parked in bays (and one parallel spot) where it cannot turn on the spot, so it backs out
+// (lattice = "cell", whose robot only turns on the spot, solves 4 of the 15), and the smoother
+// gets paths with cusps: it smooths each stretch of one direction of travel on its own.
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
@@ -60,6 +62,7 @@ struct MapCase {
   std::string footprint;  // Bench-MR footprint SVG (shared), empty = the scene's own robot
   double resolution = 0.0;                          // A* lattice [m], 0 = A*'s default
   std::vector<std::pair<Pose2, Pose2>> queries;     // empty = the scene's own start/goal
+  bool headingLattice = false;                      // A* lattice "heading" (32 headings)
 };
 
 // gtest prints parameters in failure messages and ctest names; the raw bytes say nothing.
@@ -74,7 +77,7 @@ std::vector<MapCase> allMaps() {
     if (maps.back().name != env) {
       const bool parking = env.rfind("parking", 0) == 0;
       maps.push_back({env, "polygon/" + env + ".svg", true,
-                      "polygon/" + benchmr::footprintFor(env), parking ? 0.1 : 0.2, {}});
+                      "polygon/" + benchmr::footprintFor(env), parking ? 0.1 : 0.2, {}, parking});
     }
     maps.back().queries.push_back({p.start, p.goal});
   }
@@ -166,7 +169,7 @@ bool canTurnOnTheSpot(const CollisionWorld& world, const Pose2& p) {
 
 void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const Pose2& goal,
                     const std::vector<Pose2>& raw, const Scene& scene, const Polygon& hull,
-                    const std::string& label) {
+                    const std::string& label, double* maxJump = nullptr) {
   SCOPED_TRACE("k = " + std::to_string(k));
   ASSERT_TRUE(r.valid);
   ASSERT_GE(r.path.size(), 2u);
@@ -186,8 +189,10 @@ void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const P
   EXPECT_LE(len, 1.05 * rawLength) << "raw " << rawLength;
 
   ASSERT_FALSE(r.pieces.empty());
+  // One piece per stretch of one direction of travel, unless a fallback split one.
+  EXPECT_GE(r.gearStretches, 1);
   if (r.fallbackStretches == 0) {
-    EXPECT_EQ(r.pieces.size(), 1u);
+    EXPECT_EQ(r.pieces.size(), static_cast<std::size_t>(r.gearStretches));
   }
   double worstCont = 0.0, jump = 0.0;
   for (const BSpline& piece : r.pieces) {
@@ -197,19 +202,19 @@ void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const P
     jump = std::max(jump, c.jumpTop);
   }
   EXPECT_LE(worstCont, 1e-9);
-  // Teeth: the same comparison sees the (k-1)-th derivative jump of a quadratic spline, so the
-  // left/right limits really come from different polynomial pieces.
-  if (k == 3 && r.maxCurvature > 0.0) {
-    EXPECT_GT(jump, 1e-6);
-  }
+  // Teeth (checked per map by the caller): the same comparison sees the (k-1)-th derivative
+  // jump of a quadratic spline, so the left/right limits really come from different
+  // polynomial pieces.
+  if (k == 3 && r.maxCurvature > 0.0 && maxJump) *maxJump = std::max(*maxJump, jump);
   EXPECT_TRUE(std::isfinite(r.maxCurvature));
   const PathMetrics m = computePathMetrics(r.path);
   ::testing::Test::RecordProperty(label + "_max_curvature_k" + std::to_string(k),
                                   std::to_string(r.maxCurvature));
   std::printf("[ %-12s ] k=%d raw %.2f m -> %.2f m, kappa_max %.3f 1/m (Bench-MR metric %.3f), "
-              "C^%d mismatch %.1e, repairs %d, fallbacks %d, %.2f ms\n",
+              "C^%d mismatch %.1e, repairs %d, fallbacks %d, stretches %d (%d backwards), %.2f ms\n",
               label.c_str(), k, rawLength, len, r.maxCurvature, m.maxCurvature, k - 2, worstCont,
-              r.repairs, r.fallbackStretches, 1e3 * r.timeSeconds);
+              r.repairs, r.fallbackStretches, r.gearStretches, r.reverseStretches,
+              1e3 * r.timeSeconds);
 }
 
 class SmoothingMaps : public ::testing::TestWithParam<MapCase> {};
@@ -238,6 +243,10 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
   auto ss = makeSimpleSetup(scenePtr, so, world);
   auto astar = std::make_shared<AStar>(ss->getSpaceInformation());
   if (mc.resolution > 0.0) astar->setResolution(mc.resolution);
+  if (mc.headingLattice) {
+    astar->setLattice("heading");
+    astar->setHeadings(32);
+  }
   ss->setPlanner(astar);
   ss->setup();
   // The SVG obstacles are convex hulls already; the footprint check uses the footprint's hull
@@ -248,6 +257,7 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
   o4.order = 4;
 
   int checked = 0;
+  double maxJump = 0.0;
   std::string skips;
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const auto& [start, goal] = queries[i];
@@ -265,9 +275,11 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
       ss->setStartAndGoalStates(s0, s1, 1e-6);
       const auto status = ss->solve(30.0);
       if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) {
-        why = std::string("A* found no path (") + status.asString() + "; start can turn on the spot: " +
-              (canTurnOnTheSpot(*world, start) ? "yes" : "no") + ", goal: " +
-              (canTurnOnTheSpot(*world, goal) ? "yes" : "no") + ")";
+        ADD_FAILURE() << "A* found no path (" << status.asString()
+                      << "; start can turn on the spot: "
+                      << (canTurnOnTheSpot(*world, start) ? "yes" : "no")
+                      << ", goal: " << (canTurnOnTheSpot(*world, goal) ? "yes" : "no") << ")";
+        continue;
       }
     }
     if (!why.empty()) {
@@ -277,9 +289,11 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     }
     ++checked;
     const std::vector<Pose2> raw = pathToPoses(ss->getSolutionPath());
-    checkSmoothing(BSplineSmoother(o3).smooth(raw, *world), 3, start, goal, raw, scene, hull, label);
+    checkSmoothing(BSplineSmoother(o3).smooth(raw, *world), 3, start, goal, raw, scene, hull, label,
+                   &maxJump);
     checkSmoothing(BSplineSmoother(o4).smooth(raw, *world), 4, start, goal, raw, scene, hull, label);
   }
+  if (checked > 0) EXPECT_GT(maxJump, 1e-6) << "no curved k = 3 spline with a kink in P''";
   if (!skips.empty()) RecordProperty("skipped_queries", skips);
   if (checked == 0) GTEST_SKIP() << "no query with a valid start, goal and A* path: " << skips;
 }

@@ -48,6 +48,7 @@
 #include <limits>
 #include <vector>
 
+#include "wmrnav/core/Angle.h"
 #include "wmrnav/geometry/BSpline.h"
 #include "wmrnav/scene/Pose2.h"
 
@@ -67,6 +68,10 @@ struct BSplineSmootherOptions {
   /// Leave the start along start.yaw / arrive along goal.yaw (extra control points).
   bool honourStartYaw = true;
   bool honourGoalYaw = true;
+  /// A turn on the spot the input makes at its very start or end by more than this [rad] is
+  /// kept as a turn on the spot (the curve then leaves / arrives along the input's first / last
+  /// move); smaller ones are absorbed by the curve, which then leaves / arrives along the yaw.
+  double endTurnThreshold = kPi / 4;
   /// Distance [m] of the heading control points from start / goal, capped at half the first /
   /// last leg and kept inside the planning bounds.
   double headingDistance = 1.0;
@@ -88,7 +93,8 @@ struct SmoothingResult {
   /// yaw = tangent heading; on fallback stretches the input's poses, interpolated; at seams a
   /// turn on the spot (two poses with the same position).
   std::vector<Pose2> path;
-  /// The curve when a single spline covers the whole path (no fallback); empty otherwise.
+  /// The curve when a single spline covers the whole path (no fallback, no cusp; turns on the
+  /// spot at the very ends allowed); empty otherwise.
   BSpline spline;
   /// Every spline piece in path order (one without fallbacks and cusps).
   std::vector<BSpline> pieces;
