@@ -6,10 +6,11 @@
 //     displacement points against the yaw is driven backwards: lattice planners with reversing
 //     and Reeds-Shepp paths look like that). Each stretch is smoothed alone, a backwards one
 //     with yaw = tangent + pi; they meet at the cusp poses, with the input's own turn on the
-//     spot there if it has one. Steps 1-5 are per stretch.
+//     spot there if it has one. A turn on the spot wider than endTurnThreshold at the very
+//     start or end of the input is kept too. Steps 1-5 are per stretch.
 //  1. Vertices: consecutive duplicates and collinear runs (within collinearTolerance) dropped;
-//     optionally a greedy shortcut first (straight translations checked with
-//     CollisionWorld::motionInCollision).
+//     optionally a greedy shortcut first (straight translations keeping >= 2 cm clearance,
+//     each decided exactly by CollisionWorld::sweptHullClearance).
 //  2. Control points = those vertices, plus one control point at headingDistance along the start
 //     yaw (after the start) and one against the goal yaw (before the goal), so the clamped curve
 //     leaves the start and reaches the goal with exactly those headings. Knots: clamped uniform
@@ -25,10 +26,16 @@
 //     and along the chords between samples in that interval alike. One FCL clearance query c
 //     at tc thus certifies everything up to D(d) = c; the output samples (<= sampleStep apart)
 //     are placed so that every chord lies inside a certified interval (finer near obstacles).
-//     A span collides when a clearance is <= CollisionWorld::kContactEpsilon, a probe ahead
-//     (taken when the clearance drops below 2 cm) is in collision, vmin = 0 (possible cusp),
-//     or after 20000 samples (grazing; conservative). The planning bounds are covered by the
-//     convex hull property: all control points of the span inside the bounds.
+//     Where that first-order step is short (the curve runs close beside an obstacle) a
+//     second-order certificate is tried: over [tc, tc + H] every footprint vertex stays within
+//     delta(H) = H^2 / 8 max |vertex acceleration| (+ the chords' sagitta R dtheta^2 / 8) of its
+//     chord, so one CollisionWorld::sweptHullClearance(pose(tc), pose(tc + H)) > delta(H)
+//     certifies the whole interval (a straight span in one query, however small its clearance).
+//     A span collides (conservatively) when a clearance is <= 2 mm (kGrazeClearance: closer
+//     passes would take thousands of steps per metre; the repair pulls them towards the input),
+//     a probe ahead (taken when the clearance drops below 2 cm) is that close, vmin = 0
+//     (possible cusp), or after 20000 samples. The planning bounds are covered by the convex
+//     hull property: all control points of the span inside the bounds.
 //  4. Repair by local control: the corner vertices whose control points govern a colliding
 //     span get k - 1 extra control points on each adjacent leg, at distances shrinking by
 //     repairShrink per round, which pulls that piece of the curve towards the polyline; start
