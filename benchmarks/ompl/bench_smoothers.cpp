@@ -11,8 +11,8 @@
 // against re-checking the same output pose to pose with motionInCollision (baseline).
 //
 //   bench_smoothers [timing_runs=25] [benchmr_resolution] [only_map]
-// A* lattice: shipped scenes at A*'s default (0.05 m), parking maps 0.1 m and the warehouse
-// 0.2 m as in tests/ompl/test_smoothing_maps.cpp (finer lattices cost seconds per query with
+// A* lattice: shipped scenes at A*'s default (0.05 m), parking maps 0.1 m ("heading" lattice,
+// 32 headings, reversing) and the warehouse 0.2 m as in tests/ompl/test_smoothing_maps.cpp (finer lattices cost seconds per query with
 // these large footprints), or benchmr_resolution for all Bench-MR maps; only_map restricts the
 // run to one map name (e.g. parking1).
 #include <ompl/base/DiscreteMotionValidator.h>
@@ -161,6 +161,11 @@ int main(int argc, char** argv) {
       if (q.shared)
         astar->setResolution(benchmrResolution > 0.0 ? benchmrResolution
                                                      : (q.map == "warehouse" ? 0.2 : 0.1));
+      if (q.map.rfind("parking", 0) == 0) {
+        // The car leaves its bay backwards (as in tests/ompl/test_smoothing_maps.cpp).
+        astar->setLattice("heading");
+        astar->setHeadings(32);
+      }
       mc.ss->setPlanner(astar);
       const double t0 = now();
       mc.ss->setup();

@@ -15,9 +15,10 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none",
+              lattice = "cell";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
-  int connectivity = 8, order = 3;
+  int connectivity = 8, order = 3, headings = 16;
 };
 
 int runPlan(const PlanOptions& o) {
@@ -32,7 +33,9 @@ int runPlan(const PlanOptions& o) {
     po.plannerParams = {{"resolution", std::to_string(o.resolution)},
                         {"connectivity", std::to_string(o.connectivity)},
                         {"heuristic", o.heuristic},
-                        {"weight", std::to_string(o.weight)}};
+                        {"weight", std::to_string(o.weight)},
+                        {"lattice", o.lattice},
+                        {"headings", std::to_string(o.headings)}};
   }
   po.safetyMargin = o.margin;
   po.smooth = o.smooth == "bspline";
@@ -87,6 +90,14 @@ WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default),
                      ->capture_default_str();
                  sub.add_option("--weight", o->weight, "weighted A* (>= 1)")
                      ->check(CLI::Range(1.0, 100.0))
+                     ->capture_default_str();
+                 sub.add_option("--lattice", o->lattice,
+                                "cell (turns on the spot at cells) or heading ((cell, heading) "
+                                "lattice with reversing: cars in parking bays)")
+                     ->check(CLI::IsMember({"cell", "heading"}))
+                     ->capture_default_str();
+                 sub.add_option("--headings", o->headings, "headings of the heading lattice")
+                     ->check(CLI::IsMember({8, 16, 32}))
                      ->capture_default_str();
                  return [o] { return runPlan(*o); };
                });
