@@ -141,20 +141,20 @@ struct AStar::Impl {
   HeadingLatticeAStar hsearch;
   LazyBytes hcache;          // per (cell, heading): k* bits above; survives clear()
   bool lastHeading = false;  // the last search was on the heading lattice
-  struct Drive {             // start: turn at S, drive to the cell; goal: the reverse
-    Pose2 a, b, c;           // a -> b (turn), b -> c (drive) [-> final turn for goals]
-    int known = 0;           // 0 unknown, 1 free, -1 collides
+  // A connection's fixed part, checked once: a -> b -> c. Start: the start, turned to the drive
+  // yaw, at the cell centre. Goal: the cell centre at the drive yaw, the goal position, the goal.
+  struct Drive {
+    Pose2 a, b, c;
+    int known = 0;  // 0 unknown, 1 free, -1 collides
   };
   struct HSource {
     int start = 0;
     int drive = 0;
-    bool backward = false;
-    HeadingState state;
+    HeadingState state;  // after the last turn, from the drive yaw to a lattice heading
   };
   struct HLink {
     int goal = 0;
     int drive = 0;
-    bool backward = false;
   };
   std::vector<Drive> drives;
   std::vector<HSource> hsources;
@@ -1029,7 +1029,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
             sources.push_back({{cell.x, cell.y, h},
                                d / res * (backward ? rc : 1.0) + tc * turn,
                                turn + (backward ? d / res * reverseTie : 0.0)});
-            m.hsources.push_back({static_cast<int>(si), drive, backward, {cell.x, cell.y, h}});
+            m.hsources.push_back({static_cast<int>(si), drive, {cell.x, cell.y, h}});
           }
         }
       }
@@ -1055,7 +1055,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
           const double turn = std::abs(angleDiff(g.yaw, yaw));
           m.hlinkSpecs.push_back({cell.x, cell.y, yaw, d / res * (backward ? rc : 1.0) + tc * turn,
                                   turn + (backward ? d / res * reverseTie : 0.0)});
-          m.hlinks.push_back({static_cast<int>(gi), drive, backward});
+          m.hlinks.push_back({static_cast<int>(gi), drive});
         }
       }
     }

@@ -212,9 +212,15 @@ HeadingSearchResult HeadingLatticeAStar::search(const std::vector<HeadingSource>
   };
 
   std::unordered_map<std::size_t, std::vector<std::uint32_t>> linksAt;
+  int lx0 = width_, ly0 = height_, lx1 = -1, ly1 = -1;  // their bounding box: skips the lookup
   for (std::size_t k = 0; k < links.size(); ++k)
-    if (inside(links[k].x, links[k].y))
+    if (inside(links[k].x, links[k].y)) {
       linksAt[std::size_t(links[k].y) * width_ + links[k].x].push_back(std::uint32_t(k));
+      lx0 = std::min(lx0, links[k].x);
+      ly0 = std::min(ly0, links[k].y);
+      lx1 = std::max(lx1, links[k].x);
+      ly1 = std::max(ly1, links[k].y);
+    }
 
   std::vector<Entry> heap;
   heap.reserve(1024);
@@ -306,7 +312,7 @@ HeadingSearchResult HeadingLatticeAStar::search(const std::vector<HeadingSource>
       }
     }
     // Goal links from this cell: entries of the virtual goal node, checked when popped.
-    if (!linksAt.empty()) {
+    if (s.x >= lx0 && s.x <= lx1 && s.y >= ly0 && s.y <= ly1) {
       auto it = linksAt.find(std::size_t(s.y) * width_ + s.x);
       if (it != linksAt.end())
         for (std::uint32_t k : it->second) {

@@ -40,12 +40,13 @@
 //    any heading within half a diagonal step of the centre); Blocked cells are never entered;
 //    everything else is one CollisionWorld::motionInCollision, cached per (cell, heading, move).
 //    Generic path: si->isValid per (cell, heading) and si->checkMotion per move, cached.
-//  * start: the 3 x 3 cells around it (turn to face the cell centre, or with reverse to face away,
-//    whichever turn is smaller; drive; turn to the two lattice headings around that direction)
-//    and the cells whose centres lie within one cell of the start's heading line up to 3 m ahead
-//    and behind (so the turn is only atan(lateral / distance): what a car parked in a bay can
-//    do). Goal: the same cells around the goal and its heading line, arriving forward or
-//    backward, then the final turn to the goal's yaw. Connections are checked with
+//  * start: the 3 x 3 cells around it (turn to face the cell centre and drive forward or, with
+//    reverse, face away and drive backward: both are candidates; then turn to the two lattice
+//    headings around that direction) and the cells whose centres lie within one cell of the
+//    start's heading line up to 3 m ahead and behind (forward or backward, whichever turn is
+//    smaller; the turn is only atan(lateral / distance): what a car parked in a bay can do).
+//    Goal: the same cells around the goal and its heading line, arriving forward or backward,
+//    then the final turn to the goal's yaw. Connections are checked with
 //    si->checkMotion lazily, when A* pops them, and their costs are part of A*'s ordering (the
 //    result is optimal over lattice paths plus connections with weight 1). A valid start whose
 //    connections all collide gives ABORT (or TIMEOUT), never INVALID_START.
