@@ -222,6 +222,7 @@ int main(int argc, char** argv) {
         } else if (m == 1 || m == 2) {
           BSplineSmootherOptions o;
           o.shortcut = true;  // as in runPipeline: A*'s staircase vertices would be control points
+          o.endTurnThreshold = kPi / 4;  // as in tests/ompl/test_smoothing_maps.cpp
           o.order = m == 1 ? 3 : 4;
           result = BSplineSmoother(o).smooth(raw, *world).path;
         } else {
@@ -281,6 +282,7 @@ int main(int argc, char** argv) {
       // Baseline first: what a naive verification of the same output alone costs.
       BSplineSmootherOptions o3;
       o3.shortcut = true;
+      o3.endTurnThreshold = kPi / 4;
       const SmoothingResult ref = BSplineSmoother(o3).smooth(input, *warehouseWorld);
       std::vector<double> bw, bc;
       for (int i = 0; i < timingRuns; ++i) {

@@ -78,7 +78,11 @@ struct BSplineSmootherOptions {
   /// A turn on the spot the input makes at its very start or end by more than this [rad] is
   /// kept as a turn on the spot (the curve then leaves / arrives along the input's first / last
   /// move); smaller ones are absorbed by the curve, which then leaves / arrives along the yaw.
-  double endTurnThreshold = kPi / 4;
+  /// Default: never (the curve always honours the start / goal yaw, as the paper's smoother
+  /// and the pipeline's tuned tracker expect). pi / 4 suits short paths with wide end turns,
+  /// such as A*'s out of one parking bay into the next, where honouring the yaw with the curve
+  /// swings out by a loop as long as the path itself.
+  double endTurnThreshold = std::numeric_limits<double>::infinity();
   /// Distance [m] of the heading control points from start / goal, capped at half the first /
   /// last leg and kept inside the planning bounds.
   double headingDistance = 1.0;
