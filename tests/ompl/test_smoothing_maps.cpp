@@ -11,7 +11,9 @@
 //    interior knot to 1e-9 relative), for k = 3 (the pipeline's) and k = 4 (same raw path);
 //  * length: at most 5 % longer than A*'s raw path;
 //  * ends: exactly at the start and goal poses.
-// Smoother options: the pipeline's (shortcut on) with endTurnThreshold = pi / 4.
+// Smoother options: the pipeline's (shortcut on) with endTurnThreshold = pi / 4, k = 3 and 4;
+// and the pipeline's unchanged (the curve honours the start / goal yaw however wide the turn),
+// k = 3, checked for everything but the length bound (printed as "yaw-curve").
 // Max curvature is recorded (RecordProperty "max_curvature_k3"/"_k4", and printed).
 // Queries with an invalid start or goal (real footprint) would be skipped with the reason
 // (printed); every Bench-MR query has a valid start and goal, and every one must get an A* path
@@ -170,7 +172,8 @@ bool canTurnOnTheSpot(const CollisionWorld& world, const Pose2& p) {
 
 void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const Pose2& goal,
                     const std::vector<Pose2>& raw, const Scene& scene, const Polygon& hull,
-                    const std::string& label, double* maxJump = nullptr) {
+                    const std::string& label, double* maxJump = nullptr,
+                    bool checkLength = true) {
   SCOPED_TRACE("k = " + std::to_string(k));
   ASSERT_TRUE(r.valid);
   ASSERT_GE(r.path.size(), 2u);
@@ -187,7 +190,7 @@ void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const P
   const double rawLength = pathLength(raw);
   const double len = pathLength(r.path);
   EXPECT_NEAR(len, r.length, 1e-6 * len);
-  EXPECT_LE(len, 1.05 * rawLength) << "raw " << rawLength;
+  if (checkLength) EXPECT_LE(len, 1.05 * rawLength) << "raw " << rawLength;
 
   ASSERT_FALSE(r.pieces.empty());
   // One piece per stretch of one direction of travel, unless a fallback split one.
@@ -297,6 +300,10 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     checkSmoothing(BSplineSmoother(o3).smooth(raw, *world), 3, start, goal, raw, scene, hull, label,
                    &maxJump);
     checkSmoothing(BSplineSmoother(o4).smooth(raw, *world), 4, start, goal, raw, scene, hull, label);
+    // The pipeline's own setting (the curve honours start and goal yaw however wide the turn):
+    // everything but the length bound, which a short path with wide end turns can exceed.
+    checkSmoothing(BSplineSmoother(PipelineOptions().smoother).smooth(raw, *world), 3, start, goal,
+                   raw, scene, hull, label + " yaw-curve", nullptr, false);
   }
   if (checked > 0) EXPECT_GT(maxJump, 1e-6) << "no curved k = 3 spline with a kink in P''";
   if (!skips.empty()) RecordProperty("skipped_queries", skips);
