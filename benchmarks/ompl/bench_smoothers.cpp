@@ -15,7 +15,9 @@
 // 32 headings, reversing) and the warehouse 0.2 m as in tests/ompl/test_smoothing_maps.cpp (finer lattices cost seconds per query with
 // these large footprints), or benchmr_resolution for all Bench-MR maps; only_map restricts the
 // run to one map name (e.g. parking1).
+#include <boost/math/constants/constants.hpp>
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
@@ -38,6 +40,7 @@
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/metrics/PathMetrics.h"
+#include "wmrnav/ompl/FootprintMotionValidator.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
@@ -118,6 +121,39 @@ std::string loadavg() {
   return a + " " + b + " " + c;
 }
 
+/// SE2 whose interpolate() keeps the yaw in OMPL's own half-open range [-pi, pi). OMPL 1.5.2's
+/// SO2StateSpace::interpolate can return exactly +pi (its wrap test is `> pi`), which its
+/// satisfiesBounds rejects, and Debian's libompl asserts on that in SO2StateSpace::distance:
+/// PathSimplifier::smoothBSpline aborts on paths that head along -x (the heading lattice's
+/// exact +-pi headings hit it). The OMPL rows run on this space; nothing else differs.
+class HalfOpenSE2 : public ob::SE2StateSpace {
+ public:
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
+    ob::SE2StateSpace::interpolate(from, to, t, state);
+    auto* yaw = state->as<StateType>()->as<ob::SO2StateSpace::StateType>(1);
+    if (yaw->value >= boost::math::constants::pi<double>()) yaw->value -= 2.0 * boost::math::constants::pi<double>();
+  }
+};
+
+/// A SpaceInformation like makeSimpleSetup's (footprint checker, same checking resolution) on
+/// HalfOpenSE2, with wmrnav's exact motion validator or OMPL's DiscreteMotionValidator.
+ob::SpaceInformationPtr omplRowsSpace(const ob::SpaceInformationPtr& like,
+                                      std::shared_ptr<const Scene> scene,
+                                      std::shared_ptr<const CollisionWorld> world, bool discrete) {
+  auto space = std::make_shared<HalfOpenSE2>();
+  space->setBounds(like->getStateSpace()->as<ob::SE2StateSpace>()->getBounds());
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<FootprintValidityChecker>(si, scene, world));
+  if (discrete)
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  else
+    si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, world));
+  si->setStateValidityCheckingResolution(like->getStateValidityCheckingResolution());
+  si->setup();
+  return si;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,7 +174,8 @@ int main(int argc, char** argv) {
   // map, not the query, so later queries reuse them (SimpleSetup::clear keeps the planner set up).
   struct MapCtx {
     std::shared_ptr<const CollisionWorld> world;
-    std::shared_ptr<og::SimpleSetup> ss, ssDiscrete;
+    std::shared_ptr<og::SimpleSetup> ss;
+    ob::SpaceInformationPtr siOmpl, siOmplDiscrete;  // the OMPL rows (HalfOpenSE2)
   };
   std::map<std::string, MapCtx> maps;
   for (const Query& q : queries()) {
@@ -170,10 +207,8 @@ int main(int argc, char** argv) {
       const double t0 = now();
       mc.ss->setup();
       std::printf("%s: A* setup (configuration grid) %.2f s\n", q.map.c_str(), now() - t0);
-      mc.ssDiscrete = makeSimpleSetup(scenePtr, so, mc.world);
-      const auto& sid = mc.ssDiscrete->getSpaceInformation();
-      sid->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(sid));
-      sid->setup();
+      mc.siOmpl = omplRowsSpace(mc.ss->getSpaceInformation(), scenePtr, mc.world, false);
+      mc.siOmplDiscrete = omplRowsSpace(mc.ss->getSpaceInformation(), scenePtr, mc.world, true);
       if (!q.hasPoses) {
         queryStart = *scene.start;
         queryGoal = *scene.goal;
@@ -204,7 +239,8 @@ int main(int argc, char** argv) {
     const og::PathGeometric rawPath = ss->getSolutionPath();
     const std::vector<Pose2> raw = pathToPoses(rawPath);
     const auto& si = ss->getSpaceInformation();
-    const auto& siDiscrete = mc.ssDiscrete->getSpaceInformation();
+    const auto& siOmpl = mc.siOmpl;
+    const auto& siDiscrete = mc.siOmplDiscrete;
     if (q.map == "warehouse") {
       warehousePaths.push_back(raw);
       warehouseWorld = world;
@@ -227,8 +263,8 @@ int main(int argc, char** argv) {
           result = BSplineSmoother(o).smooth(raw, *world).path;
         } else {
           const bool discrete = m >= 5;
-          og::PathGeometric p = discrete ? posesToPath(siDiscrete, raw) : rawPath;
-          og::PathSimplifier simp(discrete ? siDiscrete : si);
+          og::PathGeometric p = posesToPath(discrete ? siDiscrete : siOmpl, raw);
+          og::PathSimplifier simp(discrete ? siDiscrete : siOmpl);
           if (m == 3 || m == 5)
             simp.smoothBSpline(p);
           else
