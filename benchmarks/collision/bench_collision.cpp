@@ -35,6 +35,8 @@ struct Fixture {
   std::unique_ptr<CollisionWorld> world;
   std::vector<Pose2> valid;                      // random valid poses
   std::vector<std::pair<Pose2, Pose2>> motions;  // short motions between valid poses
+  std::vector<std::pair<Pose2, Pose2>> translations;  // straight drives along the yaw
+  std::size_t translationCollisions = 0;
   int motionCollisions = 0;
 };
 
@@ -58,6 +60,14 @@ Fixture build(Scene scene, double motionLength, std::uint64_t seed) {
     if (!f.world->isValid(c)) continue;
     f.motions.emplace_back(a, c);
     f.motionCollisions += f.world->motionInCollision(a, c);
+  }
+  // Drives along the heading (what A*'s moves and the smoother's shortcuts are), free or not.
+  for (std::size_t i = 0; f.translations.size() < 1024; ++i) {
+    const Pose2& a = f.valid[i % f.valid.size()];
+    const Pose2 c(a.x + motionLength * std::cos(a.yaw), a.y + motionLength * std::sin(a.yaw), a.yaw);
+    if (!f.world->isValid(c)) continue;
+    f.translations.emplace_back(a, c);
+    f.translationCollisions += f.world->motionInCollision(a, c);
   }
   return f;
 }
@@ -196,16 +206,35 @@ void BM_Motion(benchmark::State& st, Fixture& (*get)()) {
       static_cast<double>(f.motionCollisions) / static_cast<double>(f.motions.size());
 }
 
+// Straight drives: one exact swept-hull query each. Baseline (same drives with a 1e-9 rad turn,
+// so that motionInCollision takes conservative advancement, its general method).
+void BM_Translation(benchmark::State& st, Fixture& (*get)(), bool advancement) {
+  Fixture& f = get();
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const auto& m = f.translations[i++ % f.translations.size()];
+    Pose2 b = m.second;
+    if (advancement) b.yaw = m.first.yaw + 1e-9;
+    benchmark::DoNotOptimize(f.world->motionInCollision(m.first, b));
+  }
+  st.counters["colliding_fraction"] =
+      static_cast<double>(f.translationCollisions) / static_cast<double>(f.translations.size());
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BENCHMARK_CAPTURE(BM_InCollision, warehouse_svg, warehouse, true);
 BENCHMARK_CAPTURE(BM_Clearance, warehouse_svg, warehouse, kInf);
 BENCHMARK_CAPTURE(BM_Clearance, warehouse_svg_bound_1m, warehouse, 1.0);
 BENCHMARK_CAPTURE(BM_Motion, warehouse_svg_1m, warehouse);
+BENCHMARK_CAPTURE(BM_Translation, warehouse_svg_1m_hull, warehouse, false);
+BENCHMARK_CAPTURE(BM_Translation, warehouse_svg_1m_advancement_baseline, warehouse, true);
 BENCHMARK_CAPTURE(BM_InCollision, ros_warehouse, rosWarehouse, false);
 BENCHMARK_CAPTURE(BM_Clearance, ros_warehouse, rosWarehouse, kInf);
 BENCHMARK_CAPTURE(BM_Clearance, ros_warehouse_bound_0_5m, rosWarehouse, 0.5);
 BENCHMARK_CAPTURE(BM_Motion, ros_warehouse_0_25m, rosWarehouse);
+BENCHMARK_CAPTURE(BM_Translation, ros_warehouse_0_25m_hull, rosWarehouse, false);
+BENCHMARK_CAPTURE(BM_Translation, ros_warehouse_0_25m_advancement_baseline, rosWarehouse, true);
 
 }  // namespace
 
