@@ -126,6 +126,7 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
         .field("repairs", s.repairs)
         .field("fallback_stretches", s.fallbackStretches)
         .field("max_curvature", s.maxCurvature)
+        .field("curvature_limit", r.curvatureLimit)
         .field("curvature_limit_exceeded", s.curvatureLimitExceeded)
         .field("time_s", s.timeSeconds)
         .endObject();
@@ -198,6 +199,10 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
                 r.smoothedMetrics.length, r.smoothedMetrics.maxCurvature,
                 r.smoothedMetrics.minClearance, s.repairs, s.fallbackStretches,
                 s.timeSeconds * 1e3);
+    if (std::isfinite(r.curvatureLimit))
+      std::printf("curvature   spline max %.3f 1/m against the robot's limit %.3f 1/m: %s\n",
+                  s.maxCurvature, r.curvatureLimit,
+                  s.curvatureLimitExceeded ? "EXCEEDED (the tracker slows down there)" : "within");
   }
   if (r.tracking) {
     const auto& m = r.tracking->metrics;

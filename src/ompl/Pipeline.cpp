@@ -1,6 +1,7 @@
 #include "wmrnav/ompl/Pipeline.h"
 
 #include <chrono>
+#include <cmath>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -89,8 +90,29 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   r.rawPath = pathToPoses(ss->getSolutionPath());
   r.rawMetrics = computePathMetrics(r.rawPath, world.get());
   std::vector<Pose2> toTrack = r.rawPath;
+  std::unique_ptr<Controller> controller;
+  if (options.track) {
+    if (options.controller == "fuzzy") {
+      controller = std::make_unique<FuzzyController>(scene->robot, FuzzyController::defaultEngine(),
+                                                     options.gains.value_or(Gains()));
+    } else {
+      if (options.gains) throw InvalidArgument("--gains applies to the fuzzy controller only");
+      controller = makeController(options.controller, scene->robot);
+    }
+  }
+  // Curvature limit from the robot unless the caller set one: its own turning limit, and the
+  // curvature its wheels can follow at the tracking speed without slowing down (eq. 21).
+  r.curvatureLimit = options.smoother.curvatureLimit;
+  if (!std::isfinite(r.curvatureLimit)) {
+    r.curvatureLimit = scene->robot.maxCurvature;
+    if (controller)
+      r.curvatureLimit =
+          std::min(r.curvatureLimit, scene->robot.curvatureAt(controller->nominalSpeed()));
+  }
   if (options.smooth) {
-    BSplineSmoother smoother(options.smoother);
+    BSplineSmootherOptions so = options.smoother;
+    so.curvatureLimit = r.curvatureLimit > 0.0 ? r.curvatureLimit : 1e-12;
+    BSplineSmoother smoother(so);
     // When the planner needed a smaller margin than asked (a lattice rotation in place that only
     // fits without it), the spline, which has no rotations in place, often still fits with one:
     // try the asked margins first. Otherwise a margin-0 spline grazes obstacles (parking1: 1 mm)
@@ -114,15 +136,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     r.smoothedMetrics = computePathMetrics(r.smoothing->path, world.get());
     if (r.smoothing->valid) toTrack = r.smoothing->path;
   }
-  if (options.track) {
-    std::unique_ptr<Controller> controller;
-    if (options.controller == "fuzzy") {
-      controller = std::make_unique<FuzzyController>(scene->robot, FuzzyController::defaultEngine(),
-                                                     options.gains.value_or(Gains()));
-    } else {
-      if (options.gains) throw InvalidArgument("--gains applies to the fuzzy controller only");
-      controller = makeController(options.controller, scene->robot);
-    }
+  if (controller) {
     r.controllerName = controller->name();
     const std::vector<Pose2> ref = trackingReference(toTrack, *scene->goal);
     if (ref.size() >= 2) {

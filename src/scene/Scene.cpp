@@ -13,6 +13,7 @@ std::string RobotDescription::invalidReason() const {
   if (!(maxWheelSpeed > 0.0) || !std::isfinite(maxWheelSpeed))
     return "robot.max_wheel_speed must be positive and finite";
   if (!(maxWheelAccel > 0.0)) return "robot.max_wheel_accel must be positive";
+  if (!(maxCurvature > 0.0)) return "robot.max_curvature must be positive (omit it for none)";
   if (!footprint.empty()) {
     const std::string r = footprint.invalidReason();
     if (!r.empty()) return "robot.footprint: " + r;

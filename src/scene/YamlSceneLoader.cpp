@@ -147,7 +147,8 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
 
   if (const YAML::Node r = root["robot"]) {
     f.requireMap(r, "robot",
-                 {"footprint", "wheel_radius", "half_axle", "max_wheel_speed", "max_wheel_accel"});
+                 {"footprint", "wheel_radius", "half_axle", "max_wheel_speed", "max_wheel_accel",
+                  "max_curvature"});
     RobotDescription& rd = scene.robot;
     if (r["footprint"]) rd.footprint = footprintSpec(f, r["footprint"], "robot.footprint", true);
     if (r["wheel_radius"]) rd.wheelRadius = f.number(r["wheel_radius"], "robot.wheel_radius");
@@ -156,6 +157,8 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
       rd.maxWheelSpeed = f.number(r["max_wheel_speed"], "robot.max_wheel_speed");
     if (r["max_wheel_accel"])
       rd.maxWheelAccel = f.number(r["max_wheel_accel"], "robot.max_wheel_accel");
+    if (r["max_curvature"])
+      rd.maxCurvature = f.number(r["max_curvature"], "robot.max_curvature");
     if (const std::string why = rd.invalidReason(); !why.empty()) f.fail(r, why);
   }
 

@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include "TestData.h"
+#include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/ompl/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
 
@@ -75,6 +76,47 @@ TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) {
   auto scene = std::make_shared<const Scene>(
       loadScene(test::projectMap(std::string(GetParam()) + ".yaml").string()));
   expectTracked(scene, PipelineOptions());
+}
+
+// The smoothed path's max curvature is judged against the robot: the curvature its wheels follow
+// at the tracking speed (no max_curvature on the default robot), or its own max_curvature.
+TEST(Pipeline, CurvatureLimitComesFromTheRobot) {
+  Scene base = loadScene(test::projectMap("default.yaml").string());
+  PipelineOptions po;
+  po.track = true;
+  po.sim.timeout = 0.5;  // only the limit is under test here, not the tracking
+  const double v =
+      FuzzyController(base.robot, FuzzyController::defaultEngine(), Gains()).nominalSpeed();
+  ASSERT_GT(v, 0.0);
+  {
+    auto scene = std::make_shared<const Scene>(base);
+    const PipelineResult r = runPipeline(scene, po);
+    ASSERT_TRUE(r.smoothing.has_value());
+    EXPECT_DOUBLE_EQ(r.curvatureLimit, base.robot.curvatureAt(v));
+    EXPECT_TRUE(std::isfinite(r.curvatureLimit));
+    EXPECT_EQ(r.smoothing->curvatureLimitExceeded, r.smoothing->maxCurvature > r.curvatureLimit);
+  }
+  {
+    // A limit below the spline's curvature is reported as exceeded, the path still returned.
+    Scene car = base;
+    car.robot.maxCurvature = 0.05;  // 20 m turning radius: no corner of default.yaml fits
+    const PipelineResult r = runPipeline(std::make_shared<const Scene>(car), po);
+    ASSERT_TRUE(r.smoothing.has_value());
+    EXPECT_DOUBLE_EQ(r.curvatureLimit, 0.05);
+    EXPECT_TRUE(r.smoothing->valid);
+    EXPECT_TRUE(r.smoothing->curvatureLimitExceeded);
+  }
+  {
+    // No tracking, no robot limit: none applies. An explicit option wins.
+    po.track = false;
+    const PipelineResult r = runPipeline(std::make_shared<const Scene>(base), po);
+    EXPECT_TRUE(std::isinf(r.curvatureLimit));
+    EXPECT_FALSE(r.smoothing->curvatureLimitExceeded);
+    po.smoother.curvatureLimit = 1e-3;
+    const PipelineResult e = runPipeline(std::make_shared<const Scene>(base), po);
+    EXPECT_DOUBLE_EQ(e.curvatureLimit, 1e-3);
+    EXPECT_TRUE(e.smoothing->curvatureLimitExceeded);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Pipeline, ShippedScene,

@@ -131,6 +131,29 @@ TEST(DiffDrive, SaturationKeepsCurvatureExactly) {
   EXPECT_EQ(bad.uL, 0.0);
 }
 
+// RobotDescription::curvatureAt: at that curvature and speed the outer wheel runs exactly at its
+// limit (eq. 21), below it both wheels are within, above it the faster one exceeds it.
+TEST(DiffDrive, CurvatureAtSpeedPutsTheOuterWheelAtItsLimit) {
+  const RobotDescription r = robot();  // r 0.05 m, L 0.2 m, u_max 20 rad/s: top speed 1 m/s
+  EXPECT_DOUBLE_EQ(r.curvatureAt(0.5), (1.0 / 0.5 - 1.0) / 0.2);  // 5 1/m
+  EXPECT_EQ(r.curvatureAt(1.0), 0.0);
+  EXPECT_EQ(r.curvatureAt(2.0), 0.0);
+  EXPECT_TRUE(std::isinf(r.curvatureAt(0.0)));
+  const DiffDrive dd(r);
+  for (double v : {0.1, 0.37, 0.8}) {
+    const double k = r.curvatureAt(v);
+    for (double sign : {1.0, -1.0}) {
+      const WheelSpeeds at = dd.toWheels({v, sign * k * v});
+      EXPECT_NEAR(std::max(std::abs(at.uR), std::abs(at.uL)), r.maxWheelSpeed, 1e-12) << v;
+      const WheelSpeeds below = dd.toWheels({v, sign * 0.99 * k * v});
+      EXPECT_LT(std::max(std::abs(below.uR), std::abs(below.uL)), r.maxWheelSpeed);
+      const WheelSpeeds above = dd.toWheels({v, sign * 1.01 * k * v});
+      EXPECT_GT(std::max(std::abs(above.uR), std::abs(above.uL)), r.maxWheelSpeed);
+    }
+  }
+  EXPECT_TRUE(std::isinf(r.maxCurvature));  // a differential drive turns on the spot
+}
+
 TEST(DiffDrive, AccelerationLimitPerStep) {
   RobotDescription r = robot();
   r.maxWheelAccel = 10.0;

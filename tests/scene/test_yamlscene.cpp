@@ -135,6 +135,7 @@ TEST(YamlScene, AllFeaturesAndDefaults) {
                 "  - [[1, 1], [1, 2], [2, 2], [2, 1]]\n"  // clockwise: normalised to CCW
                 "  - {rectangle: {center: [5, 5], size: [2, 1], yaw: 1.5707963267948966}}\n"
                 "robot:\n  footprint: {file: fp.yaml}\n  max_wheel_speed: 10\n"
+                "  max_curvature: 0.25\n"
                 "start: [0, 0, 3.5]\ngoal: [9, 7]\n");
   const Scene s = loadScene(f);
   EXPECT_EQ(s.name, "s");
@@ -152,6 +153,7 @@ TEST(YamlScene, AllFeaturesAndDefaults) {
   EXPECT_DOUBLE_EQ(s.robot.maxWheelSpeed, 10.0);
   EXPECT_DOUBLE_EQ(s.robot.wheelRadius, 0.05);  // defaults
   EXPECT_TRUE(std::isinf(s.robot.maxWheelAccel));
+  EXPECT_DOUBLE_EQ(s.robot.maxCurvature, 0.25);
   EXPECT_NEAR(s.start->yaw, 3.5 - 2 * M_PI, 1e-12);  // wrapped to (-pi, pi]
   EXPECT_DOUBLE_EQ(s.goal->yaw, 0.0);
   // Minimal: bounds only, point robot.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <limits>
 #include <map>
 #include <optional>
 #include <ompl/base/PlannerStatus.h>
@@ -55,6 +56,11 @@ struct PipelineResult {
   /// The margin the smoothed path was verified with [m]; may exceed safetyMargin when the
   /// planner had to relax it (the spline needs less room than lattice rotations in place).
   double smoothingMargin = 0.0;
+  /// The curvature limit [1/m] the smoothed path was judged against
+  /// (SmoothingResult::curvatureLimitExceeded): options.smoother.curvatureLimit if finite, else
+  /// min(robot.maxCurvature, robot.curvatureAt(tracking speed)) (tracking speed only when
+  /// tracking); +infinity when none applies.
+  double curvatureLimit = std::numeric_limits<double>::infinity();
   int planningAttempts = 0;
   double planningTimeSeconds = 0.0;
   std::uint64_t expansions = 0;  ///< A* only
