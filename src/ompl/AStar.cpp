@@ -667,50 +667,60 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     // Merge straight runs (same heading, no turn): the union of the cell moves.
     const std::vector<Pose2> merged = mergeStraightRuns(poses, m.se2, res);
-    auto toPath = [&](const std::vector<Pose2>& ps) {
-      auto path = std::make_shared<og::PathGeometric>(si_);
-      ob::State* s = si_->allocState();
-      for (const Pose2& q : ps) {
-        setPose(s, q);
-        path->append(s);
-      }
-      si_->freeState(s);
-      return path;
-    };
-    // Independent verification with the SpaceInformation (the same checks any user would run).
-    auto verified = [&](og::PathGeometric& path) {
-      const auto& states = path.getStates();
-      for (std::size_t i = 0; i < states.size(); ++i) {
-        if (!si_->isValid(states[i])) return false;
-        if (i > 0 && !si_->checkMotion(states[i - 1], states[i])) return false;
-      }
-      return true;
-    };
-    std::shared_ptr<og::PathGeometric> path = toPath(merged);
-    if (!verified(*path)) {
-      path = toPath(poses);  // a validator that samples may judge merged segments differently
-      if (!verified(*path)) {
-        OMPL_ERROR(
-            "%s: the lattice path failed verification with si->checkMotion; no path "
-            "returned",
-            getName().c_str());
-        return ob::PlannerStatus::ABORT;
-      }
-    }
-    lastLength_ = 0.0;
-    for (std::size_t i = 1; i < merged.size(); ++i)
-      lastLength_ += std::hypot(merged[i].x - merged[i - 1].x, merged[i].y - merged[i - 1].y);
-    if (exact) {
-      pdef_->addSolutionPath(path, false, 0.0, getName());
-      return ob::PlannerStatus::EXACT_SOLUTION;
-    }
-    pdef_->addSolutionPath(path, true, difference, getName());
-    OMPL_INFORM("%s: approximate solution, %g m from the goal", getName().c_str(), difference);
-    return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    return submitPath(poses, merged, exact, difference);
   } catch (const std::exception& e) {
     OMPL_ERROR("%s: %s", getName().c_str(), e.what());
     return ob::PlannerStatus::CRASH;
   }
+}
+
+ob::PlannerStatus AStar::submitPath(const std::vector<Pose2>& poses,
+                                     const std::vector<Pose2>& merged, bool exact,
+                                     double difference) {
+  const ob::StateSpace& space = *si_->getStateSpace();
+  auto toPath = [&](const std::vector<Pose2>& ps) {
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    ob::State* s = si_->allocState();
+    for (const Pose2& q : ps) {
+      poseToState(space, q, s);
+      path->append(s);
+    }
+    si_->freeState(s);
+    return path;
+  };
+  // Independent verification with the SpaceInformation (the same checks any user would run).
+  auto verified = [&](og::PathGeometric& path) {
+    const auto& states = path.getStates();
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      if (!si_->isValid(states[i])) return false;
+      if (i > 0 && !si_->checkMotion(states[i - 1], states[i])) return false;
+    }
+    return true;
+  };
+  std::shared_ptr<og::PathGeometric> path = toPath(merged);
+  if (!verified(*path)) {
+    path = toPath(poses);  // a validator that samples may judge merged segments differently
+    if (!verified(*path)) {
+      OMPL_ERROR("%s: the lattice path failed verification with si->checkMotion; no path returned",
+                 getName().c_str());
+      return ob::PlannerStatus::ABORT;
+    }
+  }
+  lastLength_ = 0.0;
+  lastBackward_ = 0;
+  for (std::size_t i = 1; i < merged.size(); ++i) {
+    const double dx = merged[i].x - merged[i - 1].x, dy = merged[i].y - merged[i - 1].y;
+    lastLength_ += std::hypot(dx, dy);
+    if (std::cos(merged[i - 1].yaw) * dx + std::sin(merged[i - 1].yaw) * dy < -1e-12)
+      ++lastBackward_;
+  }
+  if (exact) {
+    pdef_->addSolutionPath(path, false, 0.0, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  pdef_->addSolutionPath(path, true, difference, getName());
+  OMPL_INFORM("%s: approximate solution, %g m from the goal", getName().c_str(), difference);
+  return ob::PlannerStatus::APPROXIMATE_SOLUTION;
 }
 
 void AStar::getPlannerData(ob::PlannerData& data) const {
@@ -1145,50 +1155,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
       exact = true;  // a lattice state inside the goal region
     }
     const std::vector<Pose2> merged = mergeStraightRuns(poses, true, res);
-    auto toPath = [&](const std::vector<Pose2>& ps) {
-      auto path = std::make_shared<og::PathGeometric>(si_);
-      ob::State* s = si_->allocState();
-      for (const Pose2& q : ps) {
-        setPose(s, q);
-        path->append(s);
-      }
-      si_->freeState(s);
-      return path;
-    };
-    auto verified = [&](og::PathGeometric& path) {
-      const auto& states = path.getStates();
-      for (std::size_t i = 0; i < states.size(); ++i) {
-        if (!si_->isValid(states[i])) return false;
-        if (i > 0 && !si_->checkMotion(states[i - 1], states[i])) return false;
-      }
-      return true;
-    };
-    std::shared_ptr<og::PathGeometric> path = toPath(merged);
-    if (!verified(*path)) {
-      path = toPath(poses);
-      if (!verified(*path)) {
-        OMPL_ERROR(
-            "%s: the lattice path failed verification with si->checkMotion; no path returned",
-            getName().c_str());
-        return ob::PlannerStatus::ABORT;
-      }
-    }
-    lastLength_ = 0.0;
-    lastBackward_ = 0;
-    for (std::size_t i = 1; i < merged.size(); ++i) {
-      const double dx = merged[i].x - merged[i - 1].x, dy = merged[i].y - merged[i - 1].y;
-      lastLength_ += std::hypot(dx, dy);
-      if (std::cos(merged[i - 1].yaw) * dx + std::sin(merged[i - 1].yaw) * dy < -1e-12)
-        ++lastBackward_;
-    }
-    if (exact) {
-      pdef_->addSolutionPath(path, false, 0.0, getName());
-      return ob::PlannerStatus::EXACT_SOLUTION;
-    }
-    const double difference = r.closestDistance * res;
-    pdef_->addSolutionPath(path, true, difference, getName());
-    OMPL_INFORM("%s: approximate solution, %g m from the goal", getName().c_str(), difference);
-    return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    return submitPath(poses, merged, exact, r.closestDistance * res);
   } catch (const std::exception& e) {
     OMPL_ERROR("%s: %s", getName().c_str(), e.what());
     return ob::PlannerStatus::CRASH;

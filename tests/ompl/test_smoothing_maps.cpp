@@ -190,7 +190,9 @@ void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const P
   const double rawLength = pathLength(raw);
   const double len = pathLength(r.path);
   EXPECT_NEAR(len, r.length, 1e-6 * len);
-  if (checkLength) EXPECT_LE(len, 1.05 * rawLength) << "raw " << rawLength;
+  if (checkLength) {
+    EXPECT_LE(len, 1.05 * rawLength) << "raw " << rawLength;
+  }
 
   ASSERT_FALSE(r.pieces.empty());
   // One piece per stretch of one direction of travel, unless a fallback split one.
@@ -305,7 +307,9 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     checkSmoothing(BSplineSmoother(PipelineOptions().smoother).smooth(raw, *world), 3, start, goal,
                    raw, scene, hull, label + " yaw-curve", nullptr, false);
   }
-  if (checked > 0) EXPECT_GT(maxJump, 1e-6) << "no curved k = 3 spline with a kink in P''";
+  if (checked > 0) {
+    EXPECT_GT(maxJump, 1e-6) << "no curved k = 3 spline with a kink in P''";
+  }
   if (!skips.empty()) RecordProperty("skipped_queries", skips);
   if (checked == 0) GTEST_SKIP() << "no query with a valid start, goal and A* path: " << skips;
 }

@@ -62,8 +62,10 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "wmrnav/grid/Lattice.h"
+#include "wmrnav/scene/Pose2.h"
 
 namespace wmrnav {
 
@@ -124,6 +126,12 @@ class AStar : public ompl::base::Planner {
   double lastPathLength() const { return lastLength_; }
 
  private:
+  /// Builds the solution from the lattice poses (merged: straight runs joined), re-verifies it
+  /// with the SpaceInformation (falling back to the unmerged poses) and adds it to pdef_.
+  ompl::base::PlannerStatus submitPath(const std::vector<Pose2>& poses,
+                                       const std::vector<Pose2>& merged, bool exact,
+                                       double difference);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double resolution_ = 0.0;
