@@ -283,7 +283,6 @@ struct CollisionWorld::Impl {
     const double ca = std::cos(a.yaw), sa = std::sin(a.yaw);
     const double cb = std::cos(b.yaw), sb = std::sin(b.yaw);
     thread_local std::vector<Vec2> pts, hull;
-    BoxedObject& query = scratchQuery();
     for (const auto& fp : foot) {
       pts.clear();
       for (const auto& v : fp.vertices) {
@@ -309,14 +308,19 @@ struct CollisionWorld::Impl {
         local = owned.local;
         geom = owned.geom.get();
       }
-      const PlacedPiece placed{geom, local, aabbOf(box)};
-      query.setAabb(placed.box);
-      DistanceData data{&placed, best};
-      manager.distance(&query, &data, distanceCallback);
-      best = data.best;
+      best = pieceDistance({geom, local, aabbOf(box)}, best);
       if (best <= kContactEpsilon) return 0.0;
     }
     return best;
+  }
+
+  // min(best, distance from the obstacles to one placed piece), pruned by the broad phase.
+  double pieceDistance(const PlacedPiece& p, double best) const {
+    BoxedObject& query = scratchQuery();
+    query.setAabb(p.box);
+    DistanceData data{&p, best};
+    manager.distance(&query, &data, distanceCallback);
+    return data.best;
   }
 
   double distance(const Pose2& pose, double bound) const {
@@ -325,12 +329,8 @@ struct CollisionWorld::Impl {
     if (best <= kContactEpsilon || objects.empty()) return best;
     thread_local std::vector<PlacedPiece> placed;
     placePieces(pose, placed);
-    BoxedObject& query = scratchQuery();
     for (const auto& p : placed) {
-      query.setAabb(p.box);
-      DistanceData data{&p, best};
-      manager.distance(&query, &data, distanceCallback);
-      best = data.best;
+      best = pieceDistance(p, best);
       if (best <= kContactEpsilon) return 0.0;
     }
     return best;
