@@ -33,8 +33,8 @@ double cpuNs() {
 struct Fixture {
   Scene scene;
   std::unique_ptr<CollisionWorld> world;
-  std::vector<Pose2> valid;                      // random valid poses
-  std::vector<std::pair<Pose2, Pose2>> motions;  // short motions between valid poses
+  std::vector<Pose2> valid;                           // random valid poses
+  std::vector<std::pair<Pose2, Pose2>> motions;       // short motions between valid poses
   std::vector<std::pair<Pose2, Pose2>> translations;  // straight drives along the yaw
   std::size_t translationCollisions = 0;
   int motionCollisions = 0;
@@ -64,7 +64,8 @@ Fixture build(Scene scene, double motionLength, std::uint64_t seed) {
   // Drives along the heading (what A*'s moves and the smoother's shortcuts are), free or not.
   for (std::size_t i = 0; f.translations.size() < 1024; ++i) {
     const Pose2& a = f.valid[i % f.valid.size()];
-    const Pose2 c(a.x + motionLength * std::cos(a.yaw), a.y + motionLength * std::sin(a.yaw), a.yaw);
+    const Pose2 c(a.x + motionLength * std::cos(a.yaw), a.y + motionLength * std::sin(a.yaw),
+                  a.yaw);
     if (!f.world->isValid(c)) continue;
     f.translations.emplace_back(a, c);
     f.translationCollisions += f.world->motionInCollision(a, c);

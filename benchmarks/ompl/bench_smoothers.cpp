@@ -12,10 +12,9 @@
 //
 //   bench_smoothers [timing_runs=25] [benchmr_resolution] [only_map]
 // A* lattice: shipped scenes at A*'s default (0.05 m), parking maps 0.1 m ("heading" lattice,
-// 32 headings, reversing) and the warehouse 0.2 m as in tests/ompl/test_smoothing_maps.cpp (finer lattices cost seconds per query with
-// these large footprints), or benchmr_resolution for all Bench-MR maps; only_map restricts the
-// run to one map name (e.g. parking1).
-#include <boost/math/constants/constants.hpp>
+// 32 headings, reversing) and the warehouse 0.2 m as in tests/ompl/test_smoothing_maps.cpp (finer
+// lattices cost seconds per query with these large footprints), or benchmr_resolution for all
+// Bench-MR maps; only_map restricts the run to one map name (e.g. parking1).
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -23,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/constants/constants.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +37,6 @@
 #include <vector>
 
 #include "BenchData.h"
-#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/metrics/PathMetrics.h"
 #include "wmrnav/ompl/FootprintMotionValidator.h"
@@ -45,6 +44,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/planning/AStar.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/smoothing/BSplineSmoother.h"
 
@@ -66,10 +66,16 @@ struct Query {
 std::vector<Query> queries() {
   std::vector<Query> q;
   for (const char* m : {"default", "office", "narrow_passage"})
-    q.push_back({m, bench::projectMap((std::string(m) + ".yaml").c_str()).string(), false, "", false,
-                 {}, {}});
+    q.push_back({m,
+                 bench::projectMap((std::string(m) + ".yaml").c_str()).string(),
+                 false,
+                 "",
+                 false,
+                 {},
+                 {}});
   for (const auto& p : benchmr::polygonQueries()) {
-    if (std::string(p.map) == "warehouse2") continue;  // the comparison covers parking1-3 + warehouse
+    if (std::string(p.map) == "warehouse2")
+      continue;  // the comparison covers parking1-3 + warehouse
     const std::string env = p.map;
     q.push_back({env, (bench::dataDir() / ("polygon/" + env + ".svg")).string(), true,
                  (bench::dataDir() / ("polygon/" + benchmr::footprintFor(env))).string(), true,
@@ -108,9 +114,12 @@ struct Sample {
 // The last two: OMPL's smoothers with OMPL's default DiscreteMotionValidator (states every
 // 0.005 x the space's extent, as makeSimpleSetup sets and Bench-MR uses) instead of wmrnav's exact
 // motion validator: what OMPL's checks miss when motions are only sampled.
-const char* kMethods[] = {"A* raw (reference)",        "wmrnav BSplineSmoother k=3",
-                          "wmrnav BSplineSmoother k=4", "OMPL smoothBSpline",
-                          "OMPL simplifyMax",          "OMPL smoothBSpline, discrete validator",
+const char* kMethods[] = {"A* raw (reference)",
+                          "wmrnav BSplineSmoother k=3",
+                          "wmrnav BSplineSmoother k=4",
+                          "OMPL smoothBSpline",
+                          "OMPL simplifyMax",
+                          "OMPL smoothBSpline, discrete validator",
                           "OMPL simplifyMax, discrete validator"};
 constexpr int kNumMethods = 7;
 
@@ -132,7 +141,8 @@ class HalfOpenSE2 : public ob::SE2StateSpace {
                    ob::State* state) const override {
     ob::SE2StateSpace::interpolate(from, to, t, state);
     auto* yaw = state->as<StateType>()->as<ob::SO2StateSpace::StateType>(1);
-    if (yaw->value >= boost::math::constants::pi<double>()) yaw->value -= 2.0 * boost::math::constants::pi<double>();
+    if (yaw->value >= boost::math::constants::pi<double>())
+      yaw->value -= 2.0 * boost::math::constants::pi<double>();
   }
 };
 
@@ -232,7 +242,8 @@ int main(int argc, char** argv) {
     const ob::PlannerStatus status = ss->solve(30.0);
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
       ++skipped[q.map];
-      std::printf("skip %s query: A* found no path (%s)\n", q.map.c_str(), status.asString().c_str());
+      std::printf("skip %s query: A* found no path (%s)\n", q.map.c_str(),
+                  status.asString().c_str());
       continue;
     }
     const double planS = now() - tPlan;
@@ -275,16 +286,17 @@ int main(int argc, char** argv) {
         if (rep == 0) out = std::move(result);
       }
       const PathMetrics pm = computePathMetrics(out, world.get());
-      perMap[q.map][m].push_back(
-          {pm.length, pm.maxCurvature, pm.aol, pm.minClearance, median(times), collisions(out, *world)});
+      perMap[q.map][m].push_back({pm.length, pm.maxCurvature, pm.aol, pm.minClearance,
+                                  median(times), collisions(out, *world)});
     }
     std::printf("%s: A* %.2f s, %zu states, %.2f m\n", q.map.c_str(), planS, raw.size(),
                 pathLength(raw));
     std::fflush(stdout);
   }
 
-  std::printf("\n| map | method | queries | length [m] | max curvature [1/m] | AOL [rad/m] | "
-              "min clearance [m] | time [ms] | colliding paths | colliding poses+motions |\n");
+  std::printf(
+      "\n| map | method | queries | length [m] | max curvature [1/m] | AOL [rad/m] | "
+      "min clearance [m] | time [ms] | colliding paths | colliding poses+motions |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& map : order) {
     for (int m = 0; m < kNumMethods; ++m) {
@@ -307,11 +319,13 @@ int main(int argc, char** argv) {
   }
 
   if (!warehousePaths.empty()) {
-    std::printf("\nwarehouse A* paths: smoothing + full verification, %d runs each; baseline: "
-                "re-checking the k = 3 output pose to pose with motionInCollision\n\n",
-                timingRuns);
-    std::printf("| query | A* path | smoother | wall median [ms] | CPU median [ms] | ratio to "
-                "baseline (CPU) | output | FCL queries |\n");
+    std::printf(
+        "\nwarehouse A* paths: smoothing + full verification, %d runs each; baseline: "
+        "re-checking the k = 3 output pose to pose with motionInCollision\n\n",
+        timingRuns);
+    std::printf(
+        "| query | A* path | smoother | wall median [ms] | CPU median [ms] | ratio to "
+        "baseline (CPU) | output | FCL queries |\n");
     std::printf("|---|---|---|---:|---:|---:|---|---:|\n");
     for (std::size_t qi = 0; qi < warehousePaths.size(); ++qi) {
       const std::vector<Pose2>& input = warehousePaths[qi];
@@ -343,15 +357,17 @@ int main(int argc, char** argv) {
           wall.push_back(1e3 * (now() - w0));
           cpu.push_back(1e3 * (cpuNow() - c0));
         }
-        std::printf("| %zu | %.2f m, %zu states | k=%d, shortcut on | %.2f | %.2f | %.2f | %.2f m, "
-                    "%zu poses, valid %d, %d repairs, %d fallbacks, kappa_max %.3f | %zu |\n",
-                    qi, pathLength(input), input.size(), k, median(wall), median(cpu),
-                    median(cpu) / base, r.length, r.path.size(), r.valid ? 1 : 0, r.repairs,
-                    r.fallbackStretches, r.maxCurvature, r.clearanceQueries);
+        std::printf(
+            "| %zu | %.2f m, %zu states | k=%d, shortcut on | %.2f | %.2f | %.2f | %.2f m, "
+            "%zu poses, valid %d, %d repairs, %d fallbacks, kappa_max %.3f | %zu |\n",
+            qi, pathLength(input), input.size(), k, median(wall), median(cpu), median(cpu) / base,
+            r.length, r.path.size(), r.valid ? 1 : 0, r.repairs, r.fallbackStretches,
+            r.maxCurvature, r.clearanceQueries);
       }
-      std::printf("| %zu | | baseline: pose-to-pose motionInCollision of the k=3 output | %.2f | "
-                  "%.2f | 1 | %zu poses | |\n",
-                  qi, median(bw), base, ref.path.size());
+      std::printf(
+          "| %zu | | baseline: pose-to-pose motionInCollision of the k=3 output | %.2f | "
+          "%.2f | 1 | %zu poses | |\n",
+          qi, median(bw), base, ref.path.size());
     }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());

@@ -172,8 +172,8 @@ void renderPipeline(const std::string& file, const Scene& scene, const PipelineR
     const std::size_t every = std::max<std::size_t>(1, traj.size() / 25);
     for (std::size_t i = 0; i < traj.size(); i += every)
       R.drawFootprint(scene.robot.footprint, traj[i], palette::kTracked, 0.08);
-    legend.push_back({"executed (" + r.controllerName + ")", palette::kTracked,
-                      LegendEntry::Style::Line});
+    legend.push_back(
+        {"executed (" + r.controllerName + ")", palette::kTracked, LegendEntry::Style::Line});
   }
   R.drawStartGoal();
   legend.push_back({"start", palette::kStart, LegendEntry::Style::Marker});
@@ -193,12 +193,12 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
               r.rawMetrics.length, r.rawMetrics.maxCurvature, r.rawMetrics.minClearance);
   if (r.smoothing) {
     const auto& s = *r.smoothing;
-    std::printf("smoothed    %s: length %.3f m, max curvature %.3f 1/m, min clearance %.3f m, "
-                "%d repairs, %d fallbacks, %.2f ms\n",
-                s.valid ? "verified collision-free" : "NOT verified (raw path kept)",
-                r.smoothedMetrics.length, r.smoothedMetrics.maxCurvature,
-                r.smoothedMetrics.minClearance, s.repairs, s.fallbackStretches,
-                s.timeSeconds * 1e3);
+    std::printf(
+        "smoothed    %s: length %.3f m, max curvature %.3f 1/m, min clearance %.3f m, "
+        "%d repairs, %d fallbacks, %.2f ms\n",
+        s.valid ? "verified collision-free" : "NOT verified (raw path kept)",
+        r.smoothedMetrics.length, r.smoothedMetrics.maxCurvature, r.smoothedMetrics.minClearance,
+        s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
     if (std::isfinite(r.curvatureLimit))
       std::printf("curvature   spline max %.3f 1/m against the robot's limit %.3f 1/m: %s\n",
                   s.maxCurvature, r.curvatureLimit,
@@ -206,11 +206,12 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
   }
   if (r.tracking) {
     const auto& m = r.tracking->metrics;
-    std::printf("tracking    %s: %s, time %.2f s, cross-track rms %.3f / max %.3f m, "
-                "wheel-speed rms error %.3f rad/s%s\n",
-                r.controllerName.c_str(), m.success ? "goal reached" : "FAILED", m.timeToGoal,
-                m.rmsCrossTrack, m.maxCrossTrack, m.rmsWheelSpeedError,
-                m.collided ? ", COLLISION" : (m.timedOut ? ", timed out" : ""));
+    std::printf(
+        "tracking    %s: %s, time %.2f s, cross-track rms %.3f / max %.3f m, "
+        "wheel-speed rms error %.3f rad/s%s\n",
+        r.controllerName.c_str(), m.success ? "goal reached" : "FAILED", m.timeToGoal,
+        m.rmsCrossTrack, m.maxCrossTrack, m.rmsWheelSpeedError,
+        m.collided ? ", COLLISION" : (m.timedOut ? ", timed out" : ""));
   }
 }
 

@@ -15,8 +15,7 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none",
-              lattice = "cell";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "cell";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 16;
 };
@@ -76,8 +75,9 @@ WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default),
                                 "plan with the footprint grown by this safety margin [m]")
                      ->check(CLI::NonNegativeNumber)
                      ->capture_default_str();
-                 sub.add_option("--json", o->json,
-                                "write status, paths (raw_path, smoothed_path), metrics, footprint");
+                 sub.add_option(
+                     "--json", o->json,
+                     "write status, paths (raw_path, smoothed_path), metrics, footprint");
                  sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
                  sub.add_option("--lattice-resolution", o->resolution,
                                 "lattice cell [m]; 0 = automatic (grid resolution or 0.05)")

@@ -177,7 +177,8 @@ struct HullBuffer {
   std::unique_ptr<fcl::Convexd> convex;
   HullBuffer() : verts(std::make_shared<std::vector<fcl::Vector3d>>(kSize)) {
     for (std::size_t i = 0; i < kSize; ++i)
-      (*verts)[i] = fcl::Vector3d(std::cos(2.0 * M_PI * i / kSize), std::sin(2.0 * M_PI * i / kSize), 0.0);
+      (*verts)[i] =
+          fcl::Vector3d(std::cos(2.0 * M_PI * i / kSize), std::sin(2.0 * M_PI * i / kSize), 0.0);
     auto faces = std::make_shared<std::vector<int>>();
     const int n = static_cast<int>(kSize);
     faces->push_back(n);

@@ -675,8 +675,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
 }
 
 ob::PlannerStatus AStar::submitPath(const std::vector<Pose2>& poses,
-                                     const std::vector<Pose2>& merged, bool exact,
-                                     double difference) {
+                                    const std::vector<Pose2>& merged, bool exact,
+                                    double difference) {
   const ob::StateSpace& space = *si_->getStateSpace();
   auto toPath = [&](const std::vector<Pose2>& ps) {
     auto path = std::make_shared<og::PathGeometric>(si_);

@@ -1,9 +1,10 @@
 #include "wmrnav/ompl/Pipeline.h"
 
-#include <chrono>
-#include <cmath>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <chrono>
+#include <cmath>
 
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"

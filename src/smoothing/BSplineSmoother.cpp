@@ -305,9 +305,9 @@ class Engine {
     // Second-order bound for sweptHullClearance: over [tc, tc + H] every footprint vertex
     // w = P + Rot(theta) p (|p| <= R) has |w''| <= |P''| + R (|theta''| + theta'^2), with
     // theta'' = P' x P''' / |P'|^2 - 2 (P' x P'')(P' . P'') / |P'|^4 (span-wide with
-    // |P' x P''| <= xmax, zero on straight spans; locally with |P' x P''| <= |P'||P''|), so it stays within
-    // H^2 / 8 max |w''| of its chord; a chord between output samples (yaw linear) adds the
-    // sagitta R dtheta^2 / 8. Local bounds from |P'| >= v - amax H, |P''| <= a + jmax H.
+    // |P' x P''| <= xmax, zero on straight spans; locally with |P' x P''| <= |P'||P''|), so it
+    // stays within H^2 / 8 max |w''| of its chord; a chord between output samples (yaw linear) adds
+    // the sagitta R dtheta^2 / 8. Local bounds from |P'| >= v - amax H, |P''| <= a + jmax H.
     const double thetaDDSpan = jmax / vmin + 2.0 * xmax * amax / (vmin * vmin * vmin);
     auto hullDeviation = [&](double v, double a, double H) {
       const double vloc = v - amax * H;
@@ -315,7 +315,8 @@ class Engine {
       double w = omegaSpan, tdd = thetaDDSpan;
       if (vloc > 0.0) {
         w = std::min(omegaSpan, aloc / vloc);
-        tdd = std::min(thetaDDSpan, jmax / vloc + 2.0 * aloc * aloc / (vloc * vloc));  // |P' x P''| <= |P'| |P''|
+        tdd = std::min(thetaDDSpan, jmax / vloc + 2.0 * aloc * aloc /
+                                                      (vloc * vloc));  // |P' x P''| <= |P'| |P''|
       }
       const double turn = std::min(kPi, w * H);
       return H * H * (aloc + R_ * (tdd + w * w)) / 8.0 + R_ * turn * turn / 8.0;
@@ -403,8 +404,7 @@ class Engine {
             const P pe = s.evaluate(te);
             const Pose2 end(pe.x(), pe.y(), wrapAngle(headingOf(s.derivative(te, 1)) + flip_));
             ++r.queries;
-            if (world_.sweptHullClearance(pose, end, dev * (1.0 + 1e-6) + 2.0 * eps) >
-                dev + eps) {
+            if (world_.sweptHullClearance(pose, end, dev * (1.0 + 1e-6) + 2.0 * eps) > dev + eps) {
               certified = te;
               omegaNow = omegaLocal(v, a, H);
               hullOk = true;
@@ -549,7 +549,8 @@ namespace {
 SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::vector<Pose2>& raw,
                               const CollisionWorld& world, double flip) {
   SmoothingResult out;
-  std::vector<std::size_t> verts = BSplineSmoother::removeCollinear(raw, options.collinearTolerance);
+  std::vector<std::size_t> verts =
+      BSplineSmoother::removeCollinear(raw, options.collinearTolerance);
   if (verts.size() < 2) {
     out.path = raw;
     out.valid = true;
@@ -827,7 +828,8 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   }
   if (out.gearStretches == 0) out.gearStretches = out.valid ? 1 : 0;
   if (stretches.size() == 1 && stretches[0].gear < 0) out.reverseStretches = 1;
-  if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0) out.spline = out.pieces.front();
+  if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0)
+    out.spline = out.pieces.front();
   for (const BSpline& s : out.pieces) {
     for (int mu : s.spans()) {
       const double a = s.knots()[mu], b = s.knots()[mu + 1];

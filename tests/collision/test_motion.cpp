@@ -117,7 +117,8 @@ TEST(CollisionMotion, SweptHullClearanceAgreesWithDenseSampling) {
     const double h = world.sweptHullClearance(a, b, 50.0);
     double dense = 50.0;
     const int n = 2000;
-    for (int i = 0; i <= n; ++i) dense = std::min(dense, world.clearance(interpolate(a, b, double(i) / n), 50.0));
+    for (int i = 0; i <= n; ++i)
+      dense = std::min(dense, world.clearance(interpolate(a, b, double(i) / n), 50.0));
     EXPECT_LE(h, dense + 1e-12);
     // Between samples a footprint point moves len / n: the true minimum is at most that lower.
     EXPECT_GE(h, dense - len / n - 1e-12) << trial;
@@ -126,8 +127,7 @@ TEST(CollisionMotion, SweptHullClearanceAgreesWithDenseSampling) {
     // R dtheta^2 / 8, so no pose in between is more than that closer than the hull.
     b.yaw = a.yaw + 0.2 * (u(rng) - 0.5);
     const double ht = world.sweptHullClearance(a, b, 50.0);
-    const double sagitta =
-        world.circumscribedRadius() * std::pow(angleDiff(b.yaw, a.yaw), 2) / 8.0;
+    const double sagitta = world.circumscribedRadius() * std::pow(angleDiff(b.yaw, a.yaw), 2) / 8.0;
     for (int i = 0; i <= 200; ++i)
       EXPECT_LE(ht, world.clearance(interpolate(a, b, i / 200.0), 50.0) + sagitta + 1e-12);
     checked += dense > 0.0;

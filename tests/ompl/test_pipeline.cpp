@@ -23,8 +23,8 @@ struct Quiet {
 ::testing::AssertionResult pathFree(const std::vector<Pose2>& path, const CollisionWorld& world) {
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (!world.isValid(path[i]))
-      return ::testing::AssertionFailure() << "pose " << i << " (" << path[i].x << ", "
-                                           << path[i].y << ", " << path[i].yaw << ") invalid";
+      return ::testing::AssertionFailure() << "pose " << i << " (" << path[i].x << ", " << path[i].y
+                                           << ", " << path[i].yaw << ") invalid";
     if (i > 0 && world.motionInCollision(path[i - 1], path[i]))
       return ::testing::AssertionFailure() << "segment " << i - 1 << "-" << i << " collides";
   }
@@ -126,7 +126,8 @@ INSTANTIATE_TEST_SUITE_P(Pipeline, ShippedScene,
 TEST(Pipeline, FuzzyTracksParking1Query0WithCar) {
   WMRNAV_REQUIRE_DATA("polygon/parking1.svg");
   WMRNAV_REQUIRE_DATA("polygon/car.svg");
-  auto scene = std::make_shared<Scene>(loadScene((test::dataDir() / "polygon/parking1.svg").string()));
+  auto scene =
+      std::make_shared<Scene>(loadScene((test::dataDir() / "polygon/parking1.svg").string()));
   scene->robot.footprint = loadFootprint((test::dataDir() / "polygon/car.svg").string());
   scene->robot.wheelRadius = 0.3;
   scene->robot.halfAxle = 0.8;

@@ -28,19 +28,18 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <utility>
-#include <cmath>
 #include <memory>
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../smoothing/IndependentCheck.h"
 #include "TestData.h"
-#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/metrics/PathMetrics.h"
@@ -49,6 +48,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/planning/AStar.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace wmrnav {
@@ -59,13 +59,13 @@ struct Quiet {
 } quiet;
 
 struct MapCase {
-  std::string name;       // test name
-  std::string map;        // shipped scene (maps/) or Bench-MR file (relative to dataDir())
-  bool shared = false;    // map lives in the shared data folder
-  std::string footprint;  // Bench-MR footprint SVG (shared), empty = the scene's own robot
-  double resolution = 0.0;                          // A* lattice [m], 0 = A*'s default
-  std::vector<std::pair<Pose2, Pose2>> queries;     // empty = the scene's own start/goal
-  bool headingLattice = false;                      // A* lattice "heading" (32 headings)
+  std::string name;         // test name
+  std::string map;          // shipped scene (maps/) or Bench-MR file (relative to dataDir())
+  bool shared = false;      // map lives in the shared data folder
+  std::string footprint;    // Bench-MR footprint SVG (shared), empty = the scene's own robot
+  double resolution = 0.0;  // A* lattice [m], 0 = A*'s default
+  std::vector<std::pair<Pose2, Pose2>> queries;  // empty = the scene's own start/goal
+  bool headingLattice = false;                   // A* lattice "heading" (32 headings)
 };
 
 // gtest prints parameters in failure messages and ctest names; the raw bytes say nothing.
@@ -79,8 +79,13 @@ std::vector<MapCase> allMaps() {
     const std::string env = p.map;
     if (maps.back().name != env) {
       const bool parking = env.rfind("parking", 0) == 0;
-      maps.push_back({env, "polygon/" + env + ".svg", true,
-                      "polygon/" + benchmr::footprintFor(env), parking ? 0.1 : 0.2, {}, parking});
+      maps.push_back({env,
+                      "polygon/" + env + ".svg",
+                      true,
+                      "polygon/" + benchmr::footprintFor(env),
+                      parking ? 0.1 : 0.2,
+                      {},
+                      parking});
     }
     maps.back().queries.push_back({p.start, p.goal});
   }
@@ -148,7 +153,8 @@ Continuity continuity(const BSpline& s) {
     if (s.knots()[i + 1] > s.knots()[i]) probes.push_back(0.5 * (s.knots()[i] + s.knots()[i + 1]));
   for (double t : probes)
     for (int d = 0; d <= top; ++d)
-      scale[d] = std::max({scale[d], s.derivative(t, d, true).norm(), s.derivative(t, d, false).norm()});
+      scale[d] =
+          std::max({scale[d], s.derivative(t, d, true).norm(), s.derivative(t, d, false).norm()});
   for (double t : knots) {
     for (int d = 0; d <= top; ++d) {
       const Eigen::Vector2d L = s.derivative(t, d, true), R = s.derivative(t, d, false);
@@ -165,15 +171,15 @@ Continuity continuity(const BSpline& s) {
 /// A full turn on the spot at `p` is free (in 8 steps of 45 deg, each swept continuously).
 bool canTurnOnTheSpot(const CollisionWorld& world, const Pose2& p) {
   for (int i = 0; i < 8; ++i)
-    if (world.motionInCollision(Pose2(p.x, p.y, p.yaw + i * kPi / 4), Pose2(p.x, p.y, p.yaw + (i + 1) * kPi / 4)))
+    if (world.motionInCollision(Pose2(p.x, p.y, p.yaw + i * kPi / 4),
+                                Pose2(p.x, p.y, p.yaw + (i + 1) * kPi / 4)))
       return false;
   return true;
 }
 
 void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const Pose2& goal,
                     const std::vector<Pose2>& raw, const Scene& scene, const Polygon& hull,
-                    const std::string& label, double* maxJump = nullptr,
-                    bool checkLength = true) {
+                    const std::string& label, double* maxJump = nullptr, bool checkLength = true) {
   SCOPED_TRACE("k = " + std::to_string(k));
   ASSERT_TRUE(r.valid);
   ASSERT_GE(r.path.size(), 2u);
@@ -216,11 +222,11 @@ void checkSmoothing(const SmoothingResult& r, int k, const Pose2& start, const P
   const PathMetrics m = computePathMetrics(r.path);
   ::testing::Test::RecordProperty(label + "_max_curvature_k" + std::to_string(k),
                                   std::to_string(r.maxCurvature));
-  std::printf("[ %-12s ] k=%d raw %.2f m -> %.2f m, kappa_max %.3f 1/m (Bench-MR metric %.3f), "
-              "C^%d mismatch %.1e, repairs %d, fallbacks %d, stretches %d (%d backwards), %.2f ms\n",
-              label.c_str(), k, rawLength, len, r.maxCurvature, m.maxCurvature, k - 2, worstCont,
-              r.repairs, r.fallbackStretches, r.gearStretches, r.reverseStretches,
-              1e3 * r.timeSeconds);
+  std::printf(
+      "[ %-12s ] k=%d raw %.2f m -> %.2f m, kappa_max %.3f 1/m (Bench-MR metric %.3f), "
+      "C^%d mismatch %.1e, repairs %d, fallbacks %d, stretches %d (%d backwards), %.2f ms\n",
+      label.c_str(), k, rawLength, len, r.maxCurvature, m.maxCurvature, k - 2, worstCont, r.repairs,
+      r.fallbackStretches, r.gearStretches, r.reverseStretches, 1e3 * r.timeSeconds);
 }
 
 class SmoothingMaps : public ::testing::TestWithParam<MapCase> {};
@@ -241,7 +247,8 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     ASSERT_TRUE(scene.start && scene.goal);
     queries.push_back({*scene.start, *scene.goal});
   }
-  for (const auto& o : scene.obstacles) ASSERT_TRUE(o.isConvex()) << "SAT check needs convex obstacles";
+  for (const auto& o : scene.obstacles)
+    ASSERT_TRUE(o.isConvex()) << "SAT check needs convex obstacles";
   auto world = std::make_shared<const CollisionWorld>(scene);
   const auto scenePtr = std::make_shared<const Scene>(scene);
   SimpleSetupOptions so;
@@ -274,8 +281,10 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     const std::string label = mc.name + "#" + std::to_string(i);
     SCOPED_TRACE(label);
     std::string why;
-    if (!world->isValid(start)) why = "start invalid with the footprint";
-    else if (!world->isValid(goal)) why = "goal invalid with the footprint";
+    if (!world->isValid(start))
+      why = "start invalid with the footprint";
+    else if (!world->isValid(goal))
+      why = "goal invalid with the footprint";
     if (why.empty()) {
       const auto& space = ss->getStateSpace();
       ompl::base::ScopedState<> s0(space), s1(space);
@@ -301,7 +310,8 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
     const std::vector<Pose2> raw = pathToPoses(ss->getSolutionPath());
     checkSmoothing(BSplineSmoother(o3).smooth(raw, *world), 3, start, goal, raw, scene, hull, label,
                    &maxJump);
-    checkSmoothing(BSplineSmoother(o4).smooth(raw, *world), 4, start, goal, raw, scene, hull, label);
+    checkSmoothing(BSplineSmoother(o4).smooth(raw, *world), 4, start, goal, raw, scene, hull,
+                   label);
     // The pipeline's own setting (the curve honours start and goal yaw however wide the turn):
     // everything but the length bound, which a short path with wide end turns can exceed.
     checkSmoothing(BSplineSmoother(PipelineOptions().smoother).smooth(raw, *world), 3, start, goal,

@@ -209,7 +209,8 @@ TEST_P(SmootherOrder, DeadEndSlotIsLeftBackwards) {
   const double h = 0.25;  // slot half-width
   scene.obstacles = {box(6, h, 8.5, 3), box(6, -3, 8.5, -h), box(8, -h, 8.5, h)};
   const CollisionWorld world(scene);
-  const std::vector<Pose2> raw = {{1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 0, kPi / 2}, {3, 2.5, kPi / 2}};
+  const std::vector<Pose2> raw = {
+      {1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 0, kPi / 2}, {3, 2.5, kPi / 2}};
   for (std::size_t i = 0; i + 1 < raw.size(); ++i)
     ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
   ASSERT_TRUE(world.motionInCollision({7.5, 0, 0}, {7.5, 0, kPi / 2}));

@@ -12,9 +12,9 @@ struct RobotDescription {
   /// Footprint in the robot frame (x forward, y left), reference point = axle centre at the
   /// origin. Empty = point robot (MovingAI conformance runs).
   Polygon footprint;
-  double wheelRadius = 0.05;   ///< r [m]
-  double halfAxle = 0.2;       ///< L, half the wheel separation [m]
-  double maxWheelSpeed = 20.0; ///< |u_R|, |u_L| limit [rad/s]
+  double wheelRadius = 0.05;    ///< r [m]
+  double halfAxle = 0.2;        ///< L, half the wheel separation [m]
+  double maxWheelSpeed = 20.0;  ///< |u_R|, |u_L| limit [rad/s]
   /// Wheel angular-acceleration limit [rad/s^2]; infinity = none.
   double maxWheelAccel = std::numeric_limits<double>::infinity();
   /// Path curvature limit [1/m] (1 / minimum turning radius) for robots that cannot turn on the
