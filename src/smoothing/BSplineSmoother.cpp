@@ -40,6 +40,9 @@ constexpr double kShortcutClearance = 0.02;
 constexpr double kProbeClearance = 0.02;
 /// ... at this many times the certified step.
 constexpr double kProbeFactor = 16.0;
+/// A translation counts as driven along (or against) the yaw when both ends' yaw is within this
+/// [rad] of its direction (or the opposite): a chord of an arc differs by half its turn.
+constexpr double kGearTolerance = 0.35;
 /// Curvature samples per span for SmoothingResult::maxCurvature.
 constexpr int kCurvatureSamples = 32;
 
@@ -706,18 +709,33 @@ SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::
 }
 
 /// Direction of travel of each input motion raw[i] -> raw[i + 1]: +1 forwards (displacement
-/// along the yaw), -1 backwards, 0 a turn on the spot. A lattice planner with reversing (or any
-/// Reeds-Shepp-like path) is read this way: its poses keep the robot's yaw.
+/// along the yaw), -1 backwards, 0 a turn on the spot. Only for inputs that drive along their
+/// yaw, i.e. every translation within kGearTolerance of the yaw or its opposite at both ends
+/// (lattice planners with reversing, Reeds-Shepp and control-based paths). Geometric SE2
+/// planners interpolate the yaw independently of the motion (sideways driving): for them the
+/// yaw says nothing about the direction of travel, so everything counts as forwards and only
+/// the start and goal yaw are used (as for a path of positions).
 std::vector<int> gears(const std::vector<Pose2>& raw) {
   std::vector<int> g(raw.size() > 0 ? raw.size() - 1 : 0, 0);
+  bool consistent = true;
   for (std::size_t i = 0; i + 1 < raw.size(); ++i) {
     const double dx = raw[i + 1].x - raw[i].x, dy = raw[i + 1].y - raw[i].y;
     if (dx == 0.0 && dy == 0.0) continue;
-    // Either end's yaw: a lattice's moves keep it, a sampled path turns slowly.
-    const double along = dx * (std::cos(raw[i].yaw) + std::cos(raw[i + 1].yaw)) +
-                         dy * (std::sin(raw[i].yaw) + std::sin(raw[i + 1].yaw));
-    g[i] = along < 0.0 ? -1 : 1;
+    const double dir = std::atan2(dy, dx);
+    const double d0 = std::abs(angleDiff(dir, raw[i].yaw)),
+                 d1 = std::abs(angleDiff(dir, raw[i + 1].yaw));
+    if (std::max(d0, d1) <= kGearTolerance) {
+      g[i] = 1;
+    } else if (std::min(d0, d1) >= kPi - kGearTolerance) {
+      g[i] = -1;
+    } else {
+      consistent = false;
+      break;
+    }
   }
+  if (!consistent)
+    for (std::size_t i = 0; i + 1 < raw.size(); ++i)
+      g[i] = raw[i + 1].x == raw[i].x && raw[i + 1].y == raw[i].y ? 0 : 1;
   return g;
 }
 

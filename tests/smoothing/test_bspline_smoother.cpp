@@ -275,6 +275,28 @@ TEST_P(SmootherOrder, ReverseStretchIsSmoothedWithFlippedYaw) {
 INSTANTIATE_TEST_SUITE_P(Orders, SmootherOrder, ::testing::Values(3, 4),
                          [](const auto& info) { return "k" + std::to_string(info.param); });
 
+// A geometric SE2 planner's path: yaw interpolated independently of the motion (the first leg
+// "backwards", the second sideways). Its yaw says nothing about the direction of travel, so no
+// cusp is made of it: one forward stretch from start to goal, as for a path of positions.
+TEST(BSplineSmoother, YawUnrelatedToTheMotionMakesNoCusps) {
+  Scene scene;
+  scene.bounds = Bounds(-1, -1, 8, 8);
+  scene.robot.footprint = Polygon::rectangle(0.6, 0.4);
+  const CollisionWorld world(scene);
+  const std::vector<Pose2> raw = {{0, 0, kPi}, {5, 0, kPi}, {5, 5, 0.0}};
+  const SmoothingResult r = BSplineSmoother().smooth(raw, world);
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.gearStretches, 1);
+  EXPECT_EQ(r.reverseStretches, 0);
+  EXPECT_EQ(r.pieceDirections, (std::vector<int>{1}));
+  // The same first leg alone is a consistent path: driven backwards.
+  const SmoothingResult back = BSplineSmoother().smooth({{0, 0, kPi}, {5, 0, kPi}}, world);
+  ASSERT_TRUE(back.valid);
+  EXPECT_EQ(back.reverseStretches, 1);
+  for (std::size_t i = 0; i + 1 < back.path.size(); ++i)
+    EXPECT_NEAR(angleDiff(back.path[i].yaw, kPi), 0.0, 1e-9);
+}
+
 TEST(BSplineSmoother, CollidingInputIsReturnedInvalid) {
   const Scene scene = lCorridor();
   const CollisionWorld world(scene);

@@ -4,7 +4,9 @@
 // Pipeline (details in BSplineSmoother.cpp):
 //  0. Cusps: the input is split where its direction of travel changes (a motion whose
 //     displacement points against the yaw is driven backwards: lattice planners with reversing
-//     and Reeds-Shepp paths look like that). Each stretch is smoothed alone, a backwards one
+//     and Reeds-Shepp paths look like that). Only when every translation of the input is
+//     along or against its yaw (within 0.35 rad); a geometric SE2 planner's path, whose yaw is
+//     interpolated independently of the motion, counts as driven forwards throughout. Each stretch is smoothed alone, a backwards one
 //     with yaw = tangent + pi; they meet at the cusp poses, with the input's own turn on the
 //     spot there if it has one. A turn on the spot wider than endTurnThreshold at the very
 //     start or end of the input is kept too. Steps 1-5 are per stretch.
