@@ -877,6 +877,25 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
       return ok;
     };
     // One step forward from a (backward moves are the same segment from the other end).
+    // The exact check of the motion a -> b, cached in a's bits (known, ok).
+    auto cachedMotion = [&](const HeadingState& a, const HeadingState& b, std::uint8_t known,
+                            std::uint8_t okBit) -> bool {
+      std::uint8_t& c = m.hcache[m.hsearch.index(a)];
+      if (c & known) return (c & okBit) != 0;
+      bool ok;
+      if (m.fast) {
+        expensiveCheck();
+        ok = !world->motionInCollision(statePose(a), statePose(b));
+      } else {
+        ok = nodeValid(a) && nodeValid(b);
+        if (ok) {
+          expensiveCheck();
+          ok = motionOk(statePose(a), statePose(b));
+        }
+      }
+      c |= known | (ok ? okBit : 0);
+      return ok;
+    };
     auto segmentFree = [&](const HeadingState& a) -> bool {
       const HeadingState b = m.hsearch.apply(a, HeadingMove::Forward);
       if (!lat.inside(a.x, a.y) || !lat.inside(b.x, b.y)) return false;
@@ -898,21 +917,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
           if (allFree) return true;
         }
       }
-      std::uint8_t& c = m.hcache[m.hsearch.index(a)];
-      if (c & kFwdKnown) return (c & kFwdOk) != 0;
-      bool ok;
-      if (m.fast) {
-        expensiveCheck();
-        ok = !world->motionInCollision(statePose(a), statePose(b));
-      } else {
-        ok = nodeValid(a) && nodeValid(b);
-        if (ok) {
-          expensiveCheck();
-          ok = motionOk(statePose(a), statePose(b));
-        }
-      }
-      c |= kFwdKnown | (ok ? kFwdOk : 0);
-      return ok;
+      return cachedMotion(a, b, kFwdKnown, kFwdOk);
     };
     // Turning in place from a.h to the next heading (CCW).
     auto rotationFree = [&](const HeadingState& a) -> bool {
@@ -921,22 +926,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
         if (ca == CC::Blocked) return false;
         if (ca == CC::Free) return true;
       }
-      std::uint8_t& c = m.hcache[m.hsearch.index(a)];
-      if (c & kRotKnown) return (c & kRotOk) != 0;
-      const HeadingState b{a.x, a.y, hs.next(a.h)};
-      bool ok;
-      if (m.fast) {
-        expensiveCheck();
-        ok = !world->motionInCollision(statePose(a), statePose(b));
-      } else {
-        ok = nodeValid(a) && nodeValid(b);
-        if (ok) {
-          expensiveCheck();
-          ok = motionOk(statePose(a), statePose(b));
-        }
-      }
-      c |= kRotKnown | (ok ? kRotOk : 0);
-      return ok;
+      return cachedMotion(a, HeadingState{a.x, a.y, hs.next(a.h)}, kRotKnown, kRotOk);
     };
     HeadingSearchCallbacks cb;
     cb.moveValid = [&](const HeadingState& s, HeadingMove mv) -> bool {
