@@ -12,8 +12,8 @@
 //  * length: at most 5 % longer than A*'s raw path;
 //  * ends: exactly at the start and goal poses.
 // Smoother options: the pipeline's (shortcut on) with endTurnThreshold = pi / 4, k = 3 and 4;
-// and the pipeline's unchanged (the curve honours the start / goal yaw however wide the turn),
-// k = 3, checked for everything but the length bound (printed as "yaw-curve").
+// and the pipeline's unchanged (the curve honours the start / goal yaw up to 120 deg off), k = 3,
+// checked for everything but the length bound (printed as "yaw-curve").
 // Max curvature is recorded (RecordProperty "max_curvature_k3"/"_k4", and printed).
 // Queries with an invalid start or goal (real footprint) would be skipped with the reason
 // (printed); every Bench-MR query has a valid start and goal, and every one must get an A* path
@@ -312,7 +312,7 @@ TEST_P(SmoothingMaps, AStarPathsSmoothFreeContinuousAndShort) {
                    &maxJump);
     checkSmoothing(BSplineSmoother(o4).smooth(raw, *world), 4, start, goal, raw, scene, hull,
                    label);
-    // The pipeline's own setting (the curve honours start and goal yaw however wide the turn):
+    // The pipeline's own setting (the curve honours start and goal yaw up to 120 deg off):
     // everything but the length bound, which a short path with wide end turns can exceed.
     checkSmoothing(BSplineSmoother(PipelineOptions().smoother).smooth(raw, *world), 3, start, goal,
                    raw, scene, hull, label + " yaw-curve", nullptr, false);

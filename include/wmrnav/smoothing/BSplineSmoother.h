@@ -80,11 +80,15 @@ struct BSplineSmootherOptions {
   /// A turn on the spot the input makes at its very start or end by more than this [rad] is
   /// kept as a turn on the spot (the curve then leaves / arrives along the input's first / last
   /// move); smaller ones are absorbed by the curve, which then leaves / arrives along the yaw.
-  /// Default: never (the curve always honours the start / goal yaw, as the paper's smoother
-  /// and the pipeline's tuned tracker expect). pi / 4 suits short paths with wide end turns,
-  /// such as A*'s out of one parking bay into the next, where honouring the yaw with the curve
-  /// swings out by a loop as long as the path itself.
-  double endTurnThreshold = std::numeric_limits<double>::infinity();
+  /// Default 2 pi / 3: beyond that, a curve leaving along the start yaw (or arriving along the
+  /// goal yaw) must make a near U-turn right there (sampled curvature in the hundreds of 1/m on
+  /// warehouse queries), where a differential drive simply turns on the spot; below it the
+  /// curve honours the yaw, as the paper's smoother and the pipeline's tuned tracker expect
+  /// (the shipped scenes' A* paths leave and arrive 72 deg off their yaws). pi / 4 suits short
+  /// paths with wide end turns, such as A*'s out of one parking bay into the next, where
+  /// honouring the yaw with the curve swings out by a loop as long as the path itself;
+  /// infinity always honours it with the curve.
+  double endTurnThreshold = 2.0 * kPi / 3.0;
   /// Distance [m] of the heading control points from start / goal, capped at half the first /
   /// last leg and kept inside the planning bounds.
   double headingDistance = 1.0;
