@@ -806,6 +806,8 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   if (stretches.size() == 1) {
     out = smoothStretch(options_, raw, world, stretches[0].gear < 0 ? kPi : 0.0);
     out.pieceDirections.assign(out.pieces.size(), stretches[0].gear);
+    out.gearStretches = out.valid ? 1 : 0;
+    out.reverseStretches = stretches[0].gear < 0 ? 1 : 0;
   } else {
     out.valid = true;
     for (const Stretch& st : stretches) {
@@ -844,8 +846,6 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
       out.clearanceQueries += r.clearanceQueries;
     }
   }
-  if (out.gearStretches == 0) out.gearStretches = out.valid ? 1 : 0;
-  if (stretches.size() == 1 && stretches[0].gear < 0) out.reverseStretches = 1;
   if (out.valid && out.pieces.size() == 1 && out.fallbackStretches == 0)
     out.spline = out.pieces.front();
   for (const BSpline& s : out.pieces) {

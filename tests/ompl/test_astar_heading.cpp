@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <ctime>
 
+#include "Se2Problems.h"
 #include "TestData.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -168,21 +169,8 @@ TEST(AStarHeading, ThirtyTwoHeadingsLeaveTheParallelSpot) {
 
 // max_expansions and approximate solutions on a goal enclosed by a ring.
 TEST(AStarHeading, ExpansionLimitAndApproximate) {
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds b(2);
-  b.setLow(0.0);
-  b.setHigh(10.0);
-  space->setBounds(b);
-  og::SimpleSetup ss(space);
-  ss.setStateValidityChecker([](const ob::State* s) {
-    const auto* q = s->as<ob::SE2StateSpace::StateType>();
-    const double r = std::hypot(q->getX() - 7.0, q->getY() - 7.0);
-    return r < 1.0 || r > 1.5;
-  });
-  ob::ScopedState<ob::SE2StateSpace> a(space), g(space);
-  a->setXY(1.0, 1.0);
-  g->setXY(7.0, 7.0);
-  ss.setStartAndGoalStates(a, g);
+  auto ring = test::ringSetup();
+  og::SimpleSetup& ss = *ring;
   auto astar = headingAStar(ss, 0.2);
   astar->setHeadings(8);
   EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);
@@ -369,23 +357,9 @@ TEST(AStarHeading, TimeoutHonoured) {
 // The generic validity path (a user lambda) finds a valid path too, and planner data lists the
 // expanded (cell, heading) states.
 TEST(AStarHeading, GenericPathAndPlannerData) {
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds b(2);
-  b.setLow(0.0);
-  b.setHigh(10.0);
-  space->setBounds(b);
-  og::SimpleSetup ss(space);
-  ss.setStateValidityChecker([](const ob::State* s) {
-    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-    return std::hypot(se2->getX() - 5.0, se2->getY() - 5.0) > 2.0;
-  });
-  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
-  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-  start->setXY(1.0, 1.2);
-  start->setYaw(2.0);
-  goal->setXY(9.0, 9.0);
-  goal->setYaw(-1.0);
-  ss.setStartAndGoalStates(start, goal);
+  auto disc = test::discSetup();
+  og::SimpleSetup& ss = *disc;
+  const auto& space = ss.getStateSpace();
   auto astar = headingAStar(ss, 0.2);
   ASSERT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_FALSE(astar->usesFastPath());

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "Se2Problems.h"
 #include "TestData.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -29,27 +30,7 @@ struct Quiet {
   Quiet() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
 } quiet;
 
-// A 10 m x 10 m SE2 problem with a disc obstacle, checked by a user lambda (generic path).
-std::shared_ptr<og::SimpleSetup> discSetup(double goalX = 9.0, double goalY = 9.0) {
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds b(2);
-  b.setLow(0.0);
-  b.setHigh(10.0);
-  space->setBounds(b);
-  auto ss = std::make_shared<og::SimpleSetup>(space);
-  ss->setStateValidityChecker([](const ob::State* s) {
-    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-    return std::hypot(se2->getX() - 5.0, se2->getY() - 5.0) > 2.0;
-  });
-  ss->getSpaceInformation()->setStateValidityCheckingResolution(0.002);
-  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-  start->setXY(1.0, 1.2);
-  start->setYaw(2.0);
-  goal->setXY(goalX, goalY);
-  goal->setYaw(-1.0);
-  ss->setStartAndGoalStates(start, goal);
-  return ss;
-}
+using test::discSetup;
 
 // Every state valid, every segment valid per si->checkMotion, exact ends, yaw along motion.
 void expectValidPath(og::SimpleSetup& ss, bool se2 = true) {
@@ -138,21 +119,8 @@ TEST(AStarPlanner, InvalidStartGoalAndUnreachable) {
   }
   {
     // Goal enclosed by a ring: OPEN runs dry.
-    auto space = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds b(2);
-    b.setLow(0.0);
-    b.setHigh(10.0);
-    space->setBounds(b);
-    og::SimpleSetup ss(space);
-    ss.setStateValidityChecker([](const ob::State* s) {
-      const auto* q = s->as<ob::SE2StateSpace::StateType>();
-      const double r = std::hypot(q->getX() - 7.0, q->getY() - 7.0);
-      return r < 1.0 || r > 1.5;
-    });
-    ob::ScopedState<ob::SE2StateSpace> a(space), g(space);
-    a->setXY(1.0, 1.0);
-    g->setXY(7.0, 7.0);
-    ss.setStartAndGoalStates(a, g);
+    auto ring = test::ringSetup();
+    og::SimpleSetup& ss = *ring;
     auto astar = addAStar(ss);
     astar->setResolution(0.2);
     EXPECT_EQ(ss.solve(10.0), ob::PlannerStatus::ABORT);

@@ -93,6 +93,18 @@ void expectSound(const SmoothingResult& r, const std::vector<Pose2>& raw, const 
   EXPECT_LE(r.length, 1.05 * polyLength(raw));
 }
 
+/// The input's own motions (linear x, y, yaw) are free: the scenario is a fair one.
+bool inputFree(const std::vector<Pose2>& raw, const CollisionWorld& world) {
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i)
+    if (world.motionInCollision(raw[i], raw[i + 1])) return false;
+  return true;
+}
+
+/// Displacement a -> b along a's yaw (< 0: driven backwards).
+double alongYaw(const Pose2& a, const Pose2& b) {
+  return (b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw);
+}
+
 /// C^{k-2}: derivatives 0..k-2 agree from both sides at every interior knot.
 int expectContinuity(const BSpline& s) {
   const auto& t = s.knots();
@@ -211,8 +223,7 @@ TEST_P(SmootherOrder, DeadEndSlotIsLeftBackwards) {
   const CollisionWorld world(scene);
   const std::vector<Pose2> raw = {
       {1, 0, 0}, {7.5, 0, 0}, {3, 0, 0}, {3, 0, kPi / 2}, {3, 2.5, kPi / 2}};
-  for (std::size_t i = 0; i + 1 < raw.size(); ++i)
-    ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
+  ASSERT_TRUE(inputFree(raw, world));
   ASSERT_TRUE(world.motionInCollision({7.5, 0, 0}, {7.5, 0, kPi / 2}));
   BSplineSmootherOptions o;
   o.order = GetParam();
@@ -231,7 +242,7 @@ TEST_P(SmootherOrder, DeadEndSlotIsLeftBackwards) {
   int backwards = 0;
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
     const Pose2 &a = r.path[i], &b = r.path[i + 1];
-    const double along = (b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw);
+    const double along = alongYaw(a, b);
     const bool out = std::abs(a.y) < 1e-9 && std::abs(b.y) < 1e-9 && b.x < a.x;
     if (out) {
       EXPECT_LT(along, 0.0) << i;
@@ -252,8 +263,7 @@ TEST_P(SmootherOrder, ReverseStretchIsSmoothedWithFlippedYaw) {
   const CollisionWorld world(scene);
   // Backwards west along y = 0 (yaw 0), turn on the spot at (2, 0), backwards south (yaw pi/2).
   const std::vector<Pose2> raw = {{6, 0, 0}, {2, 0, 0}, {2, 0, kPi / 2}, {2, -5, kPi / 2}};
-  for (std::size_t i = 0; i + 1 < raw.size(); ++i)
-    ASSERT_FALSE(world.motionInCollision(raw[i], raw[i + 1]));
+  ASSERT_TRUE(inputFree(raw, world));
   BSplineSmootherOptions o;
   o.order = GetParam();
   const SmoothingResult r = BSplineSmoother(o).smooth(raw, world);
@@ -268,7 +278,7 @@ TEST_P(SmootherOrder, ReverseStretchIsSmoothedWithFlippedYaw) {
   EXPECT_LT(r.length, polyLength(raw));
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
     const Pose2 &a = r.path[i], &b = r.path[i + 1];
-    EXPECT_LT((b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw), 0.0) << i;
+    EXPECT_LT(alongYaw(a, b), 0.0) << i;
   }
 }
 
