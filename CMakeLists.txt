@@ -16,6 +16,12 @@ option(WMRNAV_WERROR "Treat warnings in wmrnav's own code as errors" OFF)
 set(WMRNAV_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Shared benchmark maps (tests skip when absent; env WMRNAV_DATA_DIR overrides at run time)")
 
+# ccache (when installed) makes the second build of a fresh clone, and parallel checkouts, cheap.
+find_program(WMRNAV_CCACHE ccache)
+if(WMRNAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${WMRNAV_CCACHE}")
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -55,7 +61,7 @@ wmrnav_module(scene     DEPS core PUBLIC_LIBS Eigen3::Eigen
                         PRIVATE_LIBS yaml-cpp pugixml::pugixml PkgConfig::STB)
 wmrnav_module(collision DEPS scene PRIVATE_LIBS fcl)
 wmrnav_module(grid      DEPS scene collision)
-wmrnav_module(planning  DEPS core)
+wmrnav_module(planning  DEPS core grid)
 wmrnav_module(geometry  DEPS core PUBLIC_LIBS Eigen3::Eigen)
 wmrnav_module(metrics   DEPS scene collision)
 wmrnav_module(smoothing DEPS geometry collision metrics)
@@ -66,6 +72,11 @@ wmrnav_module(render    DEPS scene PRIVATE_LIBS PkgConfig::CAIRO)
 wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing metrics robot control
                         PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization
                         PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
+
+# Only the file that locates the config data knows the source tree (keeps every other object
+# independent of the checkout's path, so ccache shares them across checkouts).
+set_source_files_properties(src/control/FuzzyController.cpp PROPERTIES COMPILE_DEFINITIONS
+  "WMRNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";WMRNAV_INSTALL_CONFIG_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/wmrnav/config\"")
 
 wmrnav_shared_library()
 

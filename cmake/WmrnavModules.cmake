@@ -21,9 +21,6 @@ function(wmrnav_module name)
     target_include_directories(wmrnav_${name}_obj PUBLIC ${PROJECT_SOURCE_DIR}/include)
     target_link_libraries(wmrnav_${name}_obj PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
     target_compile_options(wmrnav_${name}_obj PRIVATE ${WMRNAV_WARNINGS})
-    target_compile_definitions(wmrnav_${name}_obj PRIVATE
-      WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      WMRNAV_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/wmrnav/config")
     add_library(wmrnav_${name} STATIC $<TARGET_OBJECTS:wmrnav_${name}_obj>)
     target_include_directories(wmrnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
     target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})

@@ -2,9 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shared test helpers (data-dir lookup, skip messages).
-add_library(wmrnav_testutil INTERFACE)
-target_include_directories(wmrnav_testutil INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_compile_definitions(wmrnav_testutil INTERFACE
+add_library(wmrnav_testutil STATIC common/TestData.cpp)
+target_include_directories(wmrnav_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(wmrnav_testutil PUBLIC GTest::gtest)
+target_compile_definitions(wmrnav_testutil PRIVATE
   WMRNAV_DEFAULT_DATA_DIR="${WMRNAV_DATA_DIR}"
   WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WMRNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")

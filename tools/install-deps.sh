@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libode-dev
   libfcl-dev libccd-dev libeigen3-dev libgtest-dev googletest libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libpugixml-dev libstb-dev libpng-dev libcairo2-dev

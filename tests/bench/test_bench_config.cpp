@@ -15,7 +15,7 @@ namespace {
 
 // Writes `text` to a config file next to the project's maps so relative paths resolve.
 std::string writeConfig(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(WMRNAV_BINARY_DIR) / "tests" / "bench" / "configs";
+  const fs::path dir = fs::path(wmrnav::test::binaryDir()) / "tests" / "bench" / "configs";
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

@@ -9,18 +9,16 @@
 
 namespace wmrnav::test {
 
+// Defined in TestData.cpp, the one test source compiled with the checkout's paths (the other
+// test objects stay path-independent, so ccache shares them between checkouts).
+
 /// Shared maps directory: $WMRNAV_DATA_DIR, else the configure-time default (../shared/maps).
-inline std::filesystem::path dataDir() {
-  if (const char* env = std::getenv("WMRNAV_DATA_DIR"); env && *env) return env;
-  return WMRNAV_DEFAULT_DATA_DIR;
-}
-
+std::filesystem::path dataDir();
 /// A file under the project's own maps/ directory.
-inline std::filesystem::path projectMap(const std::string& name) {
-  return std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps" / name;
-}
-
-inline std::filesystem::path sourceDir() { return WMRNAV_SOURCE_DIR; }
+std::filesystem::path projectMap(const std::string& name);
+/// The source tree and the build tree.
+std::filesystem::path sourceDir();
+std::filesystem::path binaryDir();
 
 }  // namespace wmrnav::test
 

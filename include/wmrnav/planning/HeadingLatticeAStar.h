@@ -40,7 +40,7 @@
 #include <vector>
 
 #include "wmrnav/planning/GridAStar.h"
-#include "wmrnav/planning/HeadingSet.h"
+#include "wmrnav/grid/HeadingSet.h"
 
 namespace wmrnav {
 

@@ -1,4 +1,4 @@
-#include "wmrnav/planning/HeadingSet.h"
+#include "wmrnav/grid/HeadingSet.h"
 
 #include <algorithm>
 #include <cmath>
