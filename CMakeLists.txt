@@ -12,6 +12,7 @@ endif()
 option(WMRNAV_BUILD_TESTS "Build the test suite" ON)
 option(WMRNAV_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(WMRNAV_BUILD_CLI "Build the wmrnav command-line tool" ON)
+option(WMRNAV_BUILD_PYTHON "Build the Python API (pybind11, for /usr/bin/python3)" ON)
 option(WMRNAV_WERROR "Treat warnings in wmrnav's own code as errors" OFF)
 set(WMRNAV_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Shared benchmark maps (tests skip when absent; env WMRNAV_DATA_DIR overrides at run time)")
@@ -73,15 +74,17 @@ wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing me
                         PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization
                         PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
 
-# Only the file that locates the config data knows the source tree (keeps every other object
-# independent of the checkout's path, so ccache shares them across checkouts).
-set_source_files_properties(src/control/FuzzyController.cpp PROPERTIES COMPILE_DEFINITIONS
-  "WMRNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";WMRNAV_INSTALL_CONFIG_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/wmrnav/config\"")
-
 wmrnav_shared_library()
 
 if(WMRNAV_BUILD_CLI)
   add_subdirectory(src/cli)
+endif()
+if(WMRNAV_BUILD_PYTHON)
+  # Debian's interpreter: the one that has python3-numpy / python3-pybind11 (src/python).
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the wmrnav module")
+  find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(src/python)
 endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/CMakeLists.txt")
   add_subdirectory(plugins)

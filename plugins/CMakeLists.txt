@@ -32,7 +32,3 @@ wmrnav_plugin(wmrnav_planners)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wmrnav_controllers)
   wmrnav_plugin(wmrnav_controllers)
 endif()
-
-# The report script `wmrnav bench --report` runs (found as <prefix>/share/wmrnav/python/...).
-install(FILES ${PROJECT_SOURCE_DIR}/python/bench_report.py ${PROJECT_SOURCE_DIR}/python/track_report.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/wmrnav/python)

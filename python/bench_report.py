@@ -1,17 +1,26 @@
 #!/usr/bin/python3
-"""Report for a wmrnav OMPL benchmark: PNG plots and a Markdown page from the SQLite database that
-ompl_benchmark_statistics builds from `wmrnav bench` logs, plus the runner's JSON path sidecars.
+"""Report for a wmrnav OMPL benchmark, from the SQLite database that ompl_benchmark_statistics
+builds out of `wmrnav bench` logs, plus the runner's JSON path sidecars (*.paths.json).
 
     /usr/bin/python3 python/bench_report.py benchmark.db OUTDIR [--paths a.paths.json ...]
 
-Per scene and time limit: success rate, planning time (box plot, log scale), path length, max
-curvature and min clearance per planner, and the scene drawn with each planner's best path.
+Writes OUTDIR/index.md and OUTDIR/index.html (one static, self-contained page: tables, plots and
+path pictures embedded), and per time limit one figure per metric (PNG + PDF, sized for a paper
+column, 9 pt text): success rate, planning time, path length, max curvature and min clearance,
+as box plots per query and planner. Tables are per query: runs, successes, the reason of every
+failure, and median [first quartile, third quartile] of each metric.
+
 A run succeeds when OMPL reports an exact solution and the dense footprint check finds no
-collision ("footprint collision" run property). Without --paths, every *.paths.json next to the
-database is used.
+collision (run property "footprint collision"). A failed run has one reason: time-out (no
+solution within the time limit), approximate (OMPL's approximate solution), collision (the
+path's swept footprint hits an obstacle), or OMPL's status for the rest (invalid start, invalid
+goal, crash, abort). Without --paths, every *.paths.json next to the database is used.
+Format and definitions: docs/bench-format.md, docs/reports.md.
 """
 import argparse
+import base64
 import glob
+import html
 import json
 import math
 import os
@@ -28,6 +37,26 @@ import numpy as np  # noqa: E402
 # Okabe-Ito plus greys: readable for colour-blind readers, distinct on white.
 PALETTE = ["#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#F0E442",
            "#000000", "#999999", "#8C564B", "#17BECF", "#7F7F00"]
+# Column (3.5 in) and two-column (7.16 in) widths of IEEE / Elsevier layouts; text at 9 pt.
+COLUMN_IN, WIDE_IN, FONT_PT = 3.5, 7.16, 9
+PAPER_RC = {"font.size": FONT_PT, "axes.titlesize": FONT_PT, "axes.labelsize": FONT_PT,
+            "xtick.labelsize": FONT_PT, "ytick.labelsize": FONT_PT, "legend.fontsize": FONT_PT,
+            "figure.titlesize": FONT_PT, "pdf.fonttype": 42, "savefig.dpi": 200}
+# Below this a curvature is a straight segment's rounding noise (1e-13 1/m), not a bend.
+CURVATURE_ZERO = 1e-6
+# OMPL's PlannerStatus names (enums table) -> failure reasons.
+STATUS_REASON = {"Timeout": "time-out", "Approximate solution": "approximate",
+                 "Invalid start": "invalid start", "Invalid goal": "invalid goal",
+                 "Unrecognized goal type": "unrecognized goal", "Crash": "crash",
+                 "Aborted": "abort", "Infeasible": "infeasible", "Unknown status": "unknown"}
+REASON_ORDER = ["time-out", "approximate", "collision", "invalid start", "invalid goal",
+                "crash", "abort", "infeasible", "unrecognized goal", "unknown", "no solution"]
+METRICS = [  # key, title, unit, which runs
+    ("time", "planning time", "s", "all"),
+    ("path_length", "path length", "m", "ok"),
+    ("max_curvature", "max curvature", "1/m", "ok"),
+    ("min_clearance", "min clearance (footprint)", "m", "ok"),
+]
 
 
 def planner_label(name):
@@ -41,26 +70,58 @@ def columns(cur, table):
     return {r[1] for r in cur.execute("PRAGMA table_info(%s)" % table)}
 
 
+def status_names(cur):
+    try:
+        return {v: d for _, v, d in cur.execute("SELECT name, value, description FROM enums "
+                                                "WHERE name = 'status'")}
+    except sqlite3.OperationalError:
+        return {}
+
+
+def failure_reason(r):
+    """None for a successful run, else one reason (module docstring)."""
+    if r["success"]:
+        return None
+    if r["solved"] and not r["approximate_solution"] and r["footprint_collision"]:
+        return "collision"
+    if r["approximate_solution"]:
+        return "approximate"
+    if r.get("status_name"):
+        return STATUS_REASON.get(r["status_name"], r["status_name"].lower())
+    tl = r.get("timelimit")
+    if r["time"] is not None and tl and r["time"] >= 0.99 * tl:
+        return "time-out"
+    return "no solution"
+
+
 def load_runs(db):
+    """Every run of the database as a dict: experiment, scene, query, timelimit, planner, the
+    run properties, success and failure (reason or None)."""
     con = sqlite3.connect(db)
     cur = con.cursor()
     ecols = columns(cur, "experiments")
     rcols = columns(cur, "runs")
     scene_expr = "e.scene" if "scene" in ecols else "e.name"
+    query_expr = "e.query" if "query" in ecols else "e.name"
+    qidx_expr = "e.query_index" if "query_index" in ecols else "0"
     want = ["time", "solved", "approximate_solution", "footprint_collision", "path_length",
-            "max_curvature", "min_clearance", "aol", "smoothing_time"]
+            "max_curvature", "min_clearance", "aol", "smoothing_time", "status"]
     sel = ", ".join("r.%s" % c if c in rcols else "NULL" for c in want)
     rows = cur.execute(
-        "SELECT e.id, e.name, %s, e.timelimit, p.name, %s FROM runs r "
+        "SELECT e.id, e.name, %s, %s, %s, e.timelimit, p.name, %s FROM runs r "
         "JOIN experiments e ON r.experimentid = e.id "
-        "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, r.id" % (scene_expr, sel)
-    ).fetchall()
+        "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, r.id"
+        % (scene_expr, query_expr, qidx_expr, sel)).fetchall()
+    names = status_names(cur)
     runs = []
     for row in rows:
-        d = dict(zip(["exp_id", "experiment", "scene", "timelimit", "planner"] + want, row))
+        d = dict(zip(["exp_id", "experiment", "scene", "query", "query_index", "timelimit",
+                      "planner"] + want, row))
         d["planner"] = planner_label(d["planner"])
+        d["status_name"] = names.get(d["status"]) if d["status"] is not None else None
         d["success"] = bool(d["solved"]) and not d["approximate_solution"] and \
             not d["footprint_collision"]
+        d["failure"] = failure_reason(d)
         runs.append(d)
     con.close()
     return runs
@@ -70,12 +131,36 @@ def median(v):
     return statistics.median(v) if v else float("nan")
 
 
+def quartiles(v):
+    """(Q1, median, Q3) with linear interpolation (numpy's default); NaNs for no data."""
+    if not v:
+        return (float("nan"),) * 3
+    q = np.percentile(np.asarray(v, dtype=float), [25, 50, 75])
+    return float(q[0]), float(q[1]), float(q[2])
+
+
 def fmt(v, digits=3):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "–"
     if abs(v) >= 100:
         return "%.0f" % v
     return ("%." + str(digits) + "g") % v
+
+
+def fmt_q(v):
+    q1, m, q3 = quartiles(v)
+    if math.isnan(m):
+        return "–"
+    return "%s [%s, %s]" % (fmt(m), fmt(q1), fmt(q3))
+
+
+def reasons_text(rr):
+    counts = {}
+    for r in rr:
+        if r["failure"]:
+            counts[r["failure"]] = counts.get(r["failure"], 0) + 1
+    order = sorted(counts, key=lambda k: (REASON_ORDER.index(k) if k in REASON_ORDER else 99, k))
+    return ", ".join("%s ×%d" % (k, counts[k]) for k in order) or "–"
 
 
 def planner_order(runs):
@@ -90,59 +175,138 @@ def colours(planners):
     return {p: PALETTE[i % len(PALETTE)] for i, p in enumerate(planners)}
 
 
-def boxplot(ax, data, planners, cmap, title, ylabel, log=False):
-    vals = [data.get(p, []) for p in planners]
-    pos = [i for i, v in enumerate(vals) if v]
-    if pos:
-        bp = ax.boxplot([vals[i] for i in pos], positions=pos, widths=0.6, patch_artist=True,
-                        showfliers=True, medianprops={"color": "black"})
-        for patch, i in zip(bp["boxes"], pos):
-            patch.set_facecolor(cmap[planners[i]])
-            patch.set_alpha(0.75)
-    for i, v in enumerate(vals):
-        if not v:
-            ax.text(i, 0.5, "no data", rotation=90, ha="center", va="center", fontsize=8,
-                    color="grey", transform=ax.get_xaxis_transform())
-    if log and pos and min(min(vals[i]) for i in pos) > 0:
+def metric_values(rr, key, which):
+    pool = rr if which == "all" else [r for r in rr if r["success"]]
+    return [r[key] for r in pool if r[key] is not None]
+
+
+# ---- tables ---------------------------------------------------------------------------------
+
+TABLE_HEAD = ["planner", "runs", "success", "failures (reason ×count)",
+              "time [s]", "length [m]", "max curvature [1/m]", "min clearance [m]"]
+
+
+def table_rows(rr_all, planners):
+    out = []
+    for p in planners:
+        rr = [r for r in rr_all if r["planner"] == p]
+        if not rr:
+            continue
+        ok = sum(r["success"] for r in rr)
+        out.append([p, str(len(rr)), "%d (%.0f %%)" % (ok, 100.0 * ok / len(rr)), reasons_text(rr)]
+                   + [fmt_q(metric_values(rr, k, w)) for k, _, _, w in METRICS])
+    return out
+
+
+def summary_rows(rr_all, planners):
+    """Pooled over queries: counts only (medians of different queries do not mix)."""
+    out = []
+    for p in planners:
+        rr = [r for r in rr_all if r["planner"] == p]
+        if not rr:
+            continue
+        ok = sum(r["success"] for r in rr)
+        qs = sorted({r["experiment"] for r in rr})
+        solved_q = sum(1 for q in qs if any(r["success"] for r in rr if r["experiment"] == q))
+        out.append([p, str(len(rr)), "%d (%.0f %%)" % (ok, 100.0 * ok / len(rr)),
+                    "%d / %d" % (solved_q, len(qs)), reasons_text(rr)])
+    return out
+
+
+SUMMARY_HEAD = ["planner", "runs", "success", "queries solved", "failures (reason ×count)"]
+
+
+def md_table(head, rows):
+    right = {"runs", "success", "queries solved"}
+    out = "| " + " | ".join(head) + " |\n|" + "|".join(
+        "---:" if h in right or "[" in h else "---" for h in head) + "|\n"
+    return out + "".join("| " + " | ".join(r) + " |\n" for r in rows)
+
+
+def html_table(head, rows):
+    th = "".join("<th>%s</th>" % html.escape(h) for h in head)
+    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(c) for c in r)
+                   for r in rows)
+    return "<table><thead><tr>%s</tr></thead><tbody>%s</tbody></table>\n" % (th, body)
+
+
+# ---- figures --------------------------------------------------------------------------------
+
+def query_label(q):
+    return "%s/%s" % (q[0], q[1]) if q[1] and q[1] != q[0] else str(q[0])
+
+
+def figure_size(nq, npl):
+    boxes = nq * npl
+    w = COLUMN_IN if boxes <= 10 else WIDE_IN
+    return w, 2.5 + 0.12 * max(0, npl - 4)
+
+
+def legend_above(fig, ax, planners, cmap):
+    from matplotlib.patches import Patch
+    handles = [Patch(facecolor=cmap[p], alpha=0.8, label=p) for p in planners]
+    ncol = min(len(planners), 3 if fig.get_figwidth() < 5 else 5)
+    ax.legend(handles=handles, loc="lower left", bbox_to_anchor=(0, 1.02, 1, 0.2), mode="expand",
+              ncol=ncol, frameon=False, handlelength=1.0, borderaxespad=0)
+
+
+def axis_scale(ax, key, vals):
+    """Linear axes unless the data spans decades; never down to rounding noise."""
+    flat = [v for vs in vals for v in vs]
+    pos = [v for v in flat if v > (CURVATURE_ZERO if key == "max_curvature" else 0)]
+    if not pos or len(pos) < len(flat):
+        return  # zeros (straight paths, touching clearance) need a linear axis
+    lo, hi = min(pos), max(pos)
+    if hi / lo > 100:
         ax.set_yscale("log")
-    ax.set_xticks(range(len(planners)))
-    ax.set_xticklabels(planners, rotation=35, ha="right", fontsize=8)
-    ax.set_xlim(-0.6, len(planners) - 0.4)
-    ax.set_title(title, fontsize=10)
-    ax.set_ylabel(ylabel, fontsize=9)
-    ax.grid(axis="y", alpha=0.3, which="both")
+        ax.set_ylim(10 ** math.floor(math.log10(lo)), 10 ** math.ceil(math.log10(hi)))
 
 
-def metrics_figure(group_runs, planners, cmap, title, path):
-    fig, axes = plt.subplots(1, 5, figsize=(22, 4.8))
-    by = {p: [r for r in group_runs if r["planner"] == p] for p in planners}
-    rate = [100.0 * sum(r["success"] for r in by[p]) / len(by[p]) if by[p] else 0 for p in planners]
-    ax = axes[0]
-    ax.bar(range(len(planners)), rate, color=[cmap[p] for p in planners], alpha=0.85)
-    for i, v in enumerate(rate):
-        ax.text(i, v + 1, "%.0f" % v, ha="center", fontsize=8)
-    ax.set_ylim(0, 110)
-    ax.set_xticks(range(len(planners)))
-    ax.set_xticklabels(planners, rotation=35, ha="right", fontsize=8)
-    ax.set_title("success rate (exact, collision-free)", fontsize=10)
-    ax.set_ylabel("%", fontsize=9)
-    ax.grid(axis="y", alpha=0.3)
-
-    def ok(p, key):
-        return [r[key] for r in by[p] if r["success"] and r[key] is not None]
-
-    boxplot(axes[1], {p: [r["time"] for r in by[p] if r["time"]] for p in planners}, planners,
-            cmap, "planning time (all runs)", "s (log)", log=True)
-    boxplot(axes[2], {p: ok(p, "path_length") for p in planners}, planners, cmap,
-            "path length", "m")
-    boxplot(axes[3], {p: ok(p, "max_curvature") for p in planners}, planners, cmap,
-            "max curvature", "1/m (log)", log=True)
-    boxplot(axes[4], {p: ok(p, "min_clearance") for p in planners}, planners, cmap,
-            "min clearance (footprint)", "m")
-    fig.suptitle(title, fontsize=12)
-    fig.tight_layout(rect=(0, 0, 1, 0.94))
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+def metric_figure(rr_all, queries, planners, cmap, key, title, unit, which, base):
+    """Grouped box plots: one group per query, one box per planner; PNG + PDF."""
+    with plt.rc_context(PAPER_RC):
+        fig, ax = plt.subplots(figsize=figure_size(len(queries), len(planners)))
+        width = 0.8 / max(1, len(planners))
+        all_vals = []
+        for qi, q in enumerate(queries):
+            for pi, p in enumerate(planners):
+                rr = [r for r in rr_all if (r["scene"], r["query"]) == q and r["planner"] == p]
+                x = qi + (pi - (len(planners) - 1) / 2) * width
+                if key == "success":
+                    if rr:
+                        ax.bar(x, 100.0 * sum(r["success"] for r in rr) / len(rr), width * 0.9,
+                               color=cmap[p], alpha=0.85)
+                    continue
+                v = metric_values(rr, key, which)
+                if key == "max_curvature":
+                    v = [0.0 if x_ < CURVATURE_ZERO else x_ for x_ in v]
+                if v:
+                    all_vals.append(v)
+                    bp = ax.boxplot([v], positions=[x], widths=width * 0.8, patch_artist=True,
+                                    showfliers=True, medianprops={"color": "black", "lw": 1},
+                                    flierprops={"markersize": 3}, manage_ticks=False)
+                    bp["boxes"][0].set_facecolor(cmap[p])
+                    bp["boxes"][0].set_alpha(0.8)
+                elif rr:
+                    ax.plot(x, 0, "x", color=cmap[p], ms=4, transform=ax.get_xaxis_transform(),
+                            clip_on=False)
+        if key == "success":
+            ax.set_ylim(0, 105)
+        else:
+            axis_scale(ax, key, all_vals)
+        ax.set_xticks(range(len(queries)))
+        ax.set_xticklabels([query_label(q) for q in queries],
+                           rotation=0 if len(queries) <= 3 else 30,
+                           ha="center" if len(queries) <= 3 else "right")
+        ax.set_xlim(-0.6, len(queries) - 0.4)
+        ax.set_ylabel("%s [%s]" % (title, unit))
+        ax.grid(axis="y", alpha=0.3, which="major")
+        legend_above(fig, ax, planners, cmap)
+        fig.tight_layout(pad=0.3)
+        fig.savefig(base + ".png")
+        fig.savefig(base + ".pdf")
+        plt.close(fig)
+    return os.path.basename(base + ".png")
 
 
 def grid_image(g):
@@ -188,73 +352,36 @@ def draw_scene(ax, scene, exp, planners, cmap):
         pts = info["path"]
         lab = "%s (%.1f m)%s" % (p, info["length"], "" if info.get("exact") and
                                  not info.get("collides") else " *")
-        h, = ax.plot([q[0] for q in pts], [q[1] for q in pts], color=cmap[p], lw=1.6,
+        h, = ax.plot([q[0] for q in pts], [q[1] for q in pts], color=cmap[p], lw=1.4,
                      alpha=0.9, label=lab)
         handles.append(h)
     st, gl = exp["start"], exp["goal"]
     footprint(st, "#009E73")
     footprint(gl, "#D55E00")
-    ax.plot(st[0], st[1], "o", color="#009E73", ms=7, mec="white", zorder=5)
-    ax.plot(gl[0], gl[1], "*", color="#D55E00", ms=12, mec="white", zorder=5)
+    ax.plot(st[0], st[1], "o", color="#009E73", ms=6, mec="white", zorder=5)
+    ax.plot(gl[0], gl[1], "*", color="#D55E00", ms=10, mec="white", zorder=5)
     ax.set_xlim(b[0] - 0.02 * span, b[2] + 0.02 * span)
     ax.set_ylim(b[1] - 0.02 * span, b[3] + 0.02 * span)
     ax.set_aspect("equal")
-    ax.set_title("%s — %s" % (exp["scene"], exp["query"]), fontsize=10)
-    ax.tick_params(labelsize=8)
+    ax.set_title("%s — %s" % (exp["scene"], exp["query"]))
     return handles
 
 
-def paths_figure(scene, exps, planners, cmap, title, path):
-    n = len(exps)
-    cols = min(n, 3)
-    rows = (n + cols - 1) // cols
+def paths_figure(scene, exp, planners, cmap, base):
+    """One query: the scene with each planner's best path (column width); PNG + PDF."""
     b = scene["bounds"]
     aspect = (b[3] - b[1]) / max(b[2] - b[0], 1e-9)
-    w = 7.0 if n > 1 else 9.5
-    fig, axes = plt.subplots(rows, cols, figsize=(w * cols, max(3.5, w * aspect) * rows + 0.8),
-                             squeeze=False)
-    handles = {}
-    for ax, e in zip(axes.flat, exps):
-        for h in draw_scene(ax, scene, e, planners, cmap):
-            handles[h.get_label()] = h
-        ax.legend(fontsize=7, loc="best", framealpha=0.85)
-    for ax in list(axes.flat)[n:]:
-        ax.axis("off")
-    fig.suptitle(title + "   (best path per planner; * = approximate or colliding)", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-
-
-def summary_rows(runs, planners):
-    out = []
-    for p in planners:
-        rr = [r for r in runs if r["planner"] == p]
-        if not rr:
-            continue
-        ok = [r for r in rr if r["success"]]
-        out.append({
-            "planner": p,
-            "runs": len(rr),
-            "success": 100.0 * len(ok) / len(rr),
-            "time": median([r["time"] for r in rr if r["time"] is not None]),
-            "length": median([r["path_length"] for r in ok if r["path_length"] is not None]),
-            "curv": median([r["max_curvature"] for r in ok if r["max_curvature"] is not None]),
-            "clear": median([r["min_clearance"] for r in ok if r["min_clearance"] is not None]),
-            "smooth": median([r["smoothing_time"] for r in ok if r["smoothing_time"]]),
-            "collide": sum(1 for r in rr if r["footprint_collision"]),
-        })
-    return out
-
-
-def table(rows):
-    head = ("| planner | runs | success % | median time [s] | median length [m] | "
-            "median max curvature [1/m] | median min clearance [m] | median smoothing [s] | "
-            "colliding paths |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
-    return head + "".join(
-        "| %s | %d | %.0f | %s | %s | %s | %s | %s | %d |\n" % (
-            r["planner"], r["runs"], r["success"], fmt(r["time"]), fmt(r["length"]),
-            fmt(r["curv"]), fmt(r["clear"]), fmt(r["smooth"]), r["collide"]) for r in rows)
+    with plt.rc_context(PAPER_RC):
+        fig, ax = plt.subplots(figsize=(COLUMN_IN, min(6.0, COLUMN_IN * aspect + 1.3)))
+        draw_scene(ax, scene, exp, planners, cmap)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1, frameon=False)
+        fig.tight_layout(pad=0.3)
+        fig.savefig(base + ".png")
+        fig.savefig(base + ".pdf")
+        plt.close(fig)
+    return os.path.basename(base + ".png")
 
 
 def load_paths(files):
@@ -264,7 +391,7 @@ def load_paths(files):
             d = json.load(fh)
         scenes.update(d.get("scenes", {}))
         for e in d.get("experiments", []):
-            key = (e["name"])
+            key = e["name"]
             if key in exps:  # shards: same experiment, different planners
                 exps[key]["planners"].update(e["planners"])
             else:
@@ -276,10 +403,59 @@ def slug(s):
     return "".join(c if c.isalnum() or c in "-_." else "_" for c in s)
 
 
+# ---- page -----------------------------------------------------------------------------------
+
+CSS = """body{font-family:sans-serif;margin:2em auto;max-width:80em;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:.5em 0 1.5em;font-size:.9em}
+th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right}
+th:first-child,td:first-child,td:nth-child(4){text-align:left}
+thead{background:#f2f2f2}figure{display:inline-block;margin:.5em 1em .5em 0;vertical-align:top}
+img{max-width:100%;height:auto}figcaption{font-size:.85em;color:#555}
+"""
+
+
+class Page:
+    """The same report as Markdown (image links) and as one self-contained HTML file."""
+
+    def __init__(self, outdir, title):
+        self.outdir = outdir
+        self.md = ["# %s\n\n" % title]
+        self.html = ["<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+                     "<title>%s</title><style>%s</style></head><body>\n<h1>%s</h1>\n"
+                     % (html.escape(title), CSS, html.escape(title))]
+
+    def heading(self, level, text):
+        self.md.append("\n%s %s\n\n" % ("#" * level, text))
+        self.html.append("<h%d>%s</h%d>\n" % (level, html.escape(text), level))
+
+    def para(self, text):
+        self.md.append(text + "\n\n")
+        self.html.append("<p>%s</p>\n" % html.escape(text))
+
+    def table(self, head, rows):
+        self.md.append(md_table(head, rows))
+        self.html.append(html_table(head, rows))
+
+    def figure(self, png, caption):
+        self.md.append("\n![%s](%s)\n" % (caption, png))
+        with open(os.path.join(self.outdir, png), "rb") as fh:
+            data = base64.b64encode(fh.read()).decode("ascii")
+        self.html.append("<figure><img alt=\"%s\" src=\"data:image/png;base64,%s\">"
+                         "<figcaption>%s</figcaption></figure>\n"
+                         % (html.escape(caption), data, html.escape(caption)))
+
+    def write(self):
+        with open(os.path.join(self.outdir, "index.md"), "w") as fh:
+            fh.write("".join(self.md))
+        with open(os.path.join(self.outdir, "index.html"), "w") as fh:
+            fh.write("".join(self.html) + "</body></html>\n")
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("db")
-    ap.add_argument("outdir")
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("db", help="SQLite database of ompl_benchmark_statistics")
+    ap.add_argument("outdir", help="folder for index.md, index.html and the figures")
     ap.add_argument("--paths", nargs="*", default=None, help="JSON sidecars of `wmrnav bench`")
     ap.add_argument("--title", default="wmrnav planner benchmark")
     a = ap.parse_args(argv)
@@ -289,7 +465,7 @@ def main(argv=None):
     os.makedirs(a.outdir, exist_ok=True)
     runs = load_runs(a.db)
     if not runs:
-        print("bench_report: the database holds no runs", file=sys.stderr)
+        print("bench_report: the database %s holds no runs" % a.db, file=sys.stderr)
         return 2
     pfiles = a.paths if a.paths is not None else sorted(
         glob.glob(os.path.join(os.path.dirname(os.path.abspath(a.db)), "*.paths.json")))
@@ -297,41 +473,48 @@ def main(argv=None):
     planners = planner_order(runs)
     cmap = colours(planners)
 
-    groups = []  # (scene, timelimit) in first-seen order
-    for r in runs:
-        k = (r["scene"], r["timelimit"])
-        if k not in groups:
-            groups.append(k)
-
-    md = ["# %s\n" % a.title,
-          "Database `%s`; %d runs, %d planners, %d scene/time-limit groups. Success = exact "
-          "solution and no footprint collision (dense swept check). Medians of length, curvature "
-          "and clearance are over successful runs; time over all runs.\n"
-          % (os.path.basename(a.db), len(runs), len(planners), len(groups))]
-    for tl in sorted({g[1] for g in groups}):
-        md.append("\n## Summary, time limit %g s (all scenes)\n\n" % tl)
-        md.append(table(summary_rows([r for r in runs if r["timelimit"] == tl], planners)))
-    for scene, tl in groups:
-        gr = [r for r in runs if r["scene"] == scene and r["timelimit"] == tl]
-        gp = [p for p in planners if any(r["planner"] == p for r in gr)]
-        base = slug("%s_%gs" % (scene, tl))
-        md.append("\n## %s, time limit %g s\n\n" % (scene, tl))
-        md.append(table(summary_rows(gr, gp)))
-        mpng = base + "_metrics.png"
-        metrics_figure(gr, gp, cmap, "%s — %g s per run (%d runs)" % (scene, tl, len(gr)),
-                       os.path.join(a.outdir, mpng))
-        md.append("\n![%s metrics](%s)\n" % (scene, mpng))
-        ge = [e for e in exps.values() if e["scene"] == scene and
-              abs(e["time_limit"] - tl) < 1e-9]
-        ge.sort(key=lambda e: e.get("query_index", 0))
-        if ge and scene in scenes:
-            ppng = base + "_paths.png"
-            paths_figure(scenes[scene], ge, gp, cmap, "%s — %g s" % (scene, tl),
-                         os.path.join(a.outdir, ppng))
-            md.append("\n![%s paths](%s)\n" % (scene, ppng))
-    with open(os.path.join(a.outdir, "index.md"), "w") as fh:
-        fh.write("".join(md))
-    print("bench_report: wrote %s" % os.path.join(a.outdir, "index.md"))
+    page = Page(a.outdir, a.title)
+    page.para("Database %s: %d runs, %d planners, %d experiments (scene × query × time limit). "
+              "Success = exact solution and no footprint collision (dense swept check). Cells "
+              "read median [first quartile, third quartile]; time over all runs, the other "
+              "metrics over successful runs. Failure reasons: time-out (no solution within the "
+              "limit), approximate (OMPL's approximate solution), collision (swept footprint "
+              "hits an obstacle), else OMPL's status."
+              % (os.path.basename(a.db), len(runs), len(planners),
+                 len({r["experiment"] for r in runs})))
+    for tl in sorted({r["timelimit"] for r in runs}):
+        rt = [r for r in runs if r["timelimit"] == tl]
+        tp = [p for p in planners if any(r["planner"] == p for r in rt)]
+        queries = []
+        for r in sorted(rt, key=lambda r: (r["exp_id"])):
+            q = (r["scene"], r["query"])
+            if q not in queries:
+                queries.append(q)
+        page.heading(2, "Time limit %g s: all queries" % tl)
+        page.table(SUMMARY_HEAD, summary_rows(rt, tp))
+        tag = slug("t%gs" % tl)
+        page.figure(metric_figure(rt, queries, tp, cmap, "success", "success", "%", "all",
+                                  os.path.join(a.outdir, tag + "_success")),
+                    "success rate per query, %g s" % tl)
+        for key, title, unit, which in METRICS:
+            png = metric_figure(rt, queries, tp, cmap, key, title, unit, which,
+                                os.path.join(a.outdir, "%s_%s" % (tag, key)))
+            page.figure(png, "%s per query, %g s (%s runs)"
+                        % (title, tl, "all" if which == "all" else "successful"))
+        for q in queries:
+            rq = [r for r in rt if (r["scene"], r["query"]) == q]
+            page.heading(3, "%s, %g s" % (query_label(q), tl))
+            page.table(TABLE_HEAD, table_rows(rq, tp))
+            exp = exps.get(rq[0]["experiment"])
+            if exp and exp["scene"] in scenes:
+                png = paths_figure(scenes[exp["scene"]], exp, tp, cmap,
+                                   os.path.join(a.outdir, slug("%s_%s_paths" % (
+                                       tag, query_label(q)))))
+                page.figure(png, "%s: best path per planner (* = approximate or colliding)"
+                            % query_label(q))
+    page.write()
+    print("bench_report: wrote %s and %s" % (os.path.join(a.outdir, "index.md"),
+                                             os.path.join(a.outdir, "index.html")))
     return 0
 
 

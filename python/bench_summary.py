@@ -7,14 +7,15 @@ Per time limit: success % (exact, no footprint collision), median planning time 
 median path length relative to the reference planner on the same query (per-query medians, so
 scenes of different size do not mix), median path length and median max curvature over
 successful runs, and the number of queries where the planner's median length beats the
-reference's.
+reference's, and the failures by reason (python/bench_report.py defines them).
+Exit status: 0, or 2 for a missing or empty database.
 """
 import argparse
 import statistics
 import sys
 
 sys.path.insert(0, __import__("os").path.dirname(__import__("os").path.abspath(__file__)))
-from bench_report import load_runs  # noqa: E402
+from bench_report import load_runs, reasons_text  # noqa: E402
 
 
 def med(v):
@@ -26,11 +27,19 @@ def f(v, d=3):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("db")
-    ap.add_argument("--reference", default="AStarBSpline")
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("db", help="SQLite database of ompl_benchmark_statistics")
+    ap.add_argument("--reference", default="AStarBSpline",
+                    help="planner config the lengths are compared with (default: %(default)s)")
     a = ap.parse_args()
+    if not __import__("os").path.exists(a.db):
+        print("bench_summary: no such database: %s" % a.db, file=sys.stderr)
+        return 2
     runs = load_runs(a.db)
+    if not runs:
+        print("bench_summary: the database %s holds no runs" % a.db, file=sys.stderr)
+        return 2
     planners = []
     for r in runs:
         if r["planner"] not in planners:
@@ -46,8 +55,9 @@ def main():
                 ref[e] = med(v)
         print("\n**%g s per run** (%d queries)\n" % (tl, len(exps)))
         print("| planner | success %% | median time [s] | length / %s | median length [m] | "
-              "median max curvature [1/m] | shorter than %s |" % (a.reference, a.reference))
-        print("|---|---:|---:|---:|---:|---:|---:|")
+              "median max curvature [1/m] | shorter than %s | failures |"
+              % (a.reference, a.reference))
+        print("|---|---:|---:|---:|---:|---:|---:|---|")
         for p in planners:
             pr = [r for r in rr if r["planner"] == p]
             if not pr:
@@ -60,11 +70,11 @@ def main():
                     ratios.append(med(v) / ref[e])
                     both += 1
                     wins += med(v) < ref[e] - 1e-9
-            print("| %s | %.0f | %s | %s | %s | %s | %s |" % (
+            print("| %s | %.0f | %s | %s | %s | %s | %s | %s |" % (
                 p, 100.0 * len(ok) / len(pr), f(med([r["time"] for r in pr if r["time"] is not None])),
                 f(med(ratios)), f(med([r["path_length"] for r in ok])),
                 f(med([r["max_curvature"] for r in ok if r["max_curvature"] is not None])),
-                "%d / %d" % (wins, both) if p != a.reference else "–"))
+                "%d / %d" % (wins, both) if p != a.reference else "–", reasons_text(pr)))
     return 0
 
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Command.h"
+#include "wmrnav/core/DataDir.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
@@ -28,21 +29,15 @@ std::string envOr(const char* var, const std::string& dflt) {
   return v && *v ? v : dflt;
 }
 
-// Installed layout first (<prefix>/bin/wmrnav -> <prefix>/share/wmrnav/python), then the source
-// tree.
-std::string reportScript() {
-  if (const char* v = std::getenv("WMRNAV_REPORT_SCRIPT"); v && *v) return v;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path inst = exe.parent_path().parent_path() / "share/wmrnav/python/bench_report.py";
-    if (fs::exists(inst)) return inst.string();
-  }
-  return std::string(WMRNAV_SOURCE_DIR) + "/python/bench_report.py";
+// share/wmrnav/python next to the running library (installed or build tree, core/DataDir.h).
+std::string reportScript(const std::string& name) {
+  if (const char* v = std::getenv("WMRNAV_REPORT_SCRIPT"); v && *v)
+    return (fs::path(v).parent_path() / name).string();
+  return wmrnav::shareDir() + "/python/" + name;
 }
 
-int runShell(const std::string& cmd) {
-  std::cerr << "+ " << cmd << "\n";
+int runShell(const std::string& cmd, bool echo) {
+  if (echo) std::cerr << "+ " << cmd << "\n";
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 1;
 }
@@ -68,7 +63,7 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
   return [o]() -> int {
     ompl::msg::setLogLevel(o->verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
     // Shared maps for ${WMRNAV_DATA_DIR} in configs: the configure-time default unless set.
-    ::setenv("WMRNAV_DATA_DIR", (std::string(WMRNAV_SOURCE_DIR) + "/../shared/maps").c_str(), 0);
+    ::setenv("WMRNAV_DATA_DIR", WMRNAV_DEFAULT_DATA_DIR, 0);
     const wmrnav::BenchmarkConfig cfg = wmrnav::loadBenchmarkConfig(o->config);
     if (cfg.hasSeed) ompl::RNG::setSeed(cfg.seed);
     wmrnav::BenchmarkRunOptions ro;
@@ -99,9 +94,10 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
     std::string cmd = quote(py) + " " + quote(stats) + " -d " + quote(db);
     for (const auto& l : res.logFiles) cmd += " " + quote(l);
     cmd += " >/dev/null";
-    if (runShell(cmd) != 0) throw wmrnav::Error("bench: ompl_benchmark_statistics failed");
-    if (runShell(quote(py) + " " + quote(reportScript()) + " " + quote(db) + " " +
-                 quote(o->report) + " --paths " + quote(res.pathsFile)) != 0)
+    if (runShell(cmd, !o->quiet) != 0) throw wmrnav::Error("bench: ompl_benchmark_statistics failed");
+    if (runShell(quote(py) + " " + quote(reportScript("bench_report.py")) + " " + quote(db) + " " +
+                     quote(o->report) + " --paths " + quote(res.pathsFile),
+                 !o->quiet) != 0)
       throw wmrnav::Error("bench: report script failed");
     std::cout << "  report " << (fs::path(o->report) / "index.md").string() << "\n";
     return 0;
@@ -124,7 +120,7 @@ static auto setupBenchTrack = [](CLI::App& sub) -> std::function<int()> {
   sub.add_flag("--quiet", o->quiet, "no progress output");
   return [o]() -> int {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ::setenv("WMRNAV_DATA_DIR", (std::string(WMRNAV_SOURCE_DIR) + "/../shared/maps").c_str(), 0);
+    ::setenv("WMRNAV_DATA_DIR", WMRNAV_DEFAULT_DATA_DIR, 0);
     const wmrnav::BenchmarkConfig cfg = wmrnav::loadBenchmarkConfig(o->config);
     if (cfg.hasSeed) ompl::RNG::setSeed(cfg.seed);
     const auto res = wmrnav::runTrackingBenchmark(cfg, o->out, !o->quiet);
@@ -133,10 +129,10 @@ static auto setupBenchTrack = [](CLI::App& sub) -> std::function<int()> {
               << res.tracesFile << "\n";
     if (o->report.empty()) return 0;
     const std::string py = envOr("WMRNAV_PYTHON", "/usr/bin/python3");
-    std::string script = reportScript();
-    script = (fs::path(script).parent_path() / "track_report.py").string();
+    const std::string script = reportScript("track_report.py");
     if (runShell(quote(py) + " " + quote(script) + " " + quote(res.csvFile) + " " +
-                 quote(res.tracesFile) + " " + quote(o->report)) != 0)
+                     quote(res.tracesFile) + " " + quote(o->report),
+                 !o->quiet) != 0)
       throw wmrnav::Error("bench-track: report script failed");
     return 0;
   };

@@ -1,6 +1,7 @@
 // wmrnav command-line tool: thin front end over the library (one file per subcommand).
 #include <algorithm>
 #include <iostream>
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 
 #include "Command.h"
@@ -20,6 +21,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "show OMPL's info and debug messages");
+  app.set_version_flag("--version", std::string("wmrnav ") + WMRNAV_VERSION + " (OMPL " +
+                                        std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                        std::to_string(OMPL_MINOR_VERSION) + "." +
+                                        std::to_string(OMPL_PATCH_VERSION) + ")")
+      ->trigger_on_parse();  // before CLI11 checks that a subcommand was given
   // Parse errors are one line on stderr like library errors (CLI11's default adds a second).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("wmrnav: error: ") + e.what() + "\n";

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <mutex>
 
+#include "wmrnav/core/DataDir.h"
 #include "wmrnav/core/Error.h"
 
 namespace wmrnav {
@@ -34,12 +35,8 @@ FuzzyController::FuzzyController(const RobotDescription& robot,
 }
 
 std::string FuzzyController::configPath(const std::string& relative) {
-  if (const char* env = std::getenv("WMRNAV_CONFIG_DIR"); env && *env)
-    return std::string(env) + "/" + relative;
-  // The source tree while developing; the installed share/wmrnav/config for installed users.
-  const std::string source = std::string(WMRNAV_SOURCE_DIR) + "/config/" + relative;
-  if (std::ifstream(source).good()) return source;
-  return std::string(WMRNAV_INSTALL_CONFIG_DIR) + "/" + relative;
+  // Found relative to the running library (core/DataDir.h): no checkout path compiled in.
+  return configDir() + "/" + relative;
 }
 
 std::shared_ptr<const CompiledFuzzyEngine> FuzzyController::defaultEngine() {

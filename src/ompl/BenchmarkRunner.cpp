@@ -1,9 +1,11 @@
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <chrono>
@@ -120,17 +122,36 @@ std::string fmtClock(double s) {
 struct Progress {
   bool enabled = true, tty = false;
   std::size_t total = 0, done = 0;
-  // ETA from the time budget (sum of time limits), since 1 s and 5 s runs differ by 5x.
-  double budgetTotal = 0.0, budgetDone = 0.0;
-  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  // ETA per planner config: an anytime planner uses its whole time limit, A* a few ms of it, so
+  // one pooled rate is far off. Each config's remaining budget is scaled by the fraction of the
+  // limit its finished runs used (1 until one has finished: an upper bound).
+  std::map<std::string, double> remaining, usedFraction;
+  std::map<std::string, unsigned> finished;
+  std::string lastPlanner;
+  double lastBudget = 0.0;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now(), lastStart = t0;
 
+  double fraction(const std::string& planner) const {
+    const auto it = finished.find(planner);
+    return it == finished.end() || it->second == 0 ? 1.0 : usedFraction.at(planner) / it->second;
+  }
   void show(const std::string& exp, const std::string& planner, unsigned run, unsigned runs,
             double budget) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!lastPlanner.empty() && lastBudget > 0) {
+      usedFraction[lastPlanner] +=
+          std::chrono::duration<double>(now - lastStart).count() / lastBudget;
+      ++finished[lastPlanner];
+    }
+    lastPlanner = planner;
+    lastBudget = budget;
+    lastStart = now;
+    remaining[planner] -= budget;
     if (!enabled) return;
     ++done;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = budgetDone > 0 ? el / budgetDone * (budgetTotal - budgetDone) : NAN;
-    budgetDone += budget;
+    const double el = std::chrono::duration<double>(now - t0).count();
+    double eta = fraction(planner) * budget;
+    for (const auto& [name, left] : remaining) eta += std::max(0.0, left) * fraction(name);
     std::ostringstream line;
     line << "[" << done << "/" << total << "] " << exp << " | " << planner << " run " << run << "/"
          << runs << " | elapsed " << fmtClock(el) << " ETA " << fmtClock(eta);
@@ -143,6 +164,34 @@ struct Progress {
     if (enabled && tty) std::cerr << "\n";
   }
 };
+
+// Why a tracking run failed, for the CSV's `failure` column (empty on success); the checks in
+// the order the simulator ends a run. "final error": stopped, but off the goal by more than the
+// tolerance (see final_position_error).
+const char* trackingFailure(const TrackingMetrics& m) {
+  if (m.success) return "";
+  if (m.collided) return "collision";
+  if (m.leftBounds) return "left bounds";
+  if (m.timedOut) return "time-out";
+  return "final error";
+}
+
+// Debian's OMPL 1.5.2 defines OMPL_VERSION as "", so the log's first line reads "OMPL version "
+// and ompl_benchmark_statistics stores the version as "OMPL version". Put the number in.
+void fixVersionLine(const std::string& log) {
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string bad = "OMPL version \n";
+  if (text.compare(0, bad.size(), bad) != 0) return;
+  text.replace(0, bad.size(),
+               "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                   std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) +
+                   "\n");
+  in.close();
+  std::ofstream(log, std::ios::trunc) << text;
+}
 
 struct BestPath {
   bool have = false, exact = false, collides = true;
@@ -188,7 +237,8 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
   progress.enabled = opt.progress;
   progress.tty = ::isatty(STDERR_FILENO) != 0;
   progress.total = tasks.size() * runs;
-  for (const auto& t : tasks) progress.budgetTotal += config.timeLimits[t.timeLimit] * runs;
+  for (const auto& t : tasks)
+    progress.remaining[config.planners[t.planner].name] += config.timeLimits[t.timeLimit] * runs;
 
   std::map<std::size_t, std::shared_ptr<const CollisionWorld>> worlds;
   std::map<std::size_t, std::shared_ptr<const Scene>> scenes;
@@ -306,6 +356,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
           shardTag + ".log"))
             .string();
     if (!bench.saveResultsToFile(log.c_str())) throw Error("bench: cannot write '" + log + "'");
+    fixVersionLine(log);
     result.logFiles.push_back(log);
     result.tasks += plannerIdx.size();
     result.runs += plannerIdx.size() * runs;
@@ -375,7 +426,7 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   std::ofstream csv(res.csvFile);
   csv << "scene,query,controller,run,success,goal_reached,collided,timed_out,time_to_goal,"
          "rms_cross_track,max_cross_track,rms_heading_error,control_effort,executed_length,"
-         "reference_length,final_position_error,wall_time\n";
+         "reference_length,final_position_error,wall_time,failure\n";
   std::ostringstream js;
   js << "{\"format\":\"wmrnav-tracking/1\",\"config\":" << jstr(config.name)
      << ",\"path_planner\":" << jstr(tc.pathPlanner) << ",\"scenes\":{";
@@ -442,7 +493,8 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
               << jnum(m.timeToGoal) << "," << jnum(m.rmsCrossTrack) << "," << jnum(m.maxCrossTrack)
               << "," << jnum(m.rmsHeadingError) << "," << jnum(m.controlEffort) << ","
               << jnum(m.pathLength) << "," << jnum(path.length()) << ","
-              << jnum(m.finalPositionError) << "," << jnum(wall) << "\n";
+              << jnum(m.finalPositionError) << "," << jnum(wall) << "," << trackingFailure(m)
+              << "\n";
           ++res.runs;
           if (run == 0) {
             js << (ci ? "," : "") << jstr(cname)

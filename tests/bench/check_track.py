@@ -33,8 +33,14 @@ else:
             fail.append("rms > max cross-track in %s" % r)
     if not any(r["success"] == "1" for r in rows):
         fail.append("no controller succeeded anywhere")
-    if not os.path.exists(os.path.join(work, "report", "tracking_metrics.png")):
-        fail.append("report plot missing")
+    for r in rows:  # every failed run says why (python/track_report.py lists the reasons)
+        if (r["success"] == "1") != (r["failure"] == "") or r["failure"] not in (
+                "", "collision", "left bounds", "time-out", "final error"):
+            fail.append("failure column '%s' for success=%s" % (r["failure"], r["success"]))
+    for f in ("tracking_success.png", "tracking_rms_cross_track.png", "tracking.md",
+              "tracking.html"):
+        if not os.path.exists(os.path.join(work, "report", f)):
+            fail.append("report file %s missing" % f)
 for f in fail:
     print("FAIL: " + f)
 print("%d passed, %d failed" % (0 if fail else 1, 1 if fail else 0))

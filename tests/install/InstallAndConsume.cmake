@@ -1,20 +1,67 @@
-# cmake -P script: install, configure the consumer against the install prefix, build, run.
-set(prefix "${WORK_DIR}/prefix")
+# cmake -P script: installs the build into a scratch prefix, MOVES the prefix, then, from another
+# directory with a clean environment (no LD_LIBRARY_PATH, no WMRNAV_* variables), runs the
+# installed CLI (--version, plan, track, tune with its default config), imports the installed
+# Python package, and builds + runs a downstream project against the moved prefix with
+# find_package(wmrnav). Proves: RUNPATH on executables, data found relative to the library,
+# relocatable wmrnavConfig.cmake (wmrnav_PLUGIN_DIR), plugins found next to the library.
+set(staged "${WORK_DIR}/staged")
+set(prefix "${WORK_DIR}/moved/prefix")
 file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}/moved" "${WORK_DIR}/elsewhere" "${WORK_DIR}/home")
 
 function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  cmake_parse_arguments(R "" "EXPECT" "" ${ARGN})
+  execute_process(COMMAND ${R_UNPARSED_ARGUMENTS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err WORKING_DIRECTORY "${WORK_DIR}/elsewhere")
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}\n${err}")
+    message(FATAL_ERROR "command failed (${rc}): ${R_UNPARSED_ARGUMENTS}\n${out}\n${err}")
   endif()
-  message(STATUS "${out}")
+  if(R_EXPECT AND NOT out MATCHES "${R_EXPECT}")
+    message(FATAL_ERROR "output of ${R_UNPARSED_ARGUMENTS} lacks '${R_EXPECT}':\n${out}\n${err}")
+  endif()
+  message(STATUS "${R_UNPARSED_ARGUMENTS}\n${out}")
 endfunction()
 
-run(${CMAKE_COMMAND} --install "${WMRNAV_BUILD_DIR}" --prefix "${prefix}")
-run(${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
-# The consumer links the installed libwmrnav.so through its RPATH-less install; point the loader at it.
-set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:$ENV{LD_LIBRARY_PATH}")
-run("${WORK_DIR}/build/consumer")
+run(${CMAKE_COMMAND} --install "${WMRNAV_BUILD_DIR}" --prefix "${staged}")
+file(RENAME "${staged}" "${prefix}")
+if(EXISTS "${staged}")
+  message(FATAL_ERROR "the staged prefix still exists after the move")
+endif()
+
+# No checkout path for data in the installed binaries (they must find share/wmrnav at run time).
+foreach(f "${prefix}/bin/wmrnav" "${prefix}/lib/libwmrnav.so")
+  file(STRINGS "${f}" hits REGEX "${SOURCE_DIR}/(config|python|maps)")
+  if(hits)
+    message(FATAL_ERROR "${f} has the source tree compiled in: ${hits}")
+  endif()
+endforeach()
+
+set(clean /usr/bin/env -i PATH=/usr/bin:/bin HOME=${WORK_DIR}/home LANG=C.UTF-8)
+set(wmrnav ${clean} "${prefix}/bin/wmrnav")
+set(share "${prefix}/share/wmrnav")
+run(${wmrnav} --version EXPECT "wmrnav [0-9]+\\.[0-9]+\\.[0-9]+")
+run(${wmrnav} plan "${share}/maps/default.yaml" --json "${WORK_DIR}/elsewhere/plan.json")
+run(${wmrnav} track "${share}/maps/default.yaml")
+run(${wmrnav} tune --generations 2 --population 4 --threads 1 --out "${WORK_DIR}/elsewhere/g.yaml"
+    --quiet)
+if(NOT EXISTS "${WORK_DIR}/elsewhere/g.yaml")
+  message(FATAL_ERROR "tune wrote no gains file")
+endif()
+foreach(script bench_report.py bench_summary.py track_report.py plot_tracking.py plot_ga.py
+               ga_experiment.py)
+  if(NOT EXISTS "${share}/python/${script}")
+    message(FATAL_ERROR "python tool ${script} not installed")
+  endif()
+endforeach()
+
+if(WITH_PYTHON)
+  run(${clean} PYTHONPATH=${prefix}/lib/python3/dist-packages /usr/bin/python3 -c
+      "import wmrnav, os; s = wmrnav.load_scene(os.path.join(wmrnav.share_dir(), 'maps/default.yaml')); r = wmrnav.plan(s, time=5); assert r.solved, r.status; assert 'wmrnav::AStar' in wmrnav.planners(); assert wmrnav.share_dir().startswith('${prefix}'), wmrnav.share_dir(); print('python ok', r.metrics['smoothed']['length'])"
+      EXPECT "python ok")
+endif()
+
+run(${clean} ${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    -DEXPECTED_PLUGIN_DIR=${prefix}/lib/wmrnav/plugins)
+run(${clean} ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run(${clean} "${WORK_DIR}/build/consumer" EXPECT "consumer: Exact solution")

@@ -45,7 +45,7 @@ class FuzzyController : public Controller {
                   const FuzzyControllerOptions& options = FuzzyControllerOptions());
 
   /// The default tracker, config/fuzzy/path_tracker.fll, loaded once per process (thread-safe).
-  /// The config directory is $WMRNAV_CONFIG_DIR if set, else the source tree's config/.
+  /// The config directory is $WMRNAV_CONFIG_DIR if set, else share/wmrnav/config (core/DataDir.h).
   static std::shared_ptr<const CompiledFuzzyEngine> defaultEngine();
   /// Path of a file under the config directory (see defaultEngine()).
   static std::string configPath(const std::string& relative);
