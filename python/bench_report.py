@@ -14,7 +14,7 @@ A run succeeds when OMPL reports an exact solution and the dense footprint check
 collision (run property "footprint collision"). A failed run has one reason: time-out (no
 solution within the time limit), approximate (OMPL's approximate solution), collision (the
 path's swept footprint hits an obstacle), or OMPL's status for the rest (invalid start, invalid
-goal, crash, abort). Without --paths, every *.paths.json next to the database is used.
+goal, abort (wmrnav::AStar: goal unreachable), crash). Without --paths, every *.paths.json next to the database is used.
 Format and definitions: docs/bench-format.md, docs/reports.md.
 """
 import argparse
@@ -28,11 +28,20 @@ import sqlite3
 import statistics
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+# matplotlib is imported on first use (use_matplotlib): --help and input errors stay instant.
+plt = None
+
+
+def use_matplotlib():
+    global plt
+    if plt is None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as pyplot
+        plt = pyplot
+    return plt
 
 # Okabe-Ito plus greys: readable for colour-blind readers, distinct on white.
 PALETTE = ["#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#F0E442",
@@ -44,13 +53,15 @@ PAPER_RC = {"font.size": FONT_PT, "axes.titlesize": FONT_PT, "axes.labelsize": F
             "figure.titlesize": FONT_PT, "pdf.fonttype": 42, "savefig.dpi": 200}
 # Below this a curvature is a straight segment's rounding noise (1e-13 1/m), not a bend.
 CURVATURE_ZERO = 1e-6
-# OMPL's PlannerStatus names (enums table) -> failure reasons.
-STATUS_REASON = {"Timeout": "time-out", "Approximate solution": "approximate",
-                 "Invalid start": "invalid start", "Invalid goal": "invalid goal",
-                 "Unrecognized goal type": "unrecognized goal", "Crash": "crash",
-                 "Aborted": "abort", "Infeasible": "infeasible", "Unknown status": "unknown"}
+# OMPL's PlannerStatus values -> failure reasons. By value, not by the database's enums table:
+# OMPL 1.5's PlannerStatus::asString() has no text for ABORT and writes "Unknown status".
+# wmrnav::AStar returns ABORT when its open list is exhausted (the goal is unreachable).
+STATUS_REASON = {0: "unknown", 1: "invalid start", 2: "invalid goal", 3: "unrecognized goal",
+                 4: "time-out", 5: "approximate", 7: "crash", 8: "abort (unreachable)",
+                 9: "infeasible"}
 REASON_ORDER = ["time-out", "approximate", "collision", "invalid start", "invalid goal",
-                "crash", "abort", "infeasible", "unrecognized goal", "unknown", "no solution"]
+                "abort (unreachable)", "infeasible", "crash", "unrecognized goal", "unknown",
+                "no solution"]
 METRICS = [  # key, title, unit, which runs
     ("time", "planning time", "s", "all"),
     ("path_length", "path length", "m", "ok"),
@@ -70,14 +81,6 @@ def columns(cur, table):
     return {r[1] for r in cur.execute("PRAGMA table_info(%s)" % table)}
 
 
-def status_names(cur):
-    try:
-        return {v: d for _, v, d in cur.execute("SELECT name, value, description FROM enums "
-                                                "WHERE name = 'status'")}
-    except sqlite3.OperationalError:
-        return {}
-
-
 def failure_reason(r):
     """None for a successful run, else one reason (module docstring)."""
     if r["success"]:
@@ -86,8 +89,8 @@ def failure_reason(r):
         return "collision"
     if r["approximate_solution"]:
         return "approximate"
-    if r.get("status_name"):
-        return STATUS_REASON.get(r["status_name"], r["status_name"].lower())
+    if r.get("status") is not None:
+        return STATUS_REASON.get(int(r["status"]), "status %s" % r["status"])
     tl = r.get("timelimit")
     if r["time"] is not None and tl and r["time"] >= 0.99 * tl:
         return "time-out"
@@ -112,13 +115,11 @@ def load_runs(db):
         "JOIN experiments e ON r.experimentid = e.id "
         "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, r.id"
         % (scene_expr, query_expr, qidx_expr, sel)).fetchall()
-    names = status_names(cur)
     runs = []
     for row in rows:
         d = dict(zip(["exp_id", "experiment", "scene", "query", "query_index", "timelimit",
                       "planner"] + want, row))
         d["planner"] = planner_label(d["planner"])
-        d["status_name"] = names.get(d["status"]) if d["status"] is not None else None
         d["success"] = bool(d["solved"]) and not d["approximate_solution"] and \
             not d["footprint_collision"]
         d["failure"] = failure_reason(d)
@@ -467,6 +468,7 @@ def main(argv=None):
     if not runs:
         print("bench_report: the database %s holds no runs" % a.db, file=sys.stderr)
         return 2
+    use_matplotlib()
     pfiles = a.paths if a.paths is not None else sorted(
         glob.glob(os.path.join(os.path.dirname(os.path.abspath(a.db)), "*.paths.json")))
     scenes, exps = load_paths(pfiles)

@@ -19,14 +19,9 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bench_report import (PALETTE, PAPER_RC, COLUMN_IN, WIDE_IN, Page, draw_scene,  # noqa: E402
-                          fmt_q)
+                          fmt_q, use_matplotlib)
 
 
 def failure(r):
@@ -75,6 +70,7 @@ def main(argv):
     if not rows:
         print("track_report: %s holds no runs" % a.csv, file=sys.stderr)
         return 2
+    plt = use_matplotlib()
     ctrls = []
     for r in rows:
         if r["controller"] not in ctrls:

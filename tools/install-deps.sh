@@ -9,7 +9,8 @@ PACKAGES=(
   libfcl-dev libccd-dev libeigen3-dev libgtest-dev googletest libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libpugixml-dev libstb-dev libpng-dev libcairo2-dev
   libfuzzylite-dev pybind11-dev ompl-demos sqlite3
-  python3 python3-matplotlib python3-numpy python3-pytest
+  python3 python3-matplotlib python3-numpy python3-pytest python3-dev python3-pybind11
+  chromium slurm-wlm munge
 )
 
 missing=()
