@@ -55,9 +55,18 @@ foreach(script bench_report.py bench_summary.py track_report.py plot_tracking.py
 endforeach()
 
 if(WITH_PYTHON)
-  run(${clean} PYTHONPATH=${prefix}/lib/python3/dist-packages /usr/bin/python3 -c
-      "import wmrnav, os; s = wmrnav.load_scene(os.path.join(wmrnav.share_dir(), 'maps/default.yaml')); r = wmrnav.plan(s, time=5); assert r.solved, r.status; assert 'wmrnav::AStar' in wmrnav.planners(); assert wmrnav.share_dir().startswith('${prefix}'), wmrnav.share_dir(); print('python ok', r.metrics['smoothed']['length'])"
-      EXPECT "python ok")
+  file(WRITE "${WORK_DIR}/check.py" [=[
+import os, sys
+import wmrnav
+share = wmrnav.share_dir()
+assert share.startswith(sys.argv[1]), share
+assert "wmrnav::AStar" in wmrnav.planners() and "fuzzy" in wmrnav.controllers()
+r = wmrnav.plan(wmrnav.load_scene(os.path.join(share, "maps", "default.yaml")), time=5)
+assert r.solved, r.status
+print("python ok: %s, %.2f m" % (wmrnav.__file__, r.metrics["smoothed"]["length"]))
+]=])
+  run(${clean} PYTHONPATH=${prefix}/lib/python3/dist-packages /usr/bin/python3
+      "${WORK_DIR}/check.py" "${prefix}" EXPECT "python ok: ${prefix}")
 endif()
 
 run(${clean} ${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
