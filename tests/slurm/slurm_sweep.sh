@@ -23,15 +23,13 @@ rm -rf "$work"
 mkdir -p "$work"/{state,spool,log,munge,out}
 work=$(readlink -f "$work")
 tmp=$work
-pids=()
+pids=()  # daemons run in the foreground as our children: killed by PID and reaped here
 cleanup() {
   set +e
   [[ -n "${SLURM_CONF:-}" ]] && scancel --quiet --user=root 2>/dev/null
-  for f in "$tmp/slurmd.pid" "$tmp/slurmctld.pid" "$tmp/munge/munged.pid"; do
-    [[ -f "$f" ]] && kill "$(cat "$f")" 2>/dev/null
-  done
-  for f in "$tmp/slurmd.pid" "$tmp/slurmctld.pid" "$tmp/munge/munged.pid"; do
-    for _ in $(seq 50); do [[ -f "$f" ]] && kill -0 "$(cat "$f")" 2>/dev/null || break; sleep 0.1; done
+  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
+    kill "${pids[i]}" 2>/dev/null
+    wait "${pids[i]}" 2>/dev/null
   done
 }
 trap cleanup EXIT
@@ -41,9 +39,11 @@ dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 700 "$tmp/munge"
 chmod 400 "$tmp/munge/munge.key"
 sock=$tmp/munge/munge.socket
-munged --force --key-file="$tmp/munge/munge.key" --socket="$sock" \
+munged --foreground --force --key-file="$tmp/munge/munge.key" --socket="$sock" \
   --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/munge/munged.log" \
-  --seed-file="$tmp/munge/munged.seed"
+  --seed-file="$tmp/munge/munged.seed" &
+pids+=($!)
+for _ in $(seq 50); do [[ -S "$sock" ]] && break; sleep 0.1; done
 
 # Ports from the test's PID so parallel checkouts do not collide.
 port=$((20000 + ($$ % 20000)))
@@ -70,19 +70,24 @@ TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 MpiDefault=none
-SchedulerType=sched/backfill
+SchedulerType=sched/builtin
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
 SlurmdTimeout=30
+# Start dependent jobs right away, not at the next periodic scheduling pass.
+SchedulerParameters=sched_min_interval=0
+MessageTimeout=10
 InactiveLimit=0
 MinJobAge=300
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$tmp/slurm.conf
-slurmctld -f "$SLURM_CONF"
-slurmd -f "$SLURM_CONF"
+slurmctld -D -f "$SLURM_CONF" &
+pids+=($!)
+slurmd -D -f "$SLURM_CONF" &
+pids+=($!)
 for i in $(seq 100); do
   state=$(sinfo -h -N -o %T 2>/dev/null | head -1 || true)
   [[ "$state" == idle* ]] && break
