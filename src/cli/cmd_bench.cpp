@@ -94,7 +94,8 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
     std::string cmd = quote(py) + " " + quote(stats) + " -d " + quote(db);
     for (const auto& l : res.logFiles) cmd += " " + quote(l);
     cmd += " >/dev/null";
-    if (runShell(cmd, !o->quiet) != 0) throw wmrnav::Error("bench: ompl_benchmark_statistics failed");
+    if (runShell(cmd, !o->quiet) != 0)
+      throw wmrnav::Error("bench: ompl_benchmark_statistics failed");
     if (runShell(quote(py) + " " + quote(reportScript("bench_report.py")) + " " + quote(db) + " " +
                      quote(o->report) + " --paths " + quote(res.pathsFile),
                  !o->quiet) != 0)

@@ -1,7 +1,5 @@
 #include "wmrnav/control/FuzzyController.h"
 
-#include <fstream>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
-#include <ompl/geometric/PathGeometric.h>
 #include <ompl/config.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <unistd.h>
 

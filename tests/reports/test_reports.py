@@ -203,3 +203,15 @@ def test_html_page_renders_in_headless_chromium(sweep, tmp_path):
     assert result["tables"] >= 3
     console = [l for l in p.stderr.splitlines() if "CONSOLE" in l]
     assert not console, console
+
+
+def test_eta_accounts_for_anytime_planners(tmp_path):
+    # Without a TTY the runner prints one progress line per planner config. When RRT* starts,
+    # only fast A* runs have finished; its 3 x 0.5 s still lie ahead (a pooled rate said 00:00).
+    p = run([CLI, "bench", HERE / "eta.yaml", "--out", tmp_path / "out"])
+    assert p.returncode == 0, p.stderr
+    line = next(l for l in p.stderr.splitlines() if "| RRTstar run 1/3" in l)
+    m = re.search(r"ETA (\d+):(\d+)", line)
+    assert m, line
+    eta = 60 * int(m.group(1)) + int(m.group(2))
+    assert eta >= 1, line
