@@ -288,6 +288,9 @@ def metric_figure(rr_all, queries, planners, cmap, key, title, unit, which, base
                                     flierprops={"markersize": 3}, manage_ticks=False)
                     bp["boxes"][0].set_facecolor(cmap[p])
                     bp["boxes"][0].set_alpha(0.8)
+                    if len(v) <= 30:  # few runs: show them (a zero-width box has no colour)
+                        ax.plot([x] * len(v), v, "o", color=cmap[p], ms=3, mec="black",
+                                mew=0.4, zorder=3)
                 elif rr:
                     ax.plot(x, 0, "x", color=cmap[p], ms=4, transform=ax.get_xaxis_transform(),
                             clip_on=False)
@@ -501,7 +504,7 @@ def main(argv=None):
         for key, title, unit, which in METRICS:
             png = metric_figure(rt, queries, tp, cmap, key, title, unit, which,
                                 os.path.join(a.outdir, "%s_%s" % (tag, key)))
-            page.figure(png, "%s per query, %g s (%s runs)"
+            page.figure(png, "%s per query, %g s (%s runs; × = no successful run)"
                         % (title, tl, "all" if which == "all" else "successful"))
         for q in queries:
             rq = [r for r in rt if (r["scene"], r["query"]) == q]
