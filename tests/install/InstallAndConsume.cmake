@@ -47,6 +47,15 @@ run(${wmrnav} tune --generations 2 --population 4 --threads 1 --out "${WORK_DIR}
 if(NOT EXISTS "${WORK_DIR}/elsewhere/g.yaml")
   message(FATAL_ERROR "tune wrote no gains file")
 endif()
+# bench --report from the moved prefix: plugin (wmrnav::AStar) and report script found next to
+# the library, the database's version column filled in.
+file(WRITE "${WORK_DIR}/elsewhere/tiny.yaml" "name: tiny\ntime_limit: 1.0\nruns: 1\n"
+     "planner_configs:\n  AStar: {type: wmrnav::AStar, resolution: 0.25}\n"
+     "scenes:\n  - file: ${share}/maps/default.yaml\n")
+run(${wmrnav} bench tiny.yaml --out bench --report report --quiet EXPECT "report ")
+if(NOT EXISTS "${WORK_DIR}/elsewhere/report/index.html")
+  message(FATAL_ERROR "bench --report wrote no index.html")
+endif()
 foreach(script bench_report.py bench_summary.py track_report.py plot_tracking.py plot_ga.py
                ga_experiment.py)
   if(NOT EXISTS "${share}/python/${script}")
