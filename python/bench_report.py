@@ -218,16 +218,20 @@ SUMMARY_HEAD = ["planner", "runs", "success", "queries solved", "failures (reaso
 
 
 def md_table(head, rows):
-    right = {"runs", "success", "queries solved"}
     out = "| " + " | ".join(head) + " |\n|" + "|".join(
-        "---:" if h in right or "[" in h else "---" for h in head) + "|\n"
+        "---:" if numeric_column(h) else "---" for h in head) + "|\n"
     return out + "".join("| " + " | ".join(r) + " |\n" for r in rows)
 
 
+def numeric_column(h):
+    return h in ("runs", "success", "queries solved") or "[" in h
+
+
 def html_table(head, rows):
-    th = "".join("<th>%s</th>" % html.escape(h) for h in head)
-    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(c) for c in r)
-                   for r in rows)
+    cls = [' class="n"' if numeric_column(h) else "" for h in head]
+    th = "".join("<th%s>%s</th>" % (c, html.escape(h)) for c, h in zip(cls, head))
+    body = "".join("<tr>%s</tr>" % "".join("<td%s>%s</td>" % (c, html.escape(v))
+                                             for c, v in zip(cls, r)) for r in rows)
     return "<table><thead><tr>%s</tr></thead><tbody>%s</tbody></table>\n" % (th, body)
 
 
@@ -275,8 +279,10 @@ def metric_figure(rr_all, queries, planners, cmap, key, title, unit, which, base
                 x = qi + (pi - (len(planners) - 1) / 2) * width
                 if key == "success":
                     if rr:
-                        ax.bar(x, 100.0 * sum(r["success"] for r in rr) / len(rr), width * 0.9,
-                               color=cmap[p], alpha=0.85)
+                        rate = 100.0 * sum(r["success"] for r in rr) / len(rr)
+                        ax.bar(x, rate, width * 0.9, color=cmap[p], alpha=0.85)
+                        if rate == 0:  # an empty bar is invisible: say it
+                            ax.text(x, 1, "0", ha="center", va="bottom", color=cmap[p])
                     continue
                 v = metric_values(rr, key, which)
                 if key == "max_curvature":
@@ -411,8 +417,8 @@ def slug(s):
 
 CSS = """body{font-family:sans-serif;margin:2em auto;max-width:80em;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:.5em 0 1.5em;font-size:.9em}
-th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right}
-th:first-child,td:first-child,td:nth-child(4){text-align:left}
+th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left}
+.n{text-align:right}
 thead{background:#f2f2f2}figure{display:inline-block;margin:.5em 1em .5em 0;vertical-align:top}
 img{max-width:100%;height:auto}figcaption{font-size:.85em;color:#555}
 """
@@ -443,10 +449,13 @@ class Page:
     def figure(self, png, caption):
         self.md.append("\n![%s](%s)\n" % (caption, png))
         with open(os.path.join(self.outdir, png), "rb") as fh:
-            data = base64.b64encode(fh.read()).decode("ascii")
-        self.html.append("<figure><img alt=\"%s\" src=\"data:image/png;base64,%s\">"
-                         "<figcaption>%s</figcaption></figure>\n"
-                         % (html.escape(caption), data, html.escape(caption)))
+            raw = fh.read()
+        data = base64.b64encode(raw).decode("ascii")
+        # Shown at about print size (200 dpi figures at ~110 CSS px per inch), not pixel size.
+        width = int(int.from_bytes(raw[16:20], "big") * 0.55)
+        self.html.append("<figure style=\"width:%dpx\"><img alt=\"%s\" width=\"%d\" "
+                         "src=\"data:image/png;base64,%s\"><figcaption>%s</figcaption></figure>\n"
+                         % (width, html.escape(caption), width, data, html.escape(caption)))
 
     def write(self):
         with open(os.path.join(self.outdir, "index.md"), "w") as fh:
