@@ -37,6 +37,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(GIF 5 REQUIRED)  # navigation animations (libgif-dev)
 
 # OMPL 1.5.2 only exports variables; wrap them in an imported target once.
 if(NOT TARGET wmrnav_ompl_dep)
@@ -69,6 +70,9 @@ wmrnav_module(robot     DEPS scene)
 wmrnav_module(control   DEPS robot geometry collision metrics PRIVATE_LIBS PkgConfig::FUZZYLITE yaml-cpp)
 wmrnav_module(tuning    DEPS control PRIVATE_LIBS yaml-cpp Threads::Threads)
 wmrnav_module(render    DEPS scene PRIVATE_LIBS PkgConfig::CAIRO)
+# Moving obstacles, sensing, prediction and the closed plan-track loop (no OMPL inside).
+wmrnav_module(navigation DEPS core scene collision robot control
+                         PRIVATE_LIBS yaml-cpp PkgConfig::CAIRO GIF::GIF)
 wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing metrics robot control
                         PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization
                         PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})

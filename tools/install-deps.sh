@@ -8,7 +8,7 @@ PACKAGES=(
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libode-dev
   libfcl-dev libccd-dev libeigen3-dev libgtest-dev googletest libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libpugixml-dev libstb-dev libpng-dev libcairo2-dev
-  libfuzzylite-dev pybind11-dev ompl-demos sqlite3
+  libfuzzylite-dev libgif-dev pybind11-dev ompl-demos sqlite3
   python3 python3-matplotlib python3-numpy python3-pytest
 )
 

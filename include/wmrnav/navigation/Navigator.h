@@ -1,0 +1,110 @@
+// The closed navigation loop a mobile robot runs (Nav2's planner / controller split, in small):
+//
+//   every control step (rate Hz)     move the true obstacles; scan at the sensor rate
+//                                    (RangeSensorModel) and fuse it (ObstacleTracker); reveal
+//                                    unknown static obstacles the scan sees (KnownMap, permanent)
+//   on a map change, every           D* Lite (DStarLite) repairs the known-map plan from the
+//   replanPeriod s, or when the      robot's cell; the space-time check walks the plan at the
+//   governor stops the robot         nominal speed and, where a predicted obstacle (mean +
+//                                    sigmaScale * sigma(t), plus its radius) will be when the
+//                                    robot gets there, draws that predicted disc into the
+//                                    temporary layer and repairs again (<= maxSpaceTimeIterations);
+//                                    the plan is string-pulled on the bitmap and handed to the
+//                                    tracker (fuzzy, pure_pursuit or kanayama, unchanged)
+//   every control step               SpeedGovernor: fuzzy (gap, closing speed) -> wheel-speed
+//                                    scale; slows, stops and resumes the tracker
+//
+// Without prediction (usePrediction = false, the baseline of docs/results/navigation.md) the
+// plan avoids discs at the tracks' current positions only and the governor sees the current gap
+// with closing speed 0: plain replanning on the current sensor picture.
+//
+// The truth (collision, minimum distance) is the robot footprint against the true obstacles:
+// static ones with CollisionWorld (the known map plus the unknown obstacles), moving ones as
+// polygons, at every control step.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "wmrnav/navigation/DynamicScenario.h"
+#include "wmrnav/navigation/ObstacleTracker.h"
+#include "wmrnav/scene/Pose2.h"
+
+namespace wmrnav {
+
+struct NavigatorOptions {
+  std::string controller = "fuzzy";  ///< fuzzy, pure_pursuit, kanayama (ControllerFactory)
+  std::uint64_t seed = 1;            ///< sensor noise and random walkers
+  bool usePrediction = true;
+  double rate = 20.0;            ///< control and simulation rate [Hz]
+  double resolution = 0.1;       ///< planning lattice [m]
+  double safetyMargin = 0.1;     ///< added to the footprint's circumscribed radius [m]
+  double replanPeriod = 0.5;     ///< [s]
+  double nominalSpeed = 0.0;     ///< robot speed assumed by the space-time check; 0: tracker's
+  double horizon = 6.0;          ///< space-time check look-ahead [s]
+  double sigmaScale = 2.0;  ///< predicted disc = radius + min(sigmaScale sigma, cap) + margin
+  /// Cap of the uncertainty term [m]: far-ahead predictions would otherwise close every
+  /// passage (the plan is repaired every replanPeriod, long before then).
+  double maxSigmaInflation = 0.4;
+  int maxSpaceTimeIterations = 4;
+  double governorHorizon = 1.5;  ///< look-ahead of the governor's predicted gap [s]
+  double goalTolerance = 0.2;    ///< success: reference point within this of the goal [m]
+  /// Empty: the scenario's timeout.
+  double timeout = 0.0;
+  /// Governor FLL; empty: config/navigation/speed_governor.fll.
+  std::string governorFll;
+  /// Record a frame every this many seconds for the animation (0 = none).
+  double frameInterval = 0.0;
+  /// Record the robot pose and obstacle poses at every step (independent checks).
+  bool recordTrace = false;
+};
+
+/// One recorded moment for the animation.
+struct NavFrame {
+  double t = 0.0;
+  Pose2 robot;
+  std::vector<Polygon> obstacles;  ///< moving obstacles, world frame
+  std::vector<bool> revealed;      ///< per unknown obstacle
+  struct TrackView {
+    Eigen::Vector2d position, velocity;
+    double radius = 0.0;
+    std::vector<Prediction> predictions;  ///< at 1, 2, 3 s
+  };
+  std::vector<TrackView> tracks;
+  std::vector<Eigen::Vector2d> plan;
+  double speedScale = 1.0;
+};
+
+struct NavResult {
+  bool success = false;
+  bool collided = false;
+  std::string reason;  ///< empty on success, else "collision", "blocked" or "time-out"
+  double timeToGoal = std::numeric_limits<double>::quiet_NaN();
+  double time = 0.0;  ///< simulated time at the end [s]
+  /// Smallest footprint distance to any obstacle (static or moving) over the run [m].
+  double minObstacleDistance = std::numeric_limits<double>::infinity();
+  double minStaticDistance = std::numeric_limits<double>::infinity();
+  double minMovingDistance = std::numeric_limits<double>::infinity();
+  int replans = 0;
+  double replanTime = 0.0;  ///< thread CPU time spent planning [s]
+  std::uint64_t replanExpansions = 0;
+  int revealed = 0;      ///< unknown obstacles seen
+  int blockedSteps = 0;  ///< control steps without a plan
+  double pathLength = 0.0;
+  int steps = 0;
+  std::vector<std::string> notes;  ///< adjusted values and fall-backs, for the JSON
+  // recordTrace
+  std::vector<double> traceTime;
+  std::vector<Pose2> traceRobot;
+  std::vector<std::vector<Pose2>> traceObstacles;
+  std::vector<NavFrame> frames;
+};
+
+/// Runs one closed-loop navigation. Throws InvalidArgument for a scenario without start or
+/// goal or bad options. Start or goal in a blocked cell of the known map: reason "blocked".
+NavResult navigate(const DynamicScenario& scenario, const NavigatorOptions& options = {});
+
+}  // namespace wmrnav
