@@ -1,10 +1,11 @@
 # A crowd of random walkers: ten people (discs, r = 0.25 m) wander the middle of the hall at
 # 0.4 m/s (seeded random walk, reflecting at the region's edges); people step aside when the
-# robot is within keep_out (they do not walk into it), but they do not clear its way.
+# robot is within keep_out (they do not walk into it), but they do not clear its way; the
+# robot often has to wait, hence 120 s.
 name: crowd
 description: ten random walkers across the hall
 scene: hall.scene.yaml
-timeout: 60
+timeout: 120
 sensor: {range: 5.0, fov: 6.2832, noise: 0.03, rate: 10}
 moving:
   - {name: p1, disc: 0.25, random_walk: {start: [4.0, 2.0], speed: 0.4, turn_std: 1.0, region: [3, 1, 13, 9], keep_out: 0.45}}

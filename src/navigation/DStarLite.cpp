@@ -13,17 +13,32 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 }  // namespace
 
 DStarLite::DStarLite(int width, int height, const std::vector<std::uint8_t>& blocked)
-    : w_(width), h_(height), blocked_(blocked) {
+    : w_(width), h_(height) {
   if (width <= 0 || height <= 0 ||
       blocked.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
     throw InvalidArgument("DStarLite: bitmap size does not match width x height");
-  g_.assign(blocked_.size(), kInf);
-  rhs_.assign(blocked_.size(), kInf);
-  pos_.assign(blocked_.size(), -1);
+  // Internally the grid is padded with a blocked border, so moves need no bounds checks.
+  pw_ = w_ + 2;
+  const std::size_t n = static_cast<std::size_t>(pw_) * static_cast<std::size_t>(h_ + 2);
+  blocked_.assign(n, 1);
+  xs_.resize(n);
+  ys_.resize(n);
+  for (int y = 0; y < h_ + 2; ++y)
+    for (int x = 0; x < pw_; ++x) {
+      xs_[static_cast<std::size_t>(y) * pw_ + x] = x - 1;
+      ys_[static_cast<std::size_t>(y) * pw_ + x] = y - 1;
+    }
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x)
+      blocked_[idx(x, y)] = blocked[static_cast<std::size_t>(y) * w_ + x] ? 1 : 0;
+  for (int d = 0; d < 8; ++d) off_[d] = kDx[d] + kDy[d] * pw_;
+  g_.assign(n, kInf);
+  rhs_.assign(n, kInf);
+  pos_.assign(n, -1);
 }
 
 double DStarLite::h(int a, int b) const {
-  const int dx = std::abs(a % w_ - b % w_), dy = std::abs(a / w_ - b / w_);
+  const int dx = std::abs(xs_[a] - xs_[b]), dy = std::abs(ys_[a] - ys_[b]);
   return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
 }
 
@@ -33,11 +48,9 @@ DStarLite::Key DStarLite::key(int s) const {
 }
 
 double DStarLite::cost(int from, int dir) const {
-  const int x = from % w_, y = from / w_;
-  const int nx = x + kDx[dir], ny = y + kDy[dir];
-  if (blocked(nx, ny) || blocked(x, y)) return kInf;
+  if (blocked_[from] | blocked_[from + off_[dir]]) return kInf;
   if (dir & 1) {
-    if (blocked(x + kDx[dir], y) || blocked(x, y + kDy[dir])) return kInf;
+    if (blocked_[from + kDx[dir]] | blocked_[from + kDy[dir] * pw_]) return kInf;
     return kSqrt2;
   }
   return 1.0;
@@ -76,7 +89,7 @@ void DStarLite::updateVertex(int s) {
     for (int d = 0; d < 8; ++d) {
       const double c = cost(s, d);
       if (c == kInf) continue;
-      const int n = s + kDx[d] + kDy[d] * w_;
+      const int n = s + off_[d];
       best = std::min(best, c + g_[n]);
     }
     rhs_[s] = best;
@@ -94,15 +107,15 @@ void DStarLite::updateVertex(int s) {
 
 void DStarLite::setBlocked(int x, int y, bool b) {
   if (!inside(x, y)) return;
-  const int s = idx(x, y);
+  const int s = idx(x, y);  // padded index
   if ((blocked_[s] != 0) == b) return;
   blocked_[s] = b ? 1 : 0;
   // The cell's own edges and the diagonals passing beside it changed: the cell and its 8
-  // neighbours are every vertex whose edge costs depend on it.
+  // neighbours are every vertex whose edge costs depend on it (border cells are never vertices).
   updateVertex(s);
   for (int d = 0; d < 8; ++d) {
     const int nx = x + kDx[d], ny = y + kDy[d];
-    if (inside(nx, ny)) updateVertex(idx(nx, ny));
+    if (inside(nx, ny)) updateVertex(s + off_[d]);
   }
 }
 
@@ -129,7 +142,7 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
       for (int d = 0; d < 8; ++d) {
         const double c = cost(u, d);
         if (c == kInf) continue;
-        const int n = u + kDx[d] + kDy[d] * w_;
+        const int n = u + off_[d];
         if (n != idx(goal_.x, goal_.y)) rhs_[n] = std::min(rhs_[n], c + g_[u]);
         const bool queued = pos_[n] >= 0;
         if (g_[n] != rhs_[n]) {
@@ -148,7 +161,7 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
       for (int d = 0; d < 8; ++d) {
         const double c = cost(u, d);
         if (c == kInf) continue;
-        const int n = u + kDx[d] + kDy[d] * w_;
+        const int n = u + off_[d];
         if (rhs_[n] == c + gold) updateVertex(n);
       }
     }
@@ -163,20 +176,20 @@ std::vector<DStarLite::Cell> DStarLite::path() const {
   if (!(g_[s] < kInf)) return out;
   const int gi = idx(goal_.x, goal_.y);
   out.push_back(start_);
-  const std::size_t limit = blocked_.size();
+  const std::size_t limit = blocked_.size();  // no simple path is longer
   while (s != gi && out.size() <= limit) {
     int best = -1;
     double bestV = kInf;
     for (int d = 0; d < 8; ++d) {
       const double c = cost(s, d);
       if (c == kInf) continue;
-      const int n = s + kDx[d] + kDy[d] * w_;
+      const int n = s + off_[d];
       const double v = c + g_[n];
       if (v < bestV) bestV = v, best = n;
     }
     if (best < 0) return {};
     s = best;
-    out.push_back({s % w_, s / w_});
+    out.push_back({xs_[s], ys_[s]});
   }
   if (s != gi) return {};
   return out;

@@ -35,6 +35,8 @@ class DStarLite {
   int width() const { return w_; }
   int height() const { return h_; }
   bool blocked(int x, int y) const { return !inside(x, y) || blocked_[idx(x, y)] != 0; }
+  /// Bytes of state per cell (g, rhs, heap position, bitmap, coordinates; padded grid).
+  static constexpr std::size_t bytesPerCell() { return 8 + 8 + 4 + 1 + 8; }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
 
   /// Starts a new problem (forgets all search state). Both cells must be inside the grid.
@@ -62,7 +64,7 @@ class DStarLite {
     double k1, k2;
     bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
   };
-  int idx(int x, int y) const { return y * w_ + x; }
+  int idx(int x, int y) const { return (y + 1) * pw_ + (x + 1); }  // padded index
   double h(int a, int b) const;
   Key key(int s) const;
   void updateVertex(int s);
@@ -74,8 +76,10 @@ class DStarLite {
   void siftUp(std::size_t i);
   void siftDown(std::size_t i);
 
-  int w_ = 0, h_ = 0;
-  std::vector<std::uint8_t> blocked_;
+  int w_ = 0, h_ = 0, pw_ = 0;
+  int off_[8] = {};
+  std::vector<std::uint8_t> blocked_;  // padded with a blocked border
+  std::vector<std::int32_t> xs_, ys_;   // cell coordinates of each padded index
   std::vector<double> g_, rhs_;
   std::vector<std::int32_t> pos_;  // heap position, -1 when not queued
   std::vector<std::pair<Key, int>> heap_;

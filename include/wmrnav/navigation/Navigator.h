@@ -42,7 +42,7 @@ struct NavigatorOptions {
   double rate = 20.0;            ///< control and simulation rate [Hz]
   double resolution = 0.1;       ///< planning lattice [m]
   double safetyMargin = 0.1;     ///< added to the footprint's circumscribed radius [m]
-  double replanPeriod = 0.5;     ///< [s]
+  double replanPeriod = 1.0;     ///< [s] (Nav2 replans at 1 Hz too)
   double nominalSpeed = 0.0;     ///< robot speed assumed by the space-time check; 0: tracker's
   double horizon = 6.0;          ///< space-time check look-ahead [s]
   double sigmaScale = 2.0;  ///< predicted disc = radius + min(sigmaScale sigma, cap) + margin
