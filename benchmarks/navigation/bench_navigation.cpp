@@ -7,6 +7,8 @@
 //     and solve alone). Ratio = row / D* Lite from scratch and row / AStar setup + solve.
 //  2. The closed loop: 60 s simulated with the 10 walkers of maps/dynamic/crowd.yaml (goal
 //     tolerance 0, so the run lasts the full 60 s), per controller.
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
 #include <time.h>
 
 #include <algorithm>
@@ -14,8 +16,6 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Console.h>
 #include <string>
 #include <vector>
 
@@ -90,18 +90,19 @@ void replanBench(const char* label, Scene scene, double resolution, double boxSi
   }
   std::uint64_t repairExp = 0, scratchExp = 0;
   double repairCost = 0, scratchCost = 0;
-  const double tRepair = timeIt(reps, [&] {
-    DStarLite d = base;  // copy outside the timed part would be fairer; subtract it below
+  // The repair starts from a copy of the searched state, made outside the timed part.
+  std::vector<double> tr;
+  for (int r = 0; r < reps; ++r) {
+    DStarLite d = base;
+    const double c0 = cpu();
     d.moveStart(path[k0]);
     for (const auto& cell : changed) d.setBlocked(cell.x, cell.y, true);
     d.computeShortestPath();
+    tr.push_back(cpu() - c0);
     repairExp = d.lastExpansions();
     repairCost = d.startDistance();
-  });
-  const double tCopy = timeIt(reps, [&] {
-    DStarLite d = base;
-    (void)d;
-  });
+  }
+  const double tRepair = median(tr);
   const double tScratch = timeIt(reps, [&] {
     DStarLite d(changedMap.width(), changedMap.height(), changedMap.blocked());
     d.reset(path[k0], g);
@@ -113,7 +114,8 @@ void replanBench(const char* label, Scene scene, double resolution, double boxSi
   changedScene.obstacles.push_back(box);
   const Eigen::Vector2d p0 = map.centre(path[k0].x, path[k0].y);
   // Start yaw along the plan (the first of 8 headings from there that is valid).
-  double yaw0 = std::atan2(double(path[k0 + 1].y - path[k0].y), double(path[k0 + 1].x - path[k0].x));
+  double yaw0 =
+      std::atan2(double(path[k0 + 1].y - path[k0].y), double(path[k0 + 1].x - path[k0].x));
   {
     CollisionWorld w(changedScene);
     for (int k = 0; k < 8 && !w.isValid({p0.x(), p0.y(), yaw0}); ++k) yaw0 += kPi / 4;
@@ -146,18 +148,18 @@ void replanBench(const char* label, Scene scene, double resolution, double boxSi
     tSetup = median(a);
     tSolve = median(b);
   }
-  const double rep = std::max(0.0, tRepair - tCopy);
+  const double rep = tRepair;
   std::printf("| %s | %dx%d | %.2f | D* Lite repair | %.3f | %llu | %.1f | %.1f %% | %.1f %% |\n",
               label, map.width(), map.height(), resolution, rep * 1e3,
               static_cast<unsigned long long>(repairExp), repairCost * resolution,
               100.0 * rep / tScratch, 100.0 * rep / tSetup);
   std::printf("| %s | | | D* Lite from scratch | %.3f | %llu | %.1f | 100 %% | %.1f %% |\n", label,
-              tScratch * 1e3, static_cast<unsigned long long>(scratchExp),
-              scratchCost * resolution, 100.0 * tScratch / tSetup);
+              tScratch * 1e3, static_cast<unsigned long long>(scratchExp), scratchCost * resolution,
+              100.0 * tScratch / tSetup);
   std::printf("| %s | | | wmrnav::AStar setup + solve (%s) | %.3f | | | | 100 %% |\n", label,
               status.c_str(), tSetup * 1e3);
-  std::printf("| %s | | | wmrnav::AStar solve only | %.3f | | | | %.1f %% |\n", label,
-              tSolve * 1e3, 100.0 * tSolve / tSetup);
+  std::printf("| %s | | | wmrnav::AStar solve only | %.3f | | | | %.1f %% |\n", label, tSolve * 1e3,
+              100.0 * tSolve / tSetup);
 }
 
 }  // namespace
@@ -166,16 +168,17 @@ void replanBench(const char* label, Scene scene, double resolution, double boxSi
 /// reasons, time to goal, minimum distance (the docs/results/navigation.md table).
 void sweep(int seeds) {
   std::vector<std::string> files;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps/dynamic"))
+  for (const auto& e : std::filesystem::directory_iterator(
+           std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps/dynamic"))
     if (e.path().extension() == ".yaml" &&
         e.path().filename().string().find(".scene.") == std::string::npos)
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::printf("\n## Scenarios x controllers x prediction, %d seeds each\n\n", seeds);
-  std::printf("| scenario | controller | prediction | success | collisions | other failures | "
-              "mean time to goal [s] | min distance [m] (worst run) | mean min distance [m] | "
-              "replans (mean) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| scenario | controller | prediction | success | collisions | other failures | "
+      "mean time to goal [s] | min distance [m] (worst run) | mean min distance [m] | "
+      "replans (mean) |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& f : files) {
     const DynamicScenario sc = loadDynamicScenario(f);
     for (const char* c : {"fuzzy", "pure_pursuit", "kanayama"})
@@ -221,8 +224,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("## Replanning after a local map change (CPU ms, median of %d)\n\n", reps);
-  std::printf("| map | cells | res [m] | search | time [ms] | expansions | cost [m] | vs own "
-              "scratch | vs AStar setup+solve |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| map | cells | res [m] | search | time [ms] | expansions | cost [m] | vs own "
+      "scratch | vs AStar setup+solve |\n|---|---|---|---|---|---|---|---|---|\n");
   const auto data = bench::dataDir();
   if (std::filesystem::exists(data / "polygon/warehouse.svg")) {
     Scene s = loadScene((data / "polygon/warehouse.svg").string());
@@ -255,8 +259,9 @@ int main(int argc, char** argv) {
     replanBench("ROS warehouse", s, s.grid->resolution(), 0.5, reps);
   }
   std::printf("\n## Closed loop, 60 s simulated, 10 moving obstacles (crowd.yaml)\n\n");
-  std::printf("| controller | simulated [s] | CPU [ms] | replans | replanning CPU [ms] |\n"
-              "|---|---|---|---|---|\n");
+  std::printf(
+      "| controller | simulated [s] | CPU [ms] | replans | replanning CPU [ms] |\n"
+      "|---|---|---|---|---|\n");
   const DynamicScenario sc = loadDynamicScenario(
       (std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps/dynamic/crowd.yaml").string());
   for (const char* c : {"fuzzy", "pure_pursuit", "kanayama"}) {

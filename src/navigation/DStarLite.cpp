@@ -128,7 +128,7 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
     // Near-ties count as "less": the octile heuristic is exact in open space, so g + h of a
     // vertex on the start's optimal path equals key(start) in real numbers and may exceed it by
     // rounding; stopping there would leave an outdated g on the path.
-    const bool before = top.k1 < ks.k1 + 1e-9 * (1.0 + std::abs(ks.k1)) ;
+    const bool before = top.k1 < ks.k1 + 1e-9 * (1.0 + std::abs(ks.k1));
     if (!before && rhs_[si] == g_[si]) break;
     if (maxExpansions && lastExpansions_ >= maxExpansions) return false;
     const int u = heap_.front().second;

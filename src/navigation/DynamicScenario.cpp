@@ -142,9 +142,9 @@ DynamicScenario loadDynamicScenario(const std::string& path) {
   if (!root.IsMap())
     throw ParseError(path, YamlFile::position(root),
                      "expected a navigation scenario mapping (see docs/scene-format.md)");
-  f.requireMap(root, "scenario",
-               {"name", "description", "scene", "start", "goal", "timeout", "sensor", "moving",
-                "unknown"});
+  f.requireMap(
+      root, "scenario",
+      {"name", "description", "scene", "start", "goal", "timeout", "sensor", "moving", "unknown"});
   DynamicScenario d;
   d.sourcePath = path;
   d.name =

@@ -44,8 +44,8 @@ KnownMap::KnownMap(const Scene& scene, double resolution, double inflation)
       for (int y = 0; y < h_; ++y)
         for (int x = 0; x < w_; ++x) {
           const Eigen::Vector2d q = centre(x, y);
-          const double d = std::min({q.x() - gb.xmin, gb.xmax - q.x(), q.y() - gb.ymin,
-                                     gb.ymax - q.y()});
+          const double d =
+              std::min({q.x() - gb.xmin, gb.xmax - q.x(), q.y() - gb.ymin, gb.ymax - q.y()});
           if (d < inflation_) static_[static_cast<std::size_t>(y) * w_ + x] = 1;
         }
     }

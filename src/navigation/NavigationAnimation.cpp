@@ -167,7 +167,8 @@ void writeNavigationGif(const DynamicScenario& sc, const NavResult& r, const std
   std::vector<GifColorType> colours(256);
   for (int i = 0; i < 216; ++i)
     colours[i] = {static_cast<GifByteType>(51 * (i / 36)),
-                  static_cast<GifByteType>(51 * ((i / 6) % 6)), static_cast<GifByteType>(51 * (i % 6))};
+                  static_cast<GifByteType>(51 * ((i / 6) % 6)),
+                  static_cast<GifByteType>(51 * (i % 6))};
   for (int i = 216; i < 256; ++i) {
     const auto g = static_cast<GifByteType>((i - 216) * 255 / 39);
     colours[i] = {g, g, g};
@@ -216,8 +217,8 @@ void writeNavigationGif(const DynamicScenario& sc, const NavResult& r, const std
         if (R == G && G == B)
           line[x] = static_cast<GifPixelType>(216 + (R * 39 + 127) / 255);
         else
-          line[x] = static_cast<GifPixelType>(36 * ((R + 25) / 51) + 6 * ((G + 25) / 51) +
-                                              (B + 25) / 51);
+          line[x] =
+              static_cast<GifPixelType>(36 * ((R + 25) / 51) + 6 * ((G + 25) / 51) + (B + 25) / 51);
       }
       if (EGifPutLine(gif, line.data(), v.w) == GIF_ERROR) fail("pixels");
     }

@@ -159,8 +159,7 @@ void Loop::sense(double t, const Pose2& pose) {
   }
 }
 
-DStarLite::Cell Loop::startCell(const Vec& p,
-                                const std::vector<std::pair<Vec, double>>& discs) {
+DStarLite::Cell Loop::startCell(const Vec& p, const std::vector<std::pair<Vec, double>>& discs) {
   applyChanges(map_.setTemporaryDiscs(discs));
   const DStarLite::Cell c = map_.cellOf(p);
   if (!map_.isBlocked(c.x, c.y)) return c;
@@ -192,8 +191,10 @@ std::vector<Vec> Loop::pull(const std::vector<DStarLite::Cell>& cells, const Vec
   std::vector<Vec> pts{from};
   std::size_t i = 0;
   Vec anchor = map_.centre(cells[0].x, cells[0].y);
-  if ((anchor - from).norm() > 1e-9 && !map_.segmentFree(from, anchor)) pts.push_back(anchor);
-  else anchor = from;
+  if ((anchor - from).norm() > 1e-9 && !map_.segmentFree(from, anchor))
+    pts.push_back(anchor);
+  else
+    anchor = from;
   while (i + 1 < cells.size()) {
     std::size_t j = std::min(cells.size() - 1, i + 80);
     for (; j > i + 1; --j)
@@ -292,7 +293,8 @@ bool Loop::replan(double t, const Pose2& pose) {
   }
   if (ok && !cells.empty()) {
     plan_ = pull(cells, p);
-    if (plan_.size() < 2 || (plan_.front() - plan_.back()).norm() < 1e-6) plan_ = {p, goal + Vec(1e-3, 0)};
+    if (plan_.size() < 2 || (plan_.front() - plan_.back()).norm() < 1e-6)
+      plan_ = {p, goal + Vec(1e-3, 0)};
     path_ = std::make_shared<const ReferencePath>(
         ReferencePath::fromPoints(plan_, sc_.scene.goal->yaw));
     controller_->setPath(path_);
@@ -427,13 +429,12 @@ NavResult Loop::run() {
     pose = next;
     const double cs = trueWorld_.clearance(pose, 5.0);
     r_.minStaticDistance = std::min(r_.minStaticDistance, cs);
-    const Polygon fp = sc_.scene.robot.isPoint()
-                           ? Polygon::rectangle(1e-6, 1e-6).transformed(pose)
-                           : sc_.scene.robot.footprint.transformed(pose);
+    const Polygon fp = sc_.scene.robot.isPoint() ? Polygon::rectangle(1e-6, 1e-6).transformed(pose)
+                                                 : sc_.scene.robot.footprint.transformed(pose);
     bool hitMoving = false;
     for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-      const double far =
-          (obstacles_.pose(i).position() - pose.position()).norm() - rr_ - obstacles_.spec(i).radius;
+      const double far = (obstacles_.pose(i).position() - pose.position()).norm() - rr_ -
+                         obstacles_.spec(i).radius;
       if (far > r_.minMovingDistance && far > 0.0) continue;
       const double d = polygonDistance(fp, obstacles_.polygon(i));
       r_.minMovingDistance = std::min(r_.minMovingDistance, d);

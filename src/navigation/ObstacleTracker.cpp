@@ -90,9 +90,10 @@ void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan) {
     if (++tr.hits >= params_.confirmHits) tr.confirmed = true;
   }
   // Drop stale tracks, then start new ones from the unmatched returns.
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const Track& tr) { return t - tr.lastUpdate > params_.maxCoast; }),
-                tracks_.end());
+  tracks_.erase(
+      std::remove_if(tracks_.begin(), tracks_.end(),
+                     [&](const Track& tr) { return t - tr.lastUpdate > params_.maxCoast; }),
+      tracks_.end());
   for (std::size_t j = 0; j < scan.size(); ++j) {
     if (retUsed[j]) continue;
     Track tr;

@@ -84,7 +84,9 @@ TEST(DStarLite, LocalChangeNearTheRobotRepairsLocally) {
   DStarLite fresh(w, h, m);
   fresh.reset(p[5], g);
   ASSERT_EQ(ok, fresh.computeShortestPath());
-  if (ok) EXPECT_NEAR(d.startDistance(), fresh.startDistance(), 1e-9);
+  if (ok) {
+    EXPECT_NEAR(d.startDistance(), fresh.startDistance(), 1e-9);
+  }
   EXPECT_LT(d.lastExpansions(), fresh.lastExpansions() / 5)
       << d.lastExpansions() << " vs " << fresh.lastExpansions();
 }

@@ -76,9 +76,13 @@ TEST(NavigationScenarios, TwentySeedsNoCollisionGoalReached) {
       }
       // The navigator's own verdict (swept static check) and the independent one agree; a
       // contact inside the last step shows only in the navigator's.
-      if (reported) EXPECT_TRUE(r.collided) << sc.name << " seed " << seed;
+      if (reported) {
+        EXPECT_TRUE(r.collided) << sc.name << " seed " << seed;
+      }
       if (r.collided) ++collisions;
-      if (!known) EXPECT_FALSE(r.collided) << sc.name << " seed " << seed;
+      if (!known) {
+        EXPECT_FALSE(r.collided) << sc.name << " seed " << seed;
+      }
       if (r.success) {
         ++reached;
         EXPECT_TRUE(r.reason.empty());
@@ -86,8 +90,7 @@ TEST(NavigationScenarios, TwentySeedsNoCollisionGoalReached) {
       } else {
         EXPECT_TRUE(r.reason == "blocked" || r.reason == "time-out" || r.reason == "collision")
             << r.reason;
-        std::cout << "[ note ] " << sc.name << " seed " << seed << " failed: " << r.reason
-                  << "\n";
+        std::cout << "[ note ] " << sc.name << " seed " << seed << " failed: " << r.reason << "\n";
       }
       EXPECT_GE(r.minObstacleDistance, 0.0);
       EXPECT_GE(r.replans, 1);

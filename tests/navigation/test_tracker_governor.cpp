@@ -91,7 +91,9 @@ TEST(MovingObstacles, RandomWalkStaysInRegionAndIsSeeded) {
     c.step(0.05, robot);
     EXPECT_TRUE(w.region.contains(a.pose(0).x, a.pose(0).y));
     EXPECT_EQ(a.pose(0).x, b.pose(0).x);
-    if (k > 20) EXPECT_GE((c.pose(0).position() - robot).norm(), w.keepOut + w.radius - 0.05);
+    if (k > 20) {
+      EXPECT_GE((c.pose(0).position() - robot).norm(), w.keepOut + w.radius - 0.05);
+    }
   }
 }
 
@@ -101,7 +103,7 @@ TEST(SpeedGovernor, StopsWhenCloseAndClosingGoesWhenFar) {
   EXPECT_NEAR(g.scale(0.02, 0.0), 0.0, 1e-9);
   EXPECT_LT(g.scale(0.1, 0.0), 0.3);
   EXPECT_NEAR(g.scale(2.0, 0.0), 1.0, 1e-9);
-  EXPECT_NEAR(g.scale(5.0, 3.0), 1.0, 1e-9);  // clamped to the ranges
+  EXPECT_NEAR(g.scale(5.0, 3.0), 1.0, 1e-9);        // clamped to the ranges
   EXPECT_LT(g.scale(0.4, 1.0), g.scale(0.4, 0.0));  // closing fast slows more
   double prev = -1.0;
   for (double gap = 0.0; gap <= 1.2; gap += 0.05) {  // monotone in the gap (centroid ripple 0.01)

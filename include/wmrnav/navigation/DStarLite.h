@@ -79,7 +79,7 @@ class DStarLite {
   int w_ = 0, h_ = 0, pw_ = 0;
   int off_[8] = {};
   std::vector<std::uint8_t> blocked_;  // padded with a blocked border
-  std::vector<std::int32_t> xs_, ys_;   // cell coordinates of each padded index
+  std::vector<std::int32_t> xs_, ys_;  // cell coordinates of each padded index
   std::vector<double> g_, rhs_;
   std::vector<std::int32_t> pos_;  // heap position, -1 when not queued
   std::vector<std::pair<Key, int>> heap_;

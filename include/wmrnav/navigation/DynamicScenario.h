@@ -18,10 +18,10 @@ namespace wmrnav {
 /// Each scan returns one noisy centroid per obstacle whose nearest point lies within `range`
 /// and whose bearing (to the nearest point) is within +-fov/2 (no occlusion model).
 struct RangeSensorModel {
-  double range = 6.0;                ///< [m]
+  double range = 6.0;                   ///< [m]
   double fov = 2.0 * 3.14159265358979;  ///< [rad], full opening angle (2 pi: all around)
-  double noise = 0.03;               ///< std-dev of each coordinate of a return [m]
-  double rate = 10.0;                ///< scans per second [Hz]
+  double noise = 0.03;                  ///< std-dev of each coordinate of a return [m]
+  double rate = 10.0;                   ///< scans per second [Hz]
 };
 
 struct MovingObstacleSpec {

@@ -39,13 +39,13 @@ struct NavigatorOptions {
   std::string controller = "fuzzy";  ///< fuzzy, pure_pursuit, kanayama (ControllerFactory)
   std::uint64_t seed = 1;            ///< sensor noise and random walkers
   bool usePrediction = true;
-  double rate = 20.0;            ///< control and simulation rate [Hz]
-  double resolution = 0.1;       ///< planning lattice [m]
-  double safetyMargin = 0.1;     ///< added to the footprint's circumscribed radius [m]
-  double replanPeriod = 1.0;     ///< [s] (Nav2 replans at 1 Hz too)
-  double nominalSpeed = 0.0;     ///< robot speed assumed by the space-time check; 0: tracker's
-  double horizon = 6.0;          ///< space-time check look-ahead [s]
-  double sigmaScale = 2.0;  ///< predicted disc = radius + min(sigmaScale sigma, cap) + margin
+  double rate = 20.0;         ///< control and simulation rate [Hz]
+  double resolution = 0.1;    ///< planning lattice [m]
+  double safetyMargin = 0.1;  ///< added to the footprint's circumscribed radius [m]
+  double replanPeriod = 1.0;  ///< [s] (Nav2 replans at 1 Hz too)
+  double nominalSpeed = 0.0;  ///< robot speed assumed by the space-time check; 0: tracker's
+  double horizon = 6.0;       ///< space-time check look-ahead [s]
+  double sigmaScale = 2.0;    ///< predicted disc = radius + min(sigmaScale sigma, cap) + margin
   /// Cap of the uncertainty term [m]: far-ahead predictions would otherwise close every
   /// passage (the plan is repaired every replanPeriod, long before then).
   double maxSigmaInflation = 0.4;
