@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -121,6 +123,13 @@ class Loop {
   std::shared_ptr<const ReferencePath> path_;
   std::vector<Vec> plan_;
   std::vector<bool> revealed_;
+  /// Counts a fall-back (reported in NavResult::notes at the end: nothing falls back silently).
+  void fallback(const std::string& what, double t) {
+    auto& f = fallbacks_[what];
+    if (f.first++ == 0) f.second = t;
+  }
+  std::map<std::string, std::pair<int, double>> fallbacks_;  // what -> (count, first time)
+  double now_ = 0.0;
   std::vector<DStarLite::Cell> pendingChanges_;
   bool mapChanged_ = false, initialised_ = false;
   double vnom_ = 0.5, rr_ = 0.0;
@@ -163,6 +172,7 @@ DStarLite::Cell Loop::startCell(const Vec& p, const std::vector<std::pair<Vec, d
   applyChanges(map_.setTemporaryDiscs(discs));
   const DStarLite::Cell c = map_.cellOf(p);
   if (!map_.isBlocked(c.x, c.y)) return c;
+  fallback("robot in a blocked cell of the known map: planned from the nearest free cell", now_);
   // The robot stands in the inflation zone (tracking error, a revealed obstacle, a predicted
   // disc): plan from the nearest free cell within 2 m.
   const int reach = static_cast<int>(std::ceil(2.0 / map_.resolution()));
@@ -210,6 +220,7 @@ std::vector<Vec> Loop::pull(const std::vector<DStarLite::Cell>& cells, const Vec
 
 bool Loop::replan(double t, const Pose2& pose) {
   const double c0 = cpuNow();
+  now_ = t;
   ++r_.replans;
   const Vec p = pose.position();
   if (!initialised_) {
@@ -275,8 +286,10 @@ bool Loop::replan(double t, const Pose2& pose) {
       if (!solve(more)) {
         // No way around these predicted discs: keep the last plan that avoided the earlier
         // ones; the governor slows or stops where it still conflicts.
-        r_.notes.push_back("t=" + std::to_string(t) +
-                           ": no plan avoids every predicted obstacle; governor takes over");
+        fallback(
+            "no plan avoids every predicted obstacle: plan avoiding the earlier ones, the "
+            "governor takes over",
+            t);
         ok = solve(discs);
         cells = ok ? dstar_.path() : std::vector<DStarLite::Cell>{};
         break;
@@ -287,6 +300,7 @@ bool Loop::replan(double t, const Pose2& pose) {
   }
   if (!ok && !discs.empty()) {
     // Even the earlier discs leave no way (the robot is hemmed in): the known map alone.
+    fallback("no plan around the obstacles' discs: planned on the known map alone", t);
     discs.clear();
     ok = solve(discs);
     cells = ok ? dstar_.path() : std::vector<DStarLite::Cell>{};
@@ -456,6 +470,11 @@ NavResult Loop::run() {
     }
   }
   (void)stoppedSince;
+  for (const auto& [what, f] : fallbacks_) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ": %d time(s), first at t = %.2f s", f.first, f.second);
+    r_.notes.push_back(what + buf);
+  }
   r_.steps = step;
   r_.time = step * dt;
   r_.minObstacleDistance = std::min(r_.minStaticDistance, r_.minMovingDistance);
