@@ -1,13 +1,14 @@
 // The OMPL adapter: footprint validity, exact motion validation, and makeSimpleSetup with stock
 // OMPL planners on real scenes.
 #include <gtest/gtest.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+
+#include <atomic>
 
 #include "TestData.h"
 #include "wmrnav/core/Error.h"
@@ -134,13 +135,28 @@ TEST_P(StockPlanners, SolveShippedScenes) {
     auto ss = makeSimpleSetup(scene);
     const auto& si = ss->getSpaceInformation();
     ob::PlannerPtr planner;
-    if (GetParam() == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
-    else if (GetParam() == "RRTstar") planner = std::make_shared<og::RRTstar>(si);
-    else planner = std::make_shared<og::PRM>(si);
+    if (GetParam() == "RRTConnect")
+      planner = std::make_shared<og::RRTConnect>(si);
+    else if (GetParam() == "RRTstar")
+      planner = std::make_shared<og::RRTstar>(si);
+    else
+      planner = std::make_shared<og::PRM>(si);
     ss->setPlanner(planner);
-    // RRT* and PRM use their whole time budget; RRTConnect stops at the first solution.
-    const double limit = name == "narrow_passage.yaml" ? 20.0 : 2.0;
-    const auto status = ss->solve(limit);
+    // Stop at the first exact solution (RRT* and PRM would use their whole budget): a wall-clock
+    // budget that is generous on an idle machine is not on a loaded CI runner, so the time limit
+    // here is only a guard against a hang.
+    const double limit = name == "narrow_passage.yaml" ? 60.0 : 30.0;
+    // RRT* reports solutions to the problem definition only when solve() returns, so its first
+    // solution is seen through the intermediate-solution callback.
+    std::atomic<bool> found{false};
+    ss->getProblemDefinition()->setIntermediateSolutionCallback(
+        [&found](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
+          found = true;
+        });
+    const auto pdef = ss->getProblemDefinition();
+    const auto status = ss->solve(ob::plannerOrTerminationCondition(
+        ob::timedPlannerTerminationCondition(limit),
+        ob::PlannerTerminationCondition([&] { return found.load() || pdef->hasExactSolution(); })));
     EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << GetParam() << " on " << name;
     if (status == ob::PlannerStatus::EXACT_SOLUTION) expectPathValid(*ss);
   }
