@@ -5,5 +5,6 @@ set_target_properties(wmrnav_cli PROPERTIES OUTPUT_NAME wmrnav RUNTIME_OUTPUT_DI
 target_link_libraries(wmrnav_cli PRIVATE wmrnav CLI11::CLI11 yaml-cpp)
 target_include_directories(wmrnav_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wmrnav_cli PRIVATE ${WMRNAV_WARNINGS})
-target_compile_definitions(wmrnav_cli PRIVATE WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(wmrnav_cli PRIVATE WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WMRNAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS wmrnav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 #include "SceneOptions.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/render/SceneRenderer.h"
 
 namespace wmrnav::cli {
@@ -87,8 +89,8 @@ std::vector<Pose2> densify(const std::vector<Pose2>& path, double step) {
 }
 
 void writePipelineJson(const std::string& file, const Scene& scene, const PipelineResult& r) {
-  std::ofstream out(file);
-  if (!out) throw Error("cannot write " + file);
+  AtomicOutputFile f(file);
+  std::ostream& out = f.stream();
   JsonWriter w(out, 1);
   w.beginObject();
   w.field("scene", scene.sourcePath.empty() ? scene.name : scene.sourcePath);
@@ -97,6 +99,23 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
   w.field("time_s", r.planningTimeSeconds);
   w.field("length", r.solved() ? r.rawMetrics.length : std::nan(""));
   w.field("expansions", static_cast<std::uint64_t>(r.expansions));
+  if (r.latticeResolution > 0.0) w.field("lattice_resolution", r.latticeResolution);
+  // OMPL's ParamSet prints 6 significant digits; lattice_resolution above is exact.
+  w.key("planner_params").beginObject();
+  for (const auto& [k, v] : r.plannerParams) w.field(k, v);
+  w.endObject();
+  // The margin actually used, and every attempt (a fall-back is never silent).
+  w.field("margin_asked", r.marginAsked);
+  w.field("margin_used", r.safetyMargin);
+  w.field("margin_relaxed", r.marginRelaxed());
+  w.key("margin_attempts").beginArray();
+  for (const auto& a : r.marginAttempts)
+    w.beginObject()
+        .field("margin", a.margin)
+        .field("status", a.status.asString())
+        .field("time_s", a.timeSeconds)
+        .endObject();
+  w.endArray();
   w.key("footprint");
   writePolygon(w, scene.robot.footprint);
   w.key("start").numbers({scene.start->x, scene.start->y, scene.start->yaw});
@@ -142,7 +161,7 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
   }
   w.endObject();
   out << "\n";
-  if (!out) throw Error("error writing " + file);
+  f.commit();
 }
 
 void renderPipeline(const std::string& file, const Scene& scene, const PipelineResult& r) {
@@ -179,7 +198,21 @@ void renderPipeline(const std::string& file, const Scene& scene, const PipelineR
   legend.push_back({"start", palette::kStart, LegendEntry::Style::Marker});
   legend.push_back({"goal", palette::kGoal, LegendEntry::Style::Marker});
   R.drawLegend(legend);
-  R.writePng(file);
+  writePngAtomically(R, file);
+}
+
+void writePngAtomically(const SceneRenderer& r, const std::string& file) {
+  const std::string tmp = file + ".tmp." + std::to_string(::getpid()) + ".png";
+  try {
+    r.writePng(tmp);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error("cannot write " + file);
+  }
 }
 
 void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
@@ -188,19 +221,41 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
               r.planningTimeSeconds);
   if (r.expansions) std::printf(", %llu expansions", static_cast<unsigned long long>(r.expansions));
   std::printf("\n");
+  if (r.marginAsked > 0.0 || r.marginAttempts.size() > 1) {
+    std::printf("margin      %.3f m used", r.safetyMargin);
+    if (r.marginRelaxed()) {
+      std::printf(" (FALL-BACK from %.3f m:", r.marginAsked);
+      for (std::size_t i = 0; i + 1 < r.marginAttempts.size(); ++i)
+        std::printf(" %.3f m %s in %.3f s;", r.marginAttempts[i].margin,
+                    r.marginAttempts[i].status.asString().c_str(), r.marginAttempts[i].timeSeconds);
+      std::printf(" attempts share the time limit)");
+    }
+    std::printf(", %zu attempt%s\n", r.marginAttempts.size(),
+                r.marginAttempts.size() == 1 ? "" : "s");
+    if (r.marginRelaxed())
+      std::fprintf(stderr, "wmrnav: warning: planned with a %.3f m safety margin instead of %.3f m\n",
+                   r.safetyMargin, r.marginAsked);
+  }
   if (!r.solved()) return;
-  std::printf("raw path    length %.3f m, max curvature %.3f 1/m, min clearance %.3f m\n",
+  // Labels say what was run: a planner such as Smoothed(RRTConnect) already smooths its output.
+  const bool plannerSmooths = r.plannerName.rfind("Smoothed(", 0) == 0 ||
+                              r.plannerName.rfind("Simplified(", 0) == 0;
+  // Curvatures: "sampled" = three-point curvature at the path's vertices (PathMetrics, the
+  // figure every planner gets in benchmarks); "analytic" = the B-spline's exact maximum.
+  std::printf("%s length %.3f m, max curvature %.3f 1/m (sampled), min clearance %.3f m\n",
+              plannerSmooths ? "path        (the planner's own smoothed output)"
+                             : "raw path   ",
               r.rawMetrics.length, r.rawMetrics.maxCurvature, r.rawMetrics.minClearance);
   if (r.smoothing) {
     const auto& s = *r.smoothing;
     std::printf(
-        "smoothed    %s: length %.3f m, max curvature %.3f 1/m, min clearance %.3f m, "
-        "%d repairs, %d fallbacks, %.2f ms\n",
+        "smoothed    %s: length %.3f m, max curvature %.3f 1/m (analytic; %.3f sampled), "
+        "min clearance %.3f m, %d repairs, %d fallbacks, %.2f ms\n",
         s.valid ? "verified collision-free" : "NOT verified (raw path kept)",
-        r.smoothedMetrics.length, r.smoothedMetrics.maxCurvature, r.smoothedMetrics.minClearance,
-        s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
+        r.smoothedMetrics.length, s.maxCurvature, r.smoothedMetrics.maxCurvature,
+        r.smoothedMetrics.minClearance, s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
     if (std::isfinite(r.curvatureLimit))
-      std::printf("curvature   spline max %.3f 1/m against the robot's limit %.3f 1/m: %s\n",
+      std::printf("curvature   spline max %.3f 1/m (analytic) against the robot's limit %.3f 1/m: %s\n",
                   s.maxCurvature, r.curvatureLimit,
                   s.curvatureLimitExceeded ? "EXCEEDED (the tracker slows down there)" : "within");
   }

@@ -7,6 +7,7 @@
 #include "wmrnav/core/JsonWriter.h"
 #include "wmrnav/metrics/PathMetrics.h"
 #include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/render/SceneRenderer.h"
 #include "wmrnav/scene/Scene.h"
 
 namespace wmrnav::cli {
@@ -25,6 +26,8 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
 /// Scene, expanded cells faintly, raw path, smoothed path with the swept footprint, executed
 /// trajectory with footprints along it.
 void renderPipeline(const std::string& file, const Scene& scene, const PipelineResult& r);
+/// Renders to a temporary and renames it onto `file` (no half-written PNG under the real name).
+void writePngAtomically(const SceneRenderer& r, const std::string& file);
 /// One-paragraph human summary on stdout.
 void printPipelineSummary(const Scene& scene, const PipelineResult& r);
 

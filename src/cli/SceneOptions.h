@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/scene/Pose2.h"
 #include "wmrnav/scene/Scene.h"
 
@@ -20,6 +22,17 @@ std::optional<std::pair<double, double>> parseRectangle(const std::string& text)
 CLI::Validator poseValidator();
 CLI::Validator positiveNumber();
 CLI::Validator finiteNumber();
+/// A finite number in [lo, hi] (NaN, inf, and out-of-range values named in the message).
+CLI::Validator numberIn(double lo, double hi, const std::string& unit = "");
+/// A whole number in [lo, hi] ("2.5", "1e3x", "99999999999" rejected).
+CLI::Validator integerIn(long long lo, long long hi);
+
+/// Start and goal as an input check every subcommand shares (whatever the planner): throws
+/// InvalidArgument "start (x, y, yaw): the footprint overlaps obstacle 7" / "... is outside the
+/// map bounds [..]" / "... overlaps occupied map cells near (x, y)". One line, exit 2.
+void checkStartGoal(const Scene& scene, const CollisionWorld& world);
+/// The reason a pose is invalid for the scene's robot, empty when it is valid.
+std::string poseProblem(const Scene& scene, const CollisionWorld& world, const Pose2& pose);
 
 struct SceneOptions {
   std::string scenePath;
@@ -33,6 +46,8 @@ struct SceneOptions {
   /// Loads the scene and applies the overrides. Throws the loaders' ParseError, or
   /// InvalidArgument naming the option / the scene file when the result is inconsistent.
   Scene load() const;
+  /// Files this scene comes from (scene, footprint file): outputs must not replace them.
+  std::vector<std::string> inputFiles() const;
 };
 
 /// "(x, y, yaw)" with a fixed number of decimals, for messages and reports.

@@ -4,12 +4,16 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "Command.h"
+#include "SceneOptions.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
@@ -41,6 +45,44 @@ std::string reportScript() {
   return std::string(WMRNAV_SOURCE_DIR) + "/python/bench_report.py";
 }
 
+// A report folder must be creatable and writable before a sweep of minutes or hours starts.
+void checkReportFolder(const std::string& option, const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw wmrnav::InvalidArgument(option + " '" + dir + "' exists and is not a folder");
+  fs::path probe = fs::path(dir);
+  while (!probe.empty() && !fs::exists(probe, ec)) probe = probe.parent_path();
+  if (probe.empty()) probe = ".";
+  if (::access(probe.c_str(), W_OK) != 0)
+    throw wmrnav::InvalidArgument(option + " '" + dir + "': '" + probe.string() +
+                                  "' is not writable");
+}
+
+// An --out folder that already holds this config's logs would mix two sweeps: refuse unless
+// --overwrite says so.
+// (Shards of one sweep share a folder: only this shard's files count.)
+void checkFreshOut(const std::string& out, std::string configName, const std::string& shardTag,
+                   bool overwrite) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;
+  for (char& c : configName)  // as BenchmarkRunner names its files
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string f = e.path().filename().string();
+    const bool ours = f.rfind(configName + ".", 0) == 0 &&
+                      (e.path().extension() == ".log" || e.path().extension() == ".json");
+    const bool thisShard = shardTag.empty() ? f.find(".shard-") == std::string::npos
+                                            : f.find(shardTag + ".") != std::string::npos;
+    if (ours && thisShard) ++n;
+  }
+  if (n > 0 && !overwrite)
+    throw wmrnav::InvalidArgument("--out '" + out + "' already holds " + std::to_string(n) +
+                                  " result files of '" + configName +
+                                  "'; give a new folder, or --overwrite to replace them");
+}
+
 int runShell(const std::string& cmd) {
   std::cerr << "+ " << cmd << "\n";
   const int rc = std::system(cmd.c_str());
@@ -53,7 +95,7 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
   struct Opts {
     std::string config, out = "bench-out", report, shard;
     unsigned runs = 0;
-    bool quiet = false, verbose = false;
+    bool quiet = false, verbose = false, overwrite = false;
   };
   auto o = std::make_shared<Opts>();
   sub.add_option("config", o->config, "benchmark config (YAML)")->required();
@@ -62,7 +104,10 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option("--report", o->report,
                  "build benchmark.db (ompl_benchmark_statistics) and the report in this folder");
   sub.add_option("--shard", o->shard, "run slice i/N (0 <= i < N) of scene x query x planner");
-  sub.add_option("--runs", o->runs, "override the config's run count");
+  sub.add_option("--runs", o->runs, "override the config's run count")
+      ->check(wmrnav::cli::integerIn(1, 1000000));
+  sub.add_flag("--overwrite", o->overwrite,
+               "replace this config's results already in --out (default: refuse)");
   sub.add_flag("--quiet", o->quiet, "no progress output");
   sub.add_flag("-v,--verbose", o->verbose, "OMPL's informational messages");
   return [o]() -> int {
@@ -70,6 +115,8 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
     // Shared maps for ${WMRNAV_DATA_DIR} in configs: the configure-time default unless set.
     ::setenv("WMRNAV_DATA_DIR", (std::string(WMRNAV_SOURCE_DIR) + "/../shared/maps").c_str(), 0);
     const wmrnav::BenchmarkConfig cfg = wmrnav::loadBenchmarkConfig(o->config);
+    checkReportFolder("--out", o->out);
+    checkReportFolder("--report", o->report);
     if (cfg.hasSeed) ompl::RNG::setSeed(cfg.seed);
     wmrnav::BenchmarkRunOptions ro;
     ro.outDir = o->out;
@@ -79,11 +126,16 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
       unsigned i = 0, n = 0;
       char slash = 0;
       std::istringstream in(o->shard);
-      if (!(in >> i >> slash >> n) || slash != '/' || !in.eof())
-        throw wmrnav::InvalidArgument("--shard: expected i/N, got '" + o->shard + "'");
+      if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n == 0 || i >= n)
+        throw wmrnav::InvalidArgument("--shard: expected i/N with 0 <= i < N, got '" + o->shard + "'");
       ro.shardIndex = i;
       ro.shardCount = n;
     }
+    checkFreshOut(o->out, cfg.name,
+                  ro.shardCount > 1 ? ".shard-" + std::to_string(ro.shardIndex) + "-of-" +
+                                          std::to_string(ro.shardCount)
+                                    : "",
+                  o->overwrite);
     const auto res = wmrnav::runBenchmark(cfg, ro);
     std::cout << "bench: " << res.runs << " runs of " << res.tasks << " planner configs in "
               << res.logFiles.size() << " experiments\n";
@@ -126,6 +178,8 @@ static auto setupBenchTrack = [](CLI::App& sub) -> std::function<int()> {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ::setenv("WMRNAV_DATA_DIR", (std::string(WMRNAV_SOURCE_DIR) + "/../shared/maps").c_str(), 0);
     const wmrnav::BenchmarkConfig cfg = wmrnav::loadBenchmarkConfig(o->config);
+    checkReportFolder("--out", o->out);
+    checkReportFolder("--report", o->report);
     if (cfg.hasSeed) ompl::RNG::setSeed(cfg.seed);
     const auto res = wmrnav::runTrackingBenchmark(cfg, o->out, !o->quiet);
     std::cout << "bench-track: " << res.runs << " runs on " << (res.queries - res.failedPlans)

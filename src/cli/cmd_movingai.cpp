@@ -8,6 +8,7 @@
 
 #include "Command.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/grid/GridBitmap.h"
 #include "wmrnav/planning/GridAStar.h"
 #include "wmrnav/scene/MovingAi.h"
@@ -30,6 +31,7 @@ std::string jsonEscape(const std::string& s) {
 }
 
 int run(const Options& o) {
+  checkOutputPath("--json", o.json, {o.map, o.scen});
   const OccupancyGrid grid = loadMovingAiMap(o.map);
   const auto queries = loadMovingAiScenarios(o.scen);
   for (const auto& q : queries)
@@ -76,8 +78,8 @@ int run(const Options& o) {
   if (total > 0) std::printf(", %.2f M expansions/s", totalExp / total / 1e6);
   std::printf("\n");
   if (!o.json.empty()) {
-    std::ofstream f(o.json);
-    if (!f) throw Error("cannot write " + o.json);
+    AtomicOutputFile out(o.json);
+    std::ostream& f = out.stream();
     f.precision(10);
     f << "{\"map\":\"" << jsonEscape(o.map) << "\",\"scen\":\"" << jsonEscape(o.scen)
       << "\",\"queries\":[";
@@ -86,7 +88,7 @@ int run(const Options& o) {
         << ",\"optimal\":" << rows[i].optimal << ",\"expansions\":" << rows[i].expansions
         << ",\"time_s\":" << rows[i].time << "}";
     f << "],\"total_time_s\":" << total << ",\"total_expansions\":" << totalExp << "}\n";
-    if (!f) throw Error("cannot write " + o.json);
+    out.commit();
   }
   return bad ? 1 : 0;
 }
@@ -103,7 +105,8 @@ WMRNAV_COMMAND("movingai",
                  sub.add_option("SCEN", o->scen, "its .scen file")->required();
                  sub.add_option("--json", o->json, "write per-query results as JSON");
                  sub.add_option("--heuristic", o->heuristic,
-                                "octile (default), euclidean, manhattan or zero");
+                                "octile (default), euclidean, manhattan or zero")
+                     ->check(CLI::IsMember({"octile", "euclidean", "manhattan", "zero"}));
                  sub.add_flag("--quiet,-q", o->quiet, "print only mismatches and the total");
                  return [o] { return wmrnav::cli::run(*o); };
                });

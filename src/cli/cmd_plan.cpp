@@ -2,12 +2,18 @@
 // the real footprint, optionally smooths with the verified B-spline, and reports status, time,
 // length, expansions and the path metrics; optional JSON and PNG (the Pipeline's report).
 
+#include <ompl/util/RandomNumbers.h>
+
 #include <cstdio>
+#include <iostream>
 
 #include "Command.h"
 #include "Report.h"
 #include "SceneOptions.h"
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/ompl/Pipeline.h"
 
 namespace wmrnav::cli {
@@ -18,86 +24,135 @@ struct PlanOptions {
   std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "cell";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 16;
+  std::optional<std::uint32_t> seed;
+  std::vector<std::string> params;
+  // The A*-only options, to warn when they were given with another planner.
+  std::vector<CLI::Option*> astarOnly;
 };
 
+bool isAStar(const std::string& p) { return p == "astar" || p == "wmrnav::AStar"; }
+
+// %.17g: the value round-trips (std::to_string printed 6 decimals: 4e-7 became "0.000000",
+// the automatic resolution).
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 int runPlan(const PlanOptions& o) {
+  for (const auto& out : {std::pair{"--json", o.json}, std::pair{"--png", o.png}})
+    checkOutputPath(out.first, out.second, o.scene.inputFiles());
+  if (!o.json.empty() && !o.png.empty() && o.json == o.png)
+    throw InvalidArgument("--json and --png name the same file '" + o.json + "'");
+  if (o.seed) ompl::RNG::setSeed(*o.seed);
   auto scene = std::make_shared<const Scene>(o.scene.load());
   if (!scene->start || !scene->goal)
     throw InvalidArgument(o.scene.scenePath +
                           ": the scene needs a start and a goal (or --start/--goal)");
+  auto world = std::make_shared<const CollisionWorld>(*scene);
+  checkStartGoal(*scene, *world);
   PipelineOptions po;
   po.planner = o.planner;
   po.planningTime = o.time;
-  if (o.planner == "astar" || o.planner == "wmrnav::AStar") {
-    po.plannerParams = {{"resolution", std::to_string(o.resolution)},
+  if (isAStar(o.planner)) {
+    po.plannerParams = {{"resolution", exact(o.resolution)},
                         {"connectivity", std::to_string(o.connectivity)},
                         {"heuristic", o.heuristic},
-                        {"weight", std::to_string(o.weight)},
+                        {"weight", exact(o.weight)},
                         {"lattice", o.lattice},
                         {"headings", std::to_string(o.headings)}};
+  } else {
+    for (const CLI::Option* opt : o.astarOnly)
+      if (opt->count() > 0)
+        std::cerr << "wmrnav: warning: " << opt->get_name() << " applies to wmrnav::AStar only; "
+                  << "ignored with " << o.planner << " (use --param for its parameters)\n";
+  }
+  for (const auto& p : o.params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
+    po.plannerParams[p.substr(0, eq)] = p.substr(eq + 1);
   }
   po.safetyMargin = o.margin;
   po.smooth = o.smooth == "bspline";
   po.smoother.order = o.order;
   po.track = false;
   po.recordExpanded = !o.png.empty();
-  const PipelineResult r = runPipeline(scene, po);
+  const PipelineResult r = runPipeline(scene, po, world);
   printPipelineSummary(*scene, r);
-  if (r.safetyMargin > 0.0 || o.margin > 0.0)
-    std::printf("margin      planned with a %.3f m safety margin (%d attempt%s)\n", r.safetyMargin,
-                r.planningAttempts, r.planningAttempts == 1 ? "" : "s");
+  if (o.seed) std::printf("seed        %u (OMPL's RNG)\n", static_cast<unsigned>(*o.seed));
   if (!o.json.empty()) writePipelineJson(o.json, *scene, r);
   if (!o.png.empty()) renderPipeline(o.png, *scene, r);
   return r.solved() ? 0 : 1;
+}
+
+std::function<int()> setupPlan(CLI::App& sub) {
+  auto o = std::make_shared<PlanOptions>();
+  o->scene.add(sub);
+  sub.add_option("--planner", o->planner,
+                 "astar, or a registered OMPL planner (e.g. geometric::RRTConnect)")
+      ->capture_default_str();
+  sub.add_option("--time", o->time,
+                 "time limit [s] for planning as a whole (margin attempts share it)")
+      ->check(numberIn(1e-6, limits::kMaxTimeLimit, "s"))
+      ->capture_default_str();
+  sub.add_option("--seed", o->seed, "seed OMPL's random number generator (sampling planners)")
+      ->check(integerIn(1, 4294967295LL));
+  sub.add_option("--param", o->params,
+                 "NAME=VALUE: set a parameter of the chosen planner (OMPL "
+                 "ParamSet, e.g. range=0.5); repeatable; unknown names are listed")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub.add_option("--smooth", o->smooth, "none or bspline")
+      ->check(CLI::IsMember({"none", "bspline"}))
+      ->capture_default_str();
+  sub.add_option("--order", o->order, "B-spline order k (3: the paper; 4: C2)")
+      ->check(CLI::Range(3, 8))
+      ->capture_default_str();
+  sub.add_option("--margin", o->margin,
+                 "plan with the footprint grown by this safety margin [m]; when no "
+                 "path exists with it, smaller margins are tried within --time "
+                 "(printed)")
+      ->check(numberIn(0.0, limits::kMaxMargin, "m"))
+      ->capture_default_str();
+  sub.add_option("--json", o->json,
+                 "write status, paths (raw_path, smoothed_path), metrics, footprint");
+  sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
+  auto* res = sub.add_option("--lattice-resolution", o->resolution,
+                             "lattice cell [m]: 0 = automatic (grid resolution or "
+                             "0.05), else 1e-4 .. 1e3")
+                  ->check(CLI::Validator(
+                      [](std::string& s) -> std::string {
+                        std::string t = s;
+                        if (numberIn(0, 0)(t).empty()) return "";
+                        t = s;
+                        return numberIn(1e-4, 1e3, "m (or 0 = automatic)")(t);
+                      },
+                      "0 or [1e-4, 1e3]"));
+  auto* conn = sub.add_option("--connectivity", o->connectivity, "4 or 8")
+                   ->check(CLI::IsMember({4, 8}))
+                   ->capture_default_str();
+  auto* heur = sub.add_option("--heuristic", o->heuristic, "octile, euclidean, manhattan, zero")
+                   ->check(CLI::IsMember({"octile", "euclidean", "manhattan", "zero"}))
+                   ->capture_default_str();
+  auto* weight = sub.add_option("--weight", o->weight, "weighted A* (>= 1)")
+                     ->check(numberIn(1.0, 100.0))
+                     ->capture_default_str();
+  auto* lat = sub.add_option("--lattice", o->lattice,
+                             "cell (turns on the spot at cells) or heading ((cell, "
+                             "heading) lattice with reversing: cars in parking bays)")
+                  ->check(CLI::IsMember({"cell", "heading"}))
+                  ->capture_default_str();
+  auto* hd = sub.add_option("--headings", o->headings, "headings of the heading lattice")
+                 ->check(CLI::IsMember({8, 16, 32}))
+                 ->capture_default_str();
+  o->astarOnly = {res, conn, heur, weight, lat, hd};
+  return [o] { return runPlan(*o); };
 }
 
 }  // namespace
 }  // namespace wmrnav::cli
 
 WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default), optionally smooth",
-               [](CLI::App& sub) -> std::function<int()> {
-                 using namespace wmrnav::cli;
-                 auto o = std::make_shared<PlanOptions>();
-                 o->scene.add(sub);
-                 sub.add_option("--planner", o->planner,
-                                "astar, or a registered OMPL planner (e.g. geometric::RRTConnect)")
-                     ->capture_default_str();
-                 sub.add_option("--time", o->time, "time limit [s]")
-                     ->check(positiveNumber())
-                     ->capture_default_str();
-                 sub.add_option("--smooth", o->smooth, "none or bspline")
-                     ->check(CLI::IsMember({"none", "bspline"}))
-                     ->capture_default_str();
-                 sub.add_option("--order", o->order, "B-spline order k (3: the paper; 4: C2)")
-                     ->check(CLI::Range(3, 8))
-                     ->capture_default_str();
-                 sub.add_option("--margin", o->margin,
-                                "plan with the footprint grown by this safety margin [m]")
-                     ->check(CLI::NonNegativeNumber)
-                     ->capture_default_str();
-                 sub.add_option(
-                     "--json", o->json,
-                     "write status, paths (raw_path, smoothed_path), metrics, footprint");
-                 sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
-                 sub.add_option("--lattice-resolution", o->resolution,
-                                "lattice cell [m]; 0 = automatic (grid resolution or 0.05)")
-                     ->check(CLI::NonNegativeNumber);
-                 sub.add_option("--connectivity", o->connectivity, "4 or 8")
-                     ->check(CLI::IsMember({4, 8}))
-                     ->capture_default_str();
-                 sub.add_option("--heuristic", o->heuristic, "octile, euclidean, manhattan, zero")
-                     ->check(CLI::IsMember({"octile", "euclidean", "manhattan", "zero"}))
-                     ->capture_default_str();
-                 sub.add_option("--weight", o->weight, "weighted A* (>= 1)")
-                     ->check(CLI::Range(1.0, 100.0))
-                     ->capture_default_str();
-                 sub.add_option("--lattice", o->lattice,
-                                "cell (turns on the spot at cells) or heading ((cell, heading) "
-                                "lattice with reversing: cars in parking bays)")
-                     ->check(CLI::IsMember({"cell", "heading"}))
-                     ->capture_default_str();
-                 sub.add_option("--headings", o->headings, "headings of the heading lattice")
-                     ->check(CLI::IsMember({8, 16, 32}))
-                     ->capture_default_str();
-                 return [o] { return runPlan(*o); };
-               });
+               wmrnav::cli::setupPlan);

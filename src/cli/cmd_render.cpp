@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "Command.h"
+#include "Report.h"
 #include "SceneOptions.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/render/SceneRenderer.h"
 
 namespace wmrnav::cli {
@@ -17,6 +19,7 @@ struct RenderArgs {
 };
 
 int run(const RenderArgs& a) {
+  checkOutputPath("--png", a.png, a.scene.inputFiles());
   const Scene s = a.scene.load();
   RenderOptions ro;
   ro.maxSide = a.size;
@@ -27,7 +30,7 @@ int run(const RenderArgs& a) {
   if (s.start) legend.push_back({"start", palette::kStart, LegendEntry::Style::Fill});
   if (s.goal) legend.push_back({"goal", palette::kGoal, LegendEntry::Style::Fill});
   r.drawLegend(legend);
-  r.writePng(a.png);
+  writePngAtomically(r, a.png);
   std::cout << "wrote " << a.png << " (" << r.width() << " x " << r.height() << " px, "
             << num(r.pixelsPerMetre()) << " px/m)\n";
   return 0;

@@ -5,7 +5,11 @@
 #include "Command.h"
 #include "Report.h"
 #include "SceneOptions.h"
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/control/Gains.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/ompl/Pipeline.h"
 
 namespace {
@@ -21,13 +25,20 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string controller = "fuzzy";
     std::string gains, json, png;
     double rate = 50.0, timeout = 300.0;
+    double margin = PipelineOptions{}.safetyMargin;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
   app.add_option("--planner", o->planner, "astar or a registered OMPL planner name")
       ->capture_default_str();
-  app.add_option("--time", o->time, "planning time limit [s]")
-      ->check(cli::positiveNumber())
+  app.add_option("--time", o->time,
+                 "planning time limit [s] for planning as a whole (margin attempts share it)")
+      ->check(cli::numberIn(1e-6, limits::kMaxTimeLimit, "s"))
+      ->capture_default_str();
+  app.add_option("--margin", o->margin,
+                 "plan and smooth with the footprint grown by this safety margin [m]; smaller "
+                 "margins are tried within --time when none fits (printed)")
+      ->check(cli::numberIn(0.0, limits::kMaxMargin, "m"))
       ->capture_default_str();
   app.add_option("--order", o->order, "B-spline order k (3: the paper, 4: continuous curvature)")
       ->check(CLI::Range(3, 8))
@@ -38,14 +49,28 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--gains", o->gains, "fuzzy scaling factors (YAML, e.g. from wmrnav tune)")
       ->check(CLI::ExistingFile);
-  app.add_option("--rate", o->rate, "control rate [Hz]")->check(cli::positiveNumber())->capture_default_str();
-  app.add_option("--timeout", o->timeout, "simulated time limit [s]")
-      ->check(cli::positiveNumber())
+  app.add_option("--rate", o->rate, "control rate [Hz] (rate x timeout <= 1e7 steps)")
+      ->check(cli::numberIn(0.1, 1e5, "Hz"))
+      ->capture_default_str();
+  app.add_option("--timeout", o->timeout, "simulated time limit [s] (rate x timeout <= 1e7 steps)")
+      ->check(cli::numberIn(1e-3, 1e6, "s"))
       ->capture_default_str();
   app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
   app.add_option("--png", o->png, "write a picture here");
   return [o]() {
+    auto inputs = o->scene.inputFiles();
+    if (!o->gains.empty()) inputs.push_back(o->gains);
+    checkOutputPath("--json", o->json, inputs);
+    checkOutputPath("--png", o->png, inputs);
+    if (o->rate * o->timeout > static_cast<double>(kMaxSimSteps))
+      throw InvalidArgument("--rate " + cli::num(o->rate) + " Hz x --timeout " + cli::num(o->timeout) +
+                            " s is above the limit of 1e7 simulation steps");
     auto scene = std::make_shared<const Scene>(o->scene.load());
+    if (!scene->start || !scene->goal)
+      throw InvalidArgument(o->scene.scenePath +
+                            ": the scene needs a start and a goal (or --start/--goal)");
+    auto world = std::make_shared<const CollisionWorld>(*scene);
+    cli::checkStartGoal(*scene, *world);
     PipelineOptions po;
     po.planner = o->planner;
     po.planningTime = o->time;
@@ -55,8 +80,9 @@ std::function<int()> setupTrack(CLI::App& app) {
     if (!o->gains.empty()) po.gains = Gains::fromYamlFile(o->gains);
     po.sim.rate = o->rate;
     po.sim.timeout = o->timeout;
+    po.safetyMargin = o->margin;
     po.recordExpanded = !o->png.empty();
-    const PipelineResult r = runPipeline(scene, po);
+    const PipelineResult r = runPipeline(scene, po, world);
     cli::printPipelineSummary(*scene, r);
     if (!o->json.empty()) cli::writePipelineJson(o->json, *scene, r);
     if (!o->png.empty()) cli::renderPipeline(o->png, *scene, r);

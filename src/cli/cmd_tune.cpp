@@ -15,7 +15,10 @@
 #include <thread>
 
 #include "Command.h"
+#include "SceneOptions.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/tuning/FuzzyTuner.h"
 #include "wmrnav/tuning/GaConfig.h"
 #include "wmrnav/tuning/GaLog.h"
@@ -41,8 +44,13 @@ std::string clock(double s) {
 }
 
 int run(const TuneOptions& o) {
-  TuningConfig cfg =
-      TuningConfig::fromYamlFile(o.config.empty() ? TuningConfig::defaultPath() : o.config);
+  const std::string configPath = o.config.empty() ? TuningConfig::defaultPath() : o.config;
+  // Checked before the GA runs (minutes): never replace the config, never fail at the end.
+  checkOutputPath("--out", o.out, {configPath});
+  checkOutputPath("--log", o.log, {configPath, o.out});
+  if (!o.log.empty() && o.log == o.out)
+    throw InvalidArgument("--log and --out name the same file '" + o.out + "'");
+  TuningConfig cfg = TuningConfig::fromYamlFile(configPath);
   if (o.generations) cfg.ga.generations = *o.generations;
   if (o.population) cfg.ga.population = *o.population;
   if (o.elitism) cfg.ga.elitism = *o.elitism;
@@ -51,12 +59,11 @@ int run(const TuneOptions& o) {
   cfg.ga.validate();
   const FuzzyTuner tuner(cfg);
 
-  std::ofstream logFile;
+  std::unique_ptr<AtomicOutputFile> logFile;
   std::unique_ptr<GaCsvLog> log;
   if (!o.log.empty()) {
-    logFile.open(o.log);
-    if (!logFile) throw InvalidArgument("cannot write " + o.log);
-    log = std::make_unique<GaCsvLog>(logFile, tuner.encoding());
+    logFile = std::make_unique<AtomicOutputFile>(o.log);
+    log = std::make_unique<GaCsvLog>(logFile->stream(), tuner.encoding());
   }
 
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -103,11 +110,10 @@ int run(const TuneOptions& o) {
        << "# best training cost " << r.bestCost << " (fitness " << r.bestFitness
        << "), found in generation " << r.bestGeneration << "\n"
        << best.toYaml();
-  std::ofstream out(o.out);
-  if (!out) throw InvalidArgument("cannot write " + o.out);
-  out << yaml.str();
-  out.close();
-  if (!out) throw InvalidArgument("cannot write " + o.out);
+  AtomicOutputFile out(o.out);
+  out.stream() << yaml.str();
+  out.commit();
+  if (logFile) logFile->commit();
 
   std::printf(
       "best cost %.6f fitness %.6f (generation %zu), %zu evaluations in %.1f s "
@@ -128,12 +134,16 @@ WMRNAV_COMMAND("tune", "Tune the fuzzy tracker's scaling factors with the binary
                  sub.add_option("--config", o->config,
                                 "tuning config (default config/tuning/default.yaml)");
                  sub.add_option("--generations,-G", o->generations, "override ga.generations")
-                     ->check(CLI::PositiveNumber);
+                     ->check(integerIn(1, 1000000));
                  sub.add_option("--population,-N", o->population, "override ga.population")
-                     ->check(CLI::Range(2, 1000000));
-                 sub.add_option("--elitism", o->elitism, "override ga.elitism");
-                 sub.add_option("--seed", o->seed, "override ga.seed");
-                 sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores)");
+                     ->check(integerIn(2, 1000000));
+                 sub.add_option("--elitism", o->elitism, "override ga.elitism")
+                     ->check(integerIn(0, 1000000));
+                 sub.add_option("--seed", o->seed, "override ga.seed")
+                     ->check(integerIn(0, 9223372036854775807LL));
+                 // The config caps ga.threads at 1024 too; 100000 threads exhaust the PIDs.
+                 sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores, <= 1024)")
+                     ->check(integerIn(0, wmrnav::limits::kMaxThreads));
                  sub.add_option("--out", o->out, "tuned gains YAML")->required();
                  sub.add_option("--log", o->log, "per-generation CSV");
                  sub.add_flag("--quiet,-q", o->quiet, "no progress output");

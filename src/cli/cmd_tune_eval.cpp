@@ -5,10 +5,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "Command.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/tuning/FuzzyTuner.h"
 
 namespace wmrnav::cli {
@@ -20,8 +22,9 @@ struct EvalOptions {
 };
 
 int run(const EvalOptions& o) {
-  TuningConfig cfg =
-      TuningConfig::fromYamlFile(o.config.empty() ? TuningConfig::defaultPath() : o.config);
+  const std::string configPath = o.config.empty() ? TuningConfig::defaultPath() : o.config;
+  checkOutputPath("--csv", o.csv, {configPath, o.gains});
+  TuningConfig cfg = TuningConfig::fromYamlFile(configPath);
   std::vector<std::pair<std::string, TrackingCaseSpec>> specs;
   if (o.set == "training" || o.set == "all")
     for (const auto& s : cfg.training) specs.emplace_back("training", s);
@@ -42,11 +45,19 @@ int run(const EvalOptions& o) {
   }
   const std::string label = o.label.empty() ? o.controller : o.label;
 
-  std::ofstream csv;
+  // Rows go to a temporary (with the existing rows first for --append) renamed onto --csv at
+  // the end: a case that fails half-way leaves the old CSV as it was.
+  std::unique_ptr<AtomicOutputFile> csvFile;
+  std::ostringstream dummy;
+  bool header = false;
   if (!o.csv.empty()) {
-    const bool header = !o.append || !std::ifstream(o.csv).good();
-    csv.open(o.csv, o.append ? std::ios::app : std::ios::trunc);
-    if (!csv) throw InvalidArgument("cannot write " + o.csv);
+    const bool existing = std::ifstream(o.csv).good();
+    header = !o.append || !existing;
+    csvFile = std::make_unique<AtomicOutputFile>(o.csv);
+    if (o.append && existing) csvFile->stream() << readWholeFile(o.csv);
+  }
+  std::ostream& csv = csvFile ? static_cast<std::ostream&>(csvFile->stream()) : dummy;
+  if (csvFile) {
     if (header)
       csv << "label,controller,set,case,success,collided,timed_out,time,reference_time,"
              "rms_cross_track,max_cross_track,rms_wheel_speed_error,cost\n";
@@ -66,13 +77,14 @@ int run(const EvalOptions& o) {
                 : m.timedOut ? "TO"
                              : "no",
                 m.timeToGoal, m.rmsCrossTrack, m.maxCrossTrack, m.rmsWheelSpeedError, c.cost);
-    if (csv)
+    if (csvFile)
       csv << label << ',' << o.controller << ',' << set << ',' << spec.name << ','
           << (m.success ? 1 : 0) << ',' << (m.collided || m.leftBounds ? 1 : 0) << ','
           << (m.timedOut ? 1 : 0) << ',' << m.timeToGoal << ',' << c.referenceTime << ','
           << m.rmsCrossTrack << ',' << m.maxCrossTrack << ',' << m.rmsWheelSpeedError << ','
           << c.cost << '\n';
   }
+  if (csvFile) csvFile->commit();
   std::printf("mean cost %.4f over %zu paths\n", total / static_cast<double>(specs.size()),
               specs.size());
   return 0;

@@ -13,13 +13,39 @@ std::vector<Command>& registry() {
 }
 }  // namespace wmrnav::cli
 
+namespace {
+
+// OMPL's default handler prints "Error: msg\n         at line N in FILE" (two lines, a source
+// path): the CLI's contract is one line per message, so messages are flattened and the
+// position dropped.
+class OneLineOmplOutput : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    const char* tag = level >= ompl::msg::LOG_ERROR  ? "error"
+                      : level >= ompl::msg::LOG_WARN ? "warning"
+                                                     : "info";
+    std::string t = text;
+    for (char& c : t)
+      if (c == '\n') c = ' ';
+    std::cerr << "wmrnav: OMPL " << tag << ": " << t << "\n";
+  }
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace wmrnav::cli;
+  static OneLineOmplOutput omplOutput;
+  ompl::msg::useOutputHandler(&omplOutput);
   CLI::App app{"wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
                "mobile robots, on OMPL and FCL"};
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "show OMPL's info and debug messages");
+  app.set_version_flag("--version", std::string("wmrnav ") + WMRNAV_VERSION);
+  app.footer(
+      "Exit codes: 0 success; 1 no solution / goal not reached / check failed; 2 bad input "
+      "(options, files, start/goal) or an error. Errors are one line on stderr.");
   // Parse errors are one line on stderr like library errors (CLI11's default adds a second).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("wmrnav: error: ") + e.what() + "\n";
@@ -29,6 +55,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
   for (auto& c : cmds) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
+    // Global flags (-v) are accepted after the subcommand too.
+    sub->fallthrough();
     runners.emplace_back(sub, c.setup(*sub));
   }
   try {

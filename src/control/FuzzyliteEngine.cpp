@@ -29,6 +29,10 @@ std::unique_ptr<fl::Engine> importFll(const std::string& fll, const std::string&
   } catch (const std::exception& e) {
     // fuzzylite's messages name the offending line's content but not its number.
     std::string msg = e.what();
+    // fuzzylite appends "\n{at ::toScalar() [line:911]}" (its own source position): one line.
+    if (const auto at = msg.find("\n{at "); at != std::string::npos) msg.erase(at);
+    for (char& c : msg)
+      if (c == '\n') c = ' ';
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
     throw ParseError(source, "", "fuzzylite: " + msg);
   }

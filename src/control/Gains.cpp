@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 
 namespace wmrnav {
 
@@ -23,11 +25,7 @@ std::string Gains::invalidReason() const {
 }
 
 Gains Gains::fromYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, "", "cannot open gains file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return fromYamlString(ss.str(), path);
+  return fromYamlString(readWholeFile(path), path);
 }
 
 Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) {
@@ -40,8 +38,15 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
   Gains g;
   if (root.IsNull()) return g;
   if (!root.IsMap()) throw ParseError(source, 1, "gains: expected a map of K_* values");
+  std::set<std::string> seen;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const int keyLine = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
+    if (!kv.first.IsScalar())
+      throw ParseError(source, keyLine, "gains: a key must be a name (K_d, ...), not a list");
+    const std::string key = kv.first.Scalar();
+    // yaml-cpp keeps both entries of a repeated key; "last wins" would hide a typo.
+    if (!seen.insert(key).second)
+      throw ParseError(source, keyLine, "duplicate key '" + key + "'");
     double* dst = key == "K_d"          ? &g.Kd
                   : key == "K_theta"    ? &g.Ktheta
                   : key == "K_vartheta" ? &g.Kvartheta
@@ -52,6 +57,7 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
     if (!dst)
       throw ParseError(source, line,
                        "unknown key '" + key + "' (K_d, K_theta, K_vartheta, K_v, K_omega)");
+    if (!kv.second.IsScalar()) throw ParseError(source, line, key + ": expected a number");
     try {
       *dst = kv.second.as<double>();
     } catch (const YAML::Exception&) {

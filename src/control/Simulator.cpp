@@ -22,6 +22,14 @@ void validate(const SimOptions& o) {
     throw InvalidArgument("simulate: rate must be positive");
   if (!(o.timeout > 0.0) || !std::isfinite(o.timeout))
     throw InvalidArgument("simulate: timeout must be positive and finite");
+  // The step count is rate * timeout; bound it before it overflows an int or sizes the trace
+  // (about 100 bytes a step): kMaxSimSteps is ~1 GB of trace.
+  const double steps = std::ceil(o.timeout * o.rate - 1e-9);
+  if (!(steps <= static_cast<double>(kMaxSimSteps)))
+    throw InvalidArgument("simulate: rate " + std::to_string(o.rate) + " Hz x timeout " +
+                          std::to_string(o.timeout) + " s = " + std::to_string(steps) +
+                          " steps, above the limit of " + std::to_string(kMaxSimSteps));
+  if (!(1.0 / o.rate > 0.0)) throw InvalidArgument("simulate: rate too high (zero time step)");
   const auto& d = o.disturbances;
   if (!(d.slip >= 0.0 && d.slip < 1.0)) throw InvalidArgument("simulate: slip must be in [0, 1)");
   if (!(d.wheelSpeedNoise >= 0.0) || !(d.initialPositionStd >= 0.0) || !(d.initialYawStd >= 0.0))

@@ -276,6 +276,9 @@ double BSpline::spanLengthGL(double a, double b) const {
 double BSpline::adaptiveLength(double a, double b, double whole, int depth) const {
   const double m = 0.5 * (a + b);
   const double l = spanLengthGL(a, m), r = spanLengthGL(m, b);
+  // An overflowed length (control points near 1e308) never converges: stop instead of
+  // recursing to full depth on every span (2^24 evaluations each).
+  if (!std::isfinite(l + r) || !std::isfinite(whole)) return l + r;
   if (depth >= 24 || std::abs(l + r - whole) <= 1e-12 * std::max(1.0, whole))
     return l + r;
   return adaptiveLength(a, m, l, depth + 1) + adaptiveLength(m, b, r, depth + 1);

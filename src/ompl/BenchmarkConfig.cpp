@@ -11,6 +11,8 @@
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/scene/MovingAi.h"
 #include "wmrnav/scene/SceneLoader.h"
 
@@ -36,7 +38,7 @@ class Reader {
                 const std::string& what) const {
     if (!map.IsMap()) fail(map, what + ": expected a mapping");
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = key(kv.first, what);
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -55,6 +57,25 @@ class Reader {
     }
     if (!std::isfinite(v)) fail(n, what + ": must be finite");
     return v;
+  }
+
+  /// An integer in [lo, hi]: rejects fractions ("2.7"), exponents beyond the range ("1e308") and
+  /// values that would wrap in the target type ("4294967297" for a 32-bit count).
+  long long integer(const YAML::Node& n, const std::string& what, long long lo,
+                    long long hi) const {
+    const double v = number(n, what);
+    if (v != std::floor(v))
+      fail(n, what + ": expected an integer, got '" + n.Scalar() + "'");
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      fail(n, what + ": " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+    return static_cast<long long>(v);
+  }
+
+  /// Map keys must be scalars (yaml-cpp's own message for a list key is "bad conversion").
+  std::string key(const YAML::Node& k, const std::string& what) const {
+    if (!k.IsScalar()) fail(k, what + ": a key must be a plain name, not a list or mapping");
+    return k.Scalar();
   }
 
   std::string string(const YAML::Node& n, const std::string& what) const {
@@ -195,7 +216,7 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
     const std::string scen = r.path(ms["file"], mw + ".file");
     const auto all = loadMovingAiScenarios(scen);
     for (const auto& ln : ms["lines"]) {
-      const int line = static_cast<int>(r.number(ln, mw + ".lines"));
+      const int line = static_cast<int>(r.integer(ln, mw + ".lines", 1, 100000000));
       const auto it = std::find_if(all.begin(), all.end(),
                                    [&](const MovingAiQuery& q) { return q.line == line; });
       if (it == all.end())
@@ -226,6 +247,7 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
   Reader r(path);
   YAML::Node root;
   try {
+    requireRegularFile(path);  // a FIFO would block YAML::LoadFile
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     r.failTop("cannot read benchmark config");
@@ -250,22 +272,20 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     }
     if (c.timeLimits.empty()) r.fail(t, "time_limit: empty list");
     for (double v : c.timeLimits)
-      if (v <= 0) r.fail(t, "time_limit: must be > 0");
+      if (!(v > 0 && v <= limits::kMaxTimeLimit))
+        r.fail(t, "time_limit: must be in (0, 1e6] s");
   }
   if (root["memory_limit"]) {
     c.memoryLimit = r.number(root["memory_limit"], "memory_limit");
     if (c.memoryLimit <= 0) r.fail(root["memory_limit"], "memory_limit: must be > 0");
   }
   if (root["runs"]) {
-    const double v = r.number(root["runs"], "runs");
-    if (v < 1 || v != std::floor(v)) r.fail(root["runs"], "runs: expected a positive integer");
-    c.runs = static_cast<unsigned>(v);
+    c.runs = static_cast<unsigned>(r.integer(root["runs"], "runs", 1, 1000000));
   }
   if (root["seed"]) {
-    const double v = r.number(root["seed"], "seed");
-    if (v < 1 || v != std::floor(v)) r.fail(root["seed"], "seed: expected a positive integer");
+    // OMPL's RNG::setSeed takes a uint32 and refuses 0.
+    c.seed = static_cast<unsigned long>(r.integer(root["seed"], "seed", 1, 4294967295LL));
     c.hasSeed = true;
-    c.seed = static_cast<unsigned long>(v);
   }
 
   const auto& pcs = root["planner_configs"];
@@ -274,14 +294,14 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
   std::vector<BenchmarkPlannerConfig> all;
   for (const auto& kv : pcs) {
     BenchmarkPlannerConfig pc;
-    pc.name = kv.first.as<std::string>();
+    pc.name = r.key(kv.first, "planner_configs");
     if (pc.name.empty() || pc.name.find_first_of(" \t;|") != std::string::npos)
       r.fail(kv.first,
              "planner_configs: name '" + pc.name + "' must be non-empty, no spaces or ;|");
     if (!kv.second.IsMap() || !kv.second["type"])
       r.fail(kv.second, "planner_configs." + pc.name + ": expected a mapping with 'type'");
     for (const auto& p : kv.second) {
-      const std::string k = p.first.as<std::string>();
+      const std::string k = r.key(p.first, "planner_configs." + pc.name);
       if (k == "type")
         pc.type = r.string(p.second, "planner_configs." + pc.name + ".type");
       else
@@ -325,17 +345,15 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
       r.fail(t["path_planner"],
              "tracking.path_planner: '" + tc.pathPlanner + "' is not in planner_configs");
     if (t["plan_time"]) tc.planTime = r.number(t["plan_time"], "tracking.plan_time");
-    if (tc.planTime <= 0) r.fail(t, "tracking.plan_time: must be > 0");
+    if (!(tc.planTime > 0 && tc.planTime <= limits::kMaxTimeLimit))
+      r.fail(t, "tracking.plan_time: must be in (0, 1e6] s");
     if (const auto& cs = t["controllers"]) {
       if (!cs.IsSequence() || cs.size() == 0) r.fail(cs, "tracking.controllers: expected a list");
       tc.controllers.clear();
       for (const auto& x : cs) tc.controllers.push_back(r.string(x, "tracking.controllers"));
     }
     if (t["runs"]) {
-      const double v = r.number(t["runs"], "tracking.runs");
-      if (v < 1 || v != std::floor(v))
-        r.fail(t["runs"], "tracking.runs: expected a positive integer");
-      tc.runs = static_cast<unsigned>(v);
+      tc.runs = static_cast<unsigned>(r.integer(t["runs"], "tracking.runs", 1, 1000000));
     }
     if (t["wheel_speed_noise"]) {
       tc.wheelSpeedNoise = r.number(t["wheel_speed_noise"], "tracking.wheel_speed_noise");

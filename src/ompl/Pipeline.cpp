@@ -9,6 +9,7 @@
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
@@ -33,15 +34,27 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   if (!scene) throw InvalidArgument("runPipeline: null scene");
   if (!scene->start || !scene->goal)
     throw InvalidArgument("scene '" + scene->name + "' has no start or goal (give --start/--goal)");
-  if (!(options.planningTime > 0.0)) throw InvalidArgument("planning time must be > 0");
+  if (!(options.planningTime > 0.0 && options.planningTime <= limits::kMaxTimeLimit))
+    throw InvalidArgument("planning time must be in (0, 1e6] s, got " +
+                          std::to_string(options.planningTime));
+  if (!(options.safetyMargin >= 0.0 && options.safetyMargin <= limits::kMaxMargin))
+    throw InvalidArgument("safety margin must be a finite number in [0, 1000] m, got " +
+                          std::to_string(options.safetyMargin));
   if (!world) world = std::make_shared<const CollisionWorld>(*scene);
 
-  if (!(options.safetyMargin >= 0.0)) throw InvalidArgument("safety margin must be >= 0");
   PipelineResult r;
   std::shared_ptr<const CollisionWorld> planWorld = world;
   std::shared_ptr<ompl::geometric::SimpleSetup> ss;
   double margin = scene->robot.isPoint() ? 0.0 : options.safetyMargin;
+  r.marginAsked = margin;
+  // The attempts share the time limit: each gets what is left of it.
+  using Clock = std::chrono::steady_clock;
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(options.planningTime));
   while (true) {
+    const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (r.planningAttempts > 0 && remaining <= 1e-3) break;  // keep the last attempt's status
     std::shared_ptr<const Scene> planScene = scene;
     planWorld = world;
     if (margin > 0.0) {
@@ -65,10 +78,14 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     r.plannerName = planner->getName();
     r.safetyMargin = margin;
     ++r.planningAttempts;
-    r.status = ss->solve(options.planningTime);
+    r.status = ss->solve(std::max(remaining, 1e-3));
     r.planningTimeSeconds += ss->getLastPlanComputationTime();
+    r.marginAttempts.push_back({margin, r.status, ss->getLastPlanComputationTime()});
+    r.plannerParams.clear();
+    planner->params().getParams(r.plannerParams);
     if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
       r.expansions += astar->expansions();
+      r.latticeResolution = astar->getResolution();
       if (options.recordExpanded) {
         ob::PlannerData data(si);
         astar->getPlannerData(data);

@@ -1,5 +1,7 @@
 #include "wmrnav/scene/Polygon.h"
 
+#include "wmrnav/core/Limits.h"
+
 #include <algorithm>
 // Boost.Geometry trips -Wmaybe-uninitialized inside its own templates (GCC 12).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -102,6 +104,11 @@ std::string Polygon::invalidReason() const {
   for (std::size_t i = 0; i < v_.size(); ++i) {
     if (!std::isfinite(v_[i].x()) || !std::isfinite(v_[i].y()))
       return "vertex " + std::to_string(i) + " is not finite";
+    // Boost.Geometry's exact predicates overflow (boost::numeric "bad numeric conversion")
+    // long before 1e308; refuse with the vertex named instead.
+    if (std::abs(v_[i].x()) > limits::kMaxCoordinate || std::abs(v_[i].y()) > limits::kMaxCoordinate)
+      return "vertex " + std::to_string(i) + " (" + std::to_string(v_[i].x()) + ", " +
+             std::to_string(v_[i].y()) + ") is beyond the coordinate limit of 1e6 m";
   }
   if (!(area() > 0.0)) return "polygon has zero area";
   // Boost.Geometry wants a fixed orientation; judge simplicity on a CCW copy.

@@ -2,7 +2,9 @@
 
 #include <stb/stb_image.h>
 
+#include <array>
 #include <cctype>
+#include <cstdint>
 #include <memory>
 
 #include "TextUtil.h"
@@ -10,6 +12,9 @@
 
 namespace wmrnav {
 namespace {
+
+/// 2^31 pixels (2 GB at one byte a pixel; the occupancy grid needs as much again).
+constexpr std::uint64_t kMaxImagePixels = 1ULL << 31;
 
 /// Tokeniser for the PGM header (and the P2 payload): whitespace and '#' comments, line count.
 class PnmScanner {
@@ -65,9 +70,63 @@ struct StbFree {
   void operator()(unsigned char* p) const { stbi_image_free(p); }
 };
 
+std::uint32_t be32(const std::string& d, std::size_t at) {
+  return (std::uint32_t(std::uint8_t(d[at])) << 24) | (std::uint32_t(std::uint8_t(d[at + 1])) << 16) |
+         (std::uint32_t(std::uint8_t(d[at + 2])) << 8) | std::uint32_t(std::uint8_t(d[at + 3]));
+}
+
+std::uint32_t crc32(const char* p, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ std::uint8_t(p[i])) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+// stb_image does not verify PNG chunk CRCs, so a corrupted map would load as a different map.
+// We check every chunk's CRC (and the size in IHDR against a pixel ceiling) before decoding.
+void checkPng(const std::string& path, const std::string& d) {
+  std::size_t at = 8;
+  bool first = true;
+  while (true) {
+    if (at + 12 > d.size())
+      throw ParseError(path, "byte " + std::to_string(at), "truncated PNG (no IEND chunk)");
+    const std::uint32_t len = be32(d, at);
+    const std::string type = d.substr(at + 4, 4);
+    if (len > d.size() - at - 12)
+      throw ParseError(path, "byte " + std::to_string(at),
+                       "PNG chunk '" + type + "' runs past the end of the file");
+    const std::uint32_t stored = be32(d, at + 8 + len);
+    if (crc32(d.data() + at + 4, len + 4) != stored)
+      throw ParseError(path, "byte " + std::to_string(at),
+                       "PNG chunk '" + type + "' has a bad CRC (corrupt file)");
+    if (first) {
+      if (type != "IHDR" || len < 8)
+        throw ParseError(path, "byte 8", "PNG does not start with an IHDR chunk");
+      const std::uint64_t w = be32(d, at + 8), h = be32(d, at + 12);
+      if (w == 0 || h == 0 || w * h > kMaxImagePixels)
+        throw ParseError(path, "IHDR",
+                         "PNG size " + std::to_string(w) + " x " + std::to_string(h) +
+                             " is zero or above the limit of " + std::to_string(kMaxImagePixels) +
+                             " pixels");
+      first = false;
+    }
+    if (type == "IEND") return;
+    at += 12 + std::size_t(len);
+  }
+}
+
 RasterImage decodeStb(const std::string& path, int forceChannels) {
   const std::string data = detail::readFile(path);
   if (data.empty()) throw ParseError(path, "", "empty image file");
+  if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0) checkPng(path, data);
   int w = 0, h = 0, comp = 0;
   std::unique_ptr<unsigned char, StbFree> pix(
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(data.data()),

@@ -2,8 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "wmrnav/core/Limits.h"
 
 namespace wmrnav {
+namespace {
+// A footprint wider than the whole map can never be placed: refuse it up front (it would also
+// size the configuration space's padding from an absurd radius).
+bool footprint_fits(const RobotDescription& r, const Bounds& b) {
+  if (r.footprint.empty()) return true;
+  const Bounds f = r.footprint.bounds();
+  return f.width() <= b.width() && f.height() <= b.height();
+}
+}  // namespace
 
 std::string RobotDescription::invalidReason() const {
   if (!(wheelRadius > 0.0) || !std::isfinite(wheelRadius))
@@ -42,11 +54,22 @@ std::string Scene::invalidReason() const {
   if (!std::isfinite(bounds.xmin) || !std::isfinite(bounds.xmax) ||
       !std::isfinite(bounds.ymin) || !std::isfinite(bounds.ymax))
     return "scene bounds are not finite";
+  {
+    const double m = std::max({std::abs(bounds.xmin), std::abs(bounds.xmax),
+                               std::abs(bounds.ymin), std::abs(bounds.ymax)});
+    if (m > limits::kMaxCoordinate)
+      return "scene bounds reach " + std::to_string(m) + " m, above the limit of " +
+             std::to_string(limits::kMaxCoordinate) + " m (|coordinate|)";
+  }
   if (std::string r = robot.invalidReason(); !r.empty()) return r;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (std::string r = obstacles[i].invalidReason(); !r.empty())
       return "obstacle " + std::to_string(i) + ": " + r;
   }
+  if (!footprint_fits(robot, bounds))
+    return "robot footprint (" + std::to_string(robot.footprint.bounds().width()) + " x " +
+           std::to_string(robot.footprint.bounds().height()) +
+           " m) is larger than the scene bounds";
   if (start && !start->isFinite()) return "start pose is not finite";
   if (goal && !goal->isFinite()) return "goal pose is not finite";
   return {};

@@ -9,23 +9,11 @@
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 
 namespace wmrnav::detail {
 
-std::string readFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParseError(path, "", "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, "", "cannot open file");
-  std::string data;
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw ParseError(path, "", "cannot read file");
-  data.resize(static_cast<std::size_t>(size));
-  in.seekg(0, std::ios::beg);
-  if (size > 0 && !in.read(data.data(), size)) throw ParseError(path, "", "cannot read file");
-  return data;
-}
+std::string readFile(const std::string& path) { return readWholeFile(path); }
 
 std::string_view trim(std::string_view s) {
   const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };

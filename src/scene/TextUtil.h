@@ -6,7 +6,8 @@
 
 namespace wmrnav::detail {
 
-/// Reads a whole file into memory (binary). Throws ParseError(path, "", ...) when unreadable.
+/// Reads a whole file into memory (binary). Throws ParseError(path, "", ...) when unreadable,
+/// not a regular file (a FIFO would block forever) or above kMaxInputFileBytes.
 std::string readFile(const std::string& path);
 
 /// Strict parses: the whole (trimmed) text must be the number. False on any junk or overflow.

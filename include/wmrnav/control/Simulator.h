@@ -35,6 +35,9 @@ struct SimDisturbances {
   double initialYawStd = 0.0;       ///< random start yaw std-dev [rad]
 };
 
+/// Ceiling on rate x timeout (control steps of one simulation): simulateTrace refuses more.
+constexpr long long kMaxSimSteps = 10'000'000;
+
 struct SimOptions {
   double rate = 50.0;      ///< control rate [Hz]
   double timeout = 120.0;  ///< [s] of simulated time

@@ -24,13 +24,16 @@ struct PipelineOptions {
   std::string planner = "astar";
   /// Planner parameters (ParamSet names, e.g. {"resolution", "0.1"}).
   std::map<std::string, std::string> plannerParams;
-  double planningTime = 10.0;  ///< [s] termination condition for the planner (per attempt)
+  /// [s] termination condition for planning as a whole: the margin attempts share it (each
+  /// attempt gets what the earlier ones left), so planning never takes longer than this.
+  double planningTime = 10.0;
   /// Plan and smooth with the footprint grown by this margin [m] (Polygon::buffered), so the
   /// path keeps room for tracking error; tracking is checked against the real footprint.
   /// Shortest paths otherwise graze obstacles, which no real tracker follows without touching.
   double safetyMargin = 0.15;
   /// When no path exists with the margin, retry with half of it, down to zero (a narrow passage
-  /// may only be passable without margin). The margin used is reported.
+  /// may only be passable without margin), within planningTime. The margin used and every
+  /// attempt are reported (PipelineResult::marginAttempts); callers print a fall-back.
   bool relaxMargin = true;
   bool smooth = true;
   /// Shortcutting on by default: A*'s lattice path has staircase vertices that would become
@@ -49,6 +52,13 @@ struct PipelineOptions {
   bool recordExpanded = false;
 };
 
+/// One planning attempt with a given safety margin.
+struct MarginAttempt {
+  double margin = 0.0;  ///< [m]
+  ompl::base::PlannerStatus status;
+  double timeSeconds = 0.0;  ///< planning time of this attempt
+};
+
 struct PipelineResult {
   ompl::base::PlannerStatus status;
   std::string plannerName;
@@ -61,9 +71,16 @@ struct PipelineResult {
   /// min(robot.maxCurvature, robot.curvatureAt(tracking speed)) (tracking speed only when
   /// tracking); +infinity when none applies.
   double curvatureLimit = std::numeric_limits<double>::infinity();
+  /// The planner's ParamSet as it ran (values it adjusted included), for the report.
+  std::map<std::string, std::string> plannerParams;
+  double marginAsked = 0.0;  ///< the margin asked for [m] (0 for a point robot)
+  std::vector<MarginAttempt> marginAttempts;
+  /// True when the path was planned with less margin than asked (a fall-back).
+  bool marginRelaxed() const { return safetyMargin < marginAsked; }
   int planningAttempts = 0;
   double planningTimeSeconds = 0.0;
   std::uint64_t expansions = 0;  ///< A* only
+  double latticeResolution = 0.0;  ///< A* only: the lattice cell it searched [m] (exact)
   std::vector<Pose2> rawPath;    ///< the planner's path (A*: lattice vertices, rotations)
   PathMetrics rawMetrics;
   std::optional<SmoothingResult> smoothing;
