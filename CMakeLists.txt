@@ -12,6 +12,7 @@ endif()
 option(WMRNAV_BUILD_TESTS "Build the test suite" ON)
 option(WMRNAV_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(WMRNAV_BUILD_CLI "Build the wmrnav command-line tool" ON)
+option(WMRNAV_FUZZ "Link tests/fuzz targets with libFuzzer (clang; tools/sanitize.sh)" OFF)
 option(WMRNAV_WERROR "Treat warnings in wmrnav's own code as errors" OFF)
 set(WMRNAV_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Shared benchmark maps (tests skip when absent; env WMRNAV_DATA_DIR overrides at run time)")

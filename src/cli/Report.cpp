@@ -1,10 +1,11 @@
 #include "Report.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 #include "SceneOptions.h"
 #include "wmrnav/core/Error.h"
@@ -233,18 +234,18 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
     std::printf(", %zu attempt%s\n", r.marginAttempts.size(),
                 r.marginAttempts.size() == 1 ? "" : "s");
     if (r.marginRelaxed())
-      std::fprintf(stderr, "wmrnav: warning: planned with a %.3f m safety margin instead of %.3f m\n",
+      std::fprintf(stderr,
+                   "wmrnav: warning: planned with a %.3f m safety margin instead of %.3f m\n",
                    r.safetyMargin, r.marginAsked);
   }
   if (!r.solved()) return;
   // Labels say what was run: a planner such as Smoothed(RRTConnect) already smooths its output.
-  const bool plannerSmooths = r.plannerName.rfind("Smoothed(", 0) == 0 ||
-                              r.plannerName.rfind("Simplified(", 0) == 0;
+  const bool plannerSmooths =
+      r.plannerName.rfind("Smoothed(", 0) == 0 || r.plannerName.rfind("Simplified(", 0) == 0;
   // Curvatures: "sampled" = three-point curvature at the path's vertices (PathMetrics, the
   // figure every planner gets in benchmarks); "analytic" = the B-spline's exact maximum.
   std::printf("%s length %.3f m, max curvature %.3f 1/m (sampled), min clearance %.3f m\n",
-              plannerSmooths ? "path        (the planner's own smoothed output)"
-                             : "raw path   ",
+              plannerSmooths ? "path        (the planner's own smoothed output)" : "raw path   ",
               r.rawMetrics.length, r.rawMetrics.maxCurvature, r.rawMetrics.minClearance);
   if (r.smoothing) {
     const auto& s = *r.smoothing;
@@ -255,9 +256,10 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
         r.smoothedMetrics.length, s.maxCurvature, r.smoothedMetrics.maxCurvature,
         r.smoothedMetrics.minClearance, s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
     if (std::isfinite(r.curvatureLimit))
-      std::printf("curvature   spline max %.3f 1/m (analytic) against the robot's limit %.3f 1/m: %s\n",
-                  s.maxCurvature, r.curvatureLimit,
-                  s.curvatureLimitExceeded ? "EXCEEDED (the tracker slows down there)" : "within");
+      std::printf(
+          "curvature   spline max %.3f 1/m (analytic) against the robot's limit %.3f 1/m: %s\n",
+          s.maxCurvature, r.curvatureLimit,
+          s.curvatureLimitExceeded ? "EXCEEDED (the tracker slows down there)" : "within");
   }
   if (r.tracking) {
     const auto& m = r.tracking->metrics;

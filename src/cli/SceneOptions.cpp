@@ -88,8 +88,9 @@ CLI::Validator numberIn(double lo, double hi, const std::string& unit) {
   return CLI::Validator(
       [lo, hi, range](std::string& s) -> std::string {
         const auto v = parseNumber(s);
-        return v && *v >= lo && *v <= hi ? ""
-                                         : "expected a finite number in " + range + ", got '" + s + "'";
+        return v && *v >= lo && *v <= hi
+                   ? ""
+                   : "expected a finite number in " + range + ", got '" + s + "'";
       },
       range);
 }
@@ -112,7 +113,8 @@ namespace {
 
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                    const Eigen::Vector2d& d) {
-  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p,
+                        const Eigen::Vector2d& q) {
     return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x());
   };
   const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
@@ -138,13 +140,14 @@ bool polygonsOverlap(const Polygon& a, const Polygon& b) {
 
 std::string poseProblem(const Scene& scene, const CollisionWorld& world, const Pose2& pose) {
   const Bounds& b = scene.bounds;
-  const std::string where = "[" + num(b.xmin) + ", " + num(b.xmax) + "] x [" + num(b.ymin) +
-                            ", " + num(b.ymax) + "] m";
+  const std::string where =
+      "[" + num(b.xmin) + ", " + num(b.xmax) + "] x [" + num(b.ymin) + ", " + num(b.ymax) + "] m";
   if (!b.contains(pose.x, pose.y)) return "is outside the map bounds " + where;
   if (!world.inCollision(pose)) return {};
   if (scene.robot.isPoint()) {
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-      if (scene.obstacles[i].contains(pose.position())) return "lies in obstacle " + std::to_string(i);
+      if (scene.obstacles[i].contains(pose.position()))
+        return "lies in obstacle " + std::to_string(i);
     return "lies in an occupied map cell";
   }
   const Polygon fp = scene.robot.footprint.transformed(pose);
@@ -152,7 +155,8 @@ std::string poseProblem(const Scene& scene, const CollisionWorld& world, const P
   if (fb.xmin < b.xmin || fb.xmax > b.xmax || fb.ymin < b.ymin || fb.ymax > b.ymax) {
     // The footprint may still fit (bounds test on vertices); only say so when a vertex leaves.
     for (const auto& v : fp.vertices())
-      if (!b.contains(v.x(), v.y())) return "the footprint there extends outside the map bounds " + where;
+      if (!b.contains(v.x(), v.y()))
+        return "the footprint there extends outside the map bounds " + where;
   }
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
     if (polygonsOverlap(fp, scene.obstacles[i]))
@@ -179,7 +183,8 @@ std::string poseProblem(const Scene& scene, const CollisionWorld& world, const P
 }
 
 void checkStartGoal(const Scene& scene, const CollisionWorld& world) {
-  for (const auto& [label, pose] : {std::pair{"start", scene.start}, std::pair{"goal", scene.goal}}) {
+  for (const auto& [label, pose] :
+       {std::pair{"start", scene.start}, std::pair{"goal", scene.goal}}) {
     if (!pose) continue;
     const std::string why = poseProblem(scene, world, *pose);
     if (!why.empty())

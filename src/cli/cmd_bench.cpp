@@ -3,14 +3,13 @@
 // ompl_benchmark_statistics and runs python/bench_report.py on it.
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "Command.h"
 #include "SceneOptions.h"
@@ -127,7 +126,8 @@ static auto setupBench = [](CLI::App& sub) -> std::function<int()> {
       char slash = 0;
       std::istringstream in(o->shard);
       if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n == 0 || i >= n)
-        throw wmrnav::InvalidArgument("--shard: expected i/N with 0 <= i < N, got '" + o->shard + "'");
+        throw wmrnav::InvalidArgument("--shard: expected i/N with 0 <= i < N, got '" + o->shard +
+                                      "'");
       ro.shardIndex = i;
       ro.shardCount = n;
     }

@@ -63,8 +63,8 @@ std::function<int()> setupTrack(CLI::App& app) {
     checkOutputPath("--json", o->json, inputs);
     checkOutputPath("--png", o->png, inputs);
     if (o->rate * o->timeout > static_cast<double>(kMaxSimSteps))
-      throw InvalidArgument("--rate " + cli::num(o->rate) + " Hz x --timeout " + cli::num(o->timeout) +
-                            " s is above the limit of 1e7 simulation steps");
+      throw InvalidArgument("--rate " + cli::num(o->rate) + " Hz x --timeout " +
+                            cli::num(o->timeout) + " s is above the limit of 1e7 simulation steps");
     auto scene = std::make_shared<const Scene>(o->scene.load());
     if (!scene->start || !scene->goal)
       throw InvalidArgument(o->scene.scenePath +

@@ -128,27 +128,26 @@ int run(const TuneOptions& o) {
   return 0;
 }
 
-WMRNAV_COMMAND("tune", "Tune the fuzzy tracker's scaling factors with the binary GA",
-               [](CLI::App& sub) -> std::function<int()> {
-                 auto o = std::make_shared<TuneOptions>();
-                 sub.add_option("--config", o->config,
-                                "tuning config (default config/tuning/default.yaml)");
-                 sub.add_option("--generations,-G", o->generations, "override ga.generations")
-                     ->check(integerIn(1, 1000000));
-                 sub.add_option("--population,-N", o->population, "override ga.population")
-                     ->check(integerIn(2, 1000000));
-                 sub.add_option("--elitism", o->elitism, "override ga.elitism")
-                     ->check(integerIn(0, 1000000));
-                 sub.add_option("--seed", o->seed, "override ga.seed")
-                     ->check(integerIn(0, 9223372036854775807LL));
-                 // The config caps ga.threads at 1024 too; 100000 threads exhaust the PIDs.
-                 sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores, <= 1024)")
-                     ->check(integerIn(0, wmrnav::limits::kMaxThreads));
-                 sub.add_option("--out", o->out, "tuned gains YAML")->required();
-                 sub.add_option("--log", o->log, "per-generation CSV");
-                 sub.add_flag("--quiet,-q", o->quiet, "no progress output");
-                 return [o] { return run(*o); };
-               });
+WMRNAV_COMMAND(
+    "tune", "Tune the fuzzy tracker's scaling factors with the binary GA",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<TuneOptions>();
+      sub.add_option("--config", o->config, "tuning config (default config/tuning/default.yaml)");
+      sub.add_option("--generations,-G", o->generations, "override ga.generations")
+          ->check(integerIn(1, 1000000));
+      sub.add_option("--population,-N", o->population, "override ga.population")
+          ->check(integerIn(2, 1000000));
+      sub.add_option("--elitism", o->elitism, "override ga.elitism")->check(integerIn(0, 1000000));
+      sub.add_option("--seed", o->seed, "override ga.seed")
+          ->check(integerIn(0, 9223372036854775807LL));
+      // The config caps ga.threads at 1024 too; 100000 threads exhaust the PIDs.
+      sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores, <= 1024)")
+          ->check(integerIn(0, wmrnav::limits::kMaxThreads));
+      sub.add_option("--out", o->out, "tuned gains YAML")->required();
+      sub.add_option("--log", o->log, "per-generation CSV");
+      sub.add_flag("--quiet,-q", o->quiet, "no progress output");
+      return [o] { return run(*o); };
+    });
 
 }  // namespace
 }  // namespace wmrnav::cli

@@ -1,10 +1,12 @@
 // wmrnav command-line tool: thin front end over the library (one file per subcommand).
+#include <ompl/util/Console.h>
+
 #include <algorithm>
 #include <iostream>
-#include <ompl/util/Console.h>
 
 #include "Command.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/render/SceneRenderer.h"
 
 namespace wmrnav::cli {
 std::vector<Command>& registry() {
@@ -37,8 +39,9 @@ int main(int argc, char** argv) {
   using namespace wmrnav::cli;
   static OneLineOmplOutput omplOutput;
   ompl::msg::useOutputHandler(&omplOutput);
-  CLI::App app{"wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
-               "mobile robots, on OMPL and FCL"};
+  CLI::App app{
+      "wmrnav: A* planning, B-spline smoothing and GA-tuned fuzzy tracking for wheeled "
+      "mobile robots, on OMPL and FCL"};
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "show OMPL's info and debug messages");
@@ -51,7 +54,8 @@ int main(int argc, char** argv) {
     return std::string("wmrnav: error: ") + e.what() + "\n";
   });
   auto& cmds = registry();
-  std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(cmds.begin(), cmds.end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
   for (auto& c : cmds) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
@@ -67,6 +71,10 @@ int main(int argc, char** argv) {
   }
   // OMPL logs planner internals at info/debug level; the CLI's own output says what matters.
   ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
+  // Renderers are gone when a subcommand returns: free cairo's caches (leak checkers).
+  struct ReleaseCaches {
+    ~ReleaseCaches() { wmrnav::releaseRenderCaches(); }
+  } releaseCaches;
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();

@@ -45,8 +45,7 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
       throw ParseError(source, keyLine, "gains: a key must be a name (K_d, ...), not a list");
     const std::string key = kv.first.Scalar();
     // yaml-cpp keeps both entries of a repeated key; "last wins" would hide a typo.
-    if (!seen.insert(key).second)
-      throw ParseError(source, keyLine, "duplicate key '" + key + "'");
+    if (!seen.insert(key).second) throw ParseError(source, keyLine, "duplicate key '" + key + "'");
     double* dst = key == "K_d"          ? &g.Kd
                   : key == "K_theta"    ? &g.Ktheta
                   : key == "K_vartheta" ? &g.Kvartheta

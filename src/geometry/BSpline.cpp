@@ -18,9 +18,8 @@ namespace {
 // square root of a polynomial) converges in very few subdivisions.
 constexpr std::array<double, 5> kGLx = {-0.9061798459386640, -0.5384693101056831, 0.0,
                                         0.5384693101056831, 0.9061798459386640};
-constexpr std::array<double, 5> kGLw = {0.2369268850561891, 0.4786286704993665,
-                                        0.5688888888888889, 0.4786286704993665,
-                                        0.2369268850561891};
+constexpr std::array<double, 5> kGLw = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                        0.4786286704993665, 0.2369268850561891};
 constexpr int kTableSubdivisions = 4;  // arc-length table nodes per span
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -42,8 +41,7 @@ BSpline::BSpline(int order, std::vector<Point> controlPoints, std::vector<double
 }
 
 std::vector<double> BSpline::clampedUniformKnots(int order, int numControlPoints) {
-  if (order < 2)
-    throw InvalidArgument("BSpline: order " + std::to_string(order) + " < 2");
+  if (order < 2) throw InvalidArgument("BSpline: order " + std::to_string(order) + " < 2");
   if (numControlPoints < order)
     throw InvalidArgument("BSpline: " + std::to_string(numControlPoints) +
                           " control points, order " + std::to_string(order) + " needs at least " +
@@ -279,8 +277,7 @@ double BSpline::adaptiveLength(double a, double b, double whole, int depth) cons
   // An overflowed length (control points near 1e308) never converges: stop instead of
   // recursing to full depth on every span (2^24 evaluations each).
   if (!std::isfinite(l + r) || !std::isfinite(whole)) return l + r;
-  if (depth >= 24 || std::abs(l + r - whole) <= 1e-12 * std::max(1.0, whole))
-    return l + r;
+  if (depth >= 24 || std::abs(l + r - whole) <= 1e-12 * std::max(1.0, whole)) return l + r;
   return adaptiveLength(a, m, l, depth + 1) + adaptiveLength(m, b, r, depth + 1);
 }
 
@@ -290,8 +287,8 @@ double BSpline::arcLengthAt(double t) const {
   t = std::clamp(t, tMin(), tMax());
   // Node at or below t (nodes never straddle a knot, so the integrand is smooth in between).
   auto it = std::upper_bound(tableT_.begin(), tableT_.end(), t);
-  const std::size_t j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-      0, (it - tableT_.begin()) - 1));
+  const std::size_t j =
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - tableT_.begin()) - 1));
   if (j + 1 >= tableT_.size()) return cumLength_.back();
   const double lo = tableT_[j];
   if (t == lo) return cumLength_[j];
@@ -410,8 +407,7 @@ BSpline::Projection BSpline::projectLocal(const Point& q, double tHint, double w
     throw InvalidArgument("BSpline::projectLocal: bad query, hint or window");
   const double a = std::clamp(tHint - window, tMin(), tMax());
   const double b = std::clamp(tHint + window, tMin(), tMax());
-  const int samples =
-      std::clamp(static_cast<int>(std::ceil((b - a) * (2 * k_ + 4))), 1, 4096);
+  const int samples = std::clamp(static_cast<int>(std::ceil((b - a) * (2 * k_ + 4))), 1, 4096);
   std::vector<double> ts;
   for (int i = 0; i <= samples; ++i) ts.push_back(i == samples ? b : a + (b - a) * i / samples);
   for (double v : t_)

@@ -64,8 +64,7 @@ class Reader {
   long long integer(const YAML::Node& n, const std::string& what, long long lo,
                     long long hi) const {
     const double v = number(n, what);
-    if (v != std::floor(v))
-      fail(n, what + ": expected an integer, got '" + n.Scalar() + "'");
+    if (v != std::floor(v)) fail(n, what + ": expected an integer, got '" + n.Scalar() + "'");
     if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
       fail(n, what + ": " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
                   std::to_string(hi) + "]");
@@ -272,8 +271,7 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
     }
     if (c.timeLimits.empty()) r.fail(t, "time_limit: empty list");
     for (double v : c.timeLimits)
-      if (!(v > 0 && v <= limits::kMaxTimeLimit))
-        r.fail(t, "time_limit: must be in (0, 1e6] s");
+      if (!(v > 0 && v <= limits::kMaxTimeLimit)) r.fail(t, "time_limit: must be in (0, 1e6] s");
   }
   if (root["memory_limit"]) {
     c.memoryLimit = r.number(root["memory_limit"], "memory_limit");

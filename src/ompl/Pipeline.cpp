@@ -49,9 +49,8 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   r.marginAsked = margin;
   // The attempts share the time limit: each gets what is left of it.
   using Clock = std::chrono::steady_clock;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(options.planningTime));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.planningTime));
   while (true) {
     const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (r.planningAttempts > 0 && remaining <= 1e-3) break;  // keep the last attempt's status

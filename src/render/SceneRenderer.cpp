@@ -358,6 +358,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const RenderOptions& options)
 }
 
 SceneRenderer::~SceneRenderer() = default;
+
+void releaseRenderCaches() { cairo_debug_reset_static_data(); }
 SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
 SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 

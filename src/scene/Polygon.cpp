@@ -1,19 +1,28 @@
 #include "wmrnav/scene/Polygon.h"
 
-#include "wmrnav/core/Limits.h"
-
 #include <algorithm>
+
+#include "wmrnav/core/Limits.h"
 // Boost.Geometry trips -Wmaybe-uninitialized inside its own templates (GCC 12).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
 
 namespace wmrnav {
+namespace {
+// Short form of a number for messages (std::to_string prints 1e300 with 300 digits).
+std::string g6(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
 namespace bg = boost::geometry;
 namespace {
 using BgPoint = bg::model::d2::point_xy<double>;
@@ -30,8 +39,7 @@ double cross(const Polygon::Point& a, const Polygon::Point& b, const Polygon::Po
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 
-double segmentDistance(const Polygon::Point& p, const Polygon::Point& a,
-                       const Polygon::Point& b) {
+double segmentDistance(const Polygon::Point& p, const Polygon::Point& a, const Polygon::Point& b) {
   const Polygon::Point ab = b - a;
   const double len2 = ab.squaredNorm();
   double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
@@ -66,8 +74,10 @@ bool Polygon::isConvex() const {
     const double c = cross(v_[i], v_[(i + 1) % n], v_[(i + 2) % n]);
     if (c == 0.0) continue;
     const int s = c > 0 ? 1 : -1;
-    if (sign == 0) sign = s;
-    else if (s != sign) return false;
+    if (sign == 0)
+      sign = s;
+    else if (s != sign)
+      return false;
   }
   return sign != 0;
 }
@@ -106,9 +116,10 @@ std::string Polygon::invalidReason() const {
       return "vertex " + std::to_string(i) + " is not finite";
     // Boost.Geometry's exact predicates overflow (boost::numeric "bad numeric conversion")
     // long before 1e308; refuse with the vertex named instead.
-    if (std::abs(v_[i].x()) > limits::kMaxCoordinate || std::abs(v_[i].y()) > limits::kMaxCoordinate)
-      return "vertex " + std::to_string(i) + " (" + std::to_string(v_[i].x()) + ", " +
-             std::to_string(v_[i].y()) + ") is beyond the coordinate limit of 1e6 m";
+    if (std::abs(v_[i].x()) > limits::kMaxCoordinate ||
+        std::abs(v_[i].y()) > limits::kMaxCoordinate)
+      return "vertex " + std::to_string(i) + " (" + g6(v_[i].x()) + ", " + g6(v_[i].y()) +
+             ") is beyond the coordinate limit of 1e6 m";
   }
   if (!(area() > 0.0)) return "polygon has zero area";
   // Boost.Geometry wants a fixed orientation; judge simplicity on a CCW copy.

@@ -71,7 +71,8 @@ struct StbFree {
 };
 
 std::uint32_t be32(const std::string& d, std::size_t at) {
-  return (std::uint32_t(std::uint8_t(d[at])) << 24) | (std::uint32_t(std::uint8_t(d[at + 1])) << 16) |
+  return (std::uint32_t(std::uint8_t(d[at])) << 24) |
+         (std::uint32_t(std::uint8_t(d[at + 1])) << 16) |
          (std::uint32_t(std::uint8_t(d[at + 2])) << 8) | std::uint32_t(std::uint8_t(d[at + 3]));
 }
 

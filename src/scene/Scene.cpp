@@ -2,11 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "wmrnav/core/Limits.h"
 
 namespace wmrnav {
+namespace {
+// Short form of a number for messages (std::to_string prints 1e300 with 300 digits).
+std::string g6(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
 namespace {
 // A footprint wider than the whole map can never be placed: refuse it up front (it would also
 // size the configuration space's padding from an absurd radius).
@@ -51,15 +60,15 @@ double Scene::freeFraction() const {
 std::string Scene::invalidReason() const {
   if (bounds.empty() || !(bounds.width() > 0.0) || !(bounds.height() > 0.0))
     return "scene bounds are empty";
-  if (!std::isfinite(bounds.xmin) || !std::isfinite(bounds.xmax) ||
-      !std::isfinite(bounds.ymin) || !std::isfinite(bounds.ymax))
+  if (!std::isfinite(bounds.xmin) || !std::isfinite(bounds.xmax) || !std::isfinite(bounds.ymin) ||
+      !std::isfinite(bounds.ymax))
     return "scene bounds are not finite";
   {
-    const double m = std::max({std::abs(bounds.xmin), std::abs(bounds.xmax),
-                               std::abs(bounds.ymin), std::abs(bounds.ymax)});
+    const double m = std::max({std::abs(bounds.xmin), std::abs(bounds.xmax), std::abs(bounds.ymin),
+                               std::abs(bounds.ymax)});
     if (m > limits::kMaxCoordinate)
-      return "scene bounds reach " + std::to_string(m) + " m, above the limit of " +
-             std::to_string(limits::kMaxCoordinate) + " m (|coordinate|)";
+      return "scene bounds reach " + g6(m) + " m, above the limit of " +
+             g6(limits::kMaxCoordinate) + " m (|coordinate|)";
   }
   if (std::string r = robot.invalidReason(); !r.empty()) return r;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -67,9 +76,8 @@ std::string Scene::invalidReason() const {
       return "obstacle " + std::to_string(i) + ": " + r;
   }
   if (!footprint_fits(robot, bounds))
-    return "robot footprint (" + std::to_string(robot.footprint.bounds().width()) + " x " +
-           std::to_string(robot.footprint.bounds().height()) +
-           " m) is larger than the scene bounds";
+    return "robot footprint (" + g6(robot.footprint.bounds().width()) + " x " +
+           g6(robot.footprint.bounds().height()) + " m) is larger than the scene bounds";
   if (start && !start->isFinite()) return "start pose is not finite";
   if (goal && !goal->isFinite()) return "goal pose is not finite";
   return {};

@@ -28,7 +28,7 @@ std::string projectFile(const std::string& rel);
 
 }  // namespace wmrnav::test
 
-#define WMRNAV_REQUIRE_CLI()                                                \
-  do {                                                                      \
+#define WMRNAV_REQUIRE_CLI()                                                 \
+  do {                                                                       \
     if (!::wmrnav::test::haveCli()) GTEST_SKIP() << "built without the CLI"; \
   } while (0)

@@ -58,8 +58,8 @@ TEST(CliConsistency, PlanParamSetsAnyParamSetEntryAndListsUnknownNames) {
                           "range=0.75", "--seed", "3", "--time", "5", "--json", json.string()});
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(readText(json).find("\"range\": \"0.75"), std::string::npos);
-  const auto bad = runCli({"plan", defaultScene(), "--planner", "geometric::RRTConnect",
-                           "--param", "bogus=1"});
+  const auto bad =
+      runCli({"plan", defaultScene(), "--planner", "geometric::RRTConnect", "--param", "bogus=1"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.errLines(), 1) << bad.err;
   EXPECT_NE(bad.err.find("unknown parameter 'bogus'"), std::string::npos) << bad.err;

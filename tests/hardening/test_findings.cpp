@@ -84,8 +84,8 @@ TEST(SmoothingHangWith1e200Bounds, ArcLengthOfAnOverflowingSplineReturns) {
   // Control points near 1e308: lengths overflow to inf; adaptiveLength used to recurse to depth
   // 24 on every span (> 60 s). Now it stops at once.
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<BSpline::Point> cp = {{-1e308, 0}, {1e308, 0}, {-1e308, 1e308}, {1e308, -1e308},
-                                    {0, 1e308}};
+  std::vector<BSpline::Point> cp = {
+      {-1e308, 0}, {1e308, 0}, {-1e308, 1e308}, {1e308, -1e308}, {0, 1e308}};
   try {
     const BSpline b(3, cp);
     (void)b.arcLengthAt(0.5 * (b.tMin() + b.tMax()));
@@ -167,8 +167,8 @@ TEST(MarginFallBackIsReported, TrackAcceptsMargin) {
   WMRNAV_REQUIRE_CLI();
   const auto s = writeText("corridor.yaml", kCorridor);
   const auto json = scratch() / "track.json";
-  const auto r = runCli({"track", s.string(), "--margin", "0.15", "--time", "5", "--timeout",
-                         "60", "--json", json.string()},
+  const auto r = runCli({"track", s.string(), "--margin", "0.15", "--time", "5", "--timeout", "60",
+                         "--json", json.string()},
                         90);
   ASSERT_FALSE(r.timedOut);
   EXPECT_NE(r.out.find(" m used (FALL-BACK from 0.150 m"), std::string::npos) << r.out << r.err;
@@ -178,8 +178,8 @@ TEST(MarginFallBackIsReported, TrackAcceptsMargin) {
 // ---- wrong accepts -------------------------------------------------------------------------
 
 std::string benchConfig(const std::string& extra, const std::string& sceneExtra = "") {
-  return "planner_configs:\n  A: {type: wmrnav::AStar}\n" + extra + "scenes:\n  - file: " +
-         projectFile("maps/default.yaml") + "\n" + sceneExtra;
+  return "planner_configs:\n  A: {type: wmrnav::AStar}\n" + extra +
+         "scenes:\n  - file: " + projectFile("maps/default.yaml") + "\n" + sceneExtra;
 }
 
 void expectBenchError(const std::string& yaml, const std::string& fragment) {
@@ -217,9 +217,9 @@ TEST(BenchConfigCasts, MovingAiLinesMustBeIntegers) {
       if (fs::exists(map)) break;
     }
   if (!fs::exists(map)) GTEST_SKIP() << "no .map/.map.scen pair under " << dataDir() / "movingai";
-  const std::string yaml = "planner_configs:\n  A: {type: wmrnav::AStar}\nscenes:\n  - file: " +
-                           map.string() + "\n    movingai_scenarios: {file: " + scen.string() +
-                           ", lines: [2.7]}\n";
+  const std::string yaml =
+      "planner_configs:\n  A: {type: wmrnav::AStar}\nscenes:\n  - file: " + map.string() +
+      "\n    movingai_scenarios: {file: " + scen.string() + ", lines: [2.7]}\n";
   expectBenchError(yaml, "expected an integer");
 }
 
@@ -396,7 +396,8 @@ TEST(StartGoalInObstacleOrOutside, OneLineExit2NamingPoseAndWhy) {
 // ---- faults --------------------------------------------------------------------------------
 
 TEST(Faults, MapImageDisappearsBetweenLoadAndUse) {
-  const auto png = writeText("gone.png", encodePng(8, 8, 8, 0, std::vector<std::uint16_t>(64, 255)));
+  const auto png =
+      writeText("gone.png", encodePng(8, 8, 8, 0, std::vector<std::uint16_t>(64, 255)));
   const auto yaml = writeText("gone.yaml",
                               "image: gone.png\nresolution: 0.5\norigin: [0, 0, 0]\n"
                               "occupied_thresh: 0.65\nfree_thresh: 0.196\nnegate: 0\n");

@@ -342,3 +342,13 @@ TEST(SceneRenderer, ErrorsAreTyped) {
 
 }  // namespace
 }  // namespace wmrnav
+
+namespace {
+// cairo's font caches are process-wide: released once after all tests (leak checkers).
+class ReleaseRenderCaches : public ::testing::Environment {
+ public:
+  void TearDown() override { wmrnav::releaseRenderCaches(); }
+};
+const auto* const kReleaseRenderCaches =
+    ::testing::AddGlobalTestEnvironment(new ReleaseRenderCaches);
+}  // namespace

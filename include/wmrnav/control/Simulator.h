@@ -58,11 +58,11 @@ struct SimOptions {
 
 struct TrackingSample {
   double t = 0.0;
-  Pose2 pose;                 ///< at the start of the step
-  WheelSpeeds command;        ///< controller output
-  WheelSpeeds applied;        ///< after saturation, acceleration limit and disturbances
-  WheelSpeeds ideal;  ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
-  double crossTrack = 0.0;    ///< signed, left of the path > 0 [m]
+  Pose2 pose;               ///< at the start of the step
+  WheelSpeeds command;      ///< controller output
+  WheelSpeeds applied;      ///< after saturation, acceleration limit and disturbances
+  WheelSpeeds ideal;        ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
+  double crossTrack = 0.0;  ///< signed, left of the path > 0 [m]
   double headingError = 0.0;  ///< wrap(path yaw - yaw) [rad]
   double s = 0.0;             ///< progress along the path [m]
 };

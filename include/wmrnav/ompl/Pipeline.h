@@ -3,11 +3,12 @@
 // The CLI's plan / track / demo subcommands and the examples are thin layers over this.
 #pragma once
 
-#include <memory>
+#include <ompl/base/PlannerStatus.h>
+
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
-#include <ompl/base/PlannerStatus.h>
 #include <string>
 #include <vector>
 
@@ -79,9 +80,9 @@ struct PipelineResult {
   bool marginRelaxed() const { return safetyMargin < marginAsked; }
   int planningAttempts = 0;
   double planningTimeSeconds = 0.0;
-  std::uint64_t expansions = 0;  ///< A* only
+  std::uint64_t expansions = 0;    ///< A* only
   double latticeResolution = 0.0;  ///< A* only: the lattice cell it searched [m] (exact)
-  std::vector<Pose2> rawPath;    ///< the planner's path (A*: lattice vertices, rotations)
+  std::vector<Pose2> rawPath;      ///< the planner's path (A*: lattice vertices, rotations)
   PathMetrics rawMetrics;
   std::optional<SmoothingResult> smoothing;
   PathMetrics smoothedMetrics;

@@ -70,6 +70,11 @@ struct LegendEntry {
   Style style = Style::Line;
 };
 
+/// Frees cairo's process-wide caches (toy font faces, scaled fonts, patterns) that every render
+/// fills. Call once at process exit when no SceneRenderer is alive (the CLI and the tests do), so
+/// leak checkers see only real leaks. Not thread-safe; renderers may be used again afterwards.
+void releaseRenderCaches();
+
 class SceneRenderer {
  public:
   /// Lays out the picture for the scene and draws the background layers: out-of-bounds tint,
