@@ -64,7 +64,9 @@ class Reader {
   long long integer(const YAML::Node& n, const std::string& what, long long lo,
                     long long hi) const {
     const double v = number(n, what);
-    if (v != std::floor(v)) fail(n, what + ": expected an integer, got '" + n.Scalar() + "'");
+    if (v != std::floor(v))
+      fail(n, what + ": expected " + (lo >= 1 ? "a positive integer" : "an integer") + ", got '" +
+                  n.Scalar() + "'");
     if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
       fail(n, what + ": " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
                   std::to_string(hi) + "]");

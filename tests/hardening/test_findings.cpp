@@ -196,7 +196,7 @@ void expectBenchError(const std::string& yaml, const std::string& fragment) {
 TEST(BenchConfigCasts, RunsSeedAndLinesMustBeIntegersInRange) {
   expectBenchError(benchConfig("runs: 1e308\n"), "runs: 1e308 is out of range");
   expectBenchError(benchConfig("runs: 4294967297\n"), "out of range");
-  expectBenchError(benchConfig("runs: 2.5\n"), "expected an integer");
+  expectBenchError(benchConfig("runs: 2.5\n"), "runs: expected a positive integer, got '2.5'");
   expectBenchError(benchConfig("seed: 1e308\n"), "seed: 1e308 is out of range");
   expectBenchError(benchConfig("time_limit: 1e300\n"), "time_limit");
   expectBenchError(benchConfig("[a, b]: 1\n"), "plain name");
@@ -220,7 +220,7 @@ TEST(BenchConfigCasts, MovingAiLinesMustBeIntegers) {
   const std::string yaml =
       "planner_configs:\n  A: {type: wmrnav::AStar}\nscenes:\n  - file: " + map.string() +
       "\n    movingai_scenarios: {file: " + scen.string() + ", lines: [2.7]}\n";
-  expectBenchError(yaml, "expected an integer");
+  expectBenchError(yaml, "integer, got '2.7'");
 }
 
 TEST(LatticeResolutionPassedThroughToString, TinyValueRefusedExactValueKept) {
