@@ -98,19 +98,23 @@ void checkPng(const std::string& path, const std::string& d) {
   bool first = true;
   while (true) {
     if (at + 12 > d.size())
-      throw ParseError(path, "byte " + std::to_string(at), "truncated PNG (no IEND chunk)");
+      throw ParseError(path, "byte " + std::to_string(at),
+                       "cannot decode image: truncated PNG (no IEND chunk)");
     const std::uint32_t len = be32(d, at);
     const std::string type = d.substr(at + 4, 4);
     if (len > d.size() - at - 12)
-      throw ParseError(path, "byte " + std::to_string(at),
-                       "PNG chunk '" + type + "' runs past the end of the file");
+      throw ParseError(
+          path, "byte " + std::to_string(at),
+          "cannot decode image: PNG chunk '" + type + "' runs past the end of the file");
     const std::uint32_t stored = be32(d, at + 8 + len);
     if (crc32(d.data() + at + 4, len + 4) != stored)
-      throw ParseError(path, "byte " + std::to_string(at),
-                       "PNG chunk '" + type + "' has a bad CRC (corrupt file)");
+      throw ParseError(
+          path, "byte " + std::to_string(at),
+          "cannot decode image: PNG chunk '" + type + "' has a bad CRC (corrupt file)");
     if (first) {
       if (type != "IHDR" || len < 8)
-        throw ParseError(path, "byte 8", "PNG does not start with an IHDR chunk");
+        throw ParseError(path, "byte 8",
+                         "cannot decode image: PNG does not start with an IHDR chunk");
       const std::uint64_t w = be32(d, at + 8), h = be32(d, at + 12);
       if (w == 0 || h == 0 || w * h > kMaxImagePixels)
         throw ParseError(path, "IHDR",
