@@ -140,6 +140,8 @@ TEST(Pipeline, FuzzyTracksParking1Query0WithCar) {
   // ladder spends four failed searches (~15 s) finding that; 0.02 m takes the same route (plan
   // relaxed to 0, spline verified with the margin) with one.
   po.safetyMargin = 0.02;
+  // Both margin attempts share planningTime now (issue 12): room for a loaded test machine.
+  po.planningTime = 60.0;
   expectTracked(scene, po);
 }
 
