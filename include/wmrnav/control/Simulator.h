@@ -35,6 +35,9 @@ struct SimDisturbances {
   double initialYawStd = 0.0;       ///< random start yaw std-dev [rad]
 };
 
+/// Ceiling on rate x timeout (control steps of one simulation): simulateTrace refuses more.
+constexpr long long kMaxSimSteps = 10'000'000;
+
 struct SimOptions {
   double rate = 50.0;      ///< control rate [Hz]
   double timeout = 120.0;  ///< [s] of simulated time
@@ -55,11 +58,11 @@ struct SimOptions {
 
 struct TrackingSample {
   double t = 0.0;
-  Pose2 pose;                 ///< at the start of the step
-  WheelSpeeds command;        ///< controller output
-  WheelSpeeds applied;        ///< after saturation, acceleration limit and disturbances
-  WheelSpeeds ideal;  ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
-  double crossTrack = 0.0;    ///< signed, left of the path > 0 [m]
+  Pose2 pose;               ///< at the start of the step
+  WheelSpeeds command;      ///< controller output
+  WheelSpeeds applied;      ///< after saturation, acceleration limit and disturbances
+  WheelSpeeds ideal;        ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
+  double crossTrack = 0.0;  ///< signed, left of the path > 0 [m]
   double headingError = 0.0;  ///< wrap(path yaw - yaw) [rad]
   double s = 0.0;             ///< progress along the path [m]
 };
