@@ -18,10 +18,33 @@
 //
 // Poses: cell (x, y) centre (Lattice::centre) at yaw(h). Moves: from the centre of (x, y) to the
 // centre of (x + dx(h), y + dy(h)) with the footprint at yaw(h) all along (a backward move of
-// heading h from (x, y) is the same swept set as moveFree(x - dx(h), y - dy(h), h)). Turns: in place
-// at the centre of (x, y), from yaw(h) counter-clockwise to yaw(next(h)).
-// A point robot on an occupancy grid aligned with the lattice is classified exactly (no
-// uncertain pose).
+// heading h from (x, y) is the same swept set as moveFree(x - dx(h), y - dy(h), h)). Turns: in
+// place at the centre of (x, y), from yaw(h) counter-clockwise to yaw(next(h)). A point robot on an
+// occupancy grid aligned with the lattice is classified exactly (no uncertain pose).
+//
+// Design (why rasters and summed-area tables rather than a distance transform): every test is
+// "does this footprint-derived cell set meet a map-derived cell set". The map side is a raster
+// of cell size s = resolution / rasterSubdivision over the lattice padded by the footprint's
+// reach: T = cells whose closed square may touch an obstacle (polygons rasterised after a
+// 1 um dilation; grid cells overlapping it; outside the grid when unknown counts as occupied),
+// I = cells whose centre lies inside an obstacle at depth >= 1 um. The robot side is, per heading,
+// the cells met by the footprint (pose), by the convex hulls of its pieces at both ends (move:
+// the exact swept set of a translation), by hulls of consecutive rotated copies dilated by the
+// arcs' bulge and by the exact checker's conservative-advancement slack (turn), and the cells
+// whose centre the footprint contains at depth >= 1 um (core). Lattice poses sit at raster
+// offsets k (x, y), so each set is a fixed list of row runs shifted per cell, and one
+// summed-area table per layer answers "any T (I) cell in this run" with 4 loads: a pose test is
+// one box test plus one test per footprint row, exact for the raster (no radius bounds, so a
+// long car is certain-free right up to the raster cell next to an obstacle, at any heading).
+//   Free      the set meets no T cell: every obstacle point lies in some T square, so the
+//             footprint (sweep) touches none (sound by construction, margin 1 um).
+//   Blocked   pose: a core cell is an I cell (an obstacle point strictly inside the footprint);
+//             move / turn: an end pose is Blocked.
+//   Uncertain otherwise: the exact CollisionWorld check, lazily, cached per (cell, heading).
+// build() costs two passes over the raster (grid rows, then polygon pieces, then the tables);
+// classes are computed on first touch and cached with the exact verdicts in 8 x 8-cell chunks
+// (2 bytes per (cell, heading)) allocated on demand; clearCaches() bumps a generation stamp and a
+// chunk forgets its exact verdicts when next touched (O(touched)).
 #pragma once
 
 #include <cstddef>
@@ -40,10 +63,23 @@ class HeadingCSpace {
  public:
   enum class Class : std::uint8_t { Free = 0, Blocked = 1, Uncertain = 2 };
 
-  /// Cheap: stores the scene, world and lattice. Throws InvalidArgument for an empty lattice, a
+  struct Options {
+    /// Ceiling for everything this object may allocate (layers and a fully touched cache).
+    std::size_t maxBytes = std::size_t(8) << 30;
+    /// Raster cells per lattice cell and axis (0 = automatic: 1). Finer rasters narrow the
+    /// uncertain band around obstacles (fewer exact checks) for k^2 the layer memory and build
+    /// time. Ignored (1) in the exact point-robot case.
+    int rasterSubdivision = 0;
+  };
+
+  /// Cheap: stores the scene, world and lattice and rasterises the footprint per heading (work
+  /// proportional to the footprint, not the map). Throws InvalidArgument for an empty lattice, a
   /// null world, headings not 8/16/32, or a lattice whose tables would exceed `maxBytes`.
+  /// The scene must be the one `world` was built from (its obstacles and grid are rasterised).
   HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
                 const Lattice& lattice, int headings, std::size_t maxBytes = std::size_t(8) << 30);
+  HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
+                const Lattice& lattice, int headings, const Options& options);
   ~HeadingCSpace();
   HeadingCSpace(HeadingCSpace&&) noexcept;
   HeadingCSpace& operator=(HeadingCSpace&&) noexcept;
@@ -60,8 +96,13 @@ class HeadingCSpace {
   const HeadingSet& headings() const;
   const CollisionWorld& world() const;
 
-  /// The layers' verdict for the pose (no exact check).
+  /// The layers' verdict for the pose (no exact check). Cells outside the lattice: Blocked (not
+  /// part of the space; the exact checker is not asked).
   Class poseClass(int x, int y, int h);
+  /// The layers' verdict for the move / turn of moveFree / turnFree (no exact check). A move
+  /// leaving the lattice: Blocked (as above).
+  Class moveClass(int x, int y, int h);
+  Class turnClass(int x, int y, int h);
   /// Exact verdicts: layers first, CollisionWorld only where they are uncertain; cached.
   /// Cells outside the lattice are not free.
   bool poseFree(int x, int y, int h);
@@ -74,6 +115,10 @@ class HeadingCSpace {
   std::uint64_t exactChecks() const;
   /// Bytes held (layers + caches).
   std::size_t memoryBytes() const;
+  /// Raster cells per lattice cell and axis in use.
+  int rasterSubdivision() const;
+  /// Point robot on an aligned grid: the layers are exact, no exact check ever runs.
+  bool exact() const;
 
  private:
   struct Impl;

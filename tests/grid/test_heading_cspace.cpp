@@ -1,0 +1,418 @@
+// HeadingCSpace soundness against the independent exact reference (tests/collision/Reference.h:
+// polygon intersection / SAT, no FCL) on real maps: per scene >= 10,000 random (cell, heading)
+// poses and >= 10,000 random lattice edges (moves and turns). A layer verdict Free must never
+// meet a reference collision (poses: at the pose; edges: at dense samples along the motion, and
+// CollisionWorld::motionInCollision must agree that it is free); Blocked must always be a
+// reference collision. Half the samples are drawn near obstacle boundaries (where the layers
+// are tested hardest), half uniformly. The uncertain fractions are printed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../collision/Reference.h"
+#include "TestData.h"
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/collision/ConvexDecomposition.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/grid/HeadingCSpace.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace wmrnav {
+namespace {
+
+using Class = HeadingCSpace::Class;
+
+ref::Region regionOf(const Polygon& poly) {
+  ref::Region r;
+  Polygon p = poly;
+  p.normalise();
+  r.outline = p.vertices();
+  for (const auto& piece : convexDecomposition(p)) r.pieces.push_back(piece.vertices());
+  return r;
+}
+
+/// The exact reference for one scene: polygons and grid, touching counts.
+class Reference {
+ public:
+  explicit Reference(const Scene& scene) : scene_(scene) {
+    std::vector<ref::Region> obs;
+    for (const auto& o : scene.obstacles) obs.push_back(regionOf(o));
+    poly_.emplace(std::move(obs));
+    if (scene.grid) grid_.emplace(*scene.grid);
+    if (scene.robot.footprint.empty())
+      robot_.outline = {ref::P(0, 0)};
+    else
+      robot_ = regionOf(scene.robot.footprint);
+  }
+  bool collides(const Pose2& p) const {
+    const ref::Region placed = ref::placeRegion(robot_, p);
+    if (poly_->evaluate(placed, 1e-9).collides) return true;
+    return grid_ && grid_->evaluate(placed, 1e-6, 1e-9).collides;
+  }
+
+ private:
+  const Scene& scene_;
+  std::optional<ref::PolygonReference> poly_;
+  std::optional<ref::GridReference> grid_;
+  ref::Region robot_;
+};
+
+/// World points on obstacle boundaries (polygon edges, blocked grid cells next to free ones).
+std::vector<Eigen::Vector2d> boundaryPoints(const Scene& scene, std::mt19937_64& rng, int n) {
+  std::vector<Eigen::Vector2d> out;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  if (!scene.obstacles.empty())
+    for (int i = 0; i < n; ++i) {
+      const Polygon& p = scene.obstacles[rng() % scene.obstacles.size()];
+      const std::size_t k = rng() % p.size();
+      const double t = u(rng);
+      out.push_back((1 - t) * p[k] + t * p[(k + 1) % p.size()]);
+    }
+  if (scene.grid) {
+    const OccupancyGrid& g = *scene.grid;
+    std::vector<std::pair<int, int>> edge;
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x)
+        if (g.blocked(x, y) &&
+            ((x + 1 < g.width() && !g.blocked(x + 1, y)) || (x > 0 && !g.blocked(x - 1, y)) ||
+             (y + 1 < g.height() && !g.blocked(x, y + 1)) || (y > 0 && !g.blocked(x, y - 1))))
+          edge.push_back({x, y});
+    if (!edge.empty())
+      for (int i = 0; i < n; ++i) {
+        const auto [x, y] = edge[rng() % edge.size()];
+        out.push_back(g.cellCenter(x, y));
+      }
+  }
+  return out;
+}
+
+struct Stats {
+  long poses = 0, poseUncertain = 0, poseFree = 0, poseBlocked = 0;
+  long edges = 0, edgeUncertain = 0, edgeFree = 0, edgeBlocked = 0;
+  long moves = 0, turns = 0;
+};
+
+/// The soundness check of one scene (see the file comment). `exact` additionally requires no
+/// Uncertain verdict at all (point robot on an aligned grid).
+Stats checkScene(const std::string& name, const Scene& scene, double resolution, int headings,
+                 int nPoses, int nEdges, std::uint64_t seed, bool exact = false,
+                 int subdivision = 0) {
+  auto world = std::make_shared<const CollisionWorld>(scene);
+  const Lattice lat = Lattice::over(scene.bounds, resolution);
+  HeadingCSpace::Options opt;
+  opt.rasterSubdivision = subdivision;
+  HeadingCSpace cs(scene, world, lat, headings, opt);
+  EXPECT_TRUE(cs.build());
+  EXPECT_EQ(cs.exact(), exact);
+  const HeadingSet& hs = cs.headings();
+  const Reference reference(scene);
+  std::mt19937_64 rng(seed);
+  const std::vector<Eigen::Vector2d> near = boundaryPoints(scene, rng, 4096);
+  const double reach = world->circumscribedRadius() + 2.0 * resolution;
+  std::uniform_real_distribution<double> off(-reach, reach);
+  auto sampleCell = [&](int& x, int& y) {
+    if (!near.empty() && (rng() & 1)) {
+      const Eigen::Vector2d p = near[rng() % near.size()] + Eigen::Vector2d(off(rng), off(rng));
+      lat.cellOf(p.x(), p.y(), x, y);
+      x = std::clamp(x, 0, lat.width - 1);
+      y = std::clamp(y, 0, lat.height - 1);
+    } else {
+      x = static_cast<int>(rng() % lat.width);
+      y = static_cast<int>(rng() % lat.height);
+    }
+  };
+  auto pose = [&](int x, int y, double yaw) {
+    const Eigen::Vector2d c = lat.centre(x, y);
+    return Pose2(c.x(), c.y(), yaw);
+  };
+  Stats st;
+  int failures = 0;
+  // Deeply blocked samples say little: redraw a Blocked sample up to 3 times.
+  constexpr int kDraws = 4;
+  for (int i = 0; i < nPoses && failures < 5; ++i) {
+    int x = 0, y = 0, h = 0;
+    Class c = Class::Blocked;
+    for (int d = 0; d < kDraws && c == Class::Blocked; ++d) {
+      sampleCell(x, y);
+      h = static_cast<int>(rng() % hs.size());
+      c = cs.poseClass(x, y, h);
+    }
+    ++st.poses;
+    if (c == Class::Uncertain) {
+      ++st.poseUncertain;
+      continue;
+    }
+    const bool hit = reference.collides(pose(x, y, hs.yaw(h)));
+    (c == Class::Free ? st.poseFree : st.poseBlocked)++;
+    if ((c == Class::Free) == hit) {
+      ++failures;
+      ADD_FAILURE() << name << ": pose (" << x << ", " << y << ", h " << h << ") class " << int(c)
+                    << " but the reference says collides = " << hit;
+    }
+  }
+  // Dense samples: at most `step` of footprint travel apart (R dtheta for turns).
+  const double step = std::min(0.03, resolution / 3.0);
+  const double R = world->circumscribedRadius();
+  while (st.edges < nEdges && failures < 5) {
+    int x = 0, y = 0, h = 0;
+    bool turn = false;
+    Class c = Class::Blocked;
+    for (int d = 0; d < kDraws && c == Class::Blocked; ++d) {
+      sampleCell(x, y);
+      h = static_cast<int>(rng() % hs.size());
+      turn = (rng() & 1) != 0;
+      if (!turn && !lat.inside(x + hs.dx(h), y + hs.dy(h))) {
+        EXPECT_EQ(cs.moveClass(x, y, h), Class::Blocked);  // leaves the lattice
+        --d;
+        continue;
+      }
+      c = turn ? cs.turnClass(x, y, h) : cs.moveClass(x, y, h);
+    }
+    const Pose2 a = pose(x, y, hs.yaw(h));
+    const Pose2 b =
+        turn ? pose(x, y, hs.yaw(hs.next(h))) : pose(x + hs.dx(h), y + hs.dy(h), hs.yaw(h));
+    (turn ? st.turns : st.moves)++;
+    ++st.edges;
+    if (c == Class::Uncertain) {
+      ++st.edgeUncertain;
+      continue;
+    }
+    const double travel = std::hypot(b.x - a.x, b.y - a.y) + R * std::abs(angleDiff(b.yaw, a.yaw));
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / step)));
+    bool hit = false;
+    for (int j = 0; j <= n && !hit; ++j) hit = reference.collides(interpolate(a, b, double(j) / n));
+    if (c == Class::Free) {
+      ++st.edgeFree;
+      const bool exactHit = world->motionInCollision(a, b);
+      if (hit || exactHit) {
+        ++failures;
+        ADD_FAILURE() << name << ": " << (turn ? "turn" : "move") << " (" << x << ", " << y
+                      << ", h " << h << ") Free but the reference collides = " << hit
+                      << ", motionInCollision = " << exactHit;
+      }
+    } else {
+      ++st.edgeBlocked;
+      if (!hit) {
+        ++failures;
+        ADD_FAILURE() << name << ": " << (turn ? "turn" : "move") << " (" << x << ", " << y
+                      << ", h " << h << ") Blocked but no reference collision";
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  if (exact) {
+    EXPECT_EQ(st.poseUncertain, 0);
+    EXPECT_EQ(st.edgeUncertain, 0);
+  }
+  EXPECT_GT(st.poseFree, 0);
+  EXPECT_GT(st.poseBlocked + st.poseUncertain, 0);
+  std::printf(
+      "[ %-14s ] %dx%d lattice %.3f m, k=%d, H=%d, build %.1f ms: poses %ld (free %.1f%%, "
+      "blocked %.1f%%, uncertain %.2f%%), edges %ld (%ld moves, %ld turns; free %.1f%%, "
+      "blocked %.1f%%, uncertain %.2f%%)\n",
+      name.c_str(), lat.width, lat.height, resolution, cs.rasterSubdivision(), headings,
+      1e3 * cs.buildSeconds(), st.poses, 100.0 * st.poseFree / st.poses,
+      100.0 * st.poseBlocked / st.poses, 100.0 * st.poseUncertain / st.poses, st.edges, st.moves,
+      st.turns, 100.0 * st.edgeFree / st.edges, 100.0 * st.edgeBlocked / st.edges,
+      100.0 * st.edgeUncertain / st.edges);
+  ::testing::Test::RecordProperty(name + "_pose_uncertain_fraction",
+                                  std::to_string(double(st.poseUncertain) / st.poses));
+  ::testing::Test::RecordProperty(name + "_edge_uncertain_fraction",
+                                  std::to_string(double(st.edgeUncertain) / st.edges));
+  return st;
+}
+
+constexpr int kPoses = 10000, kEdges = 10000;
+
+// ---- scenes ---------------------------------------------------------------------------------
+
+struct MapCase {
+  std::string name;
+  std::string map;  // maps/<map> (shipped) or dataDir()/<map>
+  bool shared = false;
+  std::string footprint;  // dataDir() SVG, "rect30" = 0.30 x 0.30 m, "" = the scene's
+  double resolution = 0.1;
+  int headings = 16;
+};
+void PrintTo(const MapCase& m, std::ostream* os) { *os << m.name; }
+
+class HeadingCSpaceMaps : public ::testing::TestWithParam<MapCase> {};
+
+TEST_P(HeadingCSpaceMaps, LayersAreSoundAgainstTheReference) {
+  const MapCase& mc = GetParam();
+  Scene scene;
+  if (mc.shared) {
+    WMRNAV_REQUIRE_DATA(mc.map);
+    scene = loadScene((test::dataDir() / mc.map).string());
+  } else {
+    const auto path = test::projectMap(mc.map);
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "not found: " << path;
+    scene = loadScene(path.string());
+  }
+  if (mc.footprint == "rect30") {
+    scene.robot.footprint = Polygon::rectangle(0.30, 0.30);
+  } else if (!mc.footprint.empty()) {
+    WMRNAV_REQUIRE_DATA(mc.footprint);
+    scene.robot.footprint = loadFootprint((test::dataDir() / mc.footprint).string());
+  }
+  checkScene(mc.name, scene, mc.resolution, mc.headings, kPoses, kEdges, 7);
+}
+
+std::vector<MapCase> maps() {
+  return {
+      {"default", "default.yaml", false, "", 0.1, 16},
+      {"office", "office.yaml", false, "", 0.1, 32},
+      {"narrow_passage", "narrow_passage.yaml", false, "", 0.05, 8},
+      {"parking1", "polygon/parking1.svg", true, "polygon/car.svg", 0.1, 16},
+      {"parking2", "polygon/parking2.svg", true, "polygon/car.svg", 0.1, 32},
+      {"parking3", "polygon/parking3.svg", true, "polygon/car.svg", 0.1, 16},
+      {"warehouse", "polygon/warehouse.svg", true, "polygon/warehouse_robot.svg", 0.1, 32},
+      {"warehouse2", "polygon/warehouse2.svg", true, "polygon/warehouse_robot.svg", 0.2, 16},
+      {"ros_warehouse", "ros/warehouse.yaml", true, "rect30", 0.05, 16},
+      {"ros_depot", "ros/depot.yaml", true, "rect30", 0.05, 32},
+      {"ros_tb3_sandbox", "ros/tb3_sandbox.yaml", true, "rect30", 0.05, 8},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, HeadingCSpaceMaps, ::testing::ValuesIn(maps()),
+                         [](const ::testing::TestParamInfo<MapCase>& i) { return i.param.name; });
+
+TEST(HeadingCSpace, PointRobotOnMovingAiMapIsExact) {
+  WMRNAV_REQUIRE_DATA("movingai/den312d.map");
+  const Scene scene = loadScene((test::dataDir() / "movingai/den312d.map").string());
+  ASSERT_TRUE(scene.grid);
+  ASSERT_TRUE(scene.robot.footprint.empty());
+  for (int h : {8, 16, 32})
+    checkScene("den312d H" + std::to_string(h), scene, scene.grid->resolution(), h, kPoses, kEdges,
+               11 + h, true);
+}
+
+// ---- synthetic scene: subdivisions, resumable build, caches, memory ceiling ------------------
+
+Scene smallScene() {
+  Scene s;
+  s.bounds = Bounds(0.0, 0.0, 8.0, 6.0);
+  s.obstacles.push_back(Polygon::rectangle(1.0, 2.0, 3.0, 2.0));
+  s.obstacles.push_back(Polygon({{5.0, 3.5}, {6.5, 4.0}, {5.4, 5.1}}));
+  s.obstacles.push_back(Polygon(
+      {{1.0, 4.0}, {2.5, 4.0}, {2.5, 5.5}, {2.0, 5.5}, {2.0, 4.5}, {1.0, 4.5}}));  // non-convex L
+  // Non-convex footprint (an L), reference point inside.
+  s.robot.footprint =
+      Polygon({{-0.3, -0.2}, {0.5, -0.2}, {0.5, 0.05}, {0.0, 0.05}, {0.0, 0.25}, {-0.3, 0.25}});
+  return s;
+}
+
+TEST(HeadingCSpace, SyntheticSceneAllHeadingCountsAndSubdivisions) {
+  const Scene s = smallScene();
+  for (int h : {8, 16, 32})
+    for (int k : {1, 2, 3})
+      checkScene("small H" + std::to_string(h) + " k" + std::to_string(k), s, 0.1, h, 3000, 3000,
+                 100 + h + k, false, k);
+}
+
+TEST(HeadingCSpace, PointRobotOnUnalignedLatticeIsSound) {
+  Scene s;
+  s.grid = OccupancyGrid(40, 30, 0.25, {-1.0, 0.5});
+  std::mt19937 rng(3);
+  for (int i = 0; i < 200; ++i) s.grid->set(rng() % 40, rng() % 30, CellState::Occupied);
+  s.bounds = s.grid->bounds();
+  checkScene("point unaligned", s, 0.1, 16, 5000, 5000, 5, false);
+  checkScene("point aligned", s, 0.25, 32, 5000, 5000, 6, true);
+}
+
+TEST(HeadingCSpace, BuildInterruptedByTerminateResumes) {
+  WMRNAV_REQUIRE_DATA("ros/warehouse.yaml");
+  Scene scene = loadScene((test::dataDir() / "ros/warehouse.yaml").string());
+  scene.robot.footprint = Polygon::rectangle(0.30, 0.30);
+  auto world = std::make_shared<const CollisionWorld>(scene);
+  const Lattice lat = Lattice::over(scene.bounds, 0.05);
+  HeadingCSpace whole(scene, world, lat, 16);
+  ASSERT_TRUE(whole.build());
+  HeadingCSpace parts(scene, world, lat, 16);
+  int calls = 0, rounds = 0;
+  // Terminate after every few polls: many rounds, each resuming where the last stopped.
+  while (!parts.build([&]() { return (++calls % 3) == 0; })) {
+    EXPECT_FALSE(parts.built());
+    ASSERT_LT(++rounds, 100000);
+  }
+  EXPECT_GT(rounds, 5);
+  EXPECT_TRUE(parts.built());
+  EXPECT_TRUE(parts.build());  // no-op once built
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 20000; ++i) {
+    const int x = rng() % lat.width, y = rng() % lat.height, h = rng() % 16;
+    ASSERT_EQ(whole.poseClass(x, y, h), parts.poseClass(x, y, h));
+    ASSERT_EQ(whole.moveClass(x, y, h), parts.moveClass(x, y, h));
+    ASSERT_EQ(whole.turnClass(x, y, h), parts.turnClass(x, y, h));
+  }
+  // Terminate at once: returns immediately without progress, then completes.
+  HeadingCSpace stopped(scene, world, lat, 16);
+  EXPECT_FALSE(stopped.build([] { return true; }));
+  EXPECT_TRUE(stopped.build());
+}
+
+TEST(HeadingCSpace, ClearCachesResetsChecksAndRecomputesIdentically) {
+  const Scene s = smallScene();
+  auto world = std::make_shared<const CollisionWorld>(s);
+  const Lattice lat = Lattice::over(s.bounds, 0.1);
+  HeadingCSpace cs(s, world, lat, 16);
+  ASSERT_TRUE(cs.build());
+  EXPECT_EQ(cs.exactChecks(), 0u);
+  auto sweep = [&](std::vector<int>& out) {
+    out.clear();
+    for (int y = 0; y < lat.height; y += 2)
+      for (int x = 0; x < lat.width; x += 2)
+        for (int h = 0; h < 16; h += 3)
+          out.push_back(cs.poseFree(x, y, h) | cs.moveFree(x, y, h) << 1 |
+                        cs.turnFree(x, y, h) << 2);
+  };
+  std::vector<int> first, again, cached;
+  sweep(first);
+  const std::uint64_t n = cs.exactChecks();
+  EXPECT_GT(n, 0u);
+  sweep(cached);  // all cached: no new exact check
+  EXPECT_EQ(cs.exactChecks(), n);
+  EXPECT_EQ(cached, first);
+  cs.clearCaches();
+  EXPECT_EQ(cs.exactChecks(), 0u);
+  sweep(again);
+  EXPECT_EQ(cs.exactChecks(), n);  // the same exact checks run again
+  EXPECT_EQ(again, first);
+  // And the exact verdicts are CollisionWorld's.
+  for (int y = 1; y < lat.height; y += 7)
+    for (int x = 1; x < lat.width; x += 7)
+      for (int h = 0; h < 16; ++h) {
+        const Eigen::Vector2d c = lat.centre(x, y);
+        ASSERT_EQ(cs.poseFree(x, y, h), !world->inCollision({c.x(), c.y(), cs.headings().yaw(h)}));
+      }
+}
+
+TEST(HeadingCSpace, RefusesTablesAboveMaxBytesAndBadArguments) {
+  const Scene s = smallScene();
+  auto world = std::make_shared<const CollisionWorld>(s);
+  const Lattice lat = Lattice::over(s.bounds, 0.1);
+  try {
+    HeadingCSpace cs(s, world, lat, 32, std::size_t(100000));
+    FAIL() << "no exception";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("maxBytes"), std::string::npos) << e.what();
+  }
+  HeadingCSpace ok(s, world, lat, 32, std::size_t(64) << 20);
+  ASSERT_TRUE(ok.build());
+  EXPECT_LE(ok.memoryBytes(), std::size_t(64) << 20);
+  EXPECT_THROW(HeadingCSpace(s, world, lat, 12), InvalidArgument);
+  EXPECT_THROW(HeadingCSpace(s, nullptr, lat, 16), InvalidArgument);
+  EXPECT_THROW(HeadingCSpace(s, world, Lattice{}, 16), InvalidArgument);
+  HeadingCSpace unbuilt(s, world, lat, 16);
+  EXPECT_THROW(unbuilt.poseClass(0, 0, 0), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace wmrnav
