@@ -1,4 +1,4 @@
-// GridAStar on every scenario line of each shared MovingAI map (the fast path: plain bitmap,
+// CellLatticeSearch on every scenario line of each shared MovingAI map (the fast path: plain bitmap,
 // octile heuristic). One benchmark per map; an iteration runs all of the map's lines.
 // Counters: queries, expansions per iteration, expansions/s, mean time per query. A Dijkstra
 // run of the same lines (heuristic zero) is the in-process baseline: "speedup" = its time / A*'s.
@@ -11,7 +11,7 @@
 
 #include "BenchData.h"
 #include "wmrnav/grid/GridBitmap.h"
-#include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 #include "wmrnav/scene/MovingAi.h"
 
 namespace fs = std::filesystem;
@@ -24,7 +24,7 @@ struct MapData {
   std::vector<MovingAiQuery> queries;
 };
 
-void runAll(GridAStar& astar, const MapData& m, const GridSearchParams& p,
+void runAll(CellLatticeSearch& astar, const MapData& m, const SearchParams& p,
             std::uint64_t& expansions, double& cost) {
   for (const auto& q : m.queries) {
     const auto r = astar.search({q.startX, q.startY}, {q.goalX, q.goalY}, p);
@@ -36,8 +36,8 @@ void runAll(GridAStar& astar, const MapData& m, const GridSearchParams& p,
 void BM_MovingAi(benchmark::State& state, std::string name, GridHeuristic heuristic) {
   const fs::path map = bench::dataDir() / "movingai" / (name + ".map");
   MapData m{loadMovingAiMap(map.string()), loadMovingAiScenarios(map.string() + ".scen")};
-  GridAStar astar(m.grid.width(), m.grid.height(), blockedBitmap(m.grid));
-  GridSearchParams p;
+  CellLatticeSearch astar(m.grid.width(), m.grid.height(), blockedBitmap(m.grid));
+  SearchParams p;
   p.heuristic = heuristic;
   std::uint64_t expansions = 0;
   double cost = 0.0;

@@ -1,4 +1,4 @@
-// wmrnav movingai MAP SCEN: runs every scenario line through GridAStar (point robot at cell
+// wmrnav movingai MAP SCEN: runs every scenario line through CellLatticeSearch (point robot at cell
 // centres, sqrt(2) diagonals, no corner cutting) and compares with the stored optimum.
 #include <chrono>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "Command.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/grid/GridBitmap.h"
-#include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 #include "wmrnav/scene/MovingAi.h"
 
 namespace wmrnav::cli {
@@ -38,8 +38,8 @@ int run(const Options& o) {
                        "scenario is for a " + std::to_string(q.mapWidth) + " x " +
                            std::to_string(q.mapHeight) + " map, " + o.map + " is " +
                            std::to_string(grid.width()) + " x " + std::to_string(grid.height()));
-  GridAStar astar(grid.width(), grid.height(), blockedBitmap(grid));
-  GridSearchParams p;
+  CellLatticeSearch astar(grid.width(), grid.height(), blockedBitmap(grid));
+  SearchParams p;
   p.heuristic = parseGridHeuristic(o.heuristic);
   struct Row {
     int line;
@@ -57,7 +57,7 @@ int run(const Options& o) {
                 "expansions", "time_ms");
   for (const auto& q : queries) {
     const auto t0 = std::chrono::steady_clock::now();
-    const GridSearchResult r = astar.search({q.startX, q.startY}, {q.goalX, q.goalY}, p);
+    const CellSearchResult r = astar.search({q.startX, q.startY}, {q.goalX, q.goalY}, p);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double len = r.found() ? r.cost : -1.0;  // -1: unreachable (or endpoint blocked)
     const double diff = r.found() ? std::abs(len - q.optimalLength) : INFINITY;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <string>
 
 #include "wmrnav/core/Angle.h"
@@ -45,18 +47,44 @@ void edt1d(const double* f, int n, double* d, std::vector<int>& v, std::vector<d
 }
 
 // Euclidean distance (cells) from every cell to the nearest seed cell, row-major w x h.
-std::vector<double> distanceTransform(const std::vector<std::uint8_t>& seed, int w, int h) {
-  std::vector<double> g(seed.size());
-  for (std::size_t i = 0; i < seed.size(); ++i) g[i] = seed[i] ? 0.0 : kFar;
+template <class T>
+struct NoInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = NoInitAllocator<U>;
+  };
+  NoInitAllocator() = default;
+  template <class U>
+  NoInitAllocator(const NoInitAllocator<U>&) {}
+  template <class U>
+  void construct(U*) noexcept {}  // default-construction leaves the value uninitialised
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+using DistanceField = std::vector<double, NoInitAllocator<double>>;
+
+DistanceField distanceTransform(const std::vector<std::uint8_t>& seed, int w, int h,
+                                      const std::function<void()>& poll) {
+  // Uninitialised, then filled row by row under the poll: a zero-initialised vector would touch
+  // 8 bytes per cell before the first poll (tens of ms on a 2048^2 map).
+  std::vector<double, NoInitAllocator<double>> g(seed.size());
+  for (int y = 0; y < h; ++y) {
+    poll();
+    for (std::size_t i = std::size_t(y) * w, e = i + w; i < e; ++i) g[i] = seed[i] ? 0.0 : kFar;
+  }
   const int n = std::max(w, h);
   std::vector<double> f(n), d(n), z(n + 1);
   std::vector<int> v(n);
   for (int x = 0; x < w; ++x) {  // columns
+    poll();
     for (int y = 0; y < h; ++y) f[y] = g[std::size_t(y) * w + x];
     edt1d(f.data(), h, d.data(), v, z);
     for (int y = 0; y < h; ++y) g[std::size_t(y) * w + x] = d[y];
   }
   for (int y = 0; y < h; ++y) {  // rows
+    poll();
     double* row = &g[std::size_t(y) * w];
     std::copy(row, row + w, f.begin());
     edt1d(f.data(), w, d.data(), v, z);
@@ -69,8 +97,12 @@ std::vector<double> distanceTransform(const std::vector<std::uint8_t>& seed, int
 
 ConfigurationGrid::ConfigurationGrid(const Scene& scene,
                                      std::shared_ptr<const CollisionWorld> world,
-                                     const Lattice& lattice)
+                                     const Lattice& lattice,
+                                     const std::function<bool()>& terminate)
     : lattice_(lattice), world_(std::move(world)) {
+  const std::function<void()> poll = [&terminate] {
+    if (terminate && terminate()) throw Cancelled();
+  };
   if (!world_) throw InvalidArgument("ConfigurationGrid: null collision world");
   if (lattice_.width <= 0 || lattice_.height <= 0 || !(lattice_.resolution > 0.0))
     throw InvalidArgument("ConfigurationGrid: empty lattice");
@@ -101,7 +133,16 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
     // Rasterise on the lattice padded by M cells, far enough that obstacles beyond the pad
     // cannot matter for the Free threshold.
     const double halfDiag = res * std::sqrt(0.5);
-    const int m = static_cast<int>(std::ceil((rCirc + 3.0 * halfDiag) / res)) + 2;
+    // A footprint wider than the lattice itself (or a huge margin) would need a pad of billions
+    // of cells (issue 15: int overflow, then SIGSEGV). Then no cell can be proven Free from the
+    // rasterised neighbourhood anyway: use a minimal pad and classify nothing Free (sound: the
+    // Uncertain cells get exact checks; Blocked only shrinks with a smaller pad).
+    const double mWanted = std::ceil((rCirc + 3.0 * halfDiag) / res) + 2.0;
+    const bool freeProvable =
+        std::isfinite(mWanted) && mWanted <= double(std::max(lattice_.width, lattice_.height)) &&
+        (double(lattice_.width) + 2.0 * mWanted) * (double(lattice_.height) + 2.0 * mWanted) <=
+            double(kMaxPaddedCells);
+    const int m = freeProvable ? static_cast<int>(mWanted) : 2;
     const int pw = lattice_.width + 2 * m, ph = lattice_.height + 2 * m;
     std::vector<std::uint8_t> touched(std::size_t(pw) * ph, 0), inside(touched.size(), 0);
     auto centre = [&](int px, int py) {
@@ -113,7 +154,8 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
       const double gox = grid->origin().x(), goy = grid->origin().y();
       const bool outsideBlocked = grid->unknownIsOccupied();
       const double eps = 1e-9;
-      for (int py = 0; py < ph; ++py)
+      for (int py = 0; py < ph; ++py) {
+        poll();
         for (int px = 0; px < pw; ++px) {
           const Eigen::Vector2d c = centre(px, py);
           // Grid cells overlapping this lattice square with positive area.
@@ -131,6 +173,7 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
           const int cy = static_cast<int>(std::floor((c.y() - goy) / gr));
           inside[i] = grid->inside(cx, cy) ? grid->blocked(cx, cy) : outsideBlocked;
         }
+      }
     }
     for (const Polygon& poly : scene.obstacles) {
       const Bounds b = poly.bounds();
@@ -142,7 +185,8 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
           std::max(0, int(std::floor((b.ymin - halfDiag - lattice_.origin.y()) / res)) + m);
       const int py1 =
           std::min(ph - 1, int(std::floor((b.ymax + halfDiag - lattice_.origin.y()) / res)) + m);
-      for (int py = py0; py <= py1; ++py)
+      for (int py = py0; py <= py1; ++py) {
+        poll();
         for (int px = px0; px <= px1; ++px) {
           const std::size_t i = std::size_t(py) * pw + px;
           if (touched[i] && inside[i]) continue;
@@ -152,9 +196,10 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
           if (in || poly.boundaryDistance(c) <= halfDiag * (1.0 + 1e-9)) touched[i] = 1;
           if (in) inside[i] = 1;
         }
+      }
     }
-    const std::vector<double> dT = distanceTransform(touched, pw, ph);
-    const std::vector<double> dI = distanceTransform(inside, pw, ph);
+    const DistanceField dT = distanceTransform(touched, pw, ph, poll);
+    const DistanceField dI = distanceTransform(inside, pw, ph, poll);
     for (int y = 0; y < lattice_.height; ++y)
       for (int x = 0; x < lattice_.width; ++x) {
         const std::size_t pi = std::size_t(y + m) * pw + (x + m);
@@ -163,7 +208,7 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
         CellClass c = CellClass::Uncertain;
         if (inside[pi] || upper < rIn)
           c = CellClass::Blocked;
-        else if (lower > rCirc + 2.0 * halfDiag * (1.0 + 1e-9))
+        else if (freeProvable && lower > rCirc + 2.0 * halfDiag * (1.0 + 1e-9))
           c = CellClass::Free;
         cls_[lattice_.index(x, y)] = static_cast<std::uint8_t>(c);
       }
@@ -178,6 +223,12 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
   moveOk_.assign(n, 0);
   rotKnown_.assign(n, 0);
   rotOk_.assign(n, 0);
+}
+
+void ConfigurationGrid::clearCaches() {
+  std::fill(moveKnown_.begin(), moveKnown_.end(), 0);
+  std::fill(rotKnown_.begin(), rotKnown_.end(), 0);
+  checks_ = 0;
 }
 
 std::size_t ConfigurationGrid::count(CellClass c) const {

@@ -10,6 +10,8 @@
 #include <ompl/util/Exception.h>
 
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -18,10 +20,11 @@
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
+#include "wmrnav/grid/HeadingCSpace.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/planning/GridAStar.h"
-#include "wmrnav/planning/HeadingLatticeAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
+#include "wmrnav/planning/HeadingLatticeSearch.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -112,10 +115,13 @@ struct AStar::Impl {
   bool se2 = false;
   bool fast = false;
   Lattice lattice;
-  GridAStar search;
-  std::unique_ptr<ConfigurationGrid> cgrid;  // fast path
+  CellLatticeSearch search;
+  std::unique_ptr<ConfigurationGrid> cgrid;  // fast path, cell lattice
+  std::unique_ptr<HeadingCSpace> cspace;     // fast path, heading lattice
   // Generic path caches: per cell, bit d = heading d (SE2) or bit 0 (RealVector).
-  std::vector<std::uint8_t> nodeKnown, nodeOk, moveKnown, moveOk;
+  LazyBytes nodeKnown, nodeOk, moveKnown, moveOk;
+  bool mapReady = false;     // cgrid (fast path) and search map built for this setup
+  double buildSeconds = 0.0;  // CPU time of the last map build (inside solve)
   std::unordered_map<std::uint64_t, bool> rotCache;
 
   // Per-query data.
@@ -138,7 +144,7 @@ struct AStar::Impl {
   std::vector<ob::State*> scratch;  // temporary states for checks
 
   // "heading" lattice.
-  HeadingLatticeAStar hsearch;
+  HeadingLatticeSearch hsearch;
   LazyBytes hcache;          // per (cell, heading): k* bits above; survives clear()
   bool lastHeading = false;  // the last search was on the heading lattice
   // A connection's fixed part, checked once: a -> b -> c. Start: the start, turned to the drive
@@ -290,33 +296,123 @@ void AStar::setup() {
     setup_ = false;
     throw ompl::Exception(std::string("wmrnav::AStar: ") + e.what());
   }
-  const std::size_t n = m.lattice.cellCount();
-  if (m.fast) {
-    m.cgrid = std::make_unique<ConfigurationGrid>(fc->scene(), fc->worldPtr(), m.lattice);
-    m.search.setMap(m.lattice.width, m.lattice.height, m.cgrid->blockedBitmap());
-    m.nodeKnown.clear();
-    m.nodeOk.clear();
-    m.moveKnown.clear();
-    m.moveOk.clear();
-    OMPL_DEBUG("%s: fast path, lattice %d x %d at %g m (%zu free, %zu uncertain, %zu blocked)",
-               getName().c_str(), m.lattice.width, m.lattice.height, res,
-               m.cgrid->count(ConfigurationGrid::CellClass::Free),
-               m.cgrid->count(ConfigurationGrid::CellClass::Uncertain),
-               m.cgrid->count(ConfigurationGrid::CellClass::Blocked));
-  } else {
-    m.cgrid.reset();
-    m.search.setMap(m.lattice.width, m.lattice.height, std::vector<std::uint8_t>(n, 0));
-    m.nodeKnown.assign(n, 0);
-    m.nodeOk.assign(n, 0);
-    m.moveKnown.assign(n, 0);
-    m.moveOk.assign(n, 0);
-    m.rotCache.clear();
-    OMPL_DEBUG("%s: generic path, lattice %d x %d at %g m", getName().c_str(), m.lattice.width,
-               m.lattice.height, res);
-  }
+  // Map-derived data (configuration grid, search map) is built by solve() under its
+  // termination condition and dropped by clear(): every solve after clear() starts cold.
+  m.cgrid.reset();
+  m.mapReady = false;
+  OMPL_DEBUG("%s: %s path, lattice %d x %d at %g m", getName().c_str(),
+             m.fast ? "fast" : "generic", m.lattice.width, m.lattice.height, res);
   if (m.scratch.empty())
     for (int i = 0; i < 4; ++i) m.scratch.push_back(si_->allocState());
-  m.hcache.reset(0);  // the lattice may have changed
+  resetCaches();
+}
+
+ob::PlannerStatus AStar::fail(ob::PlannerStatus status, const std::string& why) {
+  lastFailure_ = why;
+  if (status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::ABORT)
+    OMPL_INFORM("%s: %s", getName().c_str(), why.c_str());
+  else
+    OMPL_ERROR("%s: %s", getName().c_str(), why.c_str());
+  return status;
+}
+
+namespace {
+using Vec2 = Eigen::Vector2d;
+bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c),
+               d4 = orient(a, b, d);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+bool polygonsOverlap(const Polygon& a, const Polygon& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (b.contains(a[i])) return true;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (a.contains(b[i])) return true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (segmentsCross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  return false;
+}
+}  // namespace
+
+std::string AStar::invalidReason(const ob::State* s) const {
+  const Pose2 p = stateToPose(*si_->getStateSpace(), s);
+  char at[96];
+  std::snprintf(at, sizeof at, "(%.3f, %.3f, %.3f)", p.x, p.y, p.yaw);
+  if (!si_->satisfiesBounds(s)) return std::string(at) + " is out of the state space's bounds";
+  if (const FootprintValidityChecker* fc = footprintChecker(*si_)) {
+    const Scene& sc = fc->scene();
+    const Polygon fp = sc.robot.isPoint() ? Polygon() : fc->world().footprint().transformed(p);
+    for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+      const bool hit = fp.empty() ? sc.obstacles[i].contains(Vec2(p.x, p.y))
+                                  : polygonsOverlap(fp, sc.obstacles[i]);
+      if (hit)
+        return std::string("the footprint at ") + at + " hits obstacle " + std::to_string(i);
+    }
+    if (sc.grid) return std::string("the footprint at ") + at + " hits occupied map cells";
+    return std::string("the footprint at ") + at + " is in collision";
+  }
+  return std::string(at) + " is rejected by the state validity checker";
+}
+
+double AStar::lastMapBuildSeconds() const { return impl_->buildSeconds; }
+
+std::uint64_t AStar::exactChecks() const {
+  if (impl_->cspace) return impl_->cspace->exactChecks();
+  if (impl_->cgrid) return impl_->cgrid->collisionChecks();
+  return 0;
+}
+
+void AStar::resetCaches() {
+  Impl& m = *impl_;
+  const std::size_t n = m.lattice.cellCount();
+  m.nodeKnown.reset(n);
+  m.nodeOk.reset(n);
+  m.moveKnown.reset(n);
+  m.moveOk.reset(n);
+  m.rotCache.clear();
+  m.hcache.reset(0);
+  m.cgrid.reset();
+  m.cspace.reset();
+  m.mapReady = false;
+}
+
+bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
+  Impl& m = *impl_;
+  if (m.mapReady) return true;
+  const auto t0 = std::clock();
+  const std::size_t n = m.lattice.cellCount();
+  if (m.fast && m.se2 && headingLattice_) {
+    // The per-heading configuration space: built (resumably) under the ptc.
+    const FootprintValidityChecker* fc = footprintChecker(*si_);
+    if (!m.cspace)
+      m.cspace = std::make_unique<HeadingCSpace>(fc->scene(), fc->worldPtr(), m.lattice, headings_);
+    const bool built = m.cspace->build([&ptc] { return ptc(); });
+    m.buildSeconds = m.cspace->buildSeconds();
+    if (!built) return false;
+    m.mapReady = true;
+    return true;
+  }
+  if (m.fast) {
+    const FootprintValidityChecker* fc = footprintChecker(*si_);
+    try {
+      m.cgrid = std::make_unique<ConfigurationGrid>(fc->scene(), fc->worldPtr(), m.lattice,
+                                                    [&ptc] { return ptc(); });
+    } catch (const ConfigurationGrid::Cancelled&) {
+      m.cgrid.reset();
+      m.buildSeconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
+      return false;
+    }
+    m.search.setMap(m.lattice.width, m.lattice.height, m.cgrid->blockedBitmap());
+  } else {
+    m.search.setMap(m.lattice.width, m.lattice.height, std::vector<std::uint8_t>(n, 0));
+  }
+  m.buildSeconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
+  m.mapReady = true;
+  return true;
 }
 
 void AStar::clear() {
@@ -338,16 +434,19 @@ void AStar::clear() {
   maxOpen_ = 0;
   openSize_ = 0;
   lastLength_ = 0.0;
-  // Validity caches stay: they depend on the map, not on the query.
+  lastFailure_.clear();
+  // As OMPL's planners: nothing of a previous query survives, validity caches and the
+  // map-derived configuration grid included (built again, under the ptc, by the next solve).
+  resetCaches();
 }
 
 ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
   try {
     checkValidity();
   } catch (const std::exception& e) {
-    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-    return ob::PlannerStatus::ABORT;
+    return fail(ob::PlannerStatus::ABORT, e.what());
   }
+  lastFailure_.clear();
   Impl& m = *impl_;
   const ob::StateSpace& space = *si_->getStateSpace();
   const double res = m.lattice.resolution;
@@ -356,9 +455,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     // ---- goal ------------------------------------------------------------------------------
     const ob::GoalPtr& goal = pdef_->getGoal();
     if (!goal || !goal->hasType(ob::GOAL_REGION)) {
-      OMPL_ERROR("%s: the goal must be a GoalRegion (GoalState, GoalStates, ...)",
-                 getName().c_str());
-      return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+      return fail(ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE,
+                  "the goal must be a GoalRegion (GoalState, GoalStates, ...)");
     }
     const auto* region = goal->as<ob::GoalRegion>();
     m.goals.clear();
@@ -368,26 +466,33 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       const auto* gs = goal->as<ob::GoalSampleableRegion>();
       const unsigned cap = std::min(16u, gs->maxSampleCount());
       unsigned tried = 0;
+      std::string why;
       for (unsigned i = 0; i < cap; ++i) {
         gs->sampleGoal(m.st(0));
         ++tried;
-        if (si_->isValid(m.st(0)) && si_->satisfiesBounds(m.st(0)))
+        if (si_->satisfiesBounds(m.st(0)) && si_->isValid(m.st(0)))
           m.goals.push_back(stateToPose(space, m.st(0)));
+        else if (why.empty())
+          why = invalidReason(m.st(0));
       }
-      if (tried > 0 && m.goals.empty()) {
-        OMPL_ERROR("%s: no valid goal state", getName().c_str());
-        return ob::PlannerStatus::INVALID_GOAL;
-      }
+      if (tried > 0 && m.goals.empty())
+        return fail(ob::PlannerStatus::INVALID_GOAL, "invalid goal: " + why);
     }
     // ---- start -----------------------------------------------------------------------------
     m.starts.clear();
+    std::string startWhy = "no start state given";
     for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i) {
       const ob::State* s = pdef_->getStartState(i);
-      if (si_->satisfiesBounds(s) && si_->isValid(s)) m.starts.push_back(stateToPose(space, s));
+      if (si_->satisfiesBounds(s) && si_->isValid(s))
+        m.starts.push_back(stateToPose(space, s));
+      else
+        startWhy = invalidReason(s);
     }
-    if (m.starts.empty()) {
-      OMPL_ERROR("%s: no valid start state", getName().c_str());
-      return ob::PlannerStatus::INVALID_START;
+    if (m.starts.empty()) return fail(ob::PlannerStatus::INVALID_START, "invalid start: " + startWhy);
+    if (!prepareMap(ptc)) {
+      return fail(ob::PlannerStatus::TIMEOUT,
+                  "time limit reached while building the configuration space (" +
+                      std::to_string(m.buildSeconds) + " s)");
     }
     if (m.se2 && headingLattice_) return solveHeading(ptc);
     m.lastHeading = false;
@@ -437,8 +542,9 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         }
     }
     if (seeds.empty()) {
-      OMPL_ERROR("%s: the start state cannot reach any lattice node around it", getName().c_str());
-      return ob::PlannerStatus::INVALID_START;
+      return fail(ob::PlannerStatus::INVALID_START,
+                  "invalid start: no lattice connection (no collision-free straight move from the "
+                  "start to a lattice cell around it; try lattice=heading or a finer resolution)");
     }
 
     // Goal links: the 3 x 3 cells around each goal sample from which the goal is reached by
@@ -571,7 +677,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     };
 
     // ---- search ----------------------------------------------------------------------------
-    GridSearchParams p;
+    SearchParams p;
     p.connectivity = connectivity_;
     p.heuristic = static_cast<GridHeuristic>(heuristic_);
     p.weight = weight_;
@@ -596,7 +702,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     expansions_ = 0;
     openSize_ = 0;
-    GridSearchResult r;
+    CellSearchResult r;
     const bool plain = m.fast && m.cgrid->exact();  // point robot on its own grid
     if (plain)
       r = m.search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
@@ -608,26 +714,30 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     openSize_ = 0;
 
     const bool found = r.found() && !m.timedOut;
-    if (!found) {
-      const char* why = m.timedOut || r.status == GridSearchStatus::Terminated
-                            ? "time limit reached"
-                        : r.status == GridSearchStatus::ExpansionLimit
-                            ? "max_expansions reached"
-                            : "open list exhausted: the goal is unreachable on the lattice";
-      OMPL_INFORM("%s: no solution after %llu expansions (%s)", getName().c_str(),
-                  static_cast<unsigned long long>(r.expansions), why);
-    }
-    ob::PlannerStatus failStatus = (m.timedOut || r.status == GridSearchStatus::Terminated)
+    ob::PlannerStatus failStatus = (m.timedOut || r.status == SearchStatus::Terminated)
                                        ? ob::PlannerStatus::TIMEOUT
                                        : ob::PlannerStatus::ABORT;
-    if (!found && !(approximate_ && !r.path.empty())) return failStatus;
+    if (!found) {
+      const std::string n = std::to_string(r.expansions);
+      const std::string why =
+          m.timedOut || r.status == SearchStatus::Terminated
+              ? "time limit reached after " + n + " expansions"
+          : r.status == SearchStatus::ExpansionLimit
+              ? "max_expansions reached (" + n + " expansions)"
+              : "no path on the cell lattice: search exhausted after " + n + " expansions" +
+                    (m.se2 ? " (the cell lattice turns on the spot at cell centres; try "
+                             "lattice=heading, which drives and reverses along the heading, or a "
+                             "finer resolution)"
+                           : " (try a finer resolution)");
+      if (!(approximate_ && !r.path.empty())) return fail(failStatus, why);
+      lastFailure_ = why;
+    }
 
     // ---- path ------------------------------------------------------------------------------
     const std::vector<GridCell>& cells = r.path;
     const Impl::Source* src = sourceOf(cells.front().x, cells.front().y);
     if (!src) {
-      OMPL_ERROR("%s: internal error: path does not begin at a source", getName().c_str());
-      return ob::PlannerStatus::CRASH;
+      return fail(ob::PlannerStatus::CRASH, "internal error: path does not begin at a source");
     }
     // The start that produced this source: the nearest one.
     Pose2 start = m.starts.front();
@@ -655,7 +765,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       push(centre(cells[i].x, cells[i].y, yaw));
     }
     bool exact = false;
-    double difference = r.closestH * res;
+    double difference = r.closestDistance * res;
     if (found && m.reachedLink && m.reachedLink->cell == cells.back()) {
       const Pose2& g = m.goals[m.reachedLink->goal];
       push(centre(cells.back().x, cells.back().y, m.reachedLink->yaw));
@@ -669,8 +779,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     const std::vector<Pose2> merged = mergeStraightRuns(poses, m.se2, res);
     return submitPath(poses, merged, exact, difference);
   } catch (const std::exception& e) {
-    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-    return ob::PlannerStatus::CRASH;
+    return fail(ob::PlannerStatus::CRASH, std::string("internal error: ") + e.what());
   }
 }
 
@@ -701,9 +810,9 @@ ob::PlannerStatus AStar::submitPath(const std::vector<Pose2>& poses,
   if (!verified(*path)) {
     path = toPath(poses);  // a validator that samples may judge merged segments differently
     if (!verified(*path)) {
-      OMPL_ERROR("%s: the lattice path failed verification with si->checkMotion; no path returned",
-                 getName().c_str());
-      return ob::PlannerStatus::ABORT;
+      return fail(ob::PlannerStatus::ABORT,
+                  "internal error: the lattice path failed verification with si->checkMotion; "
+                  "no path returned");
     }
   }
   lastLength_ = 0.0;
@@ -715,6 +824,7 @@ ob::PlannerStatus AStar::submitPath(const std::vector<Pose2>& poses,
       ++lastBackward_;
   }
   if (exact) {
+    lastFailure_.clear();
     pdef_->addSolutionPath(path, false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
@@ -823,7 +933,6 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
   const Lattice& lat = m.lattice;
   const double res = lat.resolution;
   const auto* region = pdef_->getGoal()->as<ob::GoalRegion>();
-  using CC = ConfigurationGrid::CellClass;
   try {
     m.hsearch.setSize(lat.width, lat.height, headings_);
     const HeadingSet& hs = m.hsearch.headings();
@@ -849,9 +958,22 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
       const Eigen::Vector2d c = lat.centre(x, y);
       return Pose2(c.x(), c.y(), yaw);
     };
-    auto cls = [&](int x, int y) { return m.cgrid->cellClass(x, y); };
+    HeadingCSpace* cs = m.fast ? m.cspace.get() : nullptr;
+    // A connection candidate: inside, and (fast path) not Blocked at every heading.
     auto cellUsable = [&](int x, int y) {
-      return lat.inside(x, y) && !(m.fast && cls(x, y) == CC::Blocked);
+      if (!lat.inside(x, y)) return false;
+      if (!cs) return true;
+      for (int h = 0; h < hs.size(); ++h)
+        if (cs->poseClass(x, y, h) != HeadingCSpace::Class::Blocked) return true;
+      return false;
+    };
+    std::uint64_t polledAt = cs ? cs->exactChecks() : 0;
+    auto pollExact = [&]() {
+      // The configuration space runs exact checks inside: poll the ptc every 16 of them.
+      if (cs && cs->exactChecks() >= polledAt + 16) {
+        polledAt = cs->exactChecks();
+        if (ptc()) m.timedOut = true;
+      }
     };
     m.ptc = &ptc;
     m.timedOut = false;
@@ -866,7 +988,6 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     const double reverseTie = 0.1 * res;  // rad per cell
 
     // ---- lattice moves ---------------------------------------------------------------------
-    const CollisionWorld* world = m.fast ? &m.cgrid->world() : nullptr;
     auto nodeValid = [&](const HeadingState& s) -> bool {  // generic path
       std::uint8_t& c = m.hcache[m.hsearch.index(s)];
       if (c & kNodeKnown) return (c & kNodeOk) != 0;
@@ -882,49 +1003,30 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
                             std::uint8_t okBit) -> bool {
       std::uint8_t& c = m.hcache[m.hsearch.index(a)];
       if (c & known) return (c & okBit) != 0;
-      bool ok;
-      if (m.fast) {
+      bool ok = nodeValid(a) && nodeValid(b);
+      if (ok) {
         expensiveCheck();
-        ok = !world->motionInCollision(statePose(a), statePose(b));
-      } else {
-        ok = nodeValid(a) && nodeValid(b);
-        if (ok) {
-          expensiveCheck();
-          ok = motionOk(statePose(a), statePose(b));
-        }
+        ok = motionOk(statePose(a), statePose(b));
       }
       c |= known | (ok ? okBit : 0);
       return ok;
     };
     auto segmentFree = [&](const HeadingState& a) -> bool {
+      if (cs) {
+        const bool ok = cs->moveFree(a.x, a.y, a.h);
+        pollExact();
+        return ok;
+      }
       const HeadingState b = m.hsearch.apply(a, HeadingMove::Forward);
       if (!lat.inside(a.x, a.y) || !lat.inside(b.x, b.y)) return false;
-      if (m.fast) {
-        const CC ca = cls(a.x, a.y), cb = cls(b.x, b.y);
-        if (ca == CC::Blocked || cb == CC::Blocked) return false;
-        if (ca == CC::Free && cb == CC::Free) {
-          // Every point of the move lies in one of the cells it passes through, i.e. within
-          // half a cell diagonal of a centre: with all of them Free the footprint is free all
-          // along (for an 8-neighbour move these are just a and b).
-          bool allFree = true;
-          for (const auto& [ox, oy] : hs.passedCells(a.h)) {
-            const int x = a.x + ox, y = a.y + oy;
-            if (!lat.inside(x, y) || cls(x, y) != CC::Free) {
-              allFree = false;
-              break;
-            }
-          }
-          if (allFree) return true;
-        }
-      }
       return cachedMotion(a, b, kFwdKnown, kFwdOk);
     };
     // Turning in place from a.h to the next heading (CCW).
     auto rotationFree = [&](const HeadingState& a) -> bool {
-      if (m.fast) {
-        const CC ca = cls(a.x, a.y);
-        if (ca == CC::Blocked) return false;
-        if (ca == CC::Free) return true;
+      if (cs) {
+        const bool ok = cs->turnFree(a.x, a.y, a.h);
+        pollExact();
+        return ok;
       }
       return cachedMotion(a, HeadingState{a.x, a.y, hs.next(a.h)}, kRotKnown, kRotOk);
     };
@@ -946,7 +1048,6 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     // A turn in place at a cell centre between two yaws (connections).
     auto turnOk = [&](int x, int y, double from, double to) {
       if (std::abs(angleDiff(to, from)) < 1e-12) return true;
-      if (m.fast && cls(x, y) == CC::Free) return true;
       expensiveCheck();
       return motionOk(cellPose(x, y, from), cellPose(x, y, to));
     };
@@ -1078,7 +1179,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     };
 
     // ---- search ----------------------------------------------------------------------------
-    HeadingSearchParams p;
+    SearchParams p;
     p.headings = headings_;
     p.reverse = reverse_;
     p.reverseCost = reverseCost_;
@@ -1111,20 +1212,27 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     openSize_ = 0;
 
     const bool found = r.found() && !m.timedOut;
-    const bool timeout = m.timedOut || r.status == HeadingSearchStatus::Terminated;
+    const bool timeout = m.timedOut || r.status == SearchStatus::Terminated;
+    ob::PlannerStatus failStatus = timeout ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     if (!found) {
-      const char* why =
-          timeout                                           ? "time limit reached"
-          : r.status == HeadingSearchStatus::ExpansionLimit ? "max_expansions reached"
-          : r.status == HeadingSearchStatus::NoSource
-              ? "the start is valid but no start connection to the lattice is collision-free"
-              : "open list exhausted: the goal is unreachable on the heading lattice";
-      OMPL_INFORM("%s: no solution after %llu expansions (%s)", getName().c_str(),
-                  static_cast<unsigned long long>(r.expansions), why);
+      const std::string n = std::to_string(r.expansions);
+      std::string why;
+      if (timeout) {
+        why = "time limit reached after " + n + " expansions";
+      } else if (r.status == SearchStatus::ExpansionLimit) {
+        why = "max_expansions reached (" + n + " expansions)";
+      } else if (r.status == SearchStatus::InvalidStart) {
+        why = "invalid start: no lattice connection (every straight move from the start to the "
+              "lattice cells around it and along its heading collides; try a finer resolution)";
+        failStatus = ob::PlannerStatus::INVALID_START;
+      } else {
+        why = "no path on the heading lattice: search exhausted after " + n + " expansions" +
+              (headings_ < 32 ? " (try headings=32 or a finer resolution)"
+                              : " (try a finer resolution)");
+      }
+      if (!(approximate_ && !r.path.empty() && r.source >= 0)) return fail(failStatus, why);
+      lastFailure_ = why;
     }
-    const ob::PlannerStatus failStatus =
-        timeout ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-    if (!found && !(approximate_ && !r.path.empty() && r.source >= 0)) return failStatus;
 
     // ---- path ------------------------------------------------------------------------------
     const Impl::HSource& src = m.hsources.at(static_cast<std::size_t>(r.source));
@@ -1147,8 +1255,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     const std::vector<Pose2> merged = mergeStraightRuns(poses, true, res);
     return submitPath(poses, merged, exact, r.closestDistance * res);
   } catch (const std::exception& e) {
-    OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-    return ob::PlannerStatus::CRASH;
+    return fail(ob::PlannerStatus::CRASH, std::string("internal error: ") + e.what());
   }
 }
 

@@ -1,4 +1,4 @@
-// MovingAI conformance: GridAStar (8-connected, sqrt(2) diagonals, no corner cutting) must find
+// MovingAI conformance: CellLatticeSearch (8-connected, sqrt(2) diagonals, no corner cutting) must find
 // the stored optimal length of EVERY scenario line of every map in <data>/movingai/.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "TestData.h"
 #include "wmrnav/grid/GridBitmap.h"
-#include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 #include "wmrnav/scene/MovingAi.h"
 
 using namespace wmrnav;
@@ -36,15 +36,15 @@ void runMap(const std::string& name, GridHeuristic heuristic) {
   const OccupancyGrid grid = loadMovingAiMap(map.string());
   const auto queries = loadMovingAiScenarios(map.string() + ".scen");
   ASSERT_FALSE(queries.empty());
-  GridAStar astar(grid.width(), grid.height(), blockedBitmap(grid));
-  GridSearchParams p;
+  CellLatticeSearch astar(grid.width(), grid.height(), blockedBitmap(grid));
+  SearchParams p;
   p.heuristic = heuristic;
   int bad = 0;
   for (const auto& q : queries) {
     ASSERT_EQ(q.mapWidth, grid.width()) << "line " << q.line;
     ASSERT_EQ(q.mapHeight, grid.height()) << "line " << q.line;
     const auto r = astar.search({q.startX, q.startY}, {q.goalX, q.goalY}, p);
-    ASSERT_EQ(r.status, GridSearchStatus::Found) << name << " line " << q.line;
+    ASSERT_EQ(r.status, SearchStatus::Found) << name << " line " << q.line;
     // Gen-2011 files print ~6 significant digits: compare relatively.
     const double tol = 1e-4 * std::max(1.0, q.optimalLength);
     if (std::abs(r.cost - q.optimalLength) > tol) {

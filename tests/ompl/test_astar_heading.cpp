@@ -348,7 +348,7 @@ TEST(AStarHeading, TimeoutHonoured) {
     const auto status = ss->solve(0.001);
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_GT(astar->expansions(), 0u);
+    EXPECT_NE(astar->lastFailure().find("time limit"), std::string::npos) << astar->lastFailure();
     best = std::min(best, cpuMs(c0, c1));
   }
   EXPECT_LT(best, 50.0);
@@ -405,4 +405,28 @@ TEST(AStarHeading, RealVectorSameAsCell) {
   const auto c = run(false), h = run(true);
   EXPECT_EQ(c.first, h.first);
   EXPECT_EQ(c.second, h.second);
+}
+
+// Issue 11, the OMPL contract: clear() forgets everything a query produced (search state, the
+// configuration space and its cached exact verdicts), so the solve after clear() does exactly the
+// same work as the first one: same expansions, same number of exact collision checks. Without
+// clear() the second solve reuses the cached verdicts (fewer or equal exact checks).
+TEST(AStarHeading, SolveAfterClearDoesTheSameWork) {
+  WMRNAV_REQUIRE_DATA("polygon/car.svg");
+  for (const char* lattice : {"heading", "cell"}) {
+    SCOPED_TRACE(lattice);
+    const auto& q = benchmr::polygonQueries()[10];  // parking3 #0
+    auto ss = makeSimpleSetup(parkingScene(q));
+    auto astar = headingAStar(*ss, 0.1);
+    ASSERT_TRUE(astar->params().setParam("lattice", lattice));
+    const ob::PlannerStatus::StatusType first = ss->solve(60.0);
+    const std::uint64_t e1 = astar->expansions(), x1 = astar->exactChecks();
+    EXPECT_GT(x1, 0u);
+    for (int run = 0; run < 2; ++run) {
+      ss->clear();
+      EXPECT_EQ(ob::PlannerStatus::StatusType(ss->solve(60.0)), first);
+      EXPECT_EQ(astar->expansions(), e1);
+      EXPECT_EQ(astar->exactChecks(), x1);
+    }
+  }
 }

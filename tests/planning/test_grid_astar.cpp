@@ -1,4 +1,4 @@
-// GridAStar against an independent textbook Dijkstra on random grids, plus the search options.
+// CellLatticeSearch against an independent textbook Dijkstra on random grids, plus the search options.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <random>
 
 #include "wmrnav/core/Error.h"
-#include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 
 using namespace wmrnav;
 
@@ -26,7 +26,7 @@ Grid randomGrid(int w, int h, double density, unsigned seed) {
   return g;
 }
 
-// Reference: plain Dijkstra with std::priority_queue, written independently of GridAStar.
+// Reference: plain Dijkstra with std::priority_queue, written independently of CellLatticeSearch.
 double referenceCost(const Grid& g, GridCell s, GridCell t, int conn) {
   if (g.blocked(s.x, s.y) || g.blocked(t.x, t.y)) return -1.0;
   std::vector<double> dist(g.b.size(), INFINITY);
@@ -90,10 +90,10 @@ GridCell randomFree(const Grid& g, std::mt19937& rng) {
 
 }  // namespace
 
-TEST(GridAStar, MatchesReferenceDijkstraOnRandomGrids) {
+TEST(CellLatticeSearch, MatchesReferenceDijkstraOnRandomGrids) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const Grid g = randomGrid(60 + int(seed) * 7, 50, 0.1 * seed, seed);
-    GridAStar astar(g.w, g.h, g.b.data());
+    CellLatticeSearch astar(g.w, g.h, g.b.data());
     std::mt19937 rng(seed * 77);
     for (int q = 0; q < 40; ++q) {
       const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
@@ -102,15 +102,15 @@ TEST(GridAStar, MatchesReferenceDijkstraOnRandomGrids) {
         for (GridHeuristic hk : {GridHeuristic::Octile, GridHeuristic::Euclidean,
                                  GridHeuristic::Zero, GridHeuristic::Manhattan}) {
           if (hk == GridHeuristic::Manhattan && conn == 8) continue;  // inadmissible there
-          GridSearchParams p;
+          SearchParams p;
           p.connectivity = conn;
           p.heuristic = hk;
-          const GridSearchResult r = astar.search(s, t, p);
+          const CellSearchResult r = astar.search(s, t, p);
           if (std::isinf(ref)) {
-            EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+            EXPECT_EQ(r.status, SearchStatus::NoPath);
             continue;
           }
-          ASSERT_EQ(r.status, GridSearchStatus::Found) << "seed " << seed << " q " << q;
+          ASSERT_EQ(r.status, SearchStatus::Found) << "seed " << seed << " q " << q;
           EXPECT_NEAR(r.cost, ref, 1e-9);
           ASSERT_FALSE(r.path.empty());
           EXPECT_EQ(r.path.front(), s);
@@ -122,14 +122,14 @@ TEST(GridAStar, MatchesReferenceDijkstraOnRandomGrids) {
   }
 }
 
-TEST(GridAStar, WeightedStaysWithinBoundAndDijkstraExpandsMore) {
+TEST(CellLatticeSearch, WeightedStaysWithinBoundAndDijkstraExpandsMore) {
   const Grid g = randomGrid(200, 200, 0.25, 42);
-  GridAStar astar(g.w, g.h, g.b.data());
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
   std::mt19937 rng(5);
   std::uint64_t expA = 0, expD = 0, expW = 0;
   for (int q = 0; q < 30; ++q) {
     const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
-    GridSearchParams p;
+    SearchParams p;
     const auto a = astar.search(s, t, p);
     p.heuristic = GridHeuristic::Zero;
     const auto d = astar.search(s, t, p);
@@ -152,14 +152,14 @@ TEST(GridAStar, WeightedStaysWithinBoundAndDijkstraExpandsMore) {
   EXPECT_LT(expW, expA);
 }
 
-TEST(GridAStar, NoCornerCutting) {
+TEST(CellLatticeSearch, NoCornerCutting) {
   // Two blocked cells touching diagonally: the diagonal between them is forbidden.
   // . #
   // # .
   Grid g{2, 2, {0, 1, 1, 0}};
-  GridAStar astar(g.w, g.h, g.b.data());
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
   const auto r = astar.search({0, 0}, {1, 1});
-  EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+  EXPECT_EQ(r.status, SearchStatus::NoPath);
   // One blocked side is enough to forbid it too.
   Grid g2{2, 2, {0, 1, 0, 0}};
   astar.setMap(g2.w, g2.h, g2.b);
@@ -171,52 +171,52 @@ TEST(GridAStar, NoCornerCutting) {
   EXPECT_NEAR(astar.search({0, 0}, {1, 1}).cost, std::sqrt(2.0), 1e-12);
 }
 
-TEST(GridAStar, StartEqualsGoalAndInvalidEndpoints) {
+TEST(CellLatticeSearch, StartEqualsGoalAndInvalidEndpoints) {
   Grid g = randomGrid(20, 20, 0.0, 1);
   g.b[5 * 20 + 5] = 1;
-  GridAStar astar(g.w, g.h, g.b.data());
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
   const auto r = astar.search({3, 3}, {3, 3});
   ASSERT_TRUE(r.found());
   EXPECT_EQ(r.cost, 0.0);
   ASSERT_EQ(r.path.size(), 1u);
   EXPECT_EQ(r.expansions, 1u);
-  EXPECT_EQ(astar.search({5, 5}, {1, 1}).status, GridSearchStatus::InvalidStart);
-  EXPECT_EQ(astar.search({1, 1}, {5, 5}).status, GridSearchStatus::InvalidGoal);
-  EXPECT_EQ(astar.search({-1, 1}, {1, 1}).status, GridSearchStatus::InvalidStart);
-  EXPECT_EQ(astar.search({1, 1}, {1, 20}).status, GridSearchStatus::InvalidGoal);
+  EXPECT_EQ(astar.search({5, 5}, {1, 1}).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(astar.search({1, 1}, {5, 5}).status, SearchStatus::InvalidGoal);
+  EXPECT_EQ(astar.search({-1, 1}, {1, 1}).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(astar.search({1, 1}, {1, 20}).status, SearchStatus::InvalidGoal);
 }
 
-TEST(GridAStar, UnreachableGivesClosestNode) {
+TEST(CellLatticeSearch, UnreachableGivesClosestNode) {
   // A wall at x = 10 splits the map; the goal is on the far side.
   Grid g{20, 10, std::vector<std::uint8_t>(200, 0)};
   for (int y = 0; y < 10; ++y) g.b[y * 20 + 10] = 1;
-  GridAStar astar(g.w, g.h, g.b.data());
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
   const auto r = astar.search({2, 5}, {15, 5});
-  EXPECT_EQ(r.status, GridSearchStatus::NoPath);
+  EXPECT_EQ(r.status, SearchStatus::NoPath);
   EXPECT_EQ(r.expansions, 100u);  // the whole left half
   EXPECT_EQ(r.closest, (GridCell{9, 5}));
-  EXPECT_NEAR(r.closestH, 6.0, 1e-12);
+  EXPECT_NEAR(r.closestDistance, 6.0, 1e-12);
   ASSERT_FALSE(r.path.empty());
   EXPECT_EQ(r.path.front(), (GridCell{2, 5}));
   EXPECT_EQ(r.path.back(), (GridCell{9, 5}));
   EXPECT_NEAR(r.cost, 7.0, 1e-12);
 }
 
-TEST(GridAStar, ExpansionLimitAndTerminateCallback) {
+TEST(CellLatticeSearch, ExpansionLimitAndTerminateCallback) {
   Grid g{300, 300, std::vector<std::uint8_t>(90000, 0)};
   for (int y = 0; y < 299; ++y) g.b[y * 300 + 150] = 1;  // long detour forces many expansions
-  GridAStar astar(g.w, g.h, g.b.data());
-  GridSearchParams p;
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
+  SearchParams p;
   p.maxExpansions = 500;
   const auto r = astar.search({10, 10}, {290, 10}, p);
-  EXPECT_EQ(r.status, GridSearchStatus::ExpansionLimit);
+  EXPECT_EQ(r.status, SearchStatus::ExpansionLimit);
   EXPECT_EQ(r.expansions, 500u);
   int calls = 0;
-  GridSearchParams q;
+  SearchParams q;
   q.checkInterval = 1000;
   q.terminate = [&] { return ++calls == 3; };
   const auto t = astar.search({10, 10}, {290, 10}, q);
-  EXPECT_EQ(t.status, GridSearchStatus::Terminated);
+  EXPECT_EQ(t.status, SearchStatus::Terminated);
   EXPECT_EQ(calls, 3);
   EXPECT_EQ(t.expansions, 3000u);
   // The same query without limits succeeds afterwards (generation stamps reset nothing stale).
@@ -225,9 +225,9 @@ TEST(GridAStar, ExpansionLimitAndTerminateCallback) {
   EXPECT_GT(ok.expansions, 3000u);
 }
 
-TEST(GridAStar, ForEachExpandedMatchesCounter) {
+TEST(CellLatticeSearch, ForEachExpandedMatchesCounter) {
   const Grid g = randomGrid(80, 80, 0.2, 9);
-  GridAStar astar(g.w, g.h, g.b.data());
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
   std::mt19937 rng(3);
   for (int q = 0; q < 5; ++q) {
     const auto r = astar.search(randomFree(g, rng), randomFree(g, rng));
@@ -244,16 +244,16 @@ TEST(GridAStar, ForEachExpandedMatchesCounter) {
   }
 }
 
-TEST(GridAStar, EdgeHookAndGoalTest) {
+TEST(CellLatticeSearch, EdgeHookAndGoalTest) {
   Grid g{30, 30, std::vector<std::uint8_t>(900, 0)};
-  GridAStar astar(g.w, g.h, g.b.data());
-  GridSearchParams p;
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
+  SearchParams p;
   // Forbid every move heading east (dir 0) or with an east component: the goal east is unreachable.
   auto noEast = [](int, int, int, int d, double base) {
     return (d == 0 || d == 1 || d == 7) ? INFINITY : base;
   };
   const std::vector<GridSource> src{{{5, 5}, 0.0}};
-  EXPECT_EQ(astar.search(src, {20, 5}, p, edgeHook(noEast)).status, GridSearchStatus::NoPath);
+  EXPECT_EQ(astar.search(src, {20, 5}, p, edgeHook(noEast)).status, SearchStatus::NoPath);
   // Doubling the cost of diagonal moves makes the 4-connected path optimal: cost 10 + 10.
   auto diagDouble = [](int, int, int, int d, double base) { return (d & 1) ? 2 * base : base; };
   const auto r = astar.search(src, {15, 15}, p, edgeHook(diagDouble));
@@ -287,18 +287,18 @@ TEST(GridAStar, EdgeHookAndGoalTest) {
   EXPECT_EQ(m.path.front(), (GridCell{29, 29}));
 }
 
-TEST(GridAStar, BadParametersThrow) {
+TEST(CellLatticeSearch, BadParametersThrow) {
   Grid g{4, 4, std::vector<std::uint8_t>(16, 0)};
-  GridAStar astar(g.w, g.h, g.b.data());
-  GridSearchParams p;
+  CellLatticeSearch astar(g.w, g.h, g.b.data());
+  SearchParams p;
   p.connectivity = 6;
   EXPECT_THROW(astar.search({0, 0}, {3, 3}, p), InvalidArgument);
   p.connectivity = 8;
   p.weight = 0.5;
   EXPECT_THROW(astar.search({0, 0}, {3, 3}, p), InvalidArgument);
   EXPECT_THROW(astar.setMap(4, 5, g.b), InvalidArgument);
-  EXPECT_THROW(GridAStar(0, 3, g.b.data()), InvalidArgument);
+  EXPECT_THROW(CellLatticeSearch(0, 3, g.b.data()), InvalidArgument);
   EXPECT_THROW(parseGridHeuristic("bogus"), InvalidArgument);
   EXPECT_EQ(parseGridHeuristic("Dijkstra"), GridHeuristic::Zero);
-  EXPECT_LE(GridAStar::bytesPerCell(), 24u);
+  EXPECT_LE(CellLatticeSearch::bytesPerCell(), 25u);
 }

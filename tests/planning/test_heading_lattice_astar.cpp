@@ -1,4 +1,4 @@
-// HeadingLatticeAStar (search over (cell, heading)) against an independent Dijkstra on random
+// HeadingLatticeSearch (search over (cell, heading)) against an independent Dijkstra on random
 // grids, plus HeadingSet geometry and the heuristic norms.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/planning/HeadingLatticeAStar.h"
+#include "wmrnav/planning/HeadingLatticeSearch.h"
 
 using namespace wmrnav;
 
@@ -58,21 +58,21 @@ TEST(HeadingSet, StepsYawsAndPassedCells) {
 
 // The "octile" norm is exact for every move of its heading set, a norm (>= Euclidean), and the
 // 8-grid octile overestimates a knight move.
-TEST(HeadingLatticeAStar, HeuristicNorms) {
+TEST(HeadingLatticeSearch, HeuristicNorms) {
   for (int n : {8, 16, 32}) {
     const HeadingSet hs(n);
     for (int h = 0; h < n; ++h)
-      EXPECT_NEAR(HeadingLatticeAStar::norm(GridHeuristic::Octile, n, hs.dx(h), hs.dy(h)),
+      EXPECT_NEAR(HeadingLatticeSearch::norm(GridHeuristic::Octile, n, hs.dx(h), hs.dy(h)),
                   hs.length(h), 1e-12)
           << n << " " << h;
     for (double a = 0.0; a < 2 * kPi; a += 0.01) {
       const double x = 7.3 * std::cos(a), y = 7.3 * std::sin(a);
-      const double v = HeadingLatticeAStar::norm(GridHeuristic::Octile, n, x, y);
+      const double v = HeadingLatticeSearch::norm(GridHeuristic::Octile, n, x, y);
       EXPECT_GE(v, 7.3 - 1e-12);
-      EXPECT_LE(v, HeadingLatticeAStar::norm(GridHeuristic::Octile, 8, x, y) + 1e-12);
+      EXPECT_LE(v, HeadingLatticeSearch::norm(GridHeuristic::Octile, 8, x, y) + 1e-12);
     }
   }
-  EXPECT_GT(HeadingLatticeAStar::norm(GridHeuristic::Octile, 8, 2, 1), std::sqrt(5.0));
+  EXPECT_GT(HeadingLatticeSearch::norm(GridHeuristic::Octile, 8, 2, 1), std::sqrt(5.0));
 }
 
 namespace {
@@ -120,7 +120,7 @@ double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, c
 
 }  // namespace
 
-TEST(HeadingLatticeAStar, OptimalAgainstDijkstraOnRandomGrids) {
+TEST(HeadingLatticeSearch, OptimalAgainstDijkstraOnRandomGrids) {
   std::mt19937 rng(7);
   const int w = 24, hgt = 20;
   int solved = 0;
@@ -134,10 +134,10 @@ TEST(HeadingLatticeAStar, OptimalAgainstDijkstraOnRandomGrids) {
       blocked[gy * w + gx] = 0;
       const bool reverse = trial % 3 != 0;
       const double rc = trial % 2 ? 1.0 : 1.7, tc = trial % 4 < 2 ? 0.0 : 0.8;
-      HeadingLatticeAStar a;
+      HeadingLatticeSearch a;
       a.setSize(w, hgt, n);
       const HeadingSet& hs = a.headings();
-      HeadingSearchParams p;
+      SearchParams p;
       p.headings = n;
       p.reverse = reverse;
       p.reverseCost = rc;
@@ -164,7 +164,7 @@ TEST(HeadingLatticeAStar, OptimalAgainstDijkstraOnRandomGrids) {
         p.heuristic = hk;
         const HeadingSearchResult r = a.search({{start, 0.0, 0.0}}, links, p, cb);
         if (!std::isfinite(ref)) {
-          EXPECT_EQ(r.status, HeadingSearchStatus::NoPath);
+          EXPECT_EQ(r.status, SearchStatus::NoPath);
           continue;
         }
         ASSERT_TRUE(r.found()) << n << " " << trial;
@@ -188,10 +188,10 @@ TEST(HeadingLatticeAStar, OptimalAgainstDijkstraOnRandomGrids) {
   EXPECT_GT(solved, 10);
 }
 
-TEST(HeadingLatticeAStar, LazySourcesAndLinks) {
-  HeadingLatticeAStar a;
+TEST(HeadingLatticeSearch, LazySourcesAndLinks) {
+  HeadingLatticeSearch a;
   a.setSize(10, 10, 8);
-  HeadingSearchParams p;
+  SearchParams p;
   p.headings = 8;
   p.hasGoalPoint = true;
   p.goalX = 8;
@@ -212,7 +212,7 @@ TEST(HeadingLatticeAStar, LazySourcesAndLinks) {
   EXPECT_EQ(r.sourcesAccepted, 1u);
   // No valid source at all.
   cb.sourceValid = [](std::size_t) { return false; };
-  EXPECT_EQ(a.search(sources, links, p, cb).status, HeadingSearchStatus::NoSource);
+  EXPECT_EQ(a.search(sources, links, p, cb).status, SearchStatus::InvalidStart);
   // Bad parameters.
   p.reverseCost = 0.5;
   EXPECT_THROW(a.search(sources, links, p, cb), InvalidArgument);

@@ -18,10 +18,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/core/Error.h"
 #include "wmrnav/grid/Lattice.h"
 #include "wmrnav/scene/Scene.h"
 
@@ -31,16 +33,21 @@ class ConfigurationGrid {
  public:
   enum class CellClass : std::uint8_t { Free = 0, Blocked = 1, Uncertain = 2 };
 
-  /// Throws InvalidArgument for an empty lattice or a null world.
+  /// Thrown by the constructor when `terminate` returned true (the build is abandoned).
+  struct Cancelled : Error {
+    Cancelled() : Error("ConfigurationGrid: build cancelled by the termination condition") {}
+  };
+  /// Throws InvalidArgument for an empty lattice or a null world. The build (O(map)) polls
+  /// `terminate` once per raster row / distance-transform line and throws Cancelled.
   ConfigurationGrid(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
-                    const Lattice& lattice);
+                    const Lattice& lattice, const std::function<bool()>& terminate = {});
 
   const Lattice& lattice() const { return lattice_; }
   const CollisionWorld& world() const { return *world_; }
   CellClass cellClass(int x, int y) const {
     return static_cast<CellClass>(cls_[lattice_.index(x, y)]);
   }
-  /// Row-major bitmap, 1 = Blocked (the GridAStar map).
+  /// Row-major bitmap, 1 = Blocked (the CellLatticeSearch map).
   const std::vector<std::uint8_t>& blockedBitmap() const { return blocked_; }
   /// True when Free/Blocked is exact for every cell and move (no Uncertain cell).
   bool exact() const { return uncertain_ == 0; }
@@ -54,6 +61,11 @@ class ConfigurationGrid {
   /// Rotation in place at centre (x, y) from heading fromDir to toDir, the shorter way (CCW
   /// for a half turn, as Pose2 interpolate) is collision-free.
   bool rotationFree(int x, int y, int fromDir, int toDir);
+  /// Forgets the cached exact verdicts (the classification stays): the planner's clear().
+  void clearCaches();
+  /// Padded raster ceiling [cells] (the lattice plus the footprint's reach on every side);
+  /// beyond it no cell is classified Free (every non-Blocked cell gets exact checks).
+  static constexpr std::size_t kMaxPaddedCells = std::size_t(1) << 26;
   /// Exact collision queries run so far by moveFree/rotationFree.
   std::uint64_t collisionChecks() const { return checks_; }
 

@@ -1,4 +1,4 @@
-// The headings of the (cell, heading) lattice (HeadingLatticeAStar): lattice step and yaw per
+// The headings of the (cell, heading) lattice (HeadingLatticeSearch): lattice step and yaw per
 // heading index, the turn between neighbouring headings and the cells each step passes through.
 #pragma once
 

@@ -24,7 +24,7 @@
 //    not part of A*'s ordering (suboptimal by at most ~1.5 cells).
 //
 // "lattice" = "heading" (SE2 only; on a 2-D RealVector space it is the same as "cell"): A* over
-// (cell, heading) states (HeadingLatticeAStar, module planning), the kinematically correct lattice
+// (cell, heading) states (HeadingLatticeSearch, module planning), the kinematically correct lattice
 // of a differential drive. Moves: one lattice step forward or (reverse = true) backward along the
 // heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ...; 32: also
 // (4, 1), (4, 3), ...; yaw = atan2 of the step), cost = its length (x reverse_cost backward);
@@ -122,6 +122,14 @@ class AStar : public ompl::base::Planner {
   /// Counters of the last solve.
   std::uint64_t expansions() const { return expansions_.load(); }
   std::size_t maxOpenSize() const { return maxOpen_.load(); }
+  /// Why the last solve returned no exact solution, one line ("" after an exact solution):
+  /// invalid start/goal with the reason, no lattice connection, search exhausted after N
+  /// expansions (with a suggestion), time limit, ...
+  const std::string& lastFailure() const { return lastFailure_; }
+  /// CPU seconds the last solve spent building map-derived data (configuration space).
+  double lastMapBuildSeconds() const;
+  /// Exact collision checks run by the configuration space / grid of the last solve (fast path).
+  std::uint64_t exactChecks() const;
   /// Euclidean (x, y) length of the last solution [m], 0 if none.
   double lastPathLength() const { return lastLength_; }
 
@@ -132,8 +140,16 @@ class AStar : public ompl::base::Planner {
                                        const std::vector<Pose2>& merged, bool exact,
                                        double difference);
 
+  void resetCaches();
+  ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, const std::string& why);
+  /// Why state s is invalid (bounds, the footprint's obstacle, the checker).
+  std::string invalidReason(const ompl::base::State* s) const;
+  /// Builds the map-derived data under ptc; false when ptc stopped it.
+  bool prepareMap(const ompl::base::PlannerTerminationCondition& ptc);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::string lastFailure_;
   double resolution_ = 0.0;
   int connectivity_ = 8;
   int heuristic_ = 0;  // GridHeuristic

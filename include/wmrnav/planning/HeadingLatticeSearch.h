@@ -23,12 +23,14 @@
 //              8-grid octile distance; 16 / 32: the 16- / 32-grid distance, the gauge of the
 //              convex hull of the moves scaled to unit length). The 8-grid octile is NOT
 //              admissible for knight moves: octile(2, 1) = 1 + sqrt2 = 2.414 > sqrt5 = 2.236.
-//   euclidean  admissible for every move; manhattan is not admissible (as in GridAStar); zero.
+//   euclidean  admissible for every move; manhattan is not admissible (as in CellLatticeSearch); zero.
 // offset = max over links of (N(link cell - goal) - link cost), and N's bound for nodes within
 // goalRadius, so nodes that reach the goal through a link or the region stay admissible.
 //
-// Memory: node records (24 B) are allocated in chunks of 1024 states when first touched, so a
-// large map costs memory only where the search goes; chunks are reused by later queries.
+// The heading-lattice *domain* of the one engine (AStarSearch.h): state id = (y W + x) H + h; the
+// start connections and goal links are virtual nodes above the lattice ids, so their lazy checks
+// run when A* pops them. Memory: the SearchWorkspace (chunks allocated where the search goes,
+// reused by later queries, reset by generation stamps).
 #pragma once
 
 #include <cstddef>
@@ -39,8 +41,8 @@
 #include <utility>
 #include <vector>
 
-#include "wmrnav/planning/GridAStar.h"
 #include "wmrnav/grid/HeadingSet.h"
+#include "wmrnav/planning/AStarSearch.h"
 
 namespace wmrnav {
 
@@ -51,30 +53,6 @@ struct HeadingState {
 };
 
 enum class HeadingMove : std::uint8_t { Forward = 0, Backward = 1, TurnLeft = 2, TurnRight = 3 };
-
-struct HeadingSearchParams {
-  int headings = 16;  ///< 8, 16 or 32
-  bool reverse = true;
-  double reverseCost = 1.0;  ///< >= 1, multiplies backward moves
-  double turnCost = 0.0;     ///< >= 0, cell units per rad
-  /// Secondary key only (ties in cost): backward travel counts as this much rotation [rad per
-  /// cell], so among equal-cost paths the one with less turning wins and, at equal turning, the
-  /// one that drives forward (without it, 90-degree turns pick forward or backward arbitrarily).
-  double reverseTieBreak = 0.0;
-  GridHeuristic heuristic = GridHeuristic::Octile;
-  double weight = 1.0;  ///< >= 1; without re-opening the result stays within weight x optimal
-  std::uint64_t maxExpansions = 0;  ///< 0 = unlimited
-  /// Polled every `checkInterval` expansions; true stops the search (Terminated).
-  std::function<bool()> terminate;
-  std::uint32_t checkInterval = 128;
-  std::function<void(std::uint64_t, std::size_t)> progress;
-  /// Goal point in cell coordinates (cell (x, y) is centred at (x, y)) for the heuristic; without
-  /// it the heuristic is zero.
-  bool hasGoalPoint = false;
-  double goalX = 0.0, goalY = 0.0;
-  /// Nodes within this x-y distance [cells] of the goal point may satisfy isGoal.
-  double goalRadius = 0.0;
-};
 
 /// A start connection ending at `state` with cost g (verified by sourceValid when popped).
 struct HeadingSource {
@@ -104,26 +82,9 @@ struct HeadingSearchCallbacks {
   std::function<bool(const HeadingState& s)> isGoal;
 };
 
-enum class HeadingSearchStatus { Found, NoPath, ExpansionLimit, Terminated, NoSource };
-const char* toString(HeadingSearchStatus s);
+using HeadingSearchResult = SearchResult<HeadingState>;
 
-struct HeadingSearchResult {
-  HeadingSearchStatus status = HeadingSearchStatus::NoPath;
-  /// Found: from a source's state to the state the goal was reached from. Otherwise the path to
-  /// the expanded state closest to the goal point (empty if nothing was expanded).
-  std::vector<HeadingState> path;
-  int source = -1;  ///< index of the source path.front() came from
-  int link = -1;    ///< goal link used; -1 when isGoal accepted path.back() (or not found)
-  double cost = std::numeric_limits<double>::infinity();  ///< including the connections
-  std::uint64_t expansions = 0;
-  std::size_t maxOpenSize = 0;
-  std::size_t sourcesAccepted = 0;  ///< sources that passed sourceValid
-  /// Euclidean distance [cells] of path.back() to the goal point (approximate solutions).
-  double closestDistance = std::numeric_limits<double>::infinity();
-  bool found() const { return status == HeadingSearchStatus::Found; }
-};
-
-class HeadingLatticeAStar {
+class HeadingLatticeSearch {
  public:
   /// Throws InvalidArgument for a non-positive size, headings not 8/16/32 or too many states.
   void setSize(int width, int height, int headings);
@@ -142,7 +103,7 @@ class HeadingLatticeAStar {
   /// reverseCost < 1, turnCost < 0) or a missing moveValid.
   HeadingSearchResult search(const std::vector<HeadingSource>& sources,
                              const std::vector<HeadingGoalLink>& links,
-                             const HeadingSearchParams& params,
+                             const SearchParams& params,
                              const HeadingSearchCallbacks& callbacks);
 
   /// Visits every state expanded by the last search: f(state, parent, sourceIndex) where
@@ -154,23 +115,17 @@ class HeadingLatticeAStar {
   static double norm(GridHeuristic h, int headings, double dx, double dy);
 
  private:
-  struct Node {
-    double g;
-    std::uint32_t stamp;   // == open_: open this query; == open_ + 1: closed
-    std::uint32_t parent;  // move code 0..3, or kFromSource | source index
-    float turn;            // total rotation [rad] (secondary key)
-  };
   static constexpr std::uint32_t kFromSource = 0x80000000u;
-  static constexpr std::size_t kChunkBits = 10;
-  Node& node(std::size_t id);
-  const Node* findNode(std::size_t id) const;
+  /// Ids above the lattice states: one virtual node per source (popped -> its lazy check), one per
+  /// (goal link, arrival heading) (popped -> the link's lazy check, then the goal).
+  static constexpr std::size_t kMaxVirtual = std::size_t(1) << 20;
   HeadingState stateOf(std::size_t id) const;
   HeadingState parentOf(const HeadingState& s, std::uint32_t move) const;
+  struct Domain;
 
   int width_ = 0, height_ = 0;
   HeadingSet set_{16};
-  std::vector<std::unique_ptr<Node[]>> chunks_;
-  std::uint32_t open_ = 0;
+  SearchWorkspace ws_;
 };
 
 }  // namespace wmrnav

@@ -1,0 +1,339 @@
+// The one A* engine of wmrnav (no OMPL inside): best-first search over the integer state ids of a
+// *domain*, with one indexed 4-ary heap (decrease-key, one entry per state), one parameter,
+// status and result type, and search memory owned by a reusable SearchWorkspace.
+//
+// Mapping of the paper's Section 3.1 (Steps 1-13) onto AStarSearch::run:
+//   Step 1    OPEN = the workspace heap, seeded by Domain::seed (g(n0) = the source cost).
+//   Step 2    loop while OPEN is not empty; exhausted -> NoPath (the "fail plan").
+//   Step 3    pop the least (f, secondary key, -g) state and close it; goal test on the popped
+//             state (so the cost is optimal with an admissible, consistent heuristic).
+//   Steps 4-7 Domain::expand offers each successor with its base cost; the engine skips closed
+//             states and those the base cost cannot improve *before* the domain's (possibly
+//             expensive, exact) validity/cost callback runs: edges are checked lazily.
+//   Steps 8-10 push, or decrease-key in place; parent = the domain's 32-bit parent code.
+//   Steps 11-13 the domain rebuilds the path from parent codes (Domain-specific).
+// Closed states are never re-opened: with the consistent heuristics (octile, euclidean, zero)
+// they already have optimal g; weighted A* without re-opening stays within w x optimal.
+//
+// The domain (cell lattice, heading lattice, ...) knows nothing of the search (warthog's split);
+// it supplies ids, successors, heuristic, goal test. The engine knows nothing of geometry.
+//
+// Memory (SearchWorkspace): node records (24 B) live in chunks of 2^14 ids allocated when first
+// touched and kept for later queries; a query starts by bumping a generation stamp, never by
+// clearing or allocating memory proportional to the map. Sized once per map (reserve()).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+
+enum class GridHeuristic {
+  Octile,     ///< the shortest distance on an empty lattice with its moves (default)
+  Euclidean,  ///< sqrt(dx^2 + dy^2): admissible for every move
+  Manhattan,  ///< dx + dy: exact on an empty 4-grid; NOT admissible with diagonal moves
+  Zero        ///< Dijkstra
+};
+/// "octile", "euclidean", "manhattan", "zero" (or "dijkstra"); throws InvalidArgument.
+GridHeuristic parseGridHeuristic(const std::string& name);
+const char* toString(GridHeuristic h);
+
+/// Why a search ended.
+enum class SearchStatus {
+  Found,           ///< path to a goal state
+  NoPath,          ///< OPEN exhausted: goal unreachable from every source
+  ExpansionLimit,  ///< maxExpansions reached first
+  Terminated,      ///< the terminate callback returned true
+  InvalidStart,    ///< no usable source (none inside / free, or every lazy source check failed)
+  InvalidGoal      ///< goal state blocked or outside the lattice (single-goal search)
+};
+const char* toString(SearchStatus s);
+
+/// Options of every search (lattice-specific ones are ignored by the other lattice).
+struct SearchParams {
+  GridHeuristic heuristic = GridHeuristic::Octile;
+  double weight = 1.0;              ///< f = g + weight * h, weight >= 1
+  std::uint64_t maxExpansions = 0;  ///< 0 = unlimited
+  /// Polled every `checkInterval` expansions; returning true stops the search (Terminated).
+  std::function<bool()> terminate;
+  std::uint32_t checkInterval = 1024;
+  /// Called at the same interval with (expansions so far, OPEN size).
+  std::function<void(std::uint64_t, std::size_t)> progress;
+
+  // ---- cell lattice ----
+  int connectivity = 8;  ///< 4 or 8
+  /// The heuristic is max(0, h - hOffset): admissible when any cell within hOffset (cells) of the
+  /// target satisfies the goal test.
+  double hOffset = 0.0;
+
+  // ---- heading lattice ----
+  int headings = 16;  ///< 8, 16 or 32
+  bool reverse = true;
+  double reverseCost = 1.0;  ///< >= 1, multiplies backward moves
+  double turnCost = 0.0;     ///< >= 0, cell units per rad
+  /// Secondary key only: backward travel counts as this much rotation [rad per cell].
+  double reverseTieBreak = 0.0;
+  /// Goal point in cell coordinates (cell (x, y) centred at (x, y)); without it h = 0.
+  bool hasGoalPoint = false;
+  double goalX = 0.0, goalY = 0.0;
+  /// Nodes within this x-y distance [cells] of the goal point may satisfy isGoal.
+  double goalRadius = 0.0;
+};
+
+/// The outcome of one search over states of type State.
+template <class State>
+struct SearchResult {
+  SearchStatus status = SearchStatus::NoPath;
+  /// Found: source .. goal. Otherwise the path to `closest` (empty if nothing was expanded).
+  std::vector<State> path;
+  double cost = std::numeric_limits<double>::infinity();  ///< g of the end (cell units)
+  std::uint64_t expansions = 0;
+  std::size_t maxOpenSize = 0;
+  int source = -1;  ///< index of the source the path starts from (heading lattice)
+  int link = -1;    ///< goal link used, -1 when the goal test accepted path.back()
+  std::size_t sourcesAccepted = 0;  ///< sources that passed their lazy check
+  /// Expanded state closest to the goal (the end of an approximate solution) and its distance
+  /// [cells] (the domain's measure: octile on the cell lattice, Euclidean on the heading one).
+  State closest{};
+  double closestDistance = std::numeric_limits<double>::infinity();
+  bool found() const { return status == SearchStatus::Found; }
+};
+
+/// Node record of the workspace.
+struct SearchNode {
+  double g;
+  std::uint32_t stamp;    // == open: open this query; == open + 1: closed
+  std::uint32_t parent;   // domain-defined parent code
+  float secondary;        // tie-break key (e.g. total rotation)
+  std::uint32_t heapPos;  // position in the heap while open
+};
+
+/// Search memory reused across queries: chunked node records reset by generation stamps and one
+/// indexed 4-ary min-heap on (quantised f, secondary, -g).
+class SearchWorkspace {
+ public:
+  /// Sizes the chunk table for ids [0, states). Keeps the records when the size is unchanged;
+  /// otherwise drops them (a new map). Throws InvalidArgument above kMaxStates.
+  void reserve(std::size_t states);
+  std::size_t capacity() const { return states_; }
+  /// Starts a query: a new generation, an empty heap. O(1) (a full reset every 2^31 queries).
+  void begin();
+
+  /// The record of id (allocated with its chunk on first touch; stamp older than this query).
+  SearchNode& node(std::size_t id) {
+    auto& c = chunks_[id >> kChunkBits];
+    if (!c) allocate(c);
+    return c[id & kChunkMask];
+  }
+  const SearchNode* find(std::size_t id) const {
+    const auto& c = chunks_[id >> kChunkBits];
+    return c ? &c[id & kChunkMask] : nullptr;
+  }
+  std::uint32_t openStamp() const { return open_; }
+  std::uint32_t closedStamp() const { return open_ + 1; }
+  bool isOpen(const SearchNode& n) const { return n.stamp == open_; }
+  bool isClosed(const SearchNode& n) const { return n.stamp == open_ + 1; }
+  bool isReached(const SearchNode& n) const { return n.stamp == open_ || n.stamp == open_ + 1; }
+
+  // ---- heap ----
+  struct Entry {
+    std::uint64_t key;  // f quantised to 2^-20 cell: exact ties, so the tie-breaks work
+    float secondary;
+    float g;  // tie-break only (larger g first: finish a path before widening)
+    std::size_t id;
+  };
+  static std::uint64_t quantise(double f) {
+    return static_cast<std::uint64_t>(f * 1048576.0 + 0.5);
+  }
+  bool heapEmpty() const { return heapSize_ == 0; }
+  std::size_t heapSize() const { return heapSize_; }
+  /// Opens or improves `id` (the caller has set its g/parent/secondary and the open stamp).
+  void pushOrDecrease(SearchNode& n, bool wasOpen, const Entry& e) {
+    if (wasOpen)
+      siftUp(n.heapPos, e);
+    else {
+      if (heapSize_ == heap_.size()) heap_.resize(heap_.empty() ? 1024 : heap_.size() * 2);
+      siftUp(heapSize_++, e);
+    }
+  }
+  Entry pop();
+
+  /// Visits every id closed by the last query (ascending).
+  template <class F>
+  void forEachClosed(F&& f) const {
+    for (std::size_t c = 0; c < chunks_.size(); ++c) {
+      if (!chunks_[c]) continue;
+      for (std::size_t i = 0; i <= kChunkMask; ++i) {
+        const std::size_t id = (c << kChunkBits) | i;
+        if (id >= states_) break;
+        if (chunks_[c][i].stamp == open_ + 1) f(id, chunks_[c][i]);
+      }
+    }
+  }
+  /// Bytes held by records and heap.
+  std::size_t memoryBytes() const;
+  /// Chunks allocated so far (a query that touches no new region allocates none).
+  std::size_t chunksAllocated() const { return allocated_; }
+
+  static constexpr std::size_t kMaxStates = std::size_t(1) << 40;
+
+ private:
+  static constexpr std::size_t kChunkBits = 14;
+  static constexpr std::size_t kChunkMask = (std::size_t(1) << kChunkBits) - 1;
+  static bool before(const Entry& a, const Entry& b) {
+    if (a.key != b.key) return a.key < b.key;
+    if (a.secondary != b.secondary) return a.secondary < b.secondary;
+    return a.g > b.g;
+  }
+  void allocate(std::unique_ptr<SearchNode[]>& c);
+  void siftUp(std::size_t i, const Entry& e);
+  SearchNode& at(std::size_t id) { return chunks_[id >> kChunkBits][id & kChunkMask]; }
+
+  std::size_t states_ = 0;
+  std::vector<std::unique_ptr<SearchNode[]>> chunks_;
+  std::size_t allocated_ = 0;
+  std::vector<Entry> heap_;
+  std::size_t heapSize_ = 0;
+  std::uint32_t open_ = 0;
+};
+
+/// What AStarSearch::run found; the domain turns it into a path.
+struct SearchOutcome {
+  SearchStatus status = SearchStatus::NoPath;
+  bool found = false;
+  std::size_t end = 0;  ///< the goal state (found)
+  std::uint64_t expansions = 0;
+  std::size_t maxOpenSize = 0;
+  bool haveClosest = false;
+  std::size_t closest = 0;  ///< expanded lattice state nearest the goal
+  double closestDistance = std::numeric_limits<double>::infinity();
+};
+
+/// Costs equal within this tolerance [cells] are ties (sums of sqrt2 / sqrt5 steps in different
+/// orders differ by rounding only).
+constexpr double kSearchCostEps = 1e-9;
+
+/// The engine. Domain concept:
+///   std::size_t stateCount() const;
+///   template <class Push> void seed(Push&& push);  // push(id, g, secondary, parentCode)
+///   double heuristic(std::size_t id);               // unweighted, admissible, consistent
+///   bool counts(std::size_t id) const;              // a lattice state (not a virtual node)
+///   double closeness(std::size_t id);               // for approximate solutions
+///   bool isGoal(std::size_t id, const SearchNode& n);
+///   template <class Relax> void expand(std::size_t id, const SearchNode& n, Relax&& relax);
+///     relax(target, baseCost, dSecondary, parentCode, costFn): costFn() -> the real cost
+///     (>= baseCost, +inf = invalid), called only when baseCost would improve the target.
+template <class Domain>
+SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  SearchOutcome out;
+  ws.begin();
+  const double w = p.weight;
+  const std::uint32_t open = ws.openStamp();
+  auto better = [](double g, float s, const SearchNode& n) {
+    return g < n.g - kSearchCostEps || (g <= n.g + kSearchCostEps && s < n.secondary - 1e-6f);
+  };
+  // Step 1: OPEN <- sources.
+  dom.seed([&](std::size_t id, double g, float sec, std::uint32_t code) {
+    SearchNode& n = ws.node(id);
+    const bool wasOpen = ws.isOpen(n);
+    if (wasOpen && !better(g, sec, n)) return;
+    n.g = g;
+    n.secondary = sec;
+    n.parent = code;
+    n.stamp = open;
+    ws.pushOrDecrease(n, wasOpen, {SearchWorkspace::quantise(g + w * dom.heuristic(id)), sec,
+                                   static_cast<float>(g), id});
+  });
+  if (ws.heapEmpty()) {
+    out.status = SearchStatus::InvalidStart;
+    return out;
+  }
+  const std::uint32_t interval = p.checkInterval ? p.checkInterval : 1024;
+  std::uint32_t countdown = interval;
+  const bool callbacks = static_cast<bool>(p.terminate) || static_cast<bool>(p.progress);
+  std::size_t maxOpen = ws.heapSize();
+  double bestG = 0.0;
+  while (!ws.heapEmpty()) {  // Step 2
+    // Step 3: x = argmin f; CLOSE <- x.
+    const SearchWorkspace::Entry top = ws.pop();
+    const std::size_t id = top.id;
+    SearchNode& cur = ws.node(id);
+    cur.stamp = ws.closedStamp();
+    const bool lattice = dom.counts(id);
+    if (lattice) {
+      ++out.expansions;
+      const double d = dom.closeness(id);
+      if (!out.haveClosest || d < out.closestDistance ||
+          (d == out.closestDistance && cur.g < bestG)) {
+        out.haveClosest = true;
+        out.closestDistance = d;
+        out.closest = id;
+        bestG = cur.g;
+      }
+    }
+    if (dom.isGoal(id, cur)) {
+      out.found = true;
+      out.status = SearchStatus::Found;
+      out.end = id;
+      break;
+    }
+    if (lattice) {
+      if (p.maxExpansions && out.expansions >= p.maxExpansions) {
+        out.status = SearchStatus::ExpansionLimit;
+        break;
+      }
+      if (callbacks && --countdown == 0) {
+        countdown = interval;
+        if (p.progress) p.progress(out.expansions, ws.heapSize());
+        if (p.terminate && p.terminate()) {
+          out.status = SearchStatus::Terminated;
+          break;
+        }
+      }
+    }
+    // Steps 4-10.
+    const double g = cur.g;
+    const float sec = cur.secondary;
+    dom.expand(id, cur, [&](std::size_t t, double base, float dsec, std::uint32_t code,
+                            auto&& costFn) {
+      SearchNode& n = ws.node(t);
+      if (ws.isClosed(n)) return;  // Step 6
+      const bool wasOpen = ws.isOpen(n);
+      double ng = g + base;  // Step 7
+      const float ns = sec + dsec;
+      if (wasOpen && !better(ng, ns, n)) return;  // Steps 8-9: k = false
+      const double c = costFn();
+      if (!(c < kInf)) return;
+      if (c != base) {
+        ng = g + c;
+        if (wasOpen && !better(ng, ns, n)) return;
+      }
+      n.g = ng;  // Step 10
+      n.secondary = ns;
+      n.parent = code;
+      n.stamp = open;
+      ws.pushOrDecrease(n, wasOpen, {SearchWorkspace::quantise(ng + w * dom.heuristic(t)), ns,
+                                     static_cast<float>(ng), t});
+    });
+    if (ws.heapSize() > maxOpen) maxOpen = ws.heapSize();
+  }
+  if (!out.found && out.status == SearchStatus::NoPath && ws.heapEmpty())
+    out.status = SearchStatus::NoPath;  // Step 2: OPEN exhausted
+  out.maxOpenSize = maxOpen;
+  return out;
+}
+
+/// Validates the common parameters; throws InvalidArgument naming `who`.
+void checkSearchParams(const SearchParams& p, const char* who);
+
+}  // namespace wmrnav

@@ -1,0 +1,315 @@
+// A* / weighted A* / Dijkstra on a 4- or 8-connected cell lattice: the cell-lattice *domain* of
+// the one engine (AStarSearch.h), no OMPL inside.
+//
+// Lattice: cells (x, y), 0 <= x < width, 0 <= y < height, of a row-major blocked/free bitmap
+// (index = y * width + x, nonzero = blocked). Moves: the 4 orthogonal neighbours at cost 1 and,
+// with connectivity 8, the 4 diagonal neighbours at cost sqrt(2), allowed only when both
+// orthogonal cells beside the diagonal are free (no corner cutting). Costs are in cell units.
+// State ids are indices of the bitmap padded with a blocked border, so neighbours need no
+// bounds checks; the parent code is the direction the cell was entered by.
+//
+// Memory: the bitmap is copied in setMap(); the search records live in the SearchWorkspace
+// (reset by generation stamps, never cleared per query).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "wmrnav/planning/AStarSearch.h"
+
+namespace wmrnav {
+
+struct GridCell {
+  int x = 0, y = 0;
+  bool operator==(const GridCell& o) const { return x == o.x && y == o.y; }
+  bool operator!=(const GridCell& o) const { return !(*this == o); }
+};
+
+using CellSearchResult = SearchResult<GridCell>;
+
+/// Move directions, counter-clockwise from +x: 0 E, 1 NE, 2 N, 3 NW, 4 W, 5 SW, 6 S, 7 SE
+/// (y up, REP-103). Heading of direction d = d * pi / 4. Odd directions are diagonals.
+namespace griddir {
+constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+constexpr double kSqrt2 = 1.41421356237309504880;
+inline double heading(int d) { return d <= 4 ? d * (kPi / 4.0) : (d - 8) * (kPi / 4.0); }
+inline double baseCost(int d) { return (d & 1) ? kSqrt2 : 1.0; }
+}  // namespace griddir
+
+/// A search source with its initial cost (e.g. the distance from a continuous start state).
+struct GridSource {
+  GridCell cell;
+  double g = 0.0;
+};
+
+/// Default edge hook: the plain bitmap, no per-edge call.
+struct NoEdgeHook {
+  static constexpr bool kActive = false;
+  double operator()(int, int, int, int, double base) const { return base; }
+};
+/// Default goal test: the target cell itself.
+struct TargetGoal {
+  static constexpr bool kActive = false;
+  bool operator()(int, int, int) const { return false; }
+};
+/// Wraps any callable double(x, y, dirIn, dirOut, base) as an active edge hook.
+template <class F>
+struct EdgeHookFn {
+  static constexpr bool kActive = true;
+  F f;
+  double operator()(int x, int y, int dirIn, int dirOut, double base) {
+    return f(x, y, dirIn, dirOut, base);
+  }
+};
+template <class F>
+EdgeHookFn<std::decay_t<F>> edgeHook(F&& f) {
+  return {std::forward<F>(f)};
+}
+/// Wraps any callable bool(x, y, dirIn) as an active goal test.
+template <class F>
+struct GoalTestFn {
+  static constexpr bool kActive = true;
+  F f;
+  bool operator()(int x, int y, int dirIn) { return f(x, y, dirIn); }
+};
+template <class F>
+GoalTestFn<std::decay_t<F>> goalTest(F&& f) {
+  return {std::forward<F>(f)};
+}
+
+class CellLatticeSearch {
+ public:
+  CellLatticeSearch() = default;
+  CellLatticeSearch(int width, int height, const std::uint8_t* blocked) {
+    setMap(width, height, blocked);
+  }
+  CellLatticeSearch(int width, int height, const std::vector<std::uint8_t>& blocked) {
+    setMap(width, height, blocked);
+  }
+  /// Replaces the map (sizes the workspace once per map size). Throws InvalidArgument on a bad
+  /// size.
+  void setMap(int width, int height, const std::uint8_t* blocked);
+  void setMap(int width, int height, const std::vector<std::uint8_t>& blocked);
+  /// Changes one cell without reallocation.
+  void setBlocked(int x, int y, bool blocked);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  bool blocked(int x, int y) const { return !inside(x, y) || blocked_[pad(x, y)] != 0; }
+  /// Bytes of search state per cell (workspace record + bitmap).
+  static constexpr std::size_t bytesPerCell() { return sizeof(SearchNode) + 1; }
+  const SearchWorkspace& workspace() const { return ws_; }
+
+  /// Single-source, single-goal search on the bitmap. Throws InvalidArgument for bad params.
+  CellSearchResult search(GridCell start, GridCell goal, const SearchParams& params = {});
+
+  /// General form. `hook(x, y, dirIn, dirOut, base)` is called for each move from (x, y) in
+  /// direction dirOut that the bitmap allows and that could improve the target's g; dirIn is the
+  /// direction (x, y) was entered by (-1 at a source). It returns the move's cost (>= base) or
+  /// +infinity to forbid it. `isGoal(x, y, dirIn)` (when Goal::kActive) replaces the
+  /// "cell == target" test; `target` then only steers the heuristic.
+  template <class Hook = NoEdgeHook, class Goal = TargetGoal>
+  CellSearchResult search(const std::vector<GridSource>& sources, GridCell target,
+                          const SearchParams& params, Hook&& hook = Hook{},
+                          Goal&& isGoal = Goal{});
+
+  /// Visits every cell expanded by the last search: f(cell, parent); parent == cell at sources.
+  template <class F>
+  void forEachExpanded(F&& f) const;
+  /// Path from a source to `cell` through the parents of the last search (empty if not reached).
+  std::vector<GridCell> pathTo(GridCell cell) const;
+
+ private:
+  static constexpr std::uint32_t kFromSource = 0xffffffffu;
+  std::uint32_t pad(int x, int y) const {
+    return static_cast<std::uint32_t>(y + 1) * pw_ + static_cast<std::uint32_t>(x + 1);
+  }
+  GridCell unpad(std::size_t p) const {
+    return {static_cast<int>(p % pw_) - 1, static_cast<int>(p / pw_) - 1};
+  }
+  std::size_t parentId(std::size_t id, std::uint32_t code) const {
+    return code == kFromSource ? id
+                               : id - static_cast<std::ptrdiff_t>(griddir::kDx[code]) -
+                                     static_cast<std::ptrdiff_t>(griddir::kDy[code]) * pw_;
+  }
+  void reconstruct(std::size_t end, std::vector<GridCell>& out) const;
+  static void checkParams(const SearchParams& p);
+
+  template <GridHeuristic H, bool Conn8, class Hook, class Goal>
+  struct Domain;
+  template <GridHeuristic H, bool Conn8, class Hook, class Goal>
+  void run(const std::vector<GridSource>& sources, GridCell target, const SearchParams& p,
+           Hook& hook, Goal& isGoal, CellSearchResult& r);
+
+  int width_ = 0, height_ = 0;
+  std::uint32_t pw_ = 0, ph_ = 0;
+  std::vector<std::uint8_t> blocked_;
+  SearchWorkspace ws_;
+};
+
+// ---- implementation of the templates ----------------------------------------------------------
+
+namespace detail {
+template <GridHeuristic H>
+inline double gridHeuristic(int dx, int dy) {
+  dx = dx < 0 ? -dx : dx;
+  dy = dy < 0 ? -dy : dy;
+  if constexpr (H == GridHeuristic::Octile) {
+    const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
+    return mx + (griddir::kSqrt2 - 1.0) * mn;
+  } else if constexpr (H == GridHeuristic::Euclidean) {
+    return std::sqrt(double(dx) * dx + double(dy) * dy);
+  } else if constexpr (H == GridHeuristic::Manhattan) {
+    return double(dx + dy);
+  } else {
+    return 0.0;
+  }
+}
+}  // namespace detail
+
+template <GridHeuristic H, bool Conn8, class Hook, class Goal>
+struct CellLatticeSearch::Domain {
+  const CellLatticeSearch& g;
+  const std::vector<GridSource>& sources;
+  Hook& hook;
+  Goal& goal;
+  int tx, ty;
+  std::size_t goalIdx;
+  double hOffset;
+  std::int64_t off[8];
+
+  std::size_t stateCount() const { return g.blocked_.size(); }
+  template <class Push>
+  void seed(Push&& push) {
+    for (const GridSource& s : sources) {
+      if (g.blocked(s.cell.x, s.cell.y)) continue;
+      push(g.pad(s.cell.x, s.cell.y), s.g, 0.0f, kFromSource);
+    }
+  }
+  double heuristic(std::size_t id) const {
+    const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
+    double v = detail::gridHeuristic<H>(x - tx, y - ty);
+    if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
+    return v;
+  }
+  bool counts(std::size_t) const { return true; }
+  double closeness(std::size_t id) const {
+    const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
+    return detail::gridHeuristic<GridHeuristic::Octile>(x - tx, y - ty);
+  }
+  bool isGoal(std::size_t id, const SearchNode& n) {
+    if constexpr (std::decay_t<Goal>::kActive) {
+      const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
+      return goal(x, y, n.parent == kFromSource ? -1 : static_cast<int>(n.parent));
+    } else {
+      return id == goalIdx;
+    }
+  }
+  template <class Relax>
+  void expand(std::size_t c, const SearchNode& n, Relax&& relax) {
+    const std::uint8_t* blk = g.blocked_.data();
+    const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
+    const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
+    bool allowed[8] = {freeE, false, freeN, false, freeW, false, freeS, false};
+    if constexpr (Conn8) {
+      allowed[1] = freeE && freeN && !blk[c + off[1]];
+      allowed[3] = freeN && freeW && !blk[c + off[3]];
+      allowed[5] = freeW && freeS && !blk[c + off[5]];
+      allowed[7] = freeS && freeE && !blk[c + off[7]];
+    }
+    int cx = 0, cy = 0, dirIn = -1;
+    if constexpr (std::decay_t<Hook>::kActive) {
+      cx = static_cast<int>(c % g.pw_) - 1;
+      cy = static_cast<int>(c / g.pw_) - 1;
+      dirIn = n.parent == kFromSource ? -1 : static_cast<int>(n.parent);
+    }
+    for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
+      if (!allowed[d]) continue;
+      const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+      const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
+      if constexpr (std::decay_t<Hook>::kActive) {
+        relax(t, base, 0.0f, static_cast<std::uint32_t>(d),
+              [&] { return hook(cx, cy, dirIn, d, base); });
+      } else {
+        relax(t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; });
+      }
+    }
+  }
+};
+
+template <GridHeuristic H, bool Conn8, class Hook, class Goal>
+void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell target,
+                            const SearchParams& p, Hook& hook, Goal& isGoal,
+                            CellSearchResult& r) {
+  const std::int64_t pw = static_cast<std::int64_t>(pw_);
+  Domain<H, Conn8, Hook, Goal> dom{*this,
+                                   sources,
+                                   hook,
+                                   isGoal,
+                                   target.x,
+                                   target.y,
+                                   inside(target.x, target.y) ? std::size_t(pad(target.x, target.y))
+                                                              : ~std::size_t(0),
+                                   p.hOffset,
+                                   {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw}};
+  const SearchOutcome o = runAStar(dom, ws_, p);
+  r.status = o.status;
+  r.expansions = o.expansions;
+  r.maxOpenSize = o.maxOpenSize;
+  if (o.haveClosest) {
+    r.closest = unpad(o.closest);
+    r.closestDistance = o.closestDistance;
+  }
+  const std::size_t end = o.found ? o.end : o.closest;
+  if (o.found || o.haveClosest) {
+    r.cost = ws_.find(end)->g;
+    reconstruct(end, r.path);
+  }
+}
+
+template <class Hook, class Goal>
+CellSearchResult CellLatticeSearch::search(const std::vector<GridSource>& sources,
+                                           GridCell target, const SearchParams& p, Hook&& hook,
+                                           Goal&& isGoal) {
+  checkParams(p);
+  CellSearchResult r;
+  const bool c8 = p.connectivity == 8;
+#define WMRNAV_CELL_RUN(HH)                                \
+  do {                                                     \
+    if (c8)                                                \
+      run<HH, true>(sources, target, p, hook, isGoal, r);  \
+    else                                                   \
+      run<HH, false>(sources, target, p, hook, isGoal, r); \
+  } while (0)
+  switch (p.heuristic) {
+    case GridHeuristic::Octile:
+      WMRNAV_CELL_RUN(GridHeuristic::Octile);
+      break;
+    case GridHeuristic::Euclidean:
+      WMRNAV_CELL_RUN(GridHeuristic::Euclidean);
+      break;
+    case GridHeuristic::Manhattan:
+      WMRNAV_CELL_RUN(GridHeuristic::Manhattan);
+      break;
+    case GridHeuristic::Zero:
+      WMRNAV_CELL_RUN(GridHeuristic::Zero);
+      break;
+  }
+#undef WMRNAV_CELL_RUN
+  return r;
+}
+
+template <class F>
+void CellLatticeSearch::forEachExpanded(F&& f) const {
+  ws_.forEachClosed([&](std::size_t id, const SearchNode& n) {
+    f(unpad(id), unpad(parentId(id, n.parent)));
+  });
+}
+
+}  // namespace wmrnav
