@@ -95,6 +95,8 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
   w.field("status", r.status.asString());
   w.field("planner", r.plannerName);
   w.field("time_s", r.planningTimeSeconds);
+  if (!r.failure.empty()) w.field("failure", r.failure);
+  if (!r.plannerChoices.empty()) w.field("planner_choices", r.plannerChoices);
   w.field("length", r.solved() ? r.rawMetrics.length : std::nan(""));
   w.field("expansions", static_cast<std::uint64_t>(r.expansions));
   w.key("footprint");

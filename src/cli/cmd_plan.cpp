@@ -15,9 +15,9 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "cell";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
-  int connectivity = 8, order = 3, headings = 16;
+  int connectivity = 8, order = 3, headings = 0;
 };
 
 int runPlan(const PlanOptions& o) {
@@ -43,12 +43,20 @@ int runPlan(const PlanOptions& o) {
   po.recordExpanded = !o.png.empty();
   const PipelineResult r = runPipeline(scene, po);
   printPipelineSummary(*scene, r);
+  if (!r.plannerChoices.empty()) std::printf("lattice     %s\n", r.plannerChoices.c_str());
   if (r.safetyMargin > 0.0 || o.margin > 0.0)
     std::printf("margin      planned with a %.3f m safety margin (%d attempt%s)\n", r.safetyMargin,
                 r.planningAttempts, r.planningAttempts == 1 ? "" : "s");
   if (!o.json.empty()) writePipelineJson(o.json, *scene, r);
   if (!o.png.empty()) renderPipeline(o.png, *scene, r);
-  return r.solved() ? 0 : 1;
+  if (r.solved()) return 0;
+  // One line, and the exit code: 2 for bad input (invalid start / goal), 1 for no path.
+  std::fprintf(stderr, "error: %s\n", r.failure.c_str());
+  const auto st = ompl::base::PlannerStatus::StatusType(r.status);
+  return st == ompl::base::PlannerStatus::INVALID_START ||
+                 st == ompl::base::PlannerStatus::INVALID_GOAL
+             ? 2
+             : 1;
 }
 
 }  // namespace
@@ -80,7 +88,7 @@ WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default),
                      "write status, paths (raw_path, smoothed_path), metrics, footprint");
                  sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
                  sub.add_option("--lattice-resolution", o->resolution,
-                                "lattice cell [m]; 0 = automatic (grid resolution or 0.05)")
+                                "lattice cell [m]; 0 = automatic (follows the extent, footprint and map)")
                      ->check(CLI::NonNegativeNumber);
                  sub.add_option("--connectivity", o->connectivity, "4 or 8")
                      ->check(CLI::IsMember({4, 8}))
@@ -92,12 +100,15 @@ WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default),
                      ->check(CLI::Range(1.0, 100.0))
                      ->capture_default_str();
                  sub.add_option("--lattice", o->lattice,
-                                "cell (turns on the spot at cells) or heading ((cell, heading) "
+                                "auto (heading unless the footprint is close to a disc), cell "
+                                "(turns on the spot at cells) or heading ((cell, heading) "
                                 "lattice with reversing: cars in parking bays)")
-                     ->check(CLI::IsMember({"cell", "heading"}))
+                     ->check(CLI::IsMember({"auto", "cell", "heading"}))
                      ->capture_default_str();
-                 sub.add_option("--headings", o->headings, "headings of the heading lattice")
-                     ->check(CLI::IsMember({8, 16, 32}))
+                 sub.add_option("--headings", o->headings,
+                                "headings of the heading lattice; 0 = automatic (32 for elongated "
+                                "footprints, else 16)")
+                     ->check(CLI::IsMember({0, 8, 16, 32}))
                      ->capture_default_str();
                  return [o] { return runPlan(*o); };
                });

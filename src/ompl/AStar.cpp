@@ -190,7 +190,7 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
                      &AStar::getApproximateSolutions, "0,1");
   declareParam<std::string>("lattice", this, &AStar::setLattice, &AStar::getLattice);
-  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "8:8:32");
+  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "0:8:32");
   declareParam<bool>("reverse", this, &AStar::setReverse, &AStar::getReverse, "0,1");
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
@@ -239,19 +239,20 @@ void AStar::setWeight(double w) {
 }
 
 void AStar::setLattice(const std::string& l) {
-  if (l == "cell")
-    headingLattice_ = false;
-  else if (l == "heading")
-    headingLattice_ = true;
-  else
-    throw std::invalid_argument("wmrnav::AStar: lattice must be 'cell' or 'heading', got '" + l +
-                                "'");
+  if (l != "auto" && l != "cell" && l != "heading")
+    throw std::invalid_argument("wmrnav::AStar: lattice must be 'auto', 'cell' or 'heading', got '" +
+                                l + "'");
+  latticeSetting_ = l;
+  headingLattice_ = l == "heading";
+  setup_ = false;
 }
 
 void AStar::setHeadings(int n) {
-  if (n != 8 && n != 16 && n != 32)
-    throw std::invalid_argument("wmrnav::AStar: headings must be 8, 16 or 32");
-  headings_ = n;
+  if (n != 0 && n != 8 && n != 16 && n != 32)
+    throw std::invalid_argument("wmrnav::AStar: headings must be 0 (automatic), 8, 16 or 32");
+  headingsSetting_ = n;
+  if (n != 0) headings_ = n;
+  setup_ = false;
 }
 
 void AStar::setReverseCost(double c) {
@@ -288,8 +289,42 @@ void AStar::setup() {
   const Bounds bounds(rb.low[0], rb.low[1], rb.high[0], rb.high[1]);
   const FootprintValidityChecker* fc = footprintChecker(*si_);
   m.fast = fc != nullptr && (m.se2 || fc->scene().robot.isPoint());
+  // Automatic choices (docs/plugins.md, "A*: automatic lattice, headings, resolution").
+  const bool point = !fc || fc->scene().robot.isPoint();
+  const double rIn = fc && !point ? fc->world().inscribedRadius() : 0.0;
+  const double rCirc = fc && !point ? fc->world().circumscribedRadius() : 0.0;
+  // Lattice: the heading lattice unless the footprint is (close to) a disc, whose rotations in
+  // place cost nothing; without footprint information (a plain StateValidityChecker) the cell
+  // lattice.
+  if (latticeSetting_ == "auto")
+    headingLattice_ = m.se2 && fc && !point && rIn < kDiscRatio * rCirc;
+  // Headings: 32 for elongated footprints (cars: leaving a parallel spot needs turn steps of
+  // 8-14 deg), 16 otherwise.
+  if (headingsSetting_ == 0) headings_ = rCirc >= kElongated * rIn && !point ? 32 : 16;
   double res = resolution_;
-  if (!(res > 0.0)) res = (m.fast && fc->scene().grid) ? fc->scene().grid->resolution() : 0.05;
+  if (!(res > 0.0)) {
+    const double area = bounds.width() * bounds.height();
+    const double mapCell = fc && fc->scene().grid ? fc->scene().grid->resolution() : 0.0;
+    if (m.fast && point && mapCell > 0.0) {
+      res = mapCell;  // the plain bitmap search on the map's own cells (exact)
+    } else {
+      // The extent: at most kAutoCells cells (kAutoCells / 4 on the heading lattice, whose states
+      // are cells x headings); the footprint: an eighth of its inscribed diameter; the map: no
+      // finer than its cells; without a footprint, the validity-checking resolution.
+      const double cap = headingLattice_ ? kAutoCells / 4.0 : kAutoCells;
+      const double rExt = std::sqrt(area / cap);
+      const double rFp = 2.0 * rIn / 4.0;
+      const double rVc = si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
+      res = std::max({rExt, mapCell, fc && !point ? rFp : rVc});
+    }
+  }
+  autoNote_ = "lattice " + std::string(headingLattice_ ? "heading" : "cell") +
+              (latticeSetting_ == "auto" ? " (auto)" : "") +
+              (headingLattice_ ? ", " + std::to_string(headings_) + " headings" +
+                                     (headingsSetting_ == 0 ? " (auto)" : "")
+                               : std::string()) +
+              ", resolution " + std::to_string(res) + " m" + (resolution_ > 0.0 ? "" : " (auto)");
+  OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
     m.lattice = Lattice::over(bounds, res);
   } catch (const std::exception& e) {
@@ -1046,8 +1081,35 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
       return false;
     };
     // A turn in place at a cell centre between two yaws (connections).
+    // The turn's arc lies in lattice turn sectors that the configuration space's layers prove
+    // free (no exact check). SE2 interpolation turns the shorter way; a half turn is left to the
+    // exact check.
+    auto turnLayersFree = [&](int x, int y, double from, double to) -> bool {
+      if (!cs) return false;
+      const double delta = angleDiff(to, from);
+      if (std::abs(delta) >= kPi - 1e-9) return false;
+      int lo, hi;
+      hs.bracket(from, lo, hi);
+      if (delta > 0.0) {
+        double covered = -std::abs(angleDiff(from, hs.yaw(lo)));
+        for (int h = lo; covered < delta - 1e-12; h = hs.next(h)) {
+          if (cs->turnClass(x, y, h) != HeadingCSpace::Class::Free) return false;
+          covered += hs.turnAngle(h);
+        }
+      } else {
+        double covered = -std::abs(angleDiff(hs.yaw(hi), from));
+        for (int h = hi; covered < -delta - 1e-12;) {
+          const int q = hs.prev(h);
+          if (cs->turnClass(x, y, q) != HeadingCSpace::Class::Free) return false;
+          covered += hs.turnAngle(q);
+          h = q;
+        }
+      }
+      return true;
+    };
     auto turnOk = [&](int x, int y, double from, double to) {
       if (std::abs(angleDiff(to, from)) < 1e-12) return true;
+      if (turnLayersFree(x, y, from, to)) return true;
       expensiveCheck();
       return motionOk(cellPose(x, y, from), cellPose(x, y, to));
     };
@@ -1170,7 +1232,8 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
     cb.linkValid = [&](const HeadingState& s, std::size_t k) -> bool {
       if (m.timedOut) return false;
       Impl::Drive& d = m.drives[m.hlinks[k].drive];
-      return turnOk(s.x, s.y, hs.yaw(s.h), d.a.yaw) && driveOk(d);
+      // The drive first: it is shared by the link's headings and cached.
+      return driveOk(d) && turnOk(s.x, s.y, hs.yaw(s.h), d.a.yaw);
     };
     cb.isGoal = [&](const HeadingState& s) -> bool {
       if (m.timedOut) return false;

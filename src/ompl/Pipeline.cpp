@@ -65,9 +65,15 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     r.plannerName = planner->getName();
     r.safetyMargin = margin;
     ++r.planningAttempts;
+    // The whole planning time, setup() included (issue 11).
+    const auto t0 = std::chrono::steady_clock::now();
     r.status = ss->solve(options.planningTime);
-    r.planningTimeSeconds += ss->getLastPlanComputationTime();
+    r.planningTimeSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.failure = r.solved() ? "" : r.status.asString();
     if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
+      if (!r.solved() && !astar->lastFailure().empty()) r.failure = astar->lastFailure();
+      r.plannerChoices = astar->automaticChoices();
       r.expansions += astar->expansions();
       if (options.recordExpanded) {
         ob::PlannerData data(si);

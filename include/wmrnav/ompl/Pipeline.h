@@ -62,7 +62,11 @@ struct PipelineResult {
   /// tracking); +infinity when none applies.
   double curvatureLimit = std::numeric_limits<double>::infinity();
   int planningAttempts = 0;
-  double planningTimeSeconds = 0.0;
+  double planningTimeSeconds = 0.0;  ///< the whole planning time [s, wall]: setup() + solve()
+  /// Why planning failed, one line ("" when solved); A*: AStar::lastFailure().
+  std::string failure;
+  /// A*: the lattice, headings and resolution it chose (AStar::automaticChoices()).
+  std::string plannerChoices;
   std::uint64_t expansions = 0;  ///< A* only
   std::vector<Pose2> rawPath;    ///< the planner's path (A*: lattice vertices, rotations)
   PathMetrics rawMetrics;

@@ -87,8 +87,10 @@ class AStar : public ompl::base::Planner {
   /// parent edges, plus the start state(s): vertices = expansions + starts, edges = expansions.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// Lattice cell size [m]; 0 = automatic (the scene grid's resolution on a grid scene with the
-  /// fast path, else 0.05 m).
+  /// Lattice cell size [m]; 0 = automatic: a point robot on a grid map uses the map's cells;
+  /// otherwise the largest of sqrt(area / 2^20) (2^18 on the heading lattice), the map's cell,
+  /// and an eighth of the footprint's inscribed diameter (without a footprint checker: the
+  /// validity-checking resolution x the space's maximum extent).
   void setResolution(double r);
   double getResolution() const;
   void setConnectivity(int c);  ///< 4 or 8 (default 8)
@@ -102,11 +104,20 @@ class AStar : public ompl::base::Planner {
   unsigned long getMaxExpansions() const { return maxExpansions_; }
   void setApproximateSolutions(bool b) { approximate_ = b; }
   bool getApproximateSolutions() const { return approximate_; }
-  /// "cell" (default: the search over cells above) or "heading" (the (cell, heading) lattice).
+  /// "auto" (default: "heading" unless the footprint is close to a disc, inscribed radius >= 0.9
+  /// x circumscribed, or the space is not SE2 / the checker is not a footprint checker), "cell"
+  /// (the search over cells above) or "heading" (the (cell, heading) lattice).
   void setLattice(const std::string& l);
-  std::string getLattice() const { return headingLattice_ ? "heading" : "cell"; }
-  void setHeadings(int n);  ///< 8, 16 (default) or 32; "heading" lattice only
-  int getHeadings() const { return headings_; }
+  std::string getLattice() const { return latticeSetting_; }
+  /// The lattice in use after setup() ("cell" or "heading").
+  std::string effectiveLattice() const { return headingLattice_ ? "heading" : "cell"; }
+  /// 0 (default: automatic, 32 when circumscribed >= 1.75 x inscribed radius, else 16), 8, 16 or
+  /// 32; "heading" lattice only.
+  void setHeadings(int n);
+  int getHeadings() const { return headingsSetting_; }
+  int effectiveHeadings() const { return headings_; }
+  /// One line: the lattice, headings and resolution setup() chose, and which were automatic.
+  const std::string& automaticChoices() const { return autoNote_; }
   void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
   bool getReverse() const { return reverse_; }
   void setReverseCost(double c);  ///< >= 1 (default 1), multiplies the length of backward moves
@@ -159,7 +170,10 @@ class AStar : public ompl::base::Planner {
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
   double lastLength_ = 0.0;
+  static constexpr double kDiscRatio = 0.68, kElongated = 1.75, kAutoCells = 1048576.0;
+  std::string latticeSetting_ = "auto", autoNote_;
   bool headingLattice_ = false;
+  int headingsSetting_ = 0;
   int headings_ = 16;
   bool reverse_ = true;
   double reverseCost_ = 1.0;
