@@ -1,6 +1,6 @@
 # Experiment 1: the shipped scenes (maps/*.yaml) with their own robots, start and goal.
 # RRTConnect = RRTConnect + OMPL simplifyMax; RRTConnectBSpline = that + wmrnav B-spline.
-# A* uses its automatic resolution (0.05 m on polygon scenes).
+# A* uses its defaults (lattice, headings and resolution automatic: docs/plugins.md).
 name: exp1_shipped
 time_limit: [1.0, 5.0]
 memory_limit: 4096

@@ -1,6 +1,6 @@
 # Experiment 2: Bench-MR polygon maps with Bench-MR's footprints (car.svg for parking,
 # warehouse_robot.svg for the warehouse) and start/goal poses of BENCHMR.md section 3.6 (two
-# per map, to fit the compute budget). Lattice resolution 0.1 m (maps are 15-85 m wide).
+# per map, to fit the compute budget). A* with its defaults (lattice, headings, resolution automatic).
 name: exp2_benchmr_polygon
 time_limit: [1.0, 5.0]
 memory_limit: 4096
@@ -9,10 +9,8 @@ seed: 1
 planner_configs:
   AStar:
     type: wmrnav::AStar
-    resolution: 0.1
   AStarBSpline:
     type: wmrnav::Smoothed(wmrnav::AStar)
-    resolution: 0.1
   RRTConnect:
     type: wmrnav::Simplified(geometric::RRTConnect)
   RRTConnectBSpline:

@@ -8,10 +8,8 @@ seed: 7
 planner_configs:
   AStar:
     type: wmrnav::AStar
-    resolution: 0.1
   AStarBSpline:
     type: wmrnav::Smoothed(wmrnav::AStar)
-    resolution: 0.1
   RRTConnect:
     type: wmrnav::Simplified(geometric::RRTConnect)
   RRTstar:

@@ -21,9 +21,10 @@ Lattice Lattice::over(const Bounds& b, double resolution) {
   if (nx < 1 || ny < 1)
     throw InvalidArgument("Lattice: bounds smaller than one cell of " + std::to_string(resolution) +
                           " m");
-  if (nx * ny > 4.0e8)
-    throw InvalidArgument("Lattice: " + std::to_string(nx) + " x " + std::to_string(ny) +
-                          " cells is too many (raise the resolution)");
+  if (nx * ny > double(kMaxCells))
+    throw InvalidArgument("Lattice: " + std::to_string(static_cast<long long>(nx)) + " x " +
+                          std::to_string(static_cast<long long>(ny)) +
+                          " cells exceed the ceiling of 2^26 cells (raise the resolution)");
   l.width = static_cast<int>(nx);
   l.height = static_cast<int>(ny);
   return l;

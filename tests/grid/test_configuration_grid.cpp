@@ -119,3 +119,48 @@ TEST(Lattice, OverBounds) {
   EXPECT_THROW(Lattice::over(Bounds(), 0.1), InvalidArgument);
   EXPECT_THROW(Lattice::over(Bounds(0, 0, 1, 1), 0.0), InvalidArgument);
 }
+
+// Issue 15: a footprint (or margin) far larger than the map overflowed the int padding and
+// crashed (SIGSEGV), and 1e5 m asked for an 8 TB raster. Now the pad is bounded: nothing is
+// classified Free (nothing can be proven free), Blocked stays exact, no crash, small memory.
+TEST(ConfigurationGrid, Issue15HugeFootprintNoOverflow) {
+  for (double size : {1e5, 1e9, 1e10}) {
+    SCOPED_TRACE(size);
+    Scene scene;
+    scene.bounds = Bounds(0, 0, 10, 10);
+    scene.obstacles.push_back(Polygon::rectangle(1.0, 1.0, 5.0, 5.0));
+    scene.robot.footprint = Polygon::rectangle(size, size);
+    auto world = std::make_shared<const CollisionWorld>(scene);
+    const Lattice lat = Lattice::over(scene.bounds, 0.1);
+    ConfigurationGrid cg(scene, world, lat);
+    EXPECT_EQ(cg.count(ConfigurationGrid::CellClass::Free), 0u);
+    EXPECT_GT(cg.count(ConfigurationGrid::CellClass::Blocked), 0u);
+    EXPECT_FALSE(cg.moveFree(0, 0, 0));  // the exact check: the footprint covers the obstacle
+  }
+}
+
+// Issue 15: lattice sizes are checked against a documented ceiling before anything is allocated.
+TEST(ConfigurationGrid, Issue15LatticeCeiling) {
+  EXPECT_THROW(Lattice::over(Bounds(0, 0, 1e5, 1e5), 0.01), InvalidArgument);
+  EXPECT_NO_THROW(Lattice::over(Bounds(0, 0, 100, 100), 0.05));
+  try {
+    Lattice::over(Bounds(0, 0, 1e5, 1e5), 0.01);
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("ceiling"), std::string::npos) << e.what();
+  }
+}
+
+// The cancellable build (issue 11: map-scaling work under the termination condition).
+TEST(ConfigurationGrid, BuildStopsWhenTerminated) {
+  Scene scene;
+  scene.grid = OccupancyGrid(512, 512, 0.05);
+  scene.bounds = scene.grid->bounds();
+  scene.robot.footprint = Polygon::rectangle(0.5, 0.4);
+  auto world = std::make_shared<const CollisionWorld>(scene);
+  const Lattice lat = Lattice::over(scene.bounds, 0.05);
+  int polls = 0;
+  EXPECT_THROW(ConfigurationGrid(scene, world, lat, [&] { return ++polls > 3; }),
+               ConfigurationGrid::Cancelled);
+  EXPECT_EQ(polls, 4);
+  EXPECT_NO_THROW(ConfigurationGrid(scene, world, lat, [] { return false; }));
+}

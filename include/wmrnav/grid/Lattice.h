@@ -15,8 +15,12 @@ struct Lattice {
   double resolution = 1.0;
   int width = 0, height = 0;
 
+  /// Ceiling on the cell count (2^26 = 67 M: an 8192^2 map; the search and validity layers
+  /// cost tens of bytes per cell). Checked before anything is allocated.
+  static constexpr std::size_t kMaxCells = std::size_t(1) << 26;
+
   /// Cells whose centres lie inside `b` (a partial strip at the top/right is left out).
-  /// Throws InvalidArgument for empty bounds or a non-positive resolution.
+  /// Throws InvalidArgument for empty bounds, a non-positive resolution or more than kMaxCells.
   static Lattice over(const Bounds& b, double resolution);
 
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }

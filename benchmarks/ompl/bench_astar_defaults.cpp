@@ -1,0 +1,187 @@
+// Issue 11 acceptance: wmrnav::AStar with its DEFAULT settings (lattice, headings, resolution
+// automatic) against wmrnav::Simplified(geometric::RRTConnect) on the 21 Bench-MR polygon queries
+// (car.svg for parking, warehouse_robot.svg for warehouse/warehouse2) and the 6 ROS queries of
+// benchmarks/configs/exp3_ros.yaml (0.30 m x 0.30 m). Every run is cold: a fresh SimpleSetup
+// and planner per run, and the time is this thread's CPU time of setup() + solve() (map-derived
+// data included). Every raw path is checked with the exact swept check (CollisionWorld).
+//
+//   bench_astar_defaults [--runs N] [--time T] [--only SUBSTR]
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "BenchData.h"
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/planning/AStar.h"
+#include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace ob = ompl::base;
+using namespace wmrnav;
+
+namespace {
+
+struct Query {
+  std::string label, group;
+  std::shared_ptr<const Scene> scene;
+};
+
+double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+struct Run {
+  bool solved = false, swept = false;
+  double ms = 0.0, length = 0.0;
+};
+
+Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
+  auto ss = makeSimpleSetup(q.scene);
+  ob::PlannerPtr p = planner == "AStar" ? std::make_shared<AStar>(ss->getSpaceInformation())
+                                        : PlannerRegistry::instance().create(
+                                              planner, ss->getSpaceInformation(), {});
+  ss->setPlanner(p);
+  Run r;
+  const double t0 = threadCpu();
+  ss->setup();
+  const auto st = ss->solve(timeLimit);
+  r.ms = 1e3 * (threadCpu() - t0);
+  r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+  if (!r.solved) return r;
+  const CollisionWorld world(*q.scene);
+  const auto& path = ss->getSolutionPath();
+  r.swept = true;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const Pose2 b = stateToPose(*ss->getStateSpace(), path.getState(i));
+    if (i == 0) {
+      r.swept = r.swept && !world.inCollision(b);
+      continue;
+    }
+    const Pose2 a = stateToPose(*ss->getStateSpace(), path.getState(i - 1));
+    r.swept = r.swept && !world.motionInCollision(a, b);
+    r.length += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3;
+  double timeLimit = 10.0;
+  std::string only;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--runs")
+      runs = std::max(1, std::atoi(v.c_str()));
+    else if (k == "--time")
+      timeLimit = std::atof(v.c_str());
+    else if (k == "--only")
+      only = v;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto data = bench::dataDir();
+  if (!std::filesystem::exists(data / "polygon" / "car.svg")) {
+    std::fprintf(stderr, "shared data not found under %s\n", data.string().c_str());
+    return 1;
+  }
+  std::vector<Query> queries;
+  for (const auto& q : benchmr::polygonQueries()) {
+    auto s = std::make_shared<Scene>(
+        loadScene((data / "polygon" / (std::string(q.map) + ".svg")).string()));
+    s->robot.footprint = loadFootprint((data / "polygon" / benchmr::footprintFor(q.map)).string());
+    s->start = q.start;
+    s->goal = q.goal;
+    const std::string map = q.map;
+    queries.push_back({map + "#" + std::to_string(q.index),
+                       map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
+  }
+  const struct {
+    const char* file;
+    Pose2 start, goal;
+  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
+             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
+             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
+             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
+             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
+             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
+  int k = 0;
+  for (const auto& r : ros) {
+    auto s = std::make_shared<Scene>(
+        loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string()));
+    s->robot.footprint = Polygon::rectangle(0.30, 0.30);
+    s->start = r.start;
+    s->goal = r.goal;
+    queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2),
+                       std::string("ros_") + r.file, s});
+  }
+  const std::string rrt = "wmrnav::Simplified(geometric::RRTConnect)";
+  std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",
+              runs, timeLimit);
+  std::printf(
+      "| query | A* choices | A* median ms | A* max ms | A* solved | swept ok | RRTConnect median "
+      "ms | RRTConnect solved | A* length | RRTConnect length |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  double sumA = 0.0, sumR = 0.0;
+  int allSolved = 0, allSwept = 0, n = 0;
+  for (const Query& q : queries) {
+    if (!only.empty() && q.label.find(only) == std::string::npos) continue;
+    std::vector<double> ta, tr, la, lr;
+    int sa = 0, sw = 0, sr = 0;
+    std::string choices;
+    for (int i = 0; i < runs; ++i) {
+      const Run a = runOnce(q, "AStar", timeLimit);
+      ta.push_back(a.ms);
+      sumA += a.ms;
+      sa += a.solved;
+      sw += a.swept;
+      if (a.solved) la.push_back(a.length);
+      const Run r = runOnce(q, rrt, timeLimit);
+      tr.push_back(r.ms);
+      sumR += r.ms;
+      sr += r.solved;
+      if (r.solved) lr.push_back(r.length);
+    }
+    {
+      auto ss = makeSimpleSetup(q.scene);
+      auto p = std::make_shared<AStar>(ss->getSpaceInformation());
+      ss->setPlanner(p);
+      ss->setup();
+      choices = p->automaticChoices();
+    }
+    ++n;
+    allSolved += sa == runs;
+    allSwept += sw == runs;
+    std::printf("| %s | %s | %.1f | %.1f | %d/%d | %d/%d | %.1f | %d/%d | %.2f | %.2f |\n",
+                q.label.c_str(), choices.c_str(), median(ta),
+                *std::max_element(ta.begin(), ta.end()), sa, runs, sw, runs, median(tr), sr, runs,
+                median(la), median(lr));
+    std::fflush(stdout);
+  }
+  std::printf("\nqueries %d, A* solved in every run: %d, every raw path swept-checked: %d\n", n,
+              allSolved, allSwept);
+  std::printf("sum of CPU times: A* %.1f ms, Simplified(RRTConnect) %.1f ms (ratio %.2f)\n", sumA,
+              sumR, sumR > 0 ? sumA / sumR : 0.0);
+  return 0;
+}
