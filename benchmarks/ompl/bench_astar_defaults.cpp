@@ -44,7 +44,8 @@ double threadCpu() {
 
 struct Run {
   bool solved = false, swept = false;
-  double ms = 0.0, length = 0.0;
+  double ms = 0.0, length = 0.0, buildMs = 0.0;
+  std::uint64_t expansions = 0, exactChecks = 0;
 };
 
 Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
@@ -59,6 +60,11 @@ Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
   const auto st = ss->solve(timeLimit);
   r.ms = 1e3 * (threadCpu() - t0);
   r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+  if (auto* a = dynamic_cast<AStar*>(p.get())) {
+    r.buildMs = 1e3 * a->lastMapBuildSeconds();
+    r.expansions = a->expansions();
+    r.exactChecks = a->exactChecks();
+  }
   if (!r.solved) return r;
   const CollisionWorld world(*q.scene);
   const auto& path = ss->getSolutionPath();
@@ -140,9 +146,10 @@ int main(int argc, char** argv) {
   std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",
               runs, timeLimit);
   std::printf(
-      "| query | A* choices | A* median ms | A* max ms | A* solved | swept ok | RRTConnect median "
-      "ms | RRTConnect solved | A* length | RRTConnect length |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "| query | A* choices | A* median ms | A* max ms | of which map build ms | expansions | exact "
+      "checks | A* solved | swept ok | RRTConnect median ms | RRTConnect solved | A* length | "
+      "RRTConnect length |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   double sumA = 0.0, sumR = 0.0;
   int allSolved = 0, allSwept = 0, n = 0;
   for (const Query& q : queries) {
@@ -150,8 +157,10 @@ int main(int argc, char** argv) {
     std::vector<double> ta, tr, la, lr;
     int sa = 0, sw = 0, sr = 0;
     std::string choices;
+    Run last;
     for (int i = 0; i < runs; ++i) {
       const Run a = runOnce(q, "AStar", timeLimit);
+      last = a;
       ta.push_back(a.ms);
       sumA += a.ms;
       sa += a.solved;
@@ -173,10 +182,13 @@ int main(int argc, char** argv) {
     ++n;
     allSolved += sa == runs;
     allSwept += sw == runs;
-    std::printf("| %s | %s | %.1f | %.1f | %d/%d | %d/%d | %.1f | %d/%d | %.2f | %.2f |\n",
-                q.label.c_str(), choices.c_str(), median(ta),
-                *std::max_element(ta.begin(), ta.end()), sa, runs, sw, runs, median(tr), sr, runs,
-                median(la), median(lr));
+    std::printf(
+        "| %s | %s | %.1f | %.1f | %.1f | %llu | %llu | %d/%d | %d/%d | %.1f | %d/%d | %.2f | %.2f "
+        "|\n",
+        q.label.c_str(), choices.c_str(), median(ta), *std::max_element(ta.begin(), ta.end()),
+        last.buildMs, static_cast<unsigned long long>(last.expansions),
+        static_cast<unsigned long long>(last.exactChecks), sa, runs, sw, runs, median(tr), sr, runs,
+        median(la), median(lr));
     std::fflush(stdout);
   }
   std::printf("\nqueries %d, A* solved in every run: %d, every raw path swept-checked: %d\n", n,

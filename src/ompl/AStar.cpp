@@ -431,6 +431,20 @@ bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
     m.mapReady = true;
     return true;
   }
+  if (m.fast && m.se2 && !footprintChecker(*si_)->scene().robot.isPoint()) {
+    // Cell lattice, footprint robot: the same per-heading configuration space with the 8
+    // lattice directions (a cell move heads along its direction; rotations are 45 deg sectors).
+    const FootprintValidityChecker* fc = footprintChecker(*si_);
+    if (!m.cspace)
+      m.cspace = std::make_unique<HeadingCSpace>(fc->scene(), fc->worldPtr(), m.lattice, 8);
+    const bool built = m.cspace->build([&ptc] { return ptc(); });
+    m.buildSeconds = m.cspace->buildSeconds();
+    if (!built) return false;
+    // Validity is the edge hook's (every move asks the configuration space): an all-free bitmap.
+    m.search.setMap(m.lattice.width, m.lattice.height, std::vector<std::uint8_t>(n, 0));
+    m.mapReady = true;
+    return true;
+  }
   if (m.fast) {
     const FootprintValidityChecker* fc = footprintChecker(*si_);
     try {
@@ -545,7 +559,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     const bool blockedBitmap = m.fast;  // generic: the bitmap is all free
     auto cellUsable = [&](int x, int y) {
       return lat.inside(x, y) &&
-             !(blockedBitmap && m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Blocked);
+             !(blockedBitmap && m.cgrid &&
+               m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Blocked);
     };
 
     // Sources: the 3 x 3 cells around each start reachable by turning towards the cell centre
@@ -620,11 +635,31 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         if (s.cell.x == x && s.cell.y == y) return &s;
       return nullptr;
     };
+    HeadingCSpace* cs8 = m.cspace.get();  // footprint robot on SE2 (prepareMap)
+    std::uint64_t polledAt = cs8 ? cs8->exactChecks() : 0;
+    auto pollExact = [&]() {
+      // The configuration space runs exact checks inside: poll the ptc every 16 of them.
+      if (cs8 && cs8->exactChecks() >= polledAt + 16) {
+        polledAt = cs8->exactChecks();
+        if (ptc()) m.timedOut = true;
+      }
+    };
     // Turning in place at (x, y) from the entry heading to heading `yaw`.
     auto turnOk = [&](int x, int y, int dirIn, int dirOut, double yawOut) -> bool {
       if (!m.se2) return true;
       if (dirIn >= 0 && dirOut >= 0) {
         if (dirIn == dirOut) return true;
+        if (cs8) {
+          const int steps = ((dirOut - dirIn) % 8 + 8) % 8;  // CCW steps; <= 4: CCW (half: CCW)
+          bool ok = true;
+          if (steps <= 4) {
+            for (int k = 0; k < steps && ok; ++k) ok = cs8->turnFree(x, y, (dirIn + k) & 7);
+          } else {
+            for (int k = 1; k <= 8 - steps && ok; ++k) ok = cs8->turnFree(x, y, (dirIn - k + 8) & 7);
+          }
+          pollExact();
+          return ok;
+        }
         if (m.fast) {
           if (m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free) return true;
           expensiveCheck();
@@ -647,11 +682,17 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         yawIn = s->entryYaw;
       }
       if (std::abs(angleDiff(yawOut, yawIn)) < 1e-12) return true;
-      if (m.fast && m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free) return true;
+      if (m.fast && m.cgrid && m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free)
+        return true;
       expensiveCheck();
       return motionOk(centre(x, y, yawIn), centre(x, y, yawOut));
     };
     auto moveOk = [&](int x, int y, int d) -> bool {
+      if (cs8) {
+        const bool ok = cs8->moveFree(x, y, d);
+        pollExact();
+        return ok;
+      }
       if (m.fast) {
         if (m.cgrid->cellClass(x, y) == ConfigurationGrid::CellClass::Free &&
             m.cgrid->cellClass(x + griddir::kDx[d], y + griddir::kDy[d]) ==
@@ -738,7 +779,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     expansions_ = 0;
     openSize_ = 0;
     CellSearchResult r;
-    const bool plain = m.fast && m.cgrid->exact();  // point robot on its own grid
+    const bool plain = m.fast && m.cgrid && m.cgrid->exact();  // point robot on its own grid
     if (plain)
       r = m.search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
     else
