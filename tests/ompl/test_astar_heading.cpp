@@ -129,10 +129,8 @@ TEST(AStarHeading, SolvesTheParkingQueries) {
                 cpuMs(c0, c1));
     EXPECT_TRUE(astar->usesFastPath());
     EXPECT_NE(st, ob::PlannerStatus::INVALID_START);
-    if (label == "parking3#4") {
-      EXPECT_EQ(st, ob::PlannerStatus::ABORT);
-      continue;
-    }
+    // parking3#4 needs 32 headings (the automatic choice for the car since issue 11).
+    EXPECT_EQ(astar->effectiveHeadings(), 32);
     ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION);
     const int backward = checkPath(*ss, q.start, q.goal);
     EXPECT_EQ(backward, static_cast<int>(astar->lastBackwardMoves()));
@@ -199,6 +197,7 @@ TEST(AStarHeading, DeadEndNeedsReversing) {
     auto ss = makeSimpleSetup(scene);
     auto astar = std::make_shared<AStar>(ss->getSpaceInformation());
     astar->setResolution(0.1);
+    astar->setLattice("cell");  // the default (auto) is the heading lattice for this robot
     ss->setPlanner(astar);
     EXPECT_NE(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(ss->haveExactSolutionPath());
@@ -277,8 +276,19 @@ TEST(AStarHeading, Parameters) {
   auto& p = astar.params();
   for (const char* k : {"lattice", "headings", "reverse", "reverse_cost", "turn_cost"})
     EXPECT_TRUE(p.hasParam(k)) << k;
-  EXPECT_EQ(astar.getLattice(), "cell");
-  EXPECT_EQ(astar.getHeadings(), 16);
+  EXPECT_EQ(astar.getLattice(), "auto");
+  EXPECT_EQ(astar.getHeadings(), 0);  // automatic
+  EXPECT_TRUE(p.setParam("lattice", "cell"));
+  EXPECT_FALSE(p.setParam("lattice", "hex"));
+  EXPECT_TRUE(p.setParam("lattice", "auto"));
+  {
+    auto autoPlanner = std::make_shared<AStar>(ss->getSpaceInformation());
+    ss->setPlanner(autoPlanner);
+    ss->setup();
+    EXPECT_EQ(autoPlanner->effectiveLattice(), "heading");  // 1.0 x 0.5 m: not close to a disc
+    EXPECT_EQ(autoPlanner->effectiveHeadings(), 32);  // circumscribed / inscribed 2.2: elongated
+    EXPECT_NE(autoPlanner->automaticChoices().find("(auto)"), std::string::npos);
+  }
   EXPECT_TRUE(astar.getReverse());
   EXPECT_EQ(astar.getReverseCost(), 1.0);
   EXPECT_EQ(astar.getTurnCost(), 0.0);

@@ -143,6 +143,7 @@ TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
   auto ss = makeSimpleSetup(scene);
   auto astar = addAStar(*ss);
   astar->setResolution(0.1);
+  astar->setLattice("cell");  // compared with the generic path below, which has no footprint
   ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(astar->usesFastPath());
   expectValidPath(*ss);
