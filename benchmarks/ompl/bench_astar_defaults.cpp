@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
   std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",
               runs, timeLimit);
   std::printf(
-      "| query | A* choices | A* median ms | A* max ms | of which map build ms | expansions | exact "
+      "| query | A* choices | A* median ms | A* max ms | of which map build ms | expansions | "
+      "exact "
       "checks | A* solved | swept ok | RRTConnect median ms | RRTConnect solved | A* length | "
       "RRTConnect length |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");

@@ -1,5 +1,5 @@
-// CellLatticeSearch on every scenario line of each shared MovingAI map (the fast path: plain bitmap,
-// octile heuristic). One benchmark per map; an iteration runs all of the map's lines.
+// CellLatticeSearch on every scenario line of each shared MovingAI map (the fast path: plain
+// bitmap, octile heuristic). One benchmark per map; an iteration runs all of the map's lines.
 // Counters: queries, expansions per iteration, expansions/s, mean time per query. A Dijkstra
 // run of the same lines (heuristic zero) is the in-process baseline: "speedup" = its time / A*'s.
 #include <benchmark/benchmark.h>

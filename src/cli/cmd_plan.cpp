@@ -87,8 +87,9 @@ WMRNAV_COMMAND("plan", "Plan from the scene's start to its goal (A* by default),
                      "--json", o->json,
                      "write status, paths (raw_path, smoothed_path), metrics, footprint");
                  sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
-                 sub.add_option("--lattice-resolution", o->resolution,
-                                "lattice cell [m]; 0 = automatic (follows the extent, footprint and map)")
+                 sub.add_option(
+                        "--lattice-resolution", o->resolution,
+                        "lattice cell [m]; 0 = automatic (follows the extent, footprint and map)")
                      ->check(CLI::NonNegativeNumber);
                  sub.add_option("--connectivity", o->connectivity, "4 or 8")
                      ->check(CLI::IsMember({4, 8}))

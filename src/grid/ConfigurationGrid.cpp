@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
@@ -66,7 +66,7 @@ struct NoInitAllocator : std::allocator<T> {
 using DistanceField = std::vector<double, NoInitAllocator<double>>;
 
 DistanceField distanceTransform(const std::vector<std::uint8_t>& seed, int w, int h,
-                                      const std::function<void()>& poll) {
+                                const std::function<void()>& poll) {
   // Uninitialised, then filled row by row under the poll: a zero-initialised vector would touch
   // 8 bytes per cell before the first poll (tens of ms on a 2048^2 map).
   std::vector<double, NoInitAllocator<double>> g(seed.size());
@@ -97,8 +97,7 @@ DistanceField distanceTransform(const std::vector<std::uint8_t>& seed, int w, in
 
 ConfigurationGrid::ConfigurationGrid(const Scene& scene,
                                      std::shared_ptr<const CollisionWorld> world,
-                                     const Lattice& lattice,
-                                     const std::function<bool()>& terminate)
+                                     const Lattice& lattice, const std::function<bool()>& terminate)
     : lattice_(lattice), world_(std::move(world)) {
   const std::function<void()> poll = [&terminate] {
     if (terminate && terminate()) throw Cancelled();

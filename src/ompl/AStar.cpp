@@ -120,7 +120,7 @@ struct AStar::Impl {
   std::unique_ptr<HeadingCSpace> cspace;     // fast path, heading lattice
   // Generic path caches: per cell, bit d = heading d (SE2) or bit 0 (RealVector).
   LazyBytes nodeKnown, nodeOk, moveKnown, moveOk;
-  bool mapReady = false;     // cgrid (fast path) and search map built for this setup
+  bool mapReady = false;      // cgrid (fast path) and search map built for this setup
   double buildSeconds = 0.0;  // CPU time of the last map build (inside solve)
   std::unordered_map<std::uint64_t, bool> rotCache;
 
@@ -240,8 +240,8 @@ void AStar::setWeight(double w) {
 
 void AStar::setLattice(const std::string& l) {
   if (l != "auto" && l != "cell" && l != "heading")
-    throw std::invalid_argument("wmrnav::AStar: lattice must be 'auto', 'cell' or 'heading', got '" +
-                                l + "'");
+    throw std::invalid_argument(
+        "wmrnav::AStar: lattice must be 'auto', 'cell' or 'heading', got '" + l + "'");
   latticeSetting_ = l;
   headingLattice_ = l == "heading";
   setup_ = false;
@@ -335,8 +335,8 @@ void AStar::setup() {
   // termination condition and dropped by clear(): every solve after clear() starts cold.
   m.cgrid.reset();
   m.mapReady = false;
-  OMPL_DEBUG("%s: %s path, lattice %d x %d at %g m", getName().c_str(),
-             m.fast ? "fast" : "generic", m.lattice.width, m.lattice.height, res);
+  OMPL_DEBUG("%s: %s path, lattice %d x %d at %g m", getName().c_str(), m.fast ? "fast" : "generic",
+             m.lattice.width, m.lattice.height, res);
   if (m.scratch.empty())
     for (int i = 0; i < 4; ++i) m.scratch.push_back(si_->allocState());
   resetCaches();
@@ -384,8 +384,7 @@ std::string AStar::invalidReason(const ob::State* s) const {
     for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
       const bool hit = fp.empty() ? sc.obstacles[i].contains(Vec2(p.x, p.y))
                                   : polygonsOverlap(fp, sc.obstacles[i]);
-      if (hit)
-        return std::string("the footprint at ") + at + " hits obstacle " + std::to_string(i);
+      if (hit) return std::string("the footprint at ") + at + " hits obstacle " + std::to_string(i);
     }
     if (sc.grid) return std::string("the footprint at ") + at + " hits occupied map cells";
     return std::string("the footprint at ") + at + " is in collision";
@@ -537,7 +536,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       else
         startWhy = invalidReason(s);
     }
-    if (m.starts.empty()) return fail(ob::PlannerStatus::INVALID_START, "invalid start: " + startWhy);
+    if (m.starts.empty())
+      return fail(ob::PlannerStatus::INVALID_START, "invalid start: " + startWhy);
     if (!prepareMap(ptc)) {
       return fail(ob::PlannerStatus::TIMEOUT,
                   "time limit reached while building the configuration space (" +
@@ -655,7 +655,8 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
           if (steps <= 4) {
             for (int k = 0; k < steps && ok; ++k) ok = cs8->turnFree(x, y, (dirIn + k) & 7);
           } else {
-            for (int k = 1; k <= 8 - steps && ok; ++k) ok = cs8->turnFree(x, y, (dirIn - k + 8) & 7);
+            for (int k = 1; k <= 8 - steps && ok; ++k)
+              ok = cs8->turnFree(x, y, (dirIn - k + 8) & 7);
           }
           pollExact();
           return ok;
@@ -1326,8 +1327,9 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
       } else if (r.status == SearchStatus::ExpansionLimit) {
         why = "max_expansions reached (" + n + " expansions)";
       } else if (r.status == SearchStatus::InvalidStart) {
-        why = "invalid start: no lattice connection (every straight move from the start to the "
-              "lattice cells around it and along its heading collides; try a finer resolution)";
+        why =
+            "invalid start: no lattice connection (every straight move from the start to the "
+            "lattice cells around it and along its heading collides; try a finer resolution)";
         failStatus = ob::PlannerStatus::INVALID_START;
       } else {
         why = "no path on the heading lattice: search exhausted after " + n + " expansions" +

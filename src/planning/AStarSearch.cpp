@@ -86,8 +86,8 @@ void SearchWorkspace::allocate(std::unique_ptr<SearchNode[]>& c) {
 }
 
 std::size_t SearchWorkspace::memoryBytes() const {
-  return allocated_ * (kChunkMask + 1) * sizeof(SearchNode) +
-         chunks_.size() * sizeof(chunks_[0]) + heap_.size() * sizeof(Entry);
+  return allocated_ * (kChunkMask + 1) * sizeof(SearchNode) + chunks_.size() * sizeof(chunks_[0]) +
+         heap_.size() * sizeof(Entry);
 }
 
 void SearchWorkspace::siftUp(std::size_t i, const Entry& e) {

@@ -222,8 +222,22 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
                           " goal links exceed the ceiling of 2^20 connection nodes");
 
   const std::size_t N = stateCount();
-  Domain d{*this, sources, links, p, cb, N, N + sources.size(), nh,
-           p.hasGoalPoint ? p.heuristic : GridHeuristic::Zero, 0.0, 0, width_, height_, -1, -1, {}};
+  Domain d{*this,
+           sources,
+           links,
+           p,
+           cb,
+           N,
+           N + sources.size(),
+           nh,
+           p.hasGoalPoint ? p.heuristic : GridHeuristic::Zero,
+           0.0,
+           0,
+           width_,
+           height_,
+           -1,
+           -1,
+           {}};
   // Heuristic: max(0, N(centre - goal) - offset) (header comment).
   if (d.hk != GridHeuristic::Zero) {
     const double ratio = d.hk == GridHeuristic::Euclidean   ? 1.0

@@ -1,5 +1,5 @@
-// MovingAI conformance: CellLatticeSearch (8-connected, sqrt(2) diagonals, no corner cutting) must find
-// the stored optimal length of EVERY scenario line of every map in <data>/movingai/.
+// MovingAI conformance: CellLatticeSearch (8-connected, sqrt(2) diagonals, no corner cutting) must
+// find the stored optimal length of EVERY scenario line of every map in <data>/movingai/.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// CellLatticeSearch against an independent textbook Dijkstra on random grids, plus the search options.
+// CellLatticeSearch against an independent textbook Dijkstra on random grids, plus the search
+// options.
 #include <gtest/gtest.h>
 
 #include <cmath>

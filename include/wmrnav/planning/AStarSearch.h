@@ -98,8 +98,8 @@ struct SearchResult {
   double cost = std::numeric_limits<double>::infinity();  ///< g of the end (cell units)
   std::uint64_t expansions = 0;
   std::size_t maxOpenSize = 0;
-  int source = -1;  ///< index of the source the path starts from (heading lattice)
-  int link = -1;    ///< goal link used, -1 when the goal test accepted path.back()
+  int source = -1;                  ///< index of the source the path starts from (heading lattice)
+  int link = -1;                    ///< goal link used, -1 when the goal test accepted path.back()
   std::size_t sourcesAccepted = 0;  ///< sources that passed their lazy check
   /// Expanded state closest to the goal (the end of an approximate solution) and its distance
   /// [cells] (the domain's measure: octile on the cell lattice, Euclidean on the heading one).
@@ -251,8 +251,9 @@ SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) 
     n.secondary = sec;
     n.parent = code;
     n.stamp = open;
-    ws.pushOrDecrease(n, wasOpen, {SearchWorkspace::quantise(g + w * dom.heuristic(id)), sec,
-                                   static_cast<float>(g), id});
+    ws.pushOrDecrease(
+        n, wasOpen,
+        {SearchWorkspace::quantise(g + w * dom.heuristic(id)), sec, static_cast<float>(g), id});
   });
   if (ws.heapEmpty()) {
     out.status = SearchStatus::InvalidStart;
@@ -304,27 +305,28 @@ SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) 
     // Steps 4-10.
     const double g = cur.g;
     const float sec = cur.secondary;
-    dom.expand(id, cur, [&](std::size_t t, double base, float dsec, std::uint32_t code,
-                            auto&& costFn) {
-      SearchNode& n = ws.node(t);
-      if (ws.isClosed(n)) return;  // Step 6
-      const bool wasOpen = ws.isOpen(n);
-      double ng = g + base;  // Step 7
-      const float ns = sec + dsec;
-      if (wasOpen && !better(ng, ns, n)) return;  // Steps 8-9: k = false
-      const double c = costFn();
-      if (!(c < kInf)) return;
-      if (c != base) {
-        ng = g + c;
-        if (wasOpen && !better(ng, ns, n)) return;
-      }
-      n.g = ng;  // Step 10
-      n.secondary = ns;
-      n.parent = code;
-      n.stamp = open;
-      ws.pushOrDecrease(n, wasOpen, {SearchWorkspace::quantise(ng + w * dom.heuristic(t)), ns,
-                                     static_cast<float>(ng), t});
-    });
+    dom.expand(id, cur,
+               [&](std::size_t t, double base, float dsec, std::uint32_t code, auto&& costFn) {
+                 SearchNode& n = ws.node(t);
+                 if (ws.isClosed(n)) return;  // Step 6
+                 const bool wasOpen = ws.isOpen(n);
+                 double ng = g + base;  // Step 7
+                 const float ns = sec + dsec;
+                 if (wasOpen && !better(ng, ns, n)) return;  // Steps 8-9: k = false
+                 const double c = costFn();
+                 if (!(c < kInf)) return;
+                 if (c != base) {
+                   ng = g + c;
+                   if (wasOpen && !better(ng, ns, n)) return;
+                 }
+                 n.g = ng;  // Step 10
+                 n.secondary = ns;
+                 n.parent = code;
+                 n.stamp = open;
+                 ws.pushOrDecrease(n, wasOpen,
+                                   {SearchWorkspace::quantise(ng + w * dom.heuristic(t)), ns,
+                                    static_cast<float>(ng), t});
+               });
     if (ws.heapSize() > maxOpen) maxOpen = ws.heapSize();
   }
   if (!out.found && out.status == SearchStatus::NoPath && ws.heapEmpty())

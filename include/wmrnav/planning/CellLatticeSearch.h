@@ -116,8 +116,7 @@ class CellLatticeSearch {
   /// "cell == target" test; `target` then only steers the heuristic.
   template <class Hook = NoEdgeHook, class Goal = TargetGoal>
   CellSearchResult search(const std::vector<GridSource>& sources, GridCell target,
-                          const SearchParams& params, Hook&& hook = Hook{},
-                          Goal&& isGoal = Goal{});
+                          const SearchParams& params, Hook&& hook = Hook{}, Goal&& isGoal = Goal{});
 
   /// Visits every cell expanded by the last search: f(cell, parent); parent == cell at sources.
   template <class F>
@@ -245,19 +244,18 @@ struct CellLatticeSearch::Domain {
 
 template <GridHeuristic H, bool Conn8, class Hook, class Goal>
 void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell target,
-                            const SearchParams& p, Hook& hook, Goal& isGoal,
-                            CellSearchResult& r) {
+                            const SearchParams& p, Hook& hook, Goal& isGoal, CellSearchResult& r) {
   const std::int64_t pw = static_cast<std::int64_t>(pw_);
-  Domain<H, Conn8, Hook, Goal> dom{*this,
-                                   sources,
-                                   hook,
-                                   isGoal,
-                                   target.x,
-                                   target.y,
-                                   inside(target.x, target.y) ? std::size_t(pad(target.x, target.y))
-                                                              : ~std::size_t(0),
-                                   p.hOffset,
-                                   {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw}};
+  Domain<H, Conn8, Hook, Goal> dom{
+      *this,
+      sources,
+      hook,
+      isGoal,
+      target.x,
+      target.y,
+      inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0),
+      p.hOffset,
+      {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw}};
   const SearchOutcome o = runAStar(dom, ws_, p);
   r.status = o.status;
   r.expansions = o.expansions;
@@ -274,9 +272,8 @@ void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell tar
 }
 
 template <class Hook, class Goal>
-CellSearchResult CellLatticeSearch::search(const std::vector<GridSource>& sources,
-                                           GridCell target, const SearchParams& p, Hook&& hook,
-                                           Goal&& isGoal) {
+CellSearchResult CellLatticeSearch::search(const std::vector<GridSource>& sources, GridCell target,
+                                           const SearchParams& p, Hook&& hook, Goal&& isGoal) {
   checkParams(p);
   CellSearchResult r;
   const bool c8 = p.connectivity == 8;
@@ -307,9 +304,8 @@ CellSearchResult CellLatticeSearch::search(const std::vector<GridSource>& source
 
 template <class F>
 void CellLatticeSearch::forEachExpanded(F&& f) const {
-  ws_.forEachClosed([&](std::size_t id, const SearchNode& n) {
-    f(unpad(id), unpad(parentId(id, n.parent)));
-  });
+  ws_.forEachClosed(
+      [&](std::size_t id, const SearchNode& n) { f(unpad(id), unpad(parentId(id, n.parent))); });
 }
 
 }  // namespace wmrnav

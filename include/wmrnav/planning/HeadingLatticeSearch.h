@@ -23,7 +23,8 @@
 //              8-grid octile distance; 16 / 32: the 16- / 32-grid distance, the gauge of the
 //              convex hull of the moves scaled to unit length). The 8-grid octile is NOT
 //              admissible for knight moves: octile(2, 1) = 1 + sqrt2 = 2.414 > sqrt5 = 2.236.
-//   euclidean  admissible for every move; manhattan is not admissible (as in CellLatticeSearch); zero.
+//   euclidean  admissible for every move; manhattan is not admissible (as in CellLatticeSearch);
+//   zero.
 // offset = max over links of (N(link cell - goal) - link cost), and N's bound for nodes within
 // goalRadius, so nodes that reach the goal through a link or the region stay admissible.
 //
@@ -102,8 +103,7 @@ class HeadingLatticeSearch {
   /// Throws InvalidArgument for bad params (headings differing from setSize, weight < 1,
   /// reverseCost < 1, turnCost < 0) or a missing moveValid.
   HeadingSearchResult search(const std::vector<HeadingSource>& sources,
-                             const std::vector<HeadingGoalLink>& links,
-                             const SearchParams& params,
+                             const std::vector<HeadingGoalLink>& links, const SearchParams& params,
                              const HeadingSearchCallbacks& callbacks);
 
   /// Visits every state expanded by the last search: f(state, parent, sourceIndex) where
