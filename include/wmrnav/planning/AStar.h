@@ -2,13 +2,21 @@
 // ompl::base::Planner for ob::SE2StateSpace and 2-D ob::RealVectorStateSpace.
 // (Header in planning/ as the public name; the source is src/ompl/AStar.cpp since it uses OMPL.)
 //
+// Defaults (issue 11): lattice, headings and resolution are automatic (setLattice / setHeadings /
+// setResolution below; docs/plugins.md): the heading lattice unless the footprint is close to a
+// disc. The search is the one engine of module planning (AStarSearch.h) over the cell or heading
+// lattice domain.
+// OMPL contract: clear() forgets everything a query produced, the validity caches and the
+// map-derived configuration space included; solve() builds that under its ptc (cold runs,
+// solve(t) returns within a few ms of t on any map). lastFailure() says why a solve failed.
+//
 // Validity:
 //  * fast path: the SpaceInformation's checker is wmrnav::FootprintValidityChecker and the space
-//    is SE2 (or 2-D RealVector with a point robot). setup() builds a ConfigurationGrid (module
-//    grid) once: cells Free at any heading / Blocked at any heading / Uncertain; Uncertain cells
-//    get exact CollisionWorld checks of the footprint heading along each move and of each 45 deg
-//    sector of rotation in place, cached per cell. For a point robot on an aligned grid map the
-//    search is the plain bitmap search (no per-edge calls).
+//    is SE2 (or 2-D RealVector with a point robot). solve() builds the per-heading configuration
+//    space (HeadingCSpace, module grid; 8 directions on the cell lattice, the lattice headings on
+//    the heading lattice): moves and turn sectors are table lookups, exact CollisionWorld checks
+//    only where a layer is uncertain, cached. For a point robot on an aligned grid map the search
+//    is the plain bitmap search (ConfigurationGrid, no per-edge calls).
 //  * generic path: any other StateValidityChecker. si->isValid at lattice nodes (per cell and
 //    heading on SE2, cached), si->checkMotion for every move and rotation (cached).
 // On SE2 the robot heads along each move and turns in place at lattice vertices (the path has a
@@ -80,8 +88,9 @@ class AStar : public ompl::base::Planner {
   /// the expanded node closest to the goal when approximate_solutions is on. Never throws.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
-  /// Builds the lattice (and the configuration grid on the fast path). Throws ompl::Exception
-  /// for an unsupported state space or unbounded bounds.
+  /// Chooses the lattice (automatic settings) and sizes it; map-derived data is built by solve().
+  /// Throws ompl::Exception for an unsupported state space, unbounded bounds or a lattice above
+  /// Lattice::kMaxCells.
   void setup() override;
   /// The lattice nodes expanded by the last solve (heading = entry direction on SE2) with their
   /// parent edges, plus the start state(s): vertices = expansions + starts, edges = expansions.
