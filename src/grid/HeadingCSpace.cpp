@@ -114,27 +114,41 @@ void rasterCentres(const std::vector<V2>& P, double e, std::vector<Run>& out) {
     ymin = std::min(ymin, p.y());
     ymax = std::max(ymax, p.y());
   }
+  // Half-planes nx x + ny y <= c of the eroded polygon, once per polygon.
+  struct HalfPlane {
+    double nx, ny, c;
+  };
+  HalfPlane hp[64];
+  std::vector<HalfPlane> many;
+  HalfPlane* planes = n <= 64 ? hp : (many.resize(n), many.data());
+  std::size_t np = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const V2& a = P[i];
+    const V2& b = P[(i + 1) % n];
+    V2 nrm(b.y() - a.y(), -(b.x() - a.x()));  // outward for CCW
+    const double len = nrm.norm();
+    if (len == 0.0) continue;
+    nrm /= len;
+    planes[np++] = {nrm.x(), nrm.y(), nrm.dot(a) - e};
+  }
   const int j0 = static_cast<int>(std::ceil(ymin - 0.5));
   const int j1 = static_cast<int>(std::floor(ymax - 0.5));
   for (int j = j0; j <= j1; ++j) {
     const double y = j + 0.5;
     double lo = -kInf, hi = kInf;
     bool ok = true;
-    for (std::size_t i = 0; i < n && ok; ++i) {
-      const V2& a = P[i];
-      const V2& b = P[(i + 1) % n];
-      V2 nrm(b.y() - a.y(), -(b.x() - a.x()));  // outward for CCW
-      const double len = nrm.norm();
-      if (len == 0.0) continue;
-      nrm /= len;
-      // nrm . (p - a) <= -e  <=>  nrm.x * x <= nrm . a - e - nrm.y * y
-      const double rhs = nrm.dot(a) - e - nrm.y() * y;
-      if (std::abs(nrm.x()) < 1e-12) {
-        if (0.0 > rhs) ok = false;
-      } else if (nrm.x() > 0.0) {
-        hi = std::min(hi, rhs / nrm.x());
+    for (std::size_t i = 0; i < np; ++i) {
+      const HalfPlane& q = planes[i];
+      const double rhs = q.c - q.ny * y;  // q.nx * x <= rhs
+      if (std::abs(q.nx) < 1e-12) {
+        if (0.0 > rhs) {
+          ok = false;
+          break;
+        }
+      } else if (q.nx > 0.0) {
+        hi = std::min(hi, rhs / q.nx);
       } else {
-        lo = std::max(lo, rhs / nrm.x());
+        lo = std::max(lo, rhs / q.nx);
       }
     }
     if (!ok || !(lo <= hi)) continue;
@@ -156,23 +170,66 @@ std::vector<V2> ccw(std::vector<V2> v) {
   return v;
 }
 
-// Summed-area table over a w x h byte raster: S[(v) (w+1) + u] = cells (< u, < v) set.
-// uint32 arithmetic modulo 2^32 is exact for rectangle counts below 2^32 cells.
-struct Sat {
+// Summed-area table over a w x h bit raster: s[v (w + 1) + u] = set cells (< u, < v). Unsigned
+// arithmetic modulo 2^bits is exact for any rectangle of fewer than 2^bits cells, so 16-bit
+// entries serve whenever every queried rectangle (mask boxes, runs) is smaller than 65,536
+// cells: half the memory of 32 bits, and the build writes each entry once.
+template <class T>
+struct SatT {
   int w = 0, h = 0;
-  std::vector<std::uint32_t> s;
-  std::uint32_t rect(int u0, int u1, int v0, int v1) const {  // inclusive, inside the raster
-    const std::size_t W = std::size_t(w) + 1;
-    return s[std::size_t(v1 + 1) * W + std::size_t(u1 + 1)] - s[std::size_t(v0) * W + (u1 + 1)] -
-           s[std::size_t(v1 + 1) * W + u0] + s[std::size_t(v0) * W + u0];
+  std::unique_ptr<T[]> s;
+  std::size_t stride() const { return std::size_t(w) + 1; }
+  T rect(int u0, int u1, int v0, int v1) const {  // inclusive, inside the raster
+    const std::size_t W = stride();
+    const T* a = s.get() + std::size_t(v0) * W;
+    const T* b = s.get() + std::size_t(v1 + 1) * W;
+    return static_cast<T>(b[u1 + 1] - a[u1 + 1] - b[u0] + a[u0]);
   }
   bool any(const Mask& m, int bx, int by) const {
     if (m.empty()) return false;
     if (rect(m.xmin + bx, m.xmax + bx, m.ymin + by, m.ymax + by) == 0) return false;
-    for (const Run& r : m.runs)
-      if (rect(r.x0 + bx, r.x1 + bx, r.y + by, r.y + by) != 0) return true;
+    const std::size_t W = stride();
+    for (const Run& r : m.runs) {
+      const T* a = s.get() + std::size_t(r.y + by) * W;
+      const T* b = a + W;
+      const int u0 = r.x0 + bx, u1 = r.x1 + bx + 1;
+      if (static_cast<T>(b[u1] - a[u1] - b[u0] + a[u0]) != 0) return true;
+    }
     return false;
   }
+  void allocate(int w_, int h_) {
+    w = w_;
+    h = h_;
+    s.reset(new T[stride() * (std::size_t(h) + 1)]);  // written once by the sweep
+    std::fill(s.get(), s.get() + stride(), T(0));
+  }
+  // Row v of the raster (bits in `row`, w bytes) -> table row v + 1.
+  void addRow(int v, const std::uint8_t* row) {
+    const std::size_t W = stride();
+    const T* a = s.get() + std::size_t(v) * W;
+    T* b = s.get() + std::size_t(v + 1) * W;
+    T run = 0;
+    b[0] = 0;
+    for (int u = 0; u < w; ++u) {
+      run = static_cast<T>(run + row[u]);
+      b[u + 1] = static_cast<T>(a[u + 1] + run);
+    }
+  }
+  std::size_t bytes() const { return s ? stride() * (std::size_t(h) + 1) * sizeof(T) : 0; }
+};
+
+struct Sat {
+  bool wide = false;
+  SatT<std::uint16_t> narrow;
+  SatT<std::uint32_t> full;
+  bool any(const Mask& m, int bx, int by) const {
+    return wide ? full.any(m, bx, by) : narrow.any(m, bx, by);
+  }
+  void allocate(int w, int h) { wide ? full.allocate(w, h) : narrow.allocate(w, h); }
+  void addRow(int v, const std::uint8_t* row) {
+    wide ? full.addRow(v, row) : narrow.addRow(v, row);
+  }
+  std::size_t bytes() const { return full.bytes() + narrow.bytes(); }
 };
 
 // Per-(cell, heading) entry: layer classes (2 bits each, 3 = not yet computed) and cached exact
@@ -204,13 +261,19 @@ struct HeadingCSpace::Impl {
 
   // Per heading masks, relative to raster cell (k x + pad, k y + pad) of lattice cell (x, y).
   std::vector<Mask> poseMask, coreMask, moveMask, turnMask;
+  // Cores of the motions: cells whose centre the swept set contains at depth >= kMargin.
+  std::vector<Mask> moveCore, turnCore;
 
   // Build state.
+  // Build state: phase 0 rasterises polygons into runs (piece = next obstacle), phase 1 sweeps
+  // the rows (row = next row), phase 2 = built.
   int phase = 0;
   int row = 0;
   std::size_t piece = 0;
   double buildCpu = 0.0;
-  std::vector<std::uint8_t> touch, inside;  // during build only
+  std::vector<Run> tRuns, iRuns;  // polygon cells, sorted by row once complete
+  std::size_t tNext = 0, iNext = 0;
+  bool wide = false;  // 32-bit tables needed
   Sat satT, satI;
 
   // Lazy caches.
@@ -273,8 +336,7 @@ struct HeadingCSpace::Impl {
       r = Class::Blocked;
     else
       r = Class::Uncertain;
-    std::uint16_t& e2 = entry(x, y, h);  // same chunk; poseLayer may have touched others
-    e2 = static_cast<std::uint16_t>((e2 & ~(3u << kMoveShift)) | (unsigned(r) << kMoveShift));
+    e = static_cast<std::uint16_t>((e & ~(3u << kMoveShift)) | (unsigned(r) << kMoveShift));
     return r;
   }
   Class turnLayer(int x, int y, int h) {
@@ -285,13 +347,11 @@ struct HeadingCSpace::Impl {
     Class r;
     if (!satT.any(turnMask[h], bx(x), by(y)))
       r = Class::Free;
-    else if (exact || poseLayer(x, y, h) == Class::Blocked ||
-             poseLayer(x, y, hs.next(h)) == Class::Blocked)
+    else if (exact || satI.any(turnCore[h], bx(x), by(y)))
       r = Class::Blocked;
     else
       r = Class::Uncertain;
-    std::uint16_t& e2 = entry(x, y, h);
-    e2 = static_cast<std::uint16_t>((e2 & ~(3u << kTurnShift)) | (unsigned(r) << kTurnShift));
+    e = static_cast<std::uint16_t>((e & ~(3u << kTurnShift)) | (unsigned(r) << kTurnShift));
     return r;
   }
 
@@ -305,6 +365,8 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
   coreMask.assign(H, {});
   moveMask.assign(H, {});
   turnMask.assign(H, {});
+  moveCore.assign(H, {});
+  turnCore.assign(H, {});
   const double d = kMargin / s;
   std::vector<std::vector<V2>> pieces;  // robot frame [m], CCW convex
   if (footprint.empty()) {
@@ -333,7 +395,9 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
       if (!footprint.empty()) rasterCentres(at, d, coreMask[h].runs);
       std::vector<V2> sweep = at;
       for (const V2& p : place(piece, yaw, step)) sweep.push_back(p);
-      rasterConvex(hullOf(sweep), d, moveMask[h].runs);
+      const std::vector<V2> hull = hullOf(sweep);
+      rasterConvex(hull, d, moveMask[h].runs);
+      if (!footprint.empty()) rasterCentres(hull, d, moveCore[h].runs);
       // Turn: hulls of consecutive rotated copies; the arcs bulge past their chords by at most
       // rho (1 - cos(delta / 2)). motionInCollision's conservative advancement may give up
       // (report a collision) when the sweep grazes an obstacle closer than about
@@ -352,6 +416,7 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
         std::vector<V2> both = prev;
         both.insert(both.end(), cur.begin(), cur.end());
         rasterConvex(hullOf(both), dt, turnMask[h].runs);
+        if (!footprint.empty()) rasterCentres(cur, d, turnCore[h].runs);
         prev = cur;
       }
     }
@@ -359,99 +424,24 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
       // The point itself is the centre of raster cell (k / 2, k / 2): if that centre is an
       // obstacle point, the robot is in it.
       coreMask[h].runs.push_back({k / 2, k / 2, k / 2});
+      moveCore[h].runs.push_back({k / 2, k / 2, k / 2});
+      moveCore[h].runs.push_back(
+          {k / 2 + k * hs.dy(h), k / 2 + k * hs.dx(h), k / 2 + k * hs.dx(h)});
+      turnCore[h].runs.push_back({k / 2, k / 2, k / 2});
     }
+    for (const Run& r : coreMask[h].runs) turnCore[h].runs.push_back(r);
     poseMask[h].finish();
     coreMask[h].finish();
     moveMask[h].finish();
     turnMask[h].finish();
+    moveCore[h].finish();
+    turnCore[h].finish();
   }
 }
 
 bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
   auto stop = [&]() { return terminate && terminate(); };
-  const std::size_t n = std::size_t(rw) * rh;
-  if (phase == 0) {
-    touch.assign(n, 0);
-    inside.assign(n, 0);
-    phase = 1;
-    row = 0;
-  }
-  if (phase == 1) {  // occupancy grid -> touch / inside rasters, row by row
-    if (grid) {
-      const OccupancyGrid& g = *grid;
-      const double gr = g.resolution(), gox = g.origin().x(), goy = g.origin().y();
-      const std::uint8_t unk = g.unknownIsOccupied() ? 1 : 0;
-      const std::uint8_t outside = unk;
-      const std::uint8_t lut[3] = {0, 1, unk};
-      const double dm = exact ? 0.0 : kMargin;
-      // Grid columns met by each raster column's closed square (dilated by dm).
-      std::vector<int> ga(rw), gb(rw), gc(rw);
-      int gmin = std::numeric_limits<int>::max(), gmax = std::numeric_limits<int>::min();
-      for (int u = 0; u < rw; ++u) {
-        const double a = rorigin.x() + u * s - dm, b = rorigin.x() + (u + 1) * s + dm;
-        if (exact) {  // aligned: raster cell u is exactly grid column gc
-          ga[u] = gb[u] = static_cast<int>(std::floor((rorigin.x() + (u + 0.5) * s - gox) / gr));
-        } else {
-          ga[u] = static_cast<int>(std::ceil((a - gox) / gr - 1.0));
-          gb[u] = static_cast<int>(std::floor((b - gox) / gr));
-        }
-        gc[u] = static_cast<int>(std::floor((rorigin.x() + (u + 0.5) * s - gox) / gr));
-        gmin = std::min({gmin, ga[u], gc[u]});
-        gmax = std::max({gmax, gb[u], gc[u]});
-      }
-      const int span = gmax - gmin + 1;
-      std::vector<std::uint8_t> rowOr(span);
-      std::vector<int> prefix(span + 1);
-      auto blockedAt = [&](int gx, int gy) -> std::uint8_t {
-        if (!g.inside(gx, gy)) return outside;
-        return lut[g.data()[g.index(gx, gy)]];
-      };
-      int polled = 0;
-      for (; row < rh; ++row) {
-        if ((++polled & 15) == 0 && stop()) return false;
-        const int v = row;
-        const double a = rorigin.y() + v * s - dm, b = rorigin.y() + (v + 1) * s + dm;
-        int gya, gyb;
-        const double cy = rorigin.y() + (v + 0.5) * s;
-        const int gcy = static_cast<int>(std::floor((cy - goy) / gr));
-        if (exact) {
-          gya = gyb = gcy;
-        } else {
-          gya = static_cast<int>(std::ceil((a - goy) / gr - 1.0));
-          gyb = static_cast<int>(std::floor((b - goy) / gr));
-        }
-        std::fill(rowOr.begin(), rowOr.end(), 0);
-        for (int gy = gya; gy <= gyb; ++gy) {
-          if (gy < 0 || gy >= g.height()) {
-            if (outside) std::fill(rowOr.begin(), rowOr.end(), 1);
-            continue;
-          }
-          const std::uint8_t* data = g.data().data() + g.index(0, gy);
-          for (int i = 0; i < span; ++i) {
-            const int gx = gmin + i;
-            rowOr[i] |= (gx < 0 || gx >= g.width()) ? outside : lut[data[gx]];
-          }
-        }
-        prefix[0] = 0;
-        for (int i = 0; i < span; ++i) prefix[i + 1] = prefix[i] + rowOr[i];
-        std::uint8_t* trow = touch.data() + std::size_t(v) * rw;
-        std::uint8_t* irow = inside.data() + std::size_t(v) * rw;
-        // Centre of the raster cell in the grid cell, at depth >= kMargin from its sides.
-        const double fy = (cy - goy) / gr - gcy;
-        const bool yDeep = exact || (fy * gr >= kMargin && (1.0 - fy) * gr >= kMargin);
-        for (int u = 0; u < rw; ++u) {
-          trow[u] = (prefix[gb[u] - gmin + 1] - prefix[ga[u] - gmin]) > 0;
-          if (yDeep && blockedAt(gc[u], gcy)) {
-            const double fx = (rorigin.x() + (u + 0.5) * s - gox) / gr - gc[u];
-            if (exact || (fx * gr >= kMargin && (1.0 - fx) * gr >= kMargin)) irow[u] = 1;
-          }
-        }
-      }
-    }
-    phase = 2;
-    piece = 0;
-  }
-  if (phase == 2) {  // polygons -> touch / inside rasters, obstacle by obstacle
+  if (phase == 0) {  // polygons -> runs of T and I cells, obstacle by obstacle
     const double d = kMargin / s;
     std::vector<Run> runs;
     for (; piece < obstacles.size(); ++piece) {
@@ -462,58 +452,157 @@ bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
         std::vector<V2> v;
         for (const V2& q : c.vertices()) v.push_back((q - rorigin) / s);
         v = ccw(std::move(v));
-        runs.clear();
-        rasterConvex(v, d, runs);
-        for (const Run& r : runs) {
-          if (r.y < 0 || r.y >= rh) continue;
-          const int x0 = std::max(0, r.x0), x1 = std::min(rw - 1, r.x1);
-          for (int x = x0; x <= x1; ++x) touch[std::size_t(r.y) * rw + x] = 1;
-        }
-        runs.clear();
-        rasterCentres(v, d, runs);
-        for (const Run& r : runs) {
-          if (r.y < 0 || r.y >= rh) continue;
-          const int x0 = std::max(0, r.x0), x1 = std::min(rw - 1, r.x1);
-          for (int x = x0; x <= x1; ++x) inside[std::size_t(r.y) * rw + x] = 1;
+        for (int which = 0; which < 2; ++which) {
+          runs.clear();
+          if (which == 0)
+            rasterConvex(v, d, runs);
+          else
+            rasterCentres(v, d, runs);
+          for (const Run& r : runs) {
+            if (r.y < 0 || r.y >= rh) continue;
+            const int x0 = std::max(0, r.x0), x1 = std::min(rw - 1, r.x1);
+            if (x0 <= x1) (which == 0 ? tRuns : iRuns).push_back({r.y, x0, x1});
+          }
         }
       }
     }
-    phase = 3;
+    for (auto* runsOf : {&tRuns, &iRuns})
+      std::sort(runsOf->begin(), runsOf->end(),
+                [](const Run& a, const Run& b) { return a.y < b.y; });
+    satT.wide = satI.wide = wide;
+    satT.allocate(rw, rh);
+    satI.allocate(rw, rh);
+    phase = 1;
     row = 0;
-    satT.w = satI.w = rw;
-    satT.h = satI.h = rh;
-    satT.s.assign(std::size_t(rw + 1) * (rh + 1), 0);
-    satI.s.assign(std::size_t(rw + 1) * (rh + 1), 0);
+    tNext = iNext = 0;
   }
-  if (phase == 3) {  // summed-area tables
-    const std::size_t W = std::size_t(rw) + 1;
+  if (phase == 1) {  // row sweep: grid + polygon runs -> summed-area tables
+    std::vector<std::uint8_t> rowT(rw), rowI(rw);
+    // Grid geometry per raster column: the grid columns its square overlaps with positive area
+    // (up to kEps grid cells; a blocked cell's points all lie in, or within kEps gr << kMargin
+    // of, the squares overlapping it, and the footprint masks are dilated by kMargin), its
+    // centre's grid column and whether the centre is kMargin deep in it.
+    constexpr double kEps = 1e-9;
+    const OccupancyGrid* g = grid ? &*grid : nullptr;
+    const double gr = g ? g->resolution() : 1.0;
+    const double gox = g ? g->origin().x() : 0.0, goy = g ? g->origin().y() : 0.0;
+    const std::uint8_t outside = g && g->unknownIsOccupied() ? 1 : 0;
+    const std::uint8_t lut[3] = {0, 1, outside};
+    std::vector<int> ga, gb, gc;
+    std::vector<std::uint8_t> deepX;
+    int gmin = 0, span = 0;
+    bool narrowCols = true;
+    if (g) {
+      ga.resize(rw);
+      gb.resize(rw);
+      gc.resize(rw);
+      deepX.resize(rw);
+      int gmax = std::numeric_limits<int>::min();
+      gmin = std::numeric_limits<int>::max();
+      for (int u = 0; u < rw; ++u) {
+        const double cx = (rorigin.x() + (u + 0.5) * s - gox) / gr;
+        gc[u] = static_cast<int>(std::floor(cx));
+        if (exact) {  // aligned: raster column u is grid column gc[u]
+          ga[u] = gb[u] = gc[u];
+        } else {
+          ga[u] = static_cast<int>(std::floor((rorigin.x() + u * s - gox) / gr + kEps));
+          gb[u] = static_cast<int>(std::ceil((rorigin.x() + (u + 1) * s - gox) / gr - kEps)) - 1;
+        }
+        const double fx = cx - gc[u];
+        deepX[u] = exact || (fx * gr >= kMargin && (1.0 - fx) * gr >= kMargin);
+        gmin = std::min({gmin, ga[u], gc[u]});
+        gmax = std::max({gmax, gb[u], gc[u]});
+      }
+      span = gmax - gmin + 1;
+      for (int u = 0; u < rw; ++u) narrowCols = narrowCols && gb[u] - ga[u] < 4;
+    }
+    // Grid rows converted to blocked bytes over columns gmin.., each once (rows come in order).
+    const int ringSize = g ? static_cast<int>(std::ceil(s / gr)) + 4 : 0;
+    std::vector<std::vector<std::uint8_t>> ring(ringSize, std::vector<std::uint8_t>(span));
+    std::vector<int> ringRow(ringSize, std::numeric_limits<int>::min());
+    std::vector<std::uint8_t> outsideRow(span, outside);
+    auto gridRow = [&](int gy) -> const std::uint8_t* {
+      if (gy < 0 || gy >= g->height()) return outsideRow.data();
+      const int slot = gy % ringSize;
+      std::vector<std::uint8_t>& r = ring[slot];
+      if (ringRow[slot] != gy) {
+        const std::uint8_t* data = g->data().data() + g->index(0, gy);
+        std::uint8_t* out = r.data();
+        const int gw = g->width();
+        const int in0 = std::clamp(-gmin, 0, span), in1 = std::clamp(gw - gmin, in0, span);
+        const std::uint8_t l0 = lut[0], l1 = lut[1], l2 = lut[2];
+        std::fill(out, out + in0, outside);
+        const std::uint8_t* src = data + (gmin + in0);
+        for (int i = in0; i < in1; ++i, ++src) {
+          const std::uint8_t c = *src;
+          out[i] = c == 0 ? l0 : c == 1 ? l1 : l2;
+        }
+        std::fill(out + in1, out + span, outside);
+        ringRow[slot] = gy;
+      }
+      return r.data();
+    };
+    std::vector<std::uint8_t> rowOr(span);
+    std::vector<int> prefix(span + 1);
     int polled = 0;
     for (; row < rh; ++row) {
-      if ((++polled & 63) == 0 && stop()) return false;
-      std::uint32_t st = 0, si = 0;
-      const std::uint8_t* trow = touch.data() + std::size_t(row) * rw;
-      const std::uint8_t* irow = inside.data() + std::size_t(row) * rw;
-      std::uint32_t* t0 = satT.s.data() + std::size_t(row) * W;
-      std::uint32_t* t1 = t0 + W;
-      std::uint32_t* i0 = satI.s.data() + std::size_t(row) * W;
-      std::uint32_t* i1 = i0 + W;
-      for (int u = 0; u < rw; ++u) {
-        st += trow[u];
-        si += irow[u];
-        t1[u + 1] = t0[u + 1] + st;
-        i1[u + 1] = i0[u + 1] + si;
+      if ((++polled & 15) == 0 && stop()) return false;
+      const int v = row;
+      std::fill(rowT.begin(), rowT.end(), 0);
+      std::fill(rowI.begin(), rowI.end(), 0);
+      if (g) {
+        const double cy = (rorigin.y() + (v + 0.5) * s - goy) / gr;
+        const int gcy = static_cast<int>(std::floor(cy));
+        int gya = gcy, gyb = gcy;
+        if (!exact) {
+          gya = static_cast<int>(std::floor((rorigin.y() + v * s - goy) / gr + kEps));
+          gyb = static_cast<int>(std::ceil((rorigin.y() + (v + 1) * s - goy) / gr - kEps)) - 1;
+        }
+        std::fill(rowOr.begin(), rowOr.end(), 0);
+        for (int gy = gya; gy <= gyb; ++gy) {
+          const std::uint8_t* src = gridRow(gy);
+          for (int i = 0; i < span; ++i) rowOr[i] |= src[i];
+        }
+        if (narrowCols) {  // each raster column meets a few grid columns: OR them directly
+          const std::uint8_t* o = rowOr.data() - gmin;
+          for (int u = 0; u < rw; ++u) {
+            std::uint8_t t = 0;
+            for (int gx = ga[u]; gx <= gb[u]; ++gx) t |= o[gx];
+            rowT[u] = t;
+          }
+        } else {
+          prefix[0] = 0;
+          for (int i = 0; i < span; ++i) prefix[i + 1] = prefix[i] + rowOr[i];
+          for (int u = 0; u < rw; ++u)
+            rowT[u] = (prefix[gb[u] - gmin + 1] - prefix[ga[u] - gmin]) > 0;
+        }
+        const double fy = cy - gcy;
+        if (exact || (fy * gr >= kMargin && (1.0 - fy) * gr >= kMargin)) {
+          const std::uint8_t* c = gridRow(gcy);
+          for (int u = 0; u < rw; ++u) rowI[u] = deepX[u] & c[gc[u] - gmin];
+        }
       }
+      for (; tNext < tRuns.size() && tRuns[tNext].y == v; ++tNext)
+        std::fill(rowT.begin() + tRuns[tNext].x0, rowT.begin() + tRuns[tNext].x1 + 1, 1);
+      for (; iNext < iRuns.size() && iRuns[iNext].y == v; ++iNext)
+        std::fill(rowI.begin() + iRuns[iNext].x0, rowI.begin() + iRuns[iNext].x1 + 1, 1);
+      satT.addRow(v, rowT.data());
+      satI.addRow(v, rowI.data());
     }
-    std::vector<std::uint8_t>().swap(touch);
-    std::vector<std::uint8_t>().swap(inside);
-    phase = 4;
+    std::vector<Run>().swap(tRuns);
+    std::vector<Run>().swap(iRuns);
+    phase = 2;
   }
   return true;
 }
 
 HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
                              const Lattice& lattice, int headings, std::size_t maxBytes)
-    : HeadingCSpace(scene, std::move(world), lattice, headings, Options{maxBytes, 0}) {}
+    : HeadingCSpace(scene, std::move(world), lattice, headings, [maxBytes] {
+        Options o;
+        o.maxBytes = maxBytes;
+        return o;
+      }()) {}
 
 HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
                              const Lattice& lattice, int headings, const Options& options)
@@ -541,7 +630,26 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
   if (options.rasterSubdivision < 0 || options.rasterSubdivision > 16)
     throw InvalidArgument("HeadingCSpace: rasterSubdivision must be 0 (auto) .. 16, got " +
                           std::to_string(options.rasterSubdivision));
-  m.k = m.exact ? 1 : (options.rasterSubdivision > 0 ? options.rasterSubdivision : 1);
+  if (m.exact) {
+    m.k = 1;
+  } else if (options.rasterSubdivision > 0) {
+    m.k = options.rasterSubdivision;
+  } else {
+    // Automatic: the finest raster (up to 4 per lattice cell, cells >= 2 cm) whose padded size
+    // stays within autoRasterCells, so build() stays a few ms. Finer rasters halve the uncertain
+    // band per doubling (fewer exact checks, each 20-70 us) at a few tens of ns per lookup.
+    const double reach = m.world->circumscribedRadius() + 5.0 * r;
+    m.k = 1;
+    for (int k = 4; k >= 2; --k) {
+      const double padEst = std::ceil(reach * k / r) + 2.0;
+      const double cells =
+          (double(lattice.width) * k + 2.0 * padEst) * (double(lattice.height) * k + 2.0 * padEst);
+      if (r / k >= 0.02 && cells <= double(options.autoRasterCells)) {
+        m.k = k;
+        break;
+      }
+    }
+  }
   m.s = r / m.k;
   m.buildMasks(fp);
   int ext = 0;
@@ -556,7 +664,14 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
   m.tilesW = (lattice.width + kTile - 1) / kTile;
   m.tilesH = (lattice.height + kTile - 1) / kTile;
   // Worst case: both summed-area tables, the build rasters, the chunk directory and every chunk.
-  const double layers = (rwD + 1.0) * (rhD + 1.0) * 8.0 + rwD * rhD * 2.0;
+  // 16-bit tables unless a queried rectangle could hold 2^16 cells.
+  m.wide = rwD >= 65535.0;
+  for (const auto* set :
+       {&m.poseMask, &m.coreMask, &m.moveMask, &m.turnMask, &m.moveCore, &m.turnCore})
+    for (const Mask& mk : *set)
+      if (!mk.empty() && double(mk.xmax - mk.xmin + 1) * (mk.ymax - mk.ymin + 1) >= 65535.0)
+        m.wide = true;
+  const double layers = (rwD + 1.0) * (rhD + 1.0) * (m.wide ? 8.0 : 4.0);
   const double dir = double(m.tilesW) * m.tilesH * (sizeof(void*) + 4.0);
   const double cache = double(m.tilesW) * m.tilesH * double(m.chunkBytes());
   const double total = layers + dir + cache;
@@ -582,14 +697,14 @@ HeadingCSpace& HeadingCSpace::operator=(HeadingCSpace&&) noexcept = default;
 
 bool HeadingCSpace::build(const std::function<bool()>& terminate) {
   Impl& m = *impl_;
-  if (m.phase == 4) return true;
+  if (m.phase == 2) return true;
   const double t0 = cpuNow();
   const bool done = m.step(terminate);
   m.buildCpu += cpuNow() - t0;
   return done;
 }
 
-bool HeadingCSpace::built() const { return impl_->phase == 4; }
+bool HeadingCSpace::built() const { return impl_->phase == 2; }
 double HeadingCSpace::buildSeconds() const { return impl_->buildCpu; }
 const Lattice& HeadingCSpace::lattice() const { return impl_->lat; }
 const HeadingSet& HeadingCSpace::headings() const { return impl_->hs; }
@@ -605,26 +720,26 @@ void requireBuilt(bool b) {
 
 HeadingCSpace::Class HeadingCSpace::poseClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   if (!m.lat.inside(x, y)) return Class::Blocked;
   return m.poseLayer(x, y, h);
 }
 
 HeadingCSpace::Class HeadingCSpace::moveClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   return m.moveLayer(x, y, h);
 }
 
 HeadingCSpace::Class HeadingCSpace::turnClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   return m.turnLayer(x, y, h);
 }
 
 bool HeadingCSpace::poseFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   if (!m.lat.inside(x, y)) return false;
   const Class c = m.poseLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
@@ -638,7 +753,7 @@ bool HeadingCSpace::poseFree(int x, int y, int h) {
 
 bool HeadingCSpace::moveFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   const Class c = m.moveLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
@@ -652,7 +767,7 @@ bool HeadingCSpace::moveFree(int x, int y, int h) {
 
 bool HeadingCSpace::turnFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 4);
+  requireBuilt(m.phase == 2);
   const Class c = m.turnLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
@@ -676,8 +791,8 @@ std::uint64_t HeadingCSpace::exactChecks() const { return impl_->checks; }
 
 std::size_t HeadingCSpace::memoryBytes() const {
   const Impl& m = *impl_;
-  std::size_t b = (m.satT.s.size() + m.satI.s.size()) * sizeof(std::uint32_t);
-  b += m.touch.capacity() + m.inside.capacity();
+  std::size_t b = m.satT.bytes() + m.satI.bytes();
+  b += (m.tRuns.capacity() + m.iRuns.capacity()) * sizeof(Run);
   b += m.chunks.size() * sizeof(void*) + m.chunkGen.size() * sizeof(std::uint32_t);
   b += m.chunkCount * m.chunkBytes();
   for (const auto* set : {&m.poseMask, &m.coreMask, &m.moveMask, &m.turnMask})

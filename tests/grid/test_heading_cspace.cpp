@@ -38,30 +38,69 @@ ref::Region regionOf(const Polygon& poly) {
   return r;
 }
 
-/// The exact reference for one scene: polygons and grid, touching counts.
+/// The exact reference for one scene, polygons and grid, touching counts: Reference.h's exact
+/// polygon intersection (crossing or touching edges, or containment) of the placed footprint
+/// with every obstacle polygon, blocked grid cell square and, when unknown counts as occupied,
+/// cell square beyond the grid that its bounding box meets. Collision only (no clearance).
 class Reference {
  public:
-  explicit Reference(const Scene& scene) : scene_(scene) {
-    std::vector<ref::Region> obs;
-    for (const auto& o : scene.obstacles) obs.push_back(regionOf(o));
-    poly_.emplace(std::move(obs));
+  explicit Reference(const Scene& scene) {
+    for (const auto& o : scene.obstacles) {
+      Polygon p = o;
+      p.normalise();
+      obs_.push_back(p.vertices());
+      boxes_.push_back(ref::boxOf(obs_.back()));
+    }
     if (scene.grid) grid_.emplace(*scene.grid);
-    if (scene.robot.footprint.empty())
-      robot_.outline = {ref::P(0, 0)};
-    else
-      robot_ = regionOf(scene.robot.footprint);
+    if (!scene.robot.footprint.empty()) {
+      Polygon f = scene.robot.footprint;
+      f.normalise();
+      robot_ = f.vertices();
+    }
   }
   bool collides(const Pose2& p) const {
-    const ref::Region placed = ref::placeRegion(robot_, p);
-    if (poly_->evaluate(placed, 1e-9).collides) return true;
-    return grid_ && grid_->evaluate(placed, 1e-6, 1e-9).collides;
+    const std::vector<ref::P> placed =
+        robot_.empty() ? std::vector<ref::P>{p.position()} : ref::placePoints(robot_, p);
+    const Bounds b = ref::boxOf(placed);
+    auto hit = [&](const std::vector<ref::P>& o) {
+      if (placed.size() == 1) {
+        if (ref::contains(o, placed[0])) return true;
+        for (std::size_t k = 0; k < o.size(); ++k)
+          if (ref::pointSegment(placed[0], o[k], o[(k + 1) % o.size()]) == 0.0) return true;
+        return false;
+      }
+      return ref::intersects(placed, o);
+    };
+    for (std::size_t i = 0; i < obs_.size(); ++i)
+      if (ref::boxDistance(b, boxes_[i]) == 0.0 && hit(obs_[i])) return true;
+    if (grid_) {
+      const OccupancyGrid& g = grid_->grid();
+      const auto [x0, y0] = g.worldToCell(b.xmin, b.ymin);
+      const auto [x1, y1] = g.worldToCell(b.xmax, b.ymax);
+      // Squares touching the box's edge from outside count too (touching).
+      for (int cy = y0 - 1; cy <= y1 + 1; ++cy)
+        for (int cx = x0 - 1; cx <= x1 + 1; ++cx) {
+          if (!grid_->blocked(cx, cy)) continue;
+          const auto sq = ref::cellSquare(g, cx, cy);
+          const Bounds cb(sq[0].x(), sq[0].y(), sq[2].x(), sq[2].y());
+          if (ref::boxDistance(b, cb) == 0.0 && hit(sq)) return true;
+        }
+    }
+    return false;
   }
 
  private:
-  const Scene& scene_;
-  std::optional<ref::PolygonReference> poly_;
-  std::optional<ref::GridReference> grid_;
-  ref::Region robot_;
+  struct Grid {
+    explicit Grid(const OccupancyGrid& g) : g_(g), r_(g) {}
+    const OccupancyGrid& grid() const { return g_; }
+    bool blocked(int cx, int cy) const { return r_.blocked(cx, cy); }
+    const OccupancyGrid& g_;
+    ref::GridReference r_;
+  };
+  std::vector<std::vector<ref::P>> obs_;
+  std::vector<Bounds> boxes_;
+  std::optional<Grid> grid_;
+  std::vector<ref::P> robot_;
 };
 
 /// World points on obstacle boundaries (polygon edges, blocked grid cells next to free ones).

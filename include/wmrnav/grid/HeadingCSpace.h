@@ -38,10 +38,13 @@
 // long car is certain-free right up to the raster cell next to an obstacle, at any heading).
 //   Free      the set meets no T cell: every obstacle point lies in some T square, so the
 //             footprint (sweep) touches none (sound by construction, margin 1 um).
-//   Blocked   pose: a core cell is an I cell (an obstacle point strictly inside the footprint);
-//             move / turn: an end pose is Blocked.
+//   Blocked   a core cell is an I cell: an obstacle point strictly inside the footprint (pose),
+//             inside the swept hull of a piece (move), or inside one of the rotated copies
+//             the turn passes through, both ends included (turn).
 //   Uncertain otherwise: the exact CollisionWorld check, lazily, cached per (cell, heading).
-// build() costs two passes over the raster (grid rows, then polygon pieces, then the tables);
+// build() rasterises the polygons' convex pieces into row runs, then sweeps the raster rows once
+// (grid rows each converted once, OR-ed, run-length tested) writing 16-bit tables (32 when a
+// mask box could reach 2^16 cells);
 // classes are computed on first touch and cached with the exact verdicts in 8 x 8-cell chunks
 // (2 bytes per (cell, heading)) allocated on demand; clearCaches() bumps a generation stamp and a
 // chunk forgets its exact verdicts when next touched (O(touched)).
@@ -66,10 +69,15 @@ class HeadingCSpace {
   struct Options {
     /// Ceiling for everything this object may allocate (layers and a fully touched cache).
     std::size_t maxBytes = std::size_t(8) << 30;
-    /// Raster cells per lattice cell and axis (0 = automatic: 1). Finer rasters narrow the
-    /// uncertain band around obstacles (fewer exact checks) for k^2 the layer memory and build
-    /// time. Ignored (1) in the exact point-robot case.
+    /// Raster cells per lattice cell and axis, 1..16 (0 = automatic: the largest k <= 4 with
+    /// raster cells >= 2 cm and at most autoRasterCells padded raster cells). Finer rasters
+    /// narrow the uncertain band around obstacles (fewer exact checks) for k^2 the layer memory
+    /// and build time and ~k times the cost of computing a class. Ignored (1) in the exact
+    /// point-robot case.
     int rasterSubdivision = 0;
+    /// Raster size limit of the automatic subdivision (about 4 bytes per cell, ~5 ns per cell
+    /// of build time).
+    std::size_t autoRasterCells = std::size_t(1) << 20;
   };
 
   /// Cheap: stores the scene, world and lattice and rasterises the footprint per heading (work
