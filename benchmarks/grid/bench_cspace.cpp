@@ -67,22 +67,34 @@ HeadingCSpace::Options options(int k) {
   return o;
 }
 
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 void BM_Build(benchmark::State& state, const Case* c) {
   const Loaded* l = load(*c);
   if (!l) return state.SkipWithError("shared data not found (WMRNAV_DATA_DIR)");
   const int k = static_cast<int>(state.range(0));
-  double sec = 0.0;
+  double sec = 0.0, ctor = 0.0;
   std::size_t bytes = 0;
+  int used = 0;
   for (auto _ : state) {
+    const double t0 = cpuNow();
     HeadingCSpace cs(l->scene, l->world, l->lattice, c->headings, options(k));
+    ctor += cpuNow() - t0;
     cs.build();
     sec += cs.buildSeconds();
     bytes = cs.memoryBytes();
+    used = cs.rasterSubdivision();
     benchmark::DoNotOptimize(cs);
   }
   state.counters["build_ms"] = 1e3 * sec / state.iterations();
   state.counters["MiB"] = bytes / 1048576.0;
   state.counters["cells"] = double(l->lattice.cellCount());
+  state.counters["k"] = used;
+  state.counters["ctor_ms"] = 1e3 * ctor / state.iterations();
 }
 
 void BM_ConfigurationGridBaseline(benchmark::State& state, const Case* c) {
@@ -113,12 +125,6 @@ std::vector<Query> queries(const Lattice& lat, int headings) {
   return q;
 }
 
-double cpuNow() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 /// The workload above on a freshly built space (cold: layers computed on first
 /// touch, exact checks run) and once more (warm: cached). The baseline is the exact
 /// CollisionWorld check of 2,000 of the same queries (random sample), scaled.
@@ -140,6 +146,7 @@ void BM_Queries(benchmark::State& state, const Case* c) {
   double cold = 0.0, warm = 0.0, exactBase = 0.0, layers = 0.0;
   std::uint64_t checks = 0;
   long uncertain = 0, total = 0;
+  int used = 0;
   for (auto _ : state) {
     state.PauseTiming();
     HeadingCSpace cs(l->scene, l->world, l->lattice, c->headings, options(k));
@@ -165,6 +172,7 @@ void BM_Queries(benchmark::State& state, const Case* c) {
     // Layers alone (no exact check) on another fresh space: what the lookups cost without FCL.
     HeadingCSpace fresh(l->scene, l->world, l->lattice, c->headings, options(k));
     fresh.build();
+    used = fresh.rasterSubdivision();
     const double l0 = cpuNow();
     for (const Query& q : qs) {
       const auto cl = q.kind == 0   ? fresh.poseClass(q.x, q.y, q.h)
@@ -200,11 +208,12 @@ void BM_Queries(benchmark::State& state, const Case* c) {
   state.counters["speedup_cold"] = exactBase / cold;
   state.counters["exact_checks_per_query"] = double(checks) / n;
   state.counters["uncertain_fraction"] = double(uncertain) / double(total);
+  state.counters["k"] = used;
 }
 
 int registerAll() {
   for (const Case& c : kCases) {
-    for (int k : {1, 2})
+    for (int k : {0, 1, 2})
       benchmark::RegisterBenchmark((std::string("build/") + c.name).c_str(), BM_Build, &c)
           ->Arg(k)
           ->Unit(benchmark::kMillisecond)
@@ -213,7 +222,7 @@ int registerAll() {
                                  BM_ConfigurationGridBaseline, &c)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
-    for (int k : {1, 2, 4})
+    for (int k : {0, 1, 2, 4})
       benchmark::RegisterBenchmark((std::string("queries/") + c.name).c_str(), BM_Queries, &c)
           ->Arg(k)
           ->Unit(benchmark::kMillisecond)

@@ -60,100 +60,88 @@ struct Mask {
   }
 };
 
-// x-extent of (convex P) ∩ {y0 <= y <= y1}; false when empty. P may be a point or a segment.
-bool stripExtent(const std::vector<V2>& P, double y0, double y1, double& xa, double& xb) {
-  xa = kInf;
-  xb = -kInf;
-  const std::size_t n = P.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const V2& p = P[i];
-    if (p.y() >= y0 && p.y() <= y1) {
-      xa = std::min(xa, p.x());
-      xb = std::max(xb, p.x());
-    }
-    if (n < 2) continue;
-    const V2& q = P[(i + 1) % n];
-    if (p.y() == q.y()) continue;
-    for (double yl : {y0, y1}) {
-      if ((p.y() - yl) * (q.y() - yl) <= 0.0) {
-        const double x = p.x() + (yl - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
-        xa = std::min(xa, x);
-        xb = std::max(xb, x);
-      }
-    }
-  }
-  return xa <= xb;
-}
-
-// Cells (i, j) = [i, i+1] x [j, j+1] (raster units) whose closed square meets convex P
-// dilated by a square of half-size d: a superset of the cells P dilated by a disc meets.
-void rasterConvex(const std::vector<V2>& P, double d, std::vector<Run>& out) {
+// For every integer j, the x-extent of (convex P) ∩ {j + lo <= y <= j + hi} (lo <= hi), by
+// walking each edge over the strips it crosses: O(vertices + rows), not O(vertices x rows).
+// Rows j0.. with xa[j - j0] <= xb[j - j0] where the intersection is non-empty. P may be a
+// point or a segment.
+struct StripExtents {
+  int j0 = 0;
+  std::vector<double> xa, xb;
+};
+void stripExtents(const std::vector<V2>& P, double lo, double hi, StripExtents& out) {
+  out.xa.clear();
+  out.xb.clear();
   if (P.empty()) return;
   double ymin = kInf, ymax = -kInf;
   for (const V2& p : P) {
     ymin = std::min(ymin, p.y());
     ymax = std::max(ymax, p.y());
   }
-  const int j0 = static_cast<int>(std::ceil(ymin - d - 1.0));
-  const int j1 = static_cast<int>(std::floor(ymax + d));
-  for (int j = j0; j <= j1; ++j) {
-    double xa, xb;
-    if (!stripExtent(P, j - d, j + 1.0 + d, xa, xb)) continue;
-    out.push_back(
-        {j, static_cast<int>(std::ceil(xa - d - 1.0)), static_cast<int>(std::floor(xb + d))});
+  out.j0 = static_cast<int>(std::ceil(ymin - hi));
+  const int j1 = static_cast<int>(std::floor(ymax - lo));
+  if (j1 < out.j0) return;
+  out.xa.assign(std::size_t(j1 - out.j0 + 1), kInf);
+  out.xb.assign(out.xa.size(), -kInf);
+  auto put = [&](int j, double x0, double x1) {
+    if (j < out.j0 || j > j1) return;
+    const std::size_t i = std::size_t(j - out.j0);
+    out.xa[i] = std::min(out.xa[i], std::min(x0, x1));
+    out.xb[i] = std::max(out.xb[i], std::max(x0, x1));
+  };
+  const std::size_t n = P.size();
+  for (std::size_t e = 0; e < n; ++e) {
+    const V2& p = P[e];
+    const V2& q = P[(e + 1) % n];  // n == 1: the point itself
+    const double ya = std::min(p.y(), q.y()), yb = std::max(p.y(), q.y());
+    const int ja = static_cast<int>(std::ceil(ya - hi)), jb = static_cast<int>(std::floor(yb - lo));
+    for (int j = ja; j <= jb; ++j) {
+      if (p.y() == q.y()) {
+        put(j, p.x(), q.x());
+        continue;
+      }
+      // Parameters where the edge is at the strip's bottom and top, clamped to the edge.
+      const double inv = 1.0 / (q.y() - p.y());
+      double t0 = (j + lo - p.y()) * inv, t1 = (j + hi - p.y()) * inv;
+      if (t0 > t1) std::swap(t0, t1);
+      t0 = std::clamp(t0, 0.0, 1.0);
+      t1 = std::clamp(t1, 0.0, 1.0);
+      if (t0 > t1) continue;
+      const double x0 = t0 == 0.0 ? p.x() : t0 == 1.0 ? q.x() : p.x() + t0 * (q.x() - p.x());
+      const double x1 = t1 == 0.0 ? p.x() : t1 == 1.0 ? q.x() : p.x() + t1 * (q.x() - p.x());
+      put(j, x0, x1);
+    }
   }
 }
 
-// Cells whose centre (i + 0.5, j + 0.5) lies inside convex CCW P at depth >= e (every edge's
-// supporting half-plane shifted inwards by e): certainly interior points of P.
+// Cells (i, j) = [i, i+1] x [j, j+1] (raster units) whose closed square meets convex P
+// dilated by a square of half-size d: a superset of the cells P dilated by a disc meets.
+void rasterConvex(const std::vector<V2>& P, double d, std::vector<Run>& out) {
+  thread_local StripExtents se;
+  stripExtents(P, -d, 1.0 + d, se);
+  for (std::size_t i = 0; i < se.xa.size(); ++i) {
+    if (!(se.xa[i] <= se.xb[i])) continue;
+    out.push_back({se.j0 + int(i), static_cast<int>(std::ceil(se.xa[i] - d - 1.0)),
+                   static_cast<int>(std::floor(se.xb[i] + d))});
+  }
+}
+
+// Cells whose centre (i + 0.5, j + 0.5) is certainly inside convex P at depth >= e: the square
+// of half-size e around it lies in P (its corners do: P is convex), so the disc of radius e
+// does. From P's extents on the lines y = j + 0.5 -+ e.
 void rasterCentres(const std::vector<V2>& P, double e, std::vector<Run>& out) {
-  const std::size_t n = P.size();
-  if (n < 3) return;
-  double ymin = kInf, ymax = -kInf;
-  for (const V2& p : P) {
-    ymin = std::min(ymin, p.y());
-    ymax = std::max(ymax, p.y());
-  }
-  // Half-planes nx x + ny y <= c of the eroded polygon, once per polygon.
-  struct HalfPlane {
-    double nx, ny, c;
-  };
-  HalfPlane hp[64];
-  std::vector<HalfPlane> many;
-  HalfPlane* planes = n <= 64 ? hp : (many.resize(n), many.data());
-  std::size_t np = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const V2& a = P[i];
-    const V2& b = P[(i + 1) % n];
-    V2 nrm(b.y() - a.y(), -(b.x() - a.x()));  // outward for CCW
-    const double len = nrm.norm();
-    if (len == 0.0) continue;
-    nrm /= len;
-    planes[np++] = {nrm.x(), nrm.y(), nrm.dot(a) - e};
-  }
-  const int j0 = static_cast<int>(std::ceil(ymin - 0.5));
-  const int j1 = static_cast<int>(std::floor(ymax - 0.5));
-  for (int j = j0; j <= j1; ++j) {
-    const double y = j + 0.5;
-    double lo = -kInf, hi = kInf;
-    bool ok = true;
-    for (std::size_t i = 0; i < np; ++i) {
-      const HalfPlane& q = planes[i];
-      const double rhs = q.c - q.ny * y;  // q.nx * x <= rhs
-      if (std::abs(q.nx) < 1e-12) {
-        if (0.0 > rhs) {
-          ok = false;
-          break;
-        }
-      } else if (q.nx > 0.0) {
-        hi = std::min(hi, rhs / q.nx);
-      } else {
-        lo = std::max(lo, rhs / q.nx);
-      }
-    }
-    if (!ok || !(lo <= hi)) continue;
-    const int i0 = static_cast<int>(std::ceil(lo - 0.5));
-    const int i1 = static_cast<int>(std::floor(hi - 0.5));
+  if (P.size() < 3) return;
+  thread_local StripExtents lower, upper;
+  stripExtents(P, 0.5 - e, 0.5 - e, lower);
+  stripExtents(P, 0.5 + e, 0.5 + e, upper);
+  for (std::size_t i = 0; i < lower.xa.size(); ++i) {
+    const int j = lower.j0 + int(i);
+    const long k = long(j) - upper.j0;
+    if (k < 0 || k >= long(upper.xa.size())) continue;
+    const double xa = std::max(lower.xa[i], upper.xa[std::size_t(k)]) + e;
+    const double xb = std::min(lower.xb[i], upper.xb[std::size_t(k)]) - e;
+    if (!(xa <= xb)) continue;
+    const int i0 = static_cast<int>(std::ceil(xa - 0.5));
+    const int i1 = static_cast<int>(std::floor(xb - 0.5));
     if (i0 <= i1) out.push_back({j, i0, i1});
   }
 }
@@ -405,7 +393,7 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
       double rho = 0.0;
       for (const V2& p : piece) rho = std::max(rho, p.norm());
       int m = 1;
-      while (m < 64 && rho * (1.0 - std::cos(turn / m / 2.0)) > 0.05 * s) ++m;
+      while (m < 64 && rho * (1.0 - std::cos(turn / m / 2.0)) > 0.25 * s) ++m;
       const double delta = turn / m;
       const double graze =
           2.0 * footprint.circumscribedRadius() * turn / CollisionWorld::kMaxAdvanceSteps;
@@ -416,7 +404,6 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
         std::vector<V2> both = prev;
         both.insert(both.end(), cur.begin(), cur.end());
         rasterConvex(hullOf(both), dt, turnMask[h].runs);
-        if (!footprint.empty()) rasterCentres(cur, d, turnCore[h].runs);
         prev = cur;
       }
     }
@@ -429,12 +416,17 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
           {k / 2 + k * hs.dy(h), k / 2 + k * hs.dx(h), k / 2 + k * hs.dx(h)});
       turnCore[h].runs.push_back({k / 2, k / 2, k / 2});
     }
-    for (const Run& r : coreMask[h].runs) turnCore[h].runs.push_back(r);
+
     poseMask[h].finish();
     coreMask[h].finish();
     moveMask[h].finish();
     turnMask[h].finish();
     moveCore[h].finish();
+  }
+  // A turn passes through both end poses: their cores are certainly in its swept set.
+  for (int h = 0; h < H; ++h) {
+    for (const Run& r : coreMask[h].runs) turnCore[h].runs.push_back(r);
+    for (const Run& r : coreMask[hs.next(h)].runs) turnCore[h].runs.push_back(r);
     turnCore[h].finish();
   }
 }
