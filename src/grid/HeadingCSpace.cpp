@@ -5,6 +5,7 @@
 #include <ctime>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -253,8 +254,8 @@ struct HeadingCSpace::Impl {
   std::vector<Mask> moveCore, turnCore;
 
   // Build state.
-  // Build state: phase 0 rasterises polygons into runs (piece = next obstacle), phase 1 sweeps
-  // the rows (row = next row), phase 2 = built.
+  // Build state: phase 0 rasterises the footprint per heading (maskNext), phase 1 the polygons
+  // into runs (piece = next obstacle), phase 2 sweeps the rows (row = next row), 3 = built.
   int phase = 0;
   int row = 0;
   std::size_t piece = 0;
@@ -343,11 +344,19 @@ struct HeadingCSpace::Impl {
     return r;
   }
 
-  void buildMasks(const Polygon& footprint);
+  // Footprint as convex pieces (robot frame [m], CCW; one point for a point robot).
+  std::vector<std::vector<V2>> pieces;
+  bool pointRobot = false;
+  double fpRadius = 0.0;
+  int maskNext = 0;  // build phase 0: next heading to rasterise
+
+  void preparePieces(const Polygon& footprint);
+  void maskHeading(int h);
+  void finishMasks();
   bool step(const std::function<bool()>& terminate);
 };
 
-void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
+void HeadingCSpace::Impl::preparePieces(const Polygon& footprint) {
   const int H = hs.size();
   poseMask.assign(H, {});
   coreMask.assign(H, {});
@@ -355,8 +364,8 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
   turnMask.assign(H, {});
   moveCore.assign(H, {});
   turnCore.assign(H, {});
-  const double d = kMargin / s;
-  std::vector<std::vector<V2>> pieces;  // robot frame [m], CCW convex
+  pointRobot = footprint.empty();
+  fpRadius = footprint.empty() ? 0.0 : footprint.circumscribedRadius();
   if (footprint.empty()) {
     pieces.push_back({V2(0, 0)});
   } else {
@@ -364,6 +373,11 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
     f.normalise();
     for (const Polygon& p : convexDecomposition(f)) pieces.push_back(ccw(p.vertices()));
   }
+}
+
+void HeadingCSpace::Impl::maskHeading(int h) {
+  const double d = kMargin / s;
+  const bool fpEmpty = pointRobot;
   const V2 c0(0.5 * k, 0.5 * k);  // lattice cell centre in raster units, relative to base cell
   auto place = [&](const std::vector<V2>& piece, double yaw, const V2& shift) {
     const double cs = std::cos(yaw), sn = std::sin(yaw);
@@ -373,19 +387,19 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
       out.push_back(c0 + shift + V2(cs * p.x() - sn * p.y(), sn * p.x() + cs * p.y()) / s);
     return out;
   };
-  for (int h = 0; h < H; ++h) {
+  {
     const double yaw = hs.yaw(h);
     const V2 step(double(hs.dx(h)) * k, double(hs.dy(h)) * k);
     const double turn = hs.turnAngle(h);
     for (const auto& piece : pieces) {
       const std::vector<V2> at = place(piece, yaw, V2(0, 0));
       rasterConvex(at, d, poseMask[h].runs);
-      if (!footprint.empty()) rasterCentres(at, d, coreMask[h].runs);
+      if (!fpEmpty) rasterCentres(at, d, coreMask[h].runs);
       std::vector<V2> sweep = at;
       for (const V2& p : place(piece, yaw, step)) sweep.push_back(p);
       const std::vector<V2> hull = hullOf(sweep);
       rasterConvex(hull, d, moveMask[h].runs);
-      if (!footprint.empty()) rasterCentres(hull, d, moveCore[h].runs);
+      if (!fpEmpty) rasterCentres(hull, d, moveCore[h].runs);
       // Turn: hulls of consecutive rotated copies; the arcs bulge past their chords by at most
       // rho (1 - cos(delta / 2)). motionInCollision's conservative advancement may give up
       // (report a collision) when the sweep grazes an obstacle closer than about
@@ -395,8 +409,7 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
       int m = 1;
       while (m < 64 && rho * (1.0 - std::cos(turn / m / 2.0)) > 0.25 * s) ++m;
       const double delta = turn / m;
-      const double graze =
-          2.0 * footprint.circumscribedRadius() * turn / CollisionWorld::kMaxAdvanceSteps;
+      const double graze = 2.0 * fpRadius * turn / CollisionWorld::kMaxAdvanceSteps;
       const double dt = d + (rho * (1.0 - std::cos(delta / 2.0)) + graze) / s;
       std::vector<V2> prev = at;
       for (int i = 1; i <= m; ++i) {
@@ -407,7 +420,7 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
         prev = cur;
       }
     }
-    if (footprint.empty() && k % 2 == 1) {
+    if (fpEmpty && k % 2 == 1) {
       // The point itself is the centre of raster cell (k / 2, k / 2): if that centre is an
       // obstacle point, the robot is in it.
       coreMask[h].runs.push_back({k / 2, k / 2, k / 2});
@@ -423,17 +436,43 @@ void HeadingCSpace::Impl::buildMasks(const Polygon& footprint) {
     turnMask[h].finish();
     moveCore[h].finish();
   }
+}
+
+void HeadingCSpace::Impl::finishMasks() {
+  const int H = hs.size();
   // A turn passes through both end poses: their cores are certainly in its swept set.
   for (int h = 0; h < H; ++h) {
     for (const Run& r : coreMask[h].runs) turnCore[h].runs.push_back(r);
     for (const Run& r : coreMask[hs.next(h)].runs) turnCore[h].runs.push_back(r);
     turnCore[h].finish();
   }
+  // The raster pad was bounded from the footprint's radius; the masks must lie within it.
+  int ext = 0;
+  wide = rw >= 65535;
+  for (const auto* set : {&poseMask, &coreMask, &moveMask, &turnMask, &moveCore, &turnCore})
+    for (const Mask& mk : *set) {
+      if (mk.empty()) continue;
+      ext = std::max({ext, -mk.xmin, -mk.ymin, mk.xmax - k + 1, mk.ymax - k + 1});
+      // 16-bit tables unless a queried rectangle could hold 2^16 cells.
+      if (double(mk.xmax - mk.xmin + 1) * (mk.ymax - mk.ymin + 1) >= 65535.0) wide = true;
+    }
+  if (ext >= pad)
+    throw std::logic_error("HeadingCSpace: footprint mask beyond the raster pad (" +
+                           std::to_string(ext) + " >= " + std::to_string(pad) + ")");
 }
 
 bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
   auto stop = [&]() { return terminate && terminate(); };
-  if (phase == 0) {  // polygons -> runs of T and I cells, obstacle by obstacle
+  if (phase == 0) {  // footprint masks, heading by heading
+    for (; maskNext < hs.size(); ++maskNext) {
+      if (stop()) return false;
+      maskHeading(maskNext);
+    }
+    finishMasks();
+    phase = 1;
+    piece = 0;
+  }
+  if (phase == 1) {  // polygons -> runs of T and I cells, obstacle by obstacle
     const double d = kMargin / s;
     std::vector<Run> runs;
     for (; piece < obstacles.size(); ++piece) {
@@ -464,11 +503,11 @@ bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
     satT.wide = satI.wide = wide;
     satT.allocate(rw, rh);
     satI.allocate(rw, rh);
-    phase = 1;
+    phase = 2;
     row = 0;
     tNext = iNext = 0;
   }
-  if (phase == 1) {  // row sweep: grid + polygon runs -> summed-area tables
+  if (phase == 2) {  // row sweep: grid + polygon runs -> summed-area tables
     std::vector<std::uint8_t> rowT(rw), rowI(rw);
     // Grid geometry per raster column: the grid columns its square overlaps with positive area
     // (up to kEps grid cells; a blocked cell's points all lie in, or within kEps gr << kMargin
@@ -583,7 +622,7 @@ bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
     }
     std::vector<Run>().swap(tRuns);
     std::vector<Run>().swap(iRuns);
-    phase = 2;
+    phase = 3;
   }
   return true;
 }
@@ -643,27 +682,22 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
     }
   }
   m.s = r / m.k;
-  m.buildMasks(fp);
-  int ext = 0;
-  for (const auto* set : {&m.poseMask, &m.moveMask, &m.turnMask})
-    for (const Mask& mk : *set) {
-      if (mk.empty()) continue;
-      ext = std::max({ext, -mk.xmin, -mk.ymin, mk.xmax - m.k + 1, mk.ymax - m.k + 1});
-    }
-  m.pad = ext + 1;
+  m.preparePieces(fp);
+  // Every mask lies within R + the longest step (+ the turn bulge, <= 1/4 cell, and the
+  // rasterisation's one cell) of the lattice cell's centre.
+  double maxStep = 0.0;
+  for (int h = 0; h < m.hs.size(); ++h) maxStep = std::max(maxStep, m.hs.length(h));
+  m.pad = static_cast<int>(std::ceil(0.5 * m.k + (m.fpRadius + maxStep * r) / m.s + 2.0)) + 1;
   const double rwD = double(lattice.width) * m.k + 2.0 * m.pad;
   const double rhD = double(lattice.height) * m.k + 2.0 * m.pad;
   m.tilesW = (lattice.width + kTile - 1) / kTile;
   m.tilesH = (lattice.height + kTile - 1) / kTile;
   // Worst case: both summed-area tables, the build rasters, the chunk directory and every chunk.
-  // 16-bit tables unless a queried rectangle could hold 2^16 cells.
-  m.wide = rwD >= 65535.0;
-  for (const auto* set :
-       {&m.poseMask, &m.coreMask, &m.moveMask, &m.turnMask, &m.moveCore, &m.turnCore})
-    for (const Mask& mk : *set)
-      if (!mk.empty() && double(mk.xmax - mk.xmin + 1) * (mk.ymax - mk.ymin + 1) >= 65535.0)
-        m.wide = true;
-  const double layers = (rwD + 1.0) * (rhD + 1.0) * (m.wide ? 8.0 : 4.0);
+  // 16-bit tables unless a mask box could hold 2^16 cells (decided from the masks in build();
+  // here the bound from the pad).
+  const double box = 2.0 * m.pad + m.k;
+  const bool wideBound = rwD >= 65535.0 || box * box >= 65535.0;
+  const double layers = (rwD + 1.0) * (rhD + 1.0) * (wideBound ? 8.0 : 4.0);
   const double dir = double(m.tilesW) * m.tilesH * (sizeof(void*) + 4.0);
   const double cache = double(m.tilesW) * m.tilesH * double(m.chunkBytes());
   const double total = layers + dir + cache;
@@ -689,14 +723,14 @@ HeadingCSpace& HeadingCSpace::operator=(HeadingCSpace&&) noexcept = default;
 
 bool HeadingCSpace::build(const std::function<bool()>& terminate) {
   Impl& m = *impl_;
-  if (m.phase == 2) return true;
+  if (m.phase == 3) return true;
   const double t0 = cpuNow();
   const bool done = m.step(terminate);
   m.buildCpu += cpuNow() - t0;
   return done;
 }
 
-bool HeadingCSpace::built() const { return impl_->phase == 2; }
+bool HeadingCSpace::built() const { return impl_->phase == 3; }
 double HeadingCSpace::buildSeconds() const { return impl_->buildCpu; }
 const Lattice& HeadingCSpace::lattice() const { return impl_->lat; }
 const HeadingSet& HeadingCSpace::headings() const { return impl_->hs; }
@@ -712,26 +746,26 @@ void requireBuilt(bool b) {
 
 HeadingCSpace::Class HeadingCSpace::poseClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   if (!m.lat.inside(x, y)) return Class::Blocked;
   return m.poseLayer(x, y, h);
 }
 
 HeadingCSpace::Class HeadingCSpace::moveClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   return m.moveLayer(x, y, h);
 }
 
 HeadingCSpace::Class HeadingCSpace::turnClass(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   return m.turnLayer(x, y, h);
 }
 
 bool HeadingCSpace::poseFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   if (!m.lat.inside(x, y)) return false;
   const Class c = m.poseLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
@@ -745,7 +779,7 @@ bool HeadingCSpace::poseFree(int x, int y, int h) {
 
 bool HeadingCSpace::moveFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   const Class c = m.moveLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
@@ -759,7 +793,7 @@ bool HeadingCSpace::moveFree(int x, int y, int h) {
 
 bool HeadingCSpace::turnFree(int x, int y, int h) {
   Impl& m = *impl_;
-  requireBuilt(m.phase == 2);
+  requireBuilt(m.phase == 3);
   const Class c = m.turnLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);

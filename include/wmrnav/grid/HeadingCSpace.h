@@ -80,10 +80,11 @@ class HeadingCSpace {
     std::size_t autoRasterCells = std::size_t(1) << 20;
   };
 
-  /// Cheap: stores the scene, world and lattice and rasterises the footprint per heading (work
-  /// proportional to the footprint, not the map). Throws InvalidArgument for an empty lattice, a
-  /// null world, headings not 8/16/32, or a lattice whose tables would exceed `maxBytes`.
-  /// The scene must be the one `world` was built from (its obstacles and grid are rasterised).
+  /// Cheap: stores the scene (copies its obstacles and grid), world and lattice, decomposes the
+  /// footprint and checks the memory bound; all rasterising happens in build(). Throws
+  /// InvalidArgument for an empty lattice, a null world, headings not 8/16/32, or a lattice whose
+  /// tables would exceed `maxBytes`. The scene must be the one `world` was built from (its
+  /// obstacles and grid are rasterised).
   HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
                 const Lattice& lattice, int headings, std::size_t maxBytes = std::size_t(8) << 30);
   HeadingCSpace(const Scene& scene, std::shared_ptr<const CollisionWorld> world,
@@ -92,9 +93,9 @@ class HeadingCSpace {
   HeadingCSpace(HeadingCSpace&&) noexcept;
   HeadingCSpace& operator=(HeadingCSpace&&) noexcept;
 
-  /// Builds the map-derived layers. Polls `terminate` (if set) often enough to return within a
-  /// few ms of it turning true; returns false then (call again to resume). True once built.
-  /// Every query below requires built().
+  /// Builds the footprint masks per heading, then the map-derived layers. Polls `terminate` (if
+  /// set) often enough to return within a few ms of it turning true; returns false then (call again
+  /// to resume). True once built. Every query below requires built().
   bool build(const std::function<bool()>& terminate = {});
   bool built() const;
   /// CPU seconds spent in build() so far.
