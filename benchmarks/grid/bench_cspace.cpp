@@ -222,7 +222,7 @@ int registerAll() {
                                  BM_ConfigurationGridBaseline, &c)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
-    for (int k : {0, 1, 2, 4})
+    for (int k : {0, 1, 2})
       benchmark::RegisterBenchmark((std::string("queries/") + c.name).c_str(), BM_Queries, &c)
           ->Arg(k)
           ->Unit(benchmark::kMillisecond)

@@ -298,6 +298,9 @@ struct HeadingCSpace::Impl {
   int bx(int x) const { return k * x + pad; }
   int by(int y) const { return k * y + pad; }
 
+  static unsigned setIfUnknown(unsigned e, unsigned shift, Class c) {
+    return ((e >> shift) & 3u) == 3u ? (e & ~(3u << shift)) | (unsigned(c) << shift) : e;
+  }
   Class computePose(int x, int y, int h) const {
     if (!satT.any(poseMask[h], bx(x), by(y))) return Class::Free;
     if (exact || satI.any(coreMask[h], bx(x), by(y))) return Class::Blocked;
@@ -309,6 +312,9 @@ struct HeadingCSpace::Impl {
     if (c != 3) return static_cast<Class>(c);
     const Class r = computePose(x, y, h);
     e = static_cast<std::uint16_t>((e & ~(3u << kPoseShift)) | (unsigned(r) << kPoseShift));
+    // A Blocked pose blocks the move and the turn out of it (their cores contain its core).
+    if (r == Class::Blocked) e = static_cast<std::uint16_t>(setIfUnknown(e, kMoveShift, r));
+    if (r == Class::Blocked) e = static_cast<std::uint16_t>(setIfUnknown(e, kTurnShift, r));
     return r;
   }
   Class moveLayer(int x, int y, int h) {
@@ -326,6 +332,8 @@ struct HeadingCSpace::Impl {
     else
       r = Class::Uncertain;
     e = static_cast<std::uint16_t>((e & ~(3u << kMoveShift)) | (unsigned(r) << kMoveShift));
+    // A Free move frees its start pose (the move's mask contains the pose's).
+    if (r == Class::Free) e = static_cast<std::uint16_t>(setIfUnknown(e, kPoseShift, r));
     return r;
   }
   Class turnLayer(int x, int y, int h) {
@@ -341,6 +349,11 @@ struct HeadingCSpace::Impl {
     else
       r = Class::Uncertain;
     e = static_cast<std::uint16_t>((e & ~(3u << kTurnShift)) | (unsigned(r) << kTurnShift));
+    if (r == Class::Free) {  // and a Free turn both end poses
+      e = static_cast<std::uint16_t>(setIfUnknown(e, kPoseShift, r));
+      std::uint16_t& n = entry(x, y, hs.next(h));
+      n = static_cast<std::uint16_t>(setIfUnknown(n, kPoseShift, r));
+    }
     return r;
   }
 

@@ -29,15 +29,6 @@ namespace {
 
 using Class = HeadingCSpace::Class;
 
-ref::Region regionOf(const Polygon& poly) {
-  ref::Region r;
-  Polygon p = poly;
-  p.normalise();
-  r.outline = p.vertices();
-  for (const auto& piece : convexDecomposition(p)) r.pieces.push_back(piece.vertices());
-  return r;
-}
-
 /// The exact reference for one scene, polygons and grid, touching counts: Reference.h's exact
 /// polygon intersection (crossing or touching edges, or containment) of the placed footprint
 /// with every obstacle polygon, blocked grid cell square and, when unknown counts as occupied,
