@@ -688,7 +688,10 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
       const double padEst = std::ceil(reach * k / r) + 2.0;
       const double cells =
           (double(lattice.width) * k + 2.0 * padEst) * (double(lattice.height) * k + 2.0 * padEst);
-      if (r / k >= 0.02 && cells <= double(options.autoRasterCells)) {
+      const double budget = options.autoRasterCells > 0 ? double(options.autoRasterCells)
+                            : m.grid                    ? double(1u << 20)
+                                                        : double(6u << 20);
+      if (r / k >= 0.02 && cells <= budget) {
         m.k = k;
         break;
       }

@@ -75,9 +75,11 @@ class HeadingCSpace {
     /// and build time and ~k times the cost of computing a class. Ignored (1) in the exact
     /// point-robot case.
     int rasterSubdivision = 0;
-    /// Raster size limit of the automatic subdivision (about 4 bytes per cell, ~5 ns per cell
-    /// of build time).
-    std::size_t autoRasterCells = std::size_t(1) << 20;
+    /// Raster size limit of the automatic subdivision (about 4 bytes and, measured, 5-10 ns of
+    /// build() per cell). 0 = 6 Mi cells for polygon-only scenes, 1 Mi with an occupancy grid:
+    /// exact checks against polygons cost 20-80 us (Bench-MR, docs/bench/cspace.md), so a finer
+    /// raster pays for itself there; against grids with small robots 5-9 us, so it does not.
+    std::size_t autoRasterCells = 0;
   };
 
   /// Cheap: stores the scene (copies its obstacles and grid), world and lattice, decomposes the
