@@ -635,6 +635,9 @@ bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
     }
     std::vector<Run>().swap(tRuns);
     std::vector<Run>().swap(iRuns);
+    // The scene copies served the raster only.
+    std::vector<Polygon>().swap(obstacles);
+    grid.reset();
     phase = 3;
   }
   return true;

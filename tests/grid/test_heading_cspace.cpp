@@ -415,13 +415,31 @@ TEST(HeadingCSpace, ClearCachesResetsChecksAndRecomputesIdentically) {
   sweep(again);
   EXPECT_EQ(cs.exactChecks(), n);  // the same exact checks run again
   EXPECT_EQ(again, first);
-  // And the exact verdicts are CollisionWorld's.
-  for (int y = 1; y < lat.height; y += 7)
-    for (int x = 1; x < lat.width; x += 7)
+  // And the verdicts are CollisionWorld's: poses, moves and turns (every class).
+  const HeadingSet& hs = cs.headings();
+  auto pose = [&](int x, int y, int h) {
+    const Eigen::Vector2d c = lat.centre(x, y);
+    return Pose2(c.x(), c.y(), hs.yaw(h));
+  };
+  int uncertainEdges = 0;
+  for (int y = 1; y < lat.height; y += 5)
+    for (int x = 1; x < lat.width; x += 5)
       for (int h = 0; h < 16; ++h) {
-        const Eigen::Vector2d c = lat.centre(x, y);
-        ASSERT_EQ(cs.poseFree(x, y, h), !world->inCollision({c.x(), c.y(), cs.headings().yaw(h)}));
+        ASSERT_EQ(cs.poseFree(x, y, h), !world->inCollision(pose(x, y, h))) << x << "," << y;
+        uncertainEdges += cs.turnClass(x, y, h) == HeadingCSpace::Class::Uncertain;
+        ASSERT_EQ(cs.turnFree(x, y, h),
+                  !world->motionInCollision(pose(x, y, h), pose(x, y, hs.next(h))))
+            << x << "," << y << " turn " << h;
+        const int nx = x + hs.dx(h), ny = y + hs.dy(h);
+        if (!lat.inside(nx, ny)) {
+          EXPECT_FALSE(cs.moveFree(x, y, h));
+          continue;
+        }
+        uncertainEdges += cs.moveClass(x, y, h) == HeadingCSpace::Class::Uncertain;
+        ASSERT_EQ(cs.moveFree(x, y, h), !world->motionInCollision(pose(x, y, h), pose(nx, ny, h)))
+            << x << "," << y << " move " << h;
       }
+  EXPECT_GT(uncertainEdges, 0);  // the exact path was exercised
 }
 
 TEST(HeadingCSpace, RefusesTablesAboveMaxBytesAndBadArguments) {
