@@ -700,26 +700,32 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
       }
     }
   }
-  m.s = r / m.k;
   m.preparePieces(fp);
-  // Every mask lies within R + the longest step (+ the turn bulge, <= 1/4 cell, and the
-  // rasterisation's one cell) of the lattice cell's centre.
+  const bool autoK = !m.exact && options.rasterSubdivision == 0;
   double maxStep = 0.0;
   for (int h = 0; h < m.hs.size(); ++h) maxStep = std::max(maxStep, m.hs.length(h));
-  m.pad = static_cast<int>(std::ceil(0.5 * m.k + (m.fpRadius + maxStep * r) / m.s + 2.0)) + 1;
-  const double rwD = double(lattice.width) * m.k + 2.0 * m.pad;
-  const double rhD = double(lattice.height) * m.k + 2.0 * m.pad;
   m.tilesW = (lattice.width + kTile - 1) / kTile;
   m.tilesH = (lattice.height + kTile - 1) / kTile;
-  // Worst case: both summed-area tables, the build rasters, the chunk directory and every chunk.
-  // 16-bit tables unless a mask box could hold 2^16 cells (decided from the masks in build();
-  // here the bound from the pad).
-  const double box = 2.0 * m.pad + m.k;
-  const bool wideBound = rwD >= 65535.0 || box * box >= 65535.0;
-  const double layers = (rwD + 1.0) * (rhD + 1.0) * (wideBound ? 8.0 : 4.0);
-  const double dir = double(m.tilesW) * m.tilesH * (sizeof(void*) + 4.0);
-  const double cache = double(m.tilesW) * m.tilesH * double(m.chunkBytes());
-  const double total = layers + dir + cache;
+  double rwD = 0.0, rhD = 0.0, total = 0.0;
+  for (;; --m.k) {
+    m.s = r / m.k;
+    // Every mask lies within R + the longest step (+ the turn bulge, <= 1/4 cell, and the
+    // rasterisation's one cell) of the lattice cell's centre.
+    m.pad = static_cast<int>(std::ceil(0.5 * m.k + (m.fpRadius + maxStep * r) / m.s + 2.0)) + 1;
+    rwD = double(lattice.width) * m.k + 2.0 * m.pad;
+    rhD = double(lattice.height) * m.k + 2.0 * m.pad;
+    // Worst case: both summed-area tables, the chunk directory and every chunk. 16-bit tables
+    // unless a mask box could hold 2^16 cells (decided from the masks in build(); here the
+    // bound from the pad).
+    const double box = 2.0 * m.pad + m.k;
+    const bool wideBound = rwD >= 65535.0 || box * box >= 65535.0;
+    const double layers = (rwD + 1.0) * (rhD + 1.0) * (wideBound ? 8.0 : 4.0);
+    const double dir = double(m.tilesW) * m.tilesH * (sizeof(void*) + 4.0);
+    const double cache = double(m.tilesW) * m.tilesH * double(m.chunkBytes());
+    total = layers + dir + cache;
+    const bool fits = rwD * rhD < 4.0e9 && total <= double(m.maxBytes);
+    if (fits || !autoK || m.k == 1) break;  // the automatic choice gives way to maxBytes
+  }
   if (rwD * rhD >= 4.0e9 || total > double(m.maxBytes))
     throw InvalidArgument("HeadingCSpace: a " + std::to_string(lattice.width) + " x " +
                           std::to_string(lattice.height) + " lattice with " +
@@ -727,8 +733,8 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
                           std::to_string(static_cast<long long>(total / 1048576.0)) +
                           " MiB (raster " + std::to_string(static_cast<long long>(rwD)) + " x " +
                           std::to_string(static_cast<long long>(rhD)) +
-                          "), more than maxBytes = " + std::to_string(m.maxBytes / 1048576) +
-                          " MiB; use a coarser lattice or raise maxBytes");
+                          "), more than maxBytes = " + std::to_string(m.maxBytes) +
+                          " bytes; use a coarser lattice or raise maxBytes");
   m.rw = static_cast<int>(rwD);
   m.rh = static_cast<int>(rhD);
   m.rorigin = lattice.origin - V2(m.pad * m.s, m.pad * m.s);

@@ -452,6 +452,17 @@ TEST(HeadingCSpace, RefusesTablesAboveMaxBytesAndBadArguments) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("maxBytes"), std::string::npos) << e.what();
   }
+  // The automatic subdivision gives way to the ceiling; an explicit one does not.
+  HeadingCSpace autoK(s, world, lat, 32);
+  EXPECT_EQ(autoK.rasterSubdivision(), 4);
+  HeadingCSpace capped(s, world, lat, 32, std::size_t(500000));
+  EXPECT_LT(capped.rasterSubdivision(), 4);
+  ASSERT_TRUE(capped.build());
+  EXPECT_LE(capped.memoryBytes(), std::size_t(500000));
+  HeadingCSpace::Options k4;
+  k4.maxBytes = 500000;
+  k4.rasterSubdivision = 4;
+  EXPECT_THROW(HeadingCSpace(s, world, lat, 32, k4), InvalidArgument);
   HeadingCSpace ok(s, world, lat, 32, std::size_t(64) << 20);
   ASSERT_TRUE(ok.build());
   EXPECT_LE(ok.memoryBytes(), std::size_t(64) << 20);

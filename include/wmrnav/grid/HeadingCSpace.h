@@ -67,7 +67,8 @@ class HeadingCSpace {
   enum class Class : std::uint8_t { Free = 0, Blocked = 1, Uncertain = 2 };
 
   struct Options {
-    /// Ceiling for everything this object may allocate (layers and a fully touched cache).
+    /// Ceiling for everything this object may allocate (layers and a fully touched cache),
+    /// checked in the constructor; the automatic subdivision is lowered to fit it.
     std::size_t maxBytes = std::size_t(8) << 30;
     /// Raster cells per lattice cell and axis, 1..16 (0 = automatic: the largest k <= 4 with
     /// raster cells >= 2 cm and at most autoRasterCells padded raster cells). Finer rasters
