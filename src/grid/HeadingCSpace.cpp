@@ -34,8 +34,17 @@ struct Run {
 };
 
 // A set of raster cells relative to a base cell, as merged runs sorted by row, with its box.
+// Runs are grouped in bands of kBandRows rows with their bounding boxes: a set that meets no T
+// cell is confirmed with one rectangle test per band, and only bands whose box meets one are
+// tested run by run (a footprint near an obstacle touches few bands).
+constexpr int kBandRows = 8;
+struct Band {
+  int y0, y1, x0, x1;
+  std::uint32_t r0, r1;  // runs [r0, r1)
+};
 struct Mask {
   std::vector<Run> runs;
+  std::vector<Band> bands;
   int xmin = 0, xmax = -1, ymin = 0, ymax = -1;
   bool empty() const { return runs.empty(); }
   void finish() {
@@ -57,6 +66,17 @@ struct Mask {
       xmax = std::max(xmax, r.x1);
       ymin = std::min(ymin, r.y);
       ymax = std::max(ymax, r.y);
+    }
+    bands.clear();
+    for (std::uint32_t i = 0; i < runs.size(); ++i) {
+      const Run& r = runs[i];
+      if (bands.empty() || (r.y - ymin) / kBandRows != (bands.back().y0 - ymin) / kBandRows)
+        bands.push_back({r.y, r.y, r.x0, r.x1, i, i});
+      Band& b = bands.back();
+      b.y1 = std::max(b.y1, r.y);
+      b.x0 = std::min(b.x0, r.x0);
+      b.x1 = std::max(b.x1, r.x1);
+      b.r1 = i + 1;
     }
   }
 };
@@ -178,11 +198,16 @@ struct SatT {
     if (m.empty()) return false;
     if (rect(m.xmin + bx, m.xmax + bx, m.ymin + by, m.ymax + by) == 0) return false;
     const std::size_t W = stride();
-    for (const Run& r : m.runs) {
-      const T* a = s.get() + std::size_t(r.y + by) * W;
-      const T* b = a + W;
-      const int u0 = r.x0 + bx, u1 = r.x1 + bx + 1;
-      if (static_cast<T>(b[u1] - a[u1] - b[u0] + a[u0]) != 0) return true;
+    const bool oneBand = m.bands.size() == 1;
+    for (const Band& band : m.bands) {
+      if (!oneBand && rect(band.x0 + bx, band.x1 + bx, band.y0 + by, band.y1 + by) == 0) continue;
+      for (std::uint32_t i = band.r0; i < band.r1; ++i) {
+        const Run& r = m.runs[i];
+        const T* a = s.get() + std::size_t(r.y + by) * W;
+        const T* b = a + W;
+        const int u0 = r.x0 + bx, u1 = r.x1 + bx + 1;
+        if (static_cast<T>(b[u1] - a[u1] - b[u0] + a[u0]) != 0) return true;
+      }
     }
     return false;
   }
