@@ -1,16 +1,16 @@
 // Per-heading configuration space of a lattice for a footprint robot: for every cell centre and
 // each of H lattice headings (HeadingSet: 8, 16 or 32), whether the footprint at that pose is
 // certainly free, certainly blocked or uncertain, decided from map-derived layers (obstacle
-// raster, distance transform, the footprint rotated per heading), so that almost every node and
-// edge test of a lattice search is a table lookup. Only uncertain poses and motions get the exact
-// CollisionWorld check (FCL), lazily, and its verdict is cached.
+// rasters as summed-area tables, the footprint rasterised per heading), so that almost every node
+// and edge test of a lattice search is a table lookup. Only uncertain poses and motions get the
+// exact CollisionWorld check (FCL), lazily, and its verdict is cached.
 //
 // Contract (what the searches rely on):
 //  * Sound: poseFree / moveFree / turnFree never return true where the exact checker
 //    (CollisionWorld::inCollision / motionInCollision) finds a collision. Blocked is only
 //    returned where the exact checker collides (so it never hides a path the exact checker allows).
-//  * Lazy: construction is cheap and bounded; work proportional to the map (raster, distance
-//    transform) happens in build(), which polls `terminate` and can be resumed; per-cell layers
+//  * Lazy: construction is cheap and bounded; work proportional to the map (rasters, tables)
+//    happens in build(), which polls `terminate` and can be resumed; per-cell layers
 //    are filled on first touch, so a search pays only where it goes.
 //  * Two kinds of state: map-derived layers (valid for every query on this scene and lattice) and
 //    cached exact verdicts. clearCaches() forgets the verdicts (the OMPL planner's clear() calls
@@ -26,25 +26,27 @@
 // "does this footprint-derived cell set meet a map-derived cell set". The map side is a raster
 // of cell size s = resolution / rasterSubdivision over the lattice padded by the footprint's
 // reach: T = cells whose closed square may touch an obstacle (polygons rasterised after a
-// 1 um dilation; grid cells overlapping it; outside the grid when unknown counts as occupied),
+// 1 um dilation; for grids the cells overlapping a blocked grid cell with positive area, which
+// cover its closed square; outside the grid when unknown counts as occupied),
 // I = cells whose centre lies inside an obstacle at depth >= 1 um. The robot side is, per heading,
 // the cells met by the footprint (pose), by the convex hulls of its pieces at both ends (move:
 // the exact swept set of a translation), by hulls of consecutive rotated copies dilated by the
 // arcs' bulge and by the exact checker's conservative-advancement slack (turn), and the cells
 // whose centre the footprint contains at depth >= 1 um (core). Lattice poses sit at raster
 // offsets k (x, y), so each set is a fixed list of row runs shifted per cell, and one
-// summed-area table per layer answers "any T (I) cell in this run" with 4 loads: a pose test is
-// one box test plus one test per footprint row, exact for the raster (no radius bounds, so a
+// summed-area table per layer answers "any T (I) cell in this rectangle" with 4 loads: a test is
+// one box test, one per band of 8 rows, and one per row only in bands whose box meets a T cell;
+// exact for the raster (no radius bounds, so a
 // long car is certain-free right up to the raster cell next to an obstacle, at any heading).
 //   Free      the set meets no T cell: every obstacle point lies in some T square, so the
 //             footprint (sweep) touches none (sound by construction, margin 1 um).
 //   Blocked   a core cell is an I cell: an obstacle point strictly inside the footprint (pose),
-//             inside the swept hull of a piece (move), or inside one of the rotated copies
-//             the turn passes through, both ends included (turn).
+//             inside the swept hull of a piece (move), or inside the footprint at either end
+//             (turn).
 //   Uncertain otherwise: the exact CollisionWorld check, lazily, cached per (cell, heading).
-// build() rasterises the polygons' convex pieces into row runs, then sweeps the raster rows once
-// (grid rows each converted once, OR-ed, run-length tested) writing 16-bit tables (32 when a
-// mask box could reach 2^16 cells);
+// build() rasterises the footprint per heading, then the polygons' convex pieces into row runs,
+// then sweeps the raster rows once (grid rows each converted once, OR-ed) writing 16-bit tables
+// (32 when a mask box could reach 2^16 cells);
 // classes are computed on first touch and cached with the exact verdicts in 8 x 8-cell chunks
 // (2 bytes per (cell, heading)) allocated on demand; clearCaches() bumps a generation stamp and a
 // chunk forgets its exact verdicts when next touched (O(touched)).
