@@ -29,39 +29,69 @@ namespace {
 
 using Class = HeadingCSpace::Class;
 
-ref::Region regionOf(const Polygon& poly) {
-  ref::Region r;
-  Polygon p = poly;
-  p.normalise();
-  r.outline = p.vertices();
-  for (const auto& piece : convexDecomposition(p)) r.pieces.push_back(piece.vertices());
-  return r;
-}
-
-/// The exact reference for one scene: polygons and grid, touching counts.
+/// The exact reference for one scene, polygons and grid, touching counts: Reference.h's exact
+/// polygon intersection (crossing or touching edges, or containment) of the placed footprint
+/// with every obstacle polygon, blocked grid cell square and, when unknown counts as occupied,
+/// cell square beyond the grid that its bounding box meets. Collision only (no clearance).
 class Reference {
  public:
-  explicit Reference(const Scene& scene) : scene_(scene) {
-    std::vector<ref::Region> obs;
-    for (const auto& o : scene.obstacles) obs.push_back(regionOf(o));
-    poly_.emplace(std::move(obs));
+  explicit Reference(const Scene& scene) {
+    for (const auto& o : scene.obstacles) {
+      Polygon p = o;
+      p.normalise();
+      obs_.push_back(p.vertices());
+      boxes_.push_back(ref::boxOf(obs_.back()));
+    }
     if (scene.grid) grid_.emplace(*scene.grid);
-    if (scene.robot.footprint.empty())
-      robot_.outline = {ref::P(0, 0)};
-    else
-      robot_ = regionOf(scene.robot.footprint);
+    if (!scene.robot.footprint.empty()) {
+      Polygon f = scene.robot.footprint;
+      f.normalise();
+      robot_ = f.vertices();
+    }
   }
   bool collides(const Pose2& p) const {
-    const ref::Region placed = ref::placeRegion(robot_, p);
-    if (poly_->evaluate(placed, 1e-9).collides) return true;
-    return grid_ && grid_->evaluate(placed, 1e-6, 1e-9).collides;
+    const std::vector<ref::P> placed =
+        robot_.empty() ? std::vector<ref::P>{p.position()} : ref::placePoints(robot_, p);
+    const Bounds b = ref::boxOf(placed);
+    auto hit = [&](const std::vector<ref::P>& o) {
+      if (placed.size() == 1) {
+        if (ref::contains(o, placed[0])) return true;
+        for (std::size_t k = 0; k < o.size(); ++k)
+          if (ref::pointSegment(placed[0], o[k], o[(k + 1) % o.size()]) == 0.0) return true;
+        return false;
+      }
+      return ref::intersects(placed, o);
+    };
+    for (std::size_t i = 0; i < obs_.size(); ++i)
+      if (ref::boxDistance(b, boxes_[i]) == 0.0 && hit(obs_[i])) return true;
+    if (grid_) {
+      const OccupancyGrid& g = grid_->grid();
+      const auto [x0, y0] = g.worldToCell(b.xmin, b.ymin);
+      const auto [x1, y1] = g.worldToCell(b.xmax, b.ymax);
+      // Squares touching the box's edge from outside count too (touching).
+      for (int cy = y0 - 1; cy <= y1 + 1; ++cy)
+        for (int cx = x0 - 1; cx <= x1 + 1; ++cx) {
+          if (!grid_->blocked(cx, cy)) continue;
+          const auto sq = ref::cellSquare(g, cx, cy);
+          const Bounds cb(sq[0].x(), sq[0].y(), sq[2].x(), sq[2].y());
+          if (ref::boxDistance(b, cb) == 0.0 && hit(sq)) return true;
+        }
+    }
+    return false;
   }
 
  private:
-  const Scene& scene_;
-  std::optional<ref::PolygonReference> poly_;
-  std::optional<ref::GridReference> grid_;
-  ref::Region robot_;
+  struct Grid {
+    explicit Grid(const OccupancyGrid& g) : g_(g), r_(g) {}
+    const OccupancyGrid& grid() const { return g_; }
+    bool blocked(int cx, int cy) const { return r_.blocked(cx, cy); }
+    const OccupancyGrid& g_;
+    ref::GridReference r_;
+  };
+  std::vector<std::vector<ref::P>> obs_;
+  std::vector<Bounds> boxes_;
+  std::optional<Grid> grid_;
+  std::vector<ref::P> robot_;
 };
 
 /// World points on obstacle boundaries (polygon edges, blocked grid cells next to free ones).
@@ -385,13 +415,31 @@ TEST(HeadingCSpace, ClearCachesResetsChecksAndRecomputesIdentically) {
   sweep(again);
   EXPECT_EQ(cs.exactChecks(), n);  // the same exact checks run again
   EXPECT_EQ(again, first);
-  // And the exact verdicts are CollisionWorld's.
-  for (int y = 1; y < lat.height; y += 7)
-    for (int x = 1; x < lat.width; x += 7)
+  // And the verdicts are CollisionWorld's: poses, moves and turns (every class).
+  const HeadingSet& hs = cs.headings();
+  auto pose = [&](int x, int y, int h) {
+    const Eigen::Vector2d c = lat.centre(x, y);
+    return Pose2(c.x(), c.y(), hs.yaw(h));
+  };
+  int uncertainEdges = 0;
+  for (int y = 1; y < lat.height; y += 5)
+    for (int x = 1; x < lat.width; x += 5)
       for (int h = 0; h < 16; ++h) {
-        const Eigen::Vector2d c = lat.centre(x, y);
-        ASSERT_EQ(cs.poseFree(x, y, h), !world->inCollision({c.x(), c.y(), cs.headings().yaw(h)}));
+        ASSERT_EQ(cs.poseFree(x, y, h), !world->inCollision(pose(x, y, h))) << x << "," << y;
+        uncertainEdges += cs.turnClass(x, y, h) == HeadingCSpace::Class::Uncertain;
+        ASSERT_EQ(cs.turnFree(x, y, h),
+                  !world->motionInCollision(pose(x, y, h), pose(x, y, hs.next(h))))
+            << x << "," << y << " turn " << h;
+        const int nx = x + hs.dx(h), ny = y + hs.dy(h);
+        if (!lat.inside(nx, ny)) {
+          EXPECT_FALSE(cs.moveFree(x, y, h));
+          continue;
+        }
+        uncertainEdges += cs.moveClass(x, y, h) == HeadingCSpace::Class::Uncertain;
+        ASSERT_EQ(cs.moveFree(x, y, h), !world->motionInCollision(pose(x, y, h), pose(nx, ny, h)))
+            << x << "," << y << " move " << h;
       }
+  EXPECT_GT(uncertainEdges, 0);  // the exact path was exercised
 }
 
 TEST(HeadingCSpace, RefusesTablesAboveMaxBytesAndBadArguments) {
@@ -404,6 +452,17 @@ TEST(HeadingCSpace, RefusesTablesAboveMaxBytesAndBadArguments) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("maxBytes"), std::string::npos) << e.what();
   }
+  // The automatic subdivision gives way to the ceiling; an explicit one does not.
+  HeadingCSpace autoK(s, world, lat, 32);
+  EXPECT_EQ(autoK.rasterSubdivision(), 4);
+  HeadingCSpace capped(s, world, lat, 32, std::size_t(500000));
+  EXPECT_LT(capped.rasterSubdivision(), 4);
+  ASSERT_TRUE(capped.build());
+  EXPECT_LE(capped.memoryBytes(), std::size_t(500000));
+  HeadingCSpace::Options k4;
+  k4.maxBytes = 500000;
+  k4.rasterSubdivision = 4;
+  EXPECT_THROW(HeadingCSpace(s, world, lat, 32, k4), InvalidArgument);
   HeadingCSpace ok(s, world, lat, 32, std::size_t(64) << 20);
   ASSERT_TRUE(ok.build());
   EXPECT_LE(ok.memoryBytes(), std::size_t(64) << 20);
