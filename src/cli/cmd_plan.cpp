@@ -21,9 +21,9 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "cell";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
-  int connectivity = 8, order = 3, headings = 16;
+  int connectivity = 8, order = 3, headings = 0;
   std::optional<std::uint32_t> seed;
   std::vector<std::string> params;
   // The A*-only options, to warn when they were given with another planner.
@@ -82,9 +82,17 @@ int runPlan(const PlanOptions& o) {
   const PipelineResult r = runPipeline(scene, po, world);
   printPipelineSummary(*scene, r);
   if (o.seed) std::printf("seed        %u (OMPL's RNG)\n", static_cast<unsigned>(*o.seed));
+  if (!r.plannerChoices.empty()) std::printf("lattice     %s\n", r.plannerChoices.c_str());
   if (!o.json.empty()) writePipelineJson(o.json, *scene, r);
   if (!o.png.empty()) renderPipeline(o.png, *scene, r);
-  return r.solved() ? 0 : 1;
+  if (r.solved()) return 0;
+  // One line, and the exit code: 2 for bad input (invalid start / goal), 1 for no path.
+  std::fprintf(stderr, "error: %s\n", r.failure.c_str());
+  const auto st = ompl::base::PlannerStatus::StatusType(r.status);
+  return st == ompl::base::PlannerStatus::INVALID_START ||
+                 st == ompl::base::PlannerStatus::INVALID_GOAL
+             ? 2
+             : 1;
 }
 
 std::function<int()> setupPlan(CLI::App& sub) {
@@ -120,8 +128,8 @@ std::function<int()> setupPlan(CLI::App& sub) {
                  "write status, paths (raw_path, smoothed_path), metrics, footprint");
   sub.add_option("--png", o->png, "draw scene, expanded cells and paths into a PNG");
   auto* res = sub.add_option("--lattice-resolution", o->resolution,
-                             "lattice cell [m]: 0 = automatic (grid resolution or "
-                             "0.05), else 1e-4 .. 1e3")
+                             "lattice cell [m]: 0 = automatic (follows the extent, "
+                             "footprint and map), else 1e-4 .. 1e3")
                   ->check(CLI::Validator(
                       [](std::string& s) -> std::string {
                         std::string t = s;
@@ -140,12 +148,15 @@ std::function<int()> setupPlan(CLI::App& sub) {
                      ->check(numberIn(1.0, 100.0))
                      ->capture_default_str();
   auto* lat = sub.add_option("--lattice", o->lattice,
-                             "cell (turns on the spot at cells) or heading ((cell, "
-                             "heading) lattice with reversing: cars in parking bays)")
-                  ->check(CLI::IsMember({"cell", "heading"}))
+                             "auto (heading unless the footprint is close to a disc), cell "
+                             "(turns on the spot at cells) or heading ((cell, heading) "
+                             "lattice with reversing: cars in parking bays)")
+                  ->check(CLI::IsMember({"auto", "cell", "heading"}))
                   ->capture_default_str();
-  auto* hd = sub.add_option("--headings", o->headings, "headings of the heading lattice")
-                 ->check(CLI::IsMember({8, 16, 32}))
+  auto* hd = sub.add_option("--headings", o->headings,
+                            "headings of the heading lattice; 0 = automatic (32 for elongated "
+                            "footprints, else 16)")
+                 ->check(CLI::IsMember({0, 8, 16, 32}))
                  ->capture_default_str();
   o->astarOnly = {res, conn, heur, weight, lat, hd};
   return [o] { return runPlan(*o); };

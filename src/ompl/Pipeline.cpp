@@ -77,12 +77,19 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     r.plannerName = planner->getName();
     r.safetyMargin = margin;
     ++r.planningAttempts;
+    // The whole planning time, setup() included (issue 11); the attempts share the time limit.
+    const auto t0 = std::chrono::steady_clock::now();
     r.status = ss->solve(std::max(remaining, 1e-3));
-    r.planningTimeSeconds += ss->getLastPlanComputationTime();
-    r.marginAttempts.push_back({margin, r.status, ss->getLastPlanComputationTime()});
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.planningTimeSeconds += took;
+    r.marginAttempts.push_back({margin, r.status, took});
+    r.failure = r.solved() ? "" : r.status.asString();
     r.plannerParams.clear();
     planner->params().getParams(r.plannerParams);
     if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
+      if (!r.solved() && !astar->lastFailure().empty()) r.failure = astar->lastFailure();
+      r.plannerChoices = astar->automaticChoices();
       r.expansions += astar->expansions();
       r.latticeResolution = astar->getResolution();
       if (options.recordExpanded) {

@@ -129,10 +129,8 @@ TEST(AStarHeading, SolvesTheParkingQueries) {
                 cpuMs(c0, c1));
     EXPECT_TRUE(astar->usesFastPath());
     EXPECT_NE(st, ob::PlannerStatus::INVALID_START);
-    if (label == "parking3#4") {
-      EXPECT_EQ(st, ob::PlannerStatus::ABORT);
-      continue;
-    }
+    // parking3#4 needs 32 headings (the automatic choice for the car since issue 11).
+    EXPECT_EQ(astar->effectiveHeadings(), 32);
     ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION);
     const int backward = checkPath(*ss, q.start, q.goal);
     EXPECT_EQ(backward, static_cast<int>(astar->lastBackwardMoves()));
@@ -199,6 +197,7 @@ TEST(AStarHeading, DeadEndNeedsReversing) {
     auto ss = makeSimpleSetup(scene);
     auto astar = std::make_shared<AStar>(ss->getSpaceInformation());
     astar->setResolution(0.1);
+    astar->setLattice("cell");  // the default (auto) is the heading lattice for this robot
     ss->setPlanner(astar);
     EXPECT_NE(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(ss->haveExactSolutionPath());
@@ -277,8 +276,19 @@ TEST(AStarHeading, Parameters) {
   auto& p = astar.params();
   for (const char* k : {"lattice", "headings", "reverse", "reverse_cost", "turn_cost"})
     EXPECT_TRUE(p.hasParam(k)) << k;
-  EXPECT_EQ(astar.getLattice(), "cell");
-  EXPECT_EQ(astar.getHeadings(), 16);
+  EXPECT_EQ(astar.getLattice(), "auto");
+  EXPECT_EQ(astar.getHeadings(), 0);  // automatic
+  EXPECT_TRUE(p.setParam("lattice", "cell"));
+  EXPECT_FALSE(p.setParam("lattice", "hex"));
+  EXPECT_TRUE(p.setParam("lattice", "auto"));
+  {
+    auto autoPlanner = std::make_shared<AStar>(ss->getSpaceInformation());
+    ss->setPlanner(autoPlanner);
+    ss->setup();
+    EXPECT_EQ(autoPlanner->effectiveLattice(), "heading");  // 1.0 x 0.5 m: not close to a disc
+    EXPECT_EQ(autoPlanner->effectiveHeadings(), 32);  // circumscribed / inscribed 2.2: elongated
+    EXPECT_NE(autoPlanner->automaticChoices().find("(auto)"), std::string::npos);
+  }
   EXPECT_TRUE(astar.getReverse());
   EXPECT_EQ(astar.getReverseCost(), 1.0);
   EXPECT_EQ(astar.getTurnCost(), 0.0);
@@ -348,7 +358,7 @@ TEST(AStarHeading, TimeoutHonoured) {
     const auto status = ss->solve(0.001);
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_GT(astar->expansions(), 0u);
+    EXPECT_NE(astar->lastFailure().find("time limit"), std::string::npos) << astar->lastFailure();
     best = std::min(best, cpuMs(c0, c1));
   }
   EXPECT_LT(best, 50.0);
@@ -405,4 +415,28 @@ TEST(AStarHeading, RealVectorSameAsCell) {
   const auto c = run(false), h = run(true);
   EXPECT_EQ(c.first, h.first);
   EXPECT_EQ(c.second, h.second);
+}
+
+// Issue 11, the OMPL contract: clear() forgets everything a query produced (search state, the
+// configuration space and its cached exact verdicts), so the solve after clear() does exactly the
+// same work as the first one: same expansions, same number of exact collision checks. Without
+// clear() the second solve reuses the cached verdicts (fewer or equal exact checks).
+TEST(AStarHeading, SolveAfterClearDoesTheSameWork) {
+  WMRNAV_REQUIRE_DATA("polygon/car.svg");
+  for (const char* lattice : {"heading", "cell"}) {
+    SCOPED_TRACE(lattice);
+    const auto& q = benchmr::polygonQueries()[10];  // parking3 #0
+    auto ss = makeSimpleSetup(parkingScene(q));
+    auto astar = headingAStar(*ss, 0.1);
+    ASSERT_TRUE(astar->params().setParam("lattice", lattice));
+    const ob::PlannerStatus::StatusType first = ss->solve(60.0);
+    const std::uint64_t e1 = astar->expansions(), x1 = astar->exactChecks();
+    EXPECT_GT(x1, 0u);
+    for (int run = 0; run < 2; ++run) {
+      ss->clear();
+      EXPECT_EQ(ob::PlannerStatus::StatusType(ss->solve(60.0)), first);
+      EXPECT_EQ(astar->expansions(), e1);
+      EXPECT_EQ(astar->exactChecks(), x1);
+    }
+  }
 }

@@ -79,7 +79,11 @@ struct PipelineResult {
   /// True when the path was planned with less margin than asked (a fall-back).
   bool marginRelaxed() const { return safetyMargin < marginAsked; }
   int planningAttempts = 0;
-  double planningTimeSeconds = 0.0;
+  double planningTimeSeconds = 0.0;  ///< the whole planning time [s, wall]: setup() + solve()
+  /// Why planning failed, one line ("" when solved); A*: AStar::lastFailure().
+  std::string failure;
+  /// A*: the lattice, headings and resolution it chose (AStar::automaticChoices()).
+  std::string plannerChoices;
   std::uint64_t expansions = 0;    ///< A* only
   double latticeResolution = 0.0;  ///< A* only: the lattice cell it searched [m] (exact)
   std::vector<Pose2> rawPath;      ///< the planner's path (A*: lattice vertices, rotations)

@@ -2,13 +2,21 @@
 // ompl::base::Planner for ob::SE2StateSpace and 2-D ob::RealVectorStateSpace.
 // (Header in planning/ as the public name; the source is src/ompl/AStar.cpp since it uses OMPL.)
 //
+// Defaults (issue 11): lattice, headings and resolution are automatic (setLattice / setHeadings /
+// setResolution below; docs/plugins.md): the heading lattice unless the footprint is close to a
+// disc. The search is the one engine of module planning (AStarSearch.h) over the cell or heading
+// lattice domain.
+// OMPL contract: clear() forgets everything a query produced, the validity caches and the
+// map-derived configuration space included; solve() builds that under its ptc (cold runs,
+// solve(t) returns within a few ms of t on any map). lastFailure() says why a solve failed.
+//
 // Validity:
 //  * fast path: the SpaceInformation's checker is wmrnav::FootprintValidityChecker and the space
-//    is SE2 (or 2-D RealVector with a point robot). setup() builds a ConfigurationGrid (module
-//    grid) once: cells Free at any heading / Blocked at any heading / Uncertain; Uncertain cells
-//    get exact CollisionWorld checks of the footprint heading along each move and of each 45 deg
-//    sector of rotation in place, cached per cell. For a point robot on an aligned grid map the
-//    search is the plain bitmap search (no per-edge calls).
+//    is SE2 (or 2-D RealVector with a point robot). solve() builds the per-heading configuration
+//    space (HeadingCSpace, module grid; 8 directions on the cell lattice, the lattice headings on
+//    the heading lattice): moves and turn sectors are table lookups, exact CollisionWorld checks
+//    only where a layer is uncertain, cached. For a point robot on an aligned grid map the search
+//    is the plain bitmap search (ConfigurationGrid, no per-edge calls).
 //  * generic path: any other StateValidityChecker. si->isValid at lattice nodes (per cell and
 //    heading on SE2, cached), si->checkMotion for every move and rotation (cached).
 // On SE2 the robot heads along each move and turns in place at lattice vertices (the path has a
@@ -24,7 +32,7 @@
 //    not part of A*'s ordering (suboptimal by at most ~1.5 cells).
 //
 // "lattice" = "heading" (SE2 only; on a 2-D RealVector space it is the same as "cell"): A* over
-// (cell, heading) states (HeadingLatticeAStar, module planning), the kinematically correct lattice
+// (cell, heading) states (HeadingLatticeSearch, module planning), the kinematically correct lattice
 // of a differential drive. Moves: one lattice step forward or (reverse = true) backward along the
 // heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ...; 32: also
 // (4, 1), (4, 3), ...; yaw = atan2 of the step), cost = its length (x reverse_cost backward);
@@ -80,15 +88,18 @@ class AStar : public ompl::base::Planner {
   /// the expanded node closest to the goal when approximate_solutions is on. Never throws.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
-  /// Builds the lattice (and the configuration grid on the fast path). Throws ompl::Exception
-  /// for an unsupported state space or unbounded bounds.
+  /// Chooses the lattice (automatic settings) and sizes it; map-derived data is built by solve().
+  /// Throws ompl::Exception for an unsupported state space, unbounded bounds or a lattice above
+  /// Lattice::kMaxCells.
   void setup() override;
   /// The lattice nodes expanded by the last solve (heading = entry direction on SE2) with their
   /// parent edges, plus the start state(s): vertices = expansions + starts, edges = expansions.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// Lattice cell size [m]; 0 = automatic (the scene grid's resolution on a grid scene with the
-  /// fast path, else 0.05 m).
+  /// Lattice cell size [m]; 0 = automatic: a point robot on a grid map uses the map's cells;
+  /// otherwise the largest of sqrt(area / 2^20) (2^18 on the heading lattice), the map's cell,
+  /// and an eighth of the footprint's inscribed diameter (without a footprint checker: the
+  /// validity-checking resolution x the space's maximum extent).
   void setResolution(double r);
   double getResolution() const;
   void setConnectivity(int c);  ///< 4 or 8 (default 8)
@@ -102,11 +113,20 @@ class AStar : public ompl::base::Planner {
   unsigned long getMaxExpansions() const { return maxExpansions_; }
   void setApproximateSolutions(bool b) { approximate_ = b; }
   bool getApproximateSolutions() const { return approximate_; }
-  /// "cell" (default: the search over cells above) or "heading" (the (cell, heading) lattice).
+  /// "auto" (default: "heading" unless the footprint is close to a disc, inscribed radius >= 0.9
+  /// x circumscribed, or the space is not SE2 / the checker is not a footprint checker), "cell"
+  /// (the search over cells above) or "heading" (the (cell, heading) lattice).
   void setLattice(const std::string& l);
-  std::string getLattice() const { return headingLattice_ ? "heading" : "cell"; }
-  void setHeadings(int n);  ///< 8, 16 (default) or 32; "heading" lattice only
-  int getHeadings() const { return headings_; }
+  std::string getLattice() const { return latticeSetting_; }
+  /// The lattice in use after setup() ("cell" or "heading").
+  std::string effectiveLattice() const { return headingLattice_ ? "heading" : "cell"; }
+  /// 0 (default: automatic, 32 when circumscribed >= 1.75 x inscribed radius, else 16), 8, 16 or
+  /// 32; "heading" lattice only.
+  void setHeadings(int n);
+  int getHeadings() const { return headingsSetting_; }
+  int effectiveHeadings() const { return headings_; }
+  /// One line: the lattice, headings and resolution setup() chose, and which were automatic.
+  const std::string& automaticChoices() const { return autoNote_; }
   void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
   bool getReverse() const { return reverse_; }
   void setReverseCost(double c);  ///< >= 1 (default 1), multiplies the length of backward moves
@@ -122,6 +142,14 @@ class AStar : public ompl::base::Planner {
   /// Counters of the last solve.
   std::uint64_t expansions() const { return expansions_.load(); }
   std::size_t maxOpenSize() const { return maxOpen_.load(); }
+  /// Why the last solve returned no exact solution, one line ("" after an exact solution):
+  /// invalid start/goal with the reason, no lattice connection, search exhausted after N
+  /// expansions (with a suggestion), time limit, ...
+  const std::string& lastFailure() const { return lastFailure_; }
+  /// CPU seconds the last solve spent building map-derived data (configuration space).
+  double lastMapBuildSeconds() const;
+  /// Exact collision checks run by the configuration space / grid of the last solve (fast path).
+  std::uint64_t exactChecks() const;
   /// Euclidean (x, y) length of the last solution [m], 0 if none.
   double lastPathLength() const { return lastLength_; }
 
@@ -132,8 +160,16 @@ class AStar : public ompl::base::Planner {
                                        const std::vector<Pose2>& merged, bool exact,
                                        double difference);
 
+  void resetCaches();
+  ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, const std::string& why);
+  /// Why state s is invalid (bounds, the footprint's obstacle, the checker).
+  std::string invalidReason(const ompl::base::State* s) const;
+  /// Builds the map-derived data under ptc; false when ptc stopped it.
+  bool prepareMap(const ompl::base::PlannerTerminationCondition& ptc);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::string lastFailure_;
   double resolution_ = 0.0;
   int connectivity_ = 8;
   int heuristic_ = 0;  // GridHeuristic
@@ -143,7 +179,10 @@ class AStar : public ompl::base::Planner {
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
   double lastLength_ = 0.0;
+  static constexpr double kDiscRatio = 0.68, kElongated = 1.75, kAutoCells = 1048576.0;
+  std::string latticeSetting_ = "auto", autoNote_;
   bool headingLattice_ = false;
+  int headingsSetting_ = 0;
   int headings_ = 16;
   bool reverse_ = true;
   double reverseCost_ = 1.0;
