@@ -22,6 +22,8 @@ extern "C" BOOST_SYMBOL_EXPORT void wmrnav_register_controllers(
     wmrnav::ControllerRegistry& registry) {
   addTracker(registry, "wmrnav::FuzzyController", "fuzzy",
              "Mamdani fuzzy tracker (paper Table 2, default gains)");
+  addTracker(registry, "wmrnav::FuzzyFeedForwardController", "fuzzy_ff",
+             "fuzzy tracker + curvature feed-forward (wmrnav extension)");
   addTracker(registry, "wmrnav::PurePursuit", "pure_pursuit", "regulated pure pursuit");
   addTracker(registry, "wmrnav::KanayamaController", "kanayama", "Kanayama tracking law");
 }

@@ -5,7 +5,9 @@
 #include "Command.h"
 #include "Report.h"
 #include "SceneOptions.h"
+#include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/control/Gains.h"
+#include "wmrnav/robot/DisturbanceProfile.h"
 #include "wmrnav/ompl/Pipeline.h"
 
 namespace {
@@ -19,7 +21,8 @@ std::function<int()> setupTrack(CLI::App& app) {
     int order = 3;
     bool noSmooth = false;
     std::string controller = "fuzzy";
-    std::string gains, json, png;
+    std::string gains, params, json, png;
+    std::string disturbances = "ideal";
     double rate = 50.0, timeout = 300.0;
   };
   auto o = std::make_shared<Opts>();
@@ -33,11 +36,18 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
-  app.add_option("--controller", o->controller, "fuzzy, pure_pursuit or kanayama")
-      ->check(CLI::IsMember({"fuzzy", "pure_pursuit", "kanayama"}))
+  app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
+      ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}))
       ->capture_default_str();
   app.add_option("--gains", o->gains, "fuzzy scaling factors (YAML, e.g. from wmrnav tune)")
       ->check(CLI::ExistingFile);
+  app.add_option("--params", o->params,
+                 "controller parameter YAML (default: its config/gains file)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--disturbances", o->disturbances,
+                 "robot: ideal (kinematic), realistic (config/robots/realistic.yaml) or a profile YAML")
+      ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile)
+      ->capture_default_str();
   app.add_option("--rate", o->rate, "control rate [Hz]")->check(cli::positiveNumber())->capture_default_str();
   app.add_option("--timeout", o->timeout, "simulated time limit [s]")
       ->check(cli::positiveNumber())
@@ -53,6 +63,9 @@ std::function<int()> setupTrack(CLI::App& app) {
     po.smoother.order = o->order;
     po.controller = o->controller;
     if (!o->gains.empty()) po.gains = Gains::fromYamlFile(o->gains);
+    po.controllerParams = o->params;
+    po.sim.disturbances.apply(DisturbanceProfile::named(
+        o->disturbances, FuzzyController::configPath("robots/realistic.yaml")));
     po.sim.rate = o->rate;
     po.sim.timeout = o->timeout;
     po.recordExpanded = !o->png.empty();

@@ -16,7 +16,7 @@
 
 #include "Command.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/tuning/FuzzyTuner.h"
+#include "wmrnav/tuning/ControllerTuner.h"
 #include "wmrnav/tuning/GaConfig.h"
 #include "wmrnav/tuning/GaLog.h"
 
@@ -29,6 +29,8 @@ struct TuneOptions {
   std::optional<std::uint64_t> seed;
   std::optional<unsigned> threads;
   std::string out, log;
+  std::string controller, disturbances;  // overrides of the config's
+  std::vector<std::size_t> select;       // checkpoints: validation-selected params per G
   bool quiet = false;
 };
 
@@ -48,8 +50,15 @@ int run(const TuneOptions& o) {
   if (o.elitism) cfg.ga.elitism = *o.elitism;
   if (o.seed) cfg.ga.seed = *o.seed;
   if (o.threads) cfg.ga.threads = *o.threads;
+  if (!o.controller.empty()) cfg.selectController(o.controller);
+  if (!o.disturbances.empty()) cfg.disturbances = o.disturbances;
   cfg.ga.validate();
-  const FuzzyTuner tuner(cfg);
+  for (std::size_t g : o.select)
+    if (g < 1 || g > cfg.ga.generations)
+      throw InvalidArgument("--select: checkpoint " + std::to_string(g) + " outside 1.." +
+                            std::to_string(cfg.ga.generations));
+  const ControllerTuner tuner(cfg);
+  if (!o.quiet) std::cerr << "chromosome: " << tuner.space().layout() << "\n";
 
   std::ofstream logFile;
   std::unique_ptr<GaCsvLog> log;
@@ -94,20 +103,42 @@ int run(const TuneOptions& o) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const Gains best = tuner.gainsOf(r.bestGenes);
+  auto header = [&](std::ostream& yaml) {
+    yaml << "# Tuned by `wmrnav tune` (binary GA, " << cfg.source << ")\n"
+         << "# controller " << cfg.controller << ", disturbances " << cfg.disturbances
+         << ", chromosome " << tuner.space().layout() << "\n"
+         << "# population " << cfg.ga.population << ", generations " << G << ", seed "
+         << cfg.ga.seed << ", elitism " << cfg.ga.elitism << ", mutation "
+         << cfg.ga.mutationProbability << " " << toString(cfg.ga.mutationMode) << "\n";
+  };
+  auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    if (!out) throw InvalidArgument("cannot write " + path);
+    out << text;
+    out.close();
+    if (!out) throw InvalidArgument("cannot write " + path);
+  };
   std::ostringstream yaml;
-  yaml << "# Tuned by `wmrnav tune` (binary GA, " << cfg.source << ")\n"
-       << "# population " << cfg.ga.population << ", generations " << G << ", seed " << cfg.ga.seed
-       << ", elitism " << cfg.ga.elitism << ", mutation " << cfg.ga.mutationProbability << " "
-       << toString(cfg.ga.mutationMode) << "\n"
-       << "# best training cost " << r.bestCost << " (fitness " << r.bestFitness
+  header(yaml);
+  yaml << "# best training cost " << r.bestCost << " (fitness " << r.bestFitness
        << "), found in generation " << r.bestGeneration << "\n"
-       << best.toYaml();
-  std::ofstream out(o.out);
-  if (!out) throw InvalidArgument("cannot write " + o.out);
-  out << yaml.str();
-  out.close();
-  if (!out) throw InvalidArgument("cannot write " + o.out);
+       << tuner.space().paramsYaml(r.bestGenes);
+  write(o.out, yaml.str());
+  for (std::size_t g : o.select) {
+    const ControllerTuner::Selection sel = tuner.select(r, g);
+    std::string path = o.out;
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".yaml") == 0) path.resize(path.size() - 5);
+    path += "_g" + std::to_string(g) + ".yaml";
+    std::ostringstream y;
+    header(y);
+    y << "# selected on " << (tuner.validation() ? "validation" : "training") << " among the best of"
+      << " generations 1.." << g << ": generation " << sel.generation << ", training cost "
+      << sel.trainingCost << ", validation cost " << sel.validationCost << "\n"
+      << tuner.space().paramsYaml(sel.genes);
+    write(path, y.str());
+    std::printf("selected G=%zu: generation %zu training %.6f validation %.6f -> %s\n", g,
+                sel.generation, sel.trainingCost, sel.validationCost, path.c_str());
+  }
 
   std::printf(
       "best cost %.6f fitness %.6f (generation %zu), %zu evaluations in %.1f s "
@@ -116,13 +147,13 @@ int run(const TuneOptions& o) {
       elapsed > 0 ? r.evaluations / elapsed : 0.0,
       cfg.ga.threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : cfg.ga.threads);
   for (std::size_t i = 0; i < r.bestGenes.size(); ++i)
-    std::printf("  %s = %.6g\n", cfg.genes[i].name.c_str(), r.bestGenes[i]);
+    std::printf("  %s = %.6g\n", tuner.space().genes()[i].name.c_str(), r.bestGenes[i]);
   std::printf("gains written to %s%s%s\n", o.out.c_str(), o.log.empty() ? "" : ", log to ",
               o.log.c_str());
   return 0;
 }
 
-WMRNAV_COMMAND("tune", "Tune the fuzzy tracker's scaling factors with the binary GA",
+WMRNAV_COMMAND("tune", "Tune a tracker (fuzzy: scaling factors, membership functions, rules) with the binary GA",
                [](CLI::App& sub) -> std::function<int()> {
                  auto o = std::make_shared<TuneOptions>();
                  sub.add_option("--config", o->config,
@@ -135,6 +166,16 @@ WMRNAV_COMMAND("tune", "Tune the fuzzy tracker's scaling factors with the binary
                  sub.add_option("--seed", o->seed, "override ga.seed");
                  sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores)");
                  sub.add_option("--out", o->out, "tuned gains YAML")->required();
+                 sub.add_option("--controller", o->controller,
+                                "override the config's controller (its genes must be listed)")
+                     ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}));
+                 sub.add_option("--disturbances", o->disturbances,
+                                "ideal, realistic or a profile YAML (overrides the config)")
+                     ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile);
+                 sub.add_option("--select", o->select,
+                                "checkpoints G: also write OUT_g<G>.yaml, the validation-selected "
+                                "best of generations 1..G")
+                     ->delimiter(',');
                  sub.add_option("--log", o->log, "per-generation CSV");
                  sub.add_flag("--quiet,-q", o->quiet, "no progress output");
                  return [o] { return run(*o); };

@@ -8,14 +8,18 @@
 
 #include "Command.h"
 #include "wmrnav/control/ControllerFactory.h"
+#include "wmrnav/control/Simulator.h"
+#include "wmrnav/robot/DisturbanceProfile.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/tuning/FuzzyTuner.h"
+#include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/tuning/TuningConfig.h"
 
 namespace wmrnav::cli {
 namespace {
 
 struct EvalOptions {
   std::string config, set = "held_out", controller = "fuzzy", gains, label, csv;
+  std::string disturbances, traceDir;
   bool append = false;
 };
 
@@ -25,21 +29,19 @@ int run(const EvalOptions& o) {
   std::vector<std::pair<std::string, TrackingCaseSpec>> specs;
   if (o.set == "training" || o.set == "all")
     for (const auto& s : cfg.training) specs.emplace_back("training", s);
+  if (o.set == "validation" || o.set == "all")
+    for (const auto& s : cfg.validation) specs.emplace_back("validation", s);
   if (o.set == "held_out" || o.set == "all")
     for (const auto& s : cfg.heldOut) specs.emplace_back("held_out", s);
   if (specs.empty()) throw InvalidArgument("tune-eval: no cases in set '" + o.set + "'");
-  if (!o.gains.empty() && o.controller != "fuzzy")
-    throw InvalidArgument("tune-eval: --gains applies to the fuzzy controller only");
-
-  const FuzzyTuner tuner(cfg);
-  const Gains gains = o.gains.empty() ? tuner.baseGains() : Gains::fromYamlFile(o.gains);
-  ControllerMaker make;
-  if (o.controller == "fuzzy") {
-    make = tuner.fuzzyMaker(gains);
-  } else {
-    (void)makeController(o.controller, RobotDescription{});  // unknown names fail here
-    make = [name = o.controller](const RobotDescription& r) { return makeController(name, r); };
-  }
+  if (!o.disturbances.empty()) cfg.disturbances = o.disturbances;
+  cfg.sim.disturbances.apply(DisturbanceProfile::named(
+      cfg.disturbances, FuzzyController::configPath("robots/realistic.yaml")));
+  // Parameters: --gains (alias of --params), else the controller's shipped default file.
+  (void)makeController(o.controller, RobotDescription{}, o.gains);  // bad names/files fail here
+  const ControllerMaker make = [name = o.controller, file = o.gains](const RobotDescription& r) {
+    return makeController(name, r, file);
+  };
   const std::string label = o.label.empty() ? o.controller : o.label;
 
   std::ofstream csv;
@@ -57,6 +59,22 @@ int run(const EvalOptions& o) {
   for (const auto& [set, spec] : specs) {
     const TrackingCost tc(loadTrackingCases({spec}), cfg.cost, cfg.sim);
     const CaseOutcome c = tc.evaluate(make).front();
+    if (!o.traceDir.empty()) {
+      // The same run with its time series (the simulation is deterministic per seed).
+      const TrackingCase& tcase = tc.cases().front();
+      auto ctrl = make(tcase.robot);
+      SimOptions so = tc.simOptions(tcase);
+      so.recordTrace = true;
+      const SimResult sr = simulateTrace(*tcase.path, *ctrl, so, tcase.world.get());
+      const std::string file = o.traceDir + "/" + label + "__" + spec.name + ".csv";
+      std::ofstream tr(file);
+      if (!tr) throw InvalidArgument("cannot write " + file + " (does --trace-dir exist?)");
+      tr << "t,x,y,yaw,s,u_R,u_L,ideal_u_R,ideal_u_L,cmd_u_R,cmd_u_L,cross_track\n";
+      for (const TrackingSample& q : sr.trace)
+        tr << q.t << ',' << q.pose.x << ',' << q.pose.y << ',' << q.pose.yaw << ',' << q.s << ','
+           << q.applied.uR << ',' << q.applied.uL << ',' << q.ideal.uR << ',' << q.ideal.uL << ','
+           << q.command.uR << ',' << q.command.uL << ',' << q.crossTrack << '\n';
+    }
     const TrackingMetrics& m = c.metrics;
     total += c.cost;
     std::printf("%-14s %-9s %-16s %4s %9.2f %10.4f %10.4f %10.4f %9.4f\n", label.c_str(),
@@ -79,17 +97,27 @@ int run(const EvalOptions& o) {
 }
 
 WMRNAV_COMMAND("tune-eval",
-               "Evaluate a tracker (fuzzy with --gains, pure_pursuit, kanayama) on a tuning "
-               "config's training or held-out paths",
+               "Evaluate a tracker (fuzzy, fuzzy_ff, pure_pursuit, kanayama; --params) on a "
+               "tuning config's training, validation or held-out paths",
                [](CLI::App& sub) -> std::function<int()> {
                  auto o = std::make_shared<EvalOptions>();
                  sub.add_option("--config", o->config,
                                 "tuning config (default config/tuning/default.yaml)");
-                 sub.add_option("--set", o->set, "training, held_out or all (default held_out)")
-                     ->check(CLI::IsMember({"training", "held_out", "all"}));
+                 sub.add_option("--set", o->set,
+                                "training, validation, held_out or all (default held_out)")
+                     ->check(CLI::IsMember({"training", "validation", "held_out", "all"}));
                  sub.add_option("--controller", o->controller,
-                                "fuzzy, pure_pursuit or kanayama (default fuzzy)");
-                 sub.add_option("--gains", o->gains, "gains YAML for the fuzzy controller");
+                                "fuzzy, fuzzy_ff, pure_pursuit or kanayama (default fuzzy)")
+                     ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}));
+                 sub.add_option("--params,--gains", o->gains,
+                                "parameter YAML (default: the controller's config/gains file)")
+                     ->check(CLI::ExistingFile);
+                 sub.add_option("--disturbances", o->disturbances,
+                                "ideal, realistic or a profile YAML (overrides the config)")
+                     ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile);
+                 sub.add_option("--trace-dir", o->traceDir,
+                                "write LABEL__CASE.csv time series (wheel speeds, ideal) here")
+                     ->check(CLI::ExistingDirectory);
                  sub.add_option("--label", o->label, "row label (default: controller name)");
                  sub.add_option("--csv", o->csv, "write per-path rows to this CSV");
                  sub.add_flag("--append", o->append, "append to --csv instead of replacing it");

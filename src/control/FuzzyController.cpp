@@ -30,6 +30,8 @@ FuzzyController::FuzzyController(const RobotDescription& robot,
     throw InvalidArgument("FuzzyController: engine must have exactly 3 inputs and 2 outputs");
   if (!(options_.lookahead > 0.0) || !std::isfinite(options_.lookahead))
     throw InvalidArgument("FuzzyController: lookahead must be positive");
+  if (!(options_.referenceSpeed > 0.0) || !std::isfinite(options_.referenceSpeed))
+    throw InvalidArgument("FuzzyController: referenceSpeed must be positive");
   setGains(gains);
 }
 
@@ -85,12 +87,25 @@ std::unique_ptr<Controller> FuzzyController::clone() const {
 }
 
 double FuzzyController::nominalSpeed() const {
+  if (options_.curvatureFeedForward) return options_.referenceSpeed;
   return fuzzyTwist(Errors{options_.lookahead, 0.0, 0.0}).v;
+}
+
+double FuzzyController::profileSpeed(double curvature) const {
+  const double v = options_.referenceSpeed;
+  const double r = drive().wheelRadius(), L = drive().halfAxle();
+  const double fastest = v * (1.0 + std::abs(curvature) * L) / r;
+  return fastest > drive().maxWheelSpeed() ? v * drive().maxWheelSpeed() / fastest : v;
 }
 
 Twist FuzzyController::track(const Pose2& pose, const ReferencePath::Projection& proj, double) {
   const Pose2 target = pathRef().sampleExtended(proj.s + options_.lookahead);
-  return fuzzyTwist(errors(target, pose));
+  if (!options_.curvatureFeedForward) return fuzzyTwist(errors(target, pose));
+  const Errors er = errors(target, pose), ef = errors(target, proj.pose);
+  const Errors rel{std::hypot(pose.x - proj.pose.x, pose.y - proj.pose.y),
+                   angleDiff(er.theta, ef.theta), angleDiff(er.vartheta, ef.vartheta)};
+  const double v = profileSpeed(proj.curvature);
+  return Twist{v, v * proj.curvature + fuzzyTwist(rel).omega};
 }
 
 double FuzzyController::alignRate(const Pose2&, double yawError) {

@@ -220,39 +220,8 @@ struct FllCompiler {
                         std::to_string(CompiledFuzzyEngine::kMaxResolution) + "]");
       od.defaultValue = ov->getDefaultValue();
       od.lockRange = ov->isLockValueInRange();
-      const double dx = (var.max - var.min) / od.resolution;
-      for (int k = 0; k < od.resolution; ++k) od.xs.push_back(var.min + (k + 0.5) * dx);
-      for (const auto& mf : var.terms) {
-        // Sample range where the term is non-zero: aggregation only needs to visit it.
-        int b = od.resolution, e = 0;
-        for (int k = 0; k < od.resolution; ++k) {
-          const double m = mf(od.xs[k]);
-          od.table.push_back(m);
-          if (m != 0.0) {
-            b = std::min(b, k);
-            e = k + 1;
-          }
-        }
-        od.support.push_back({std::min(b, e), e});
-      }
-      // Calibration: centroid of each term alone at degree 1; lowest and highest.
-      double lo = INFINITY, hi = -INFINITY;
-      for (std::size_t t = 0; t < var.terms.size(); ++t) {
-        double num = 0.0, den = 0.0;
-        for (int k = 0; k < od.resolution; ++k) {
-          const double m = std::min(1.0, od.table[t * od.resolution + k]);
-          num += m * od.xs[k];
-          den += m;
-        }
-        if (den > 0.0) {
-          lo = std::min(lo, num / den);
-          hi = std::max(hi, num / den);
-        }
-      }
-      // A single term (or identical centroids) leaves nothing to stretch: identity mapping.
-      od.calLow = hi > lo ? lo : var.min;
-      od.calHigh = hi > lo ? hi : var.max;
       out.outs_.push_back(std::move(od));
+      out.rebuildOutput(out.outs_.size() - 1);
     }
     if (out.inputs_.empty() || out.outputs_.empty())
       fail("", "engine needs at least one input and one output variable");
@@ -294,6 +263,92 @@ struct FllCompiler {
     if (out.maxStack_ > CompiledFuzzyEngine::kMaxDepth) fail("", "rule antecedents nest too deep");
   }
 };
+
+void CompiledFuzzyEngine::rebuildOutput(std::size_t o) {
+  const Variable& var = outputs_[o];
+  OutputData& od = outs_[o];
+  od.xs.clear();
+  od.table.clear();
+  od.support.clear();
+  const double dx = (var.max - var.min) / od.resolution;
+  for (int k = 0; k < od.resolution; ++k) od.xs.push_back(var.min + (k + 0.5) * dx);
+  for (const auto& mf : var.terms) {
+    // Sample range where the term is non-zero: aggregation only needs to visit it.
+    int b = od.resolution, e = 0;
+    for (int k = 0; k < od.resolution; ++k) {
+      const double m = mf(od.xs[k]);
+      od.table.push_back(m);
+      if (m != 0.0) {
+        b = std::min(b, k);
+        e = k + 1;
+      }
+    }
+    od.support.push_back({std::min(b, e), e});
+  }
+  // Calibration: centroid of each term alone at degree 1; lowest and highest.
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t t = 0; t < var.terms.size(); ++t) {
+    double num = 0.0, den = 0.0;
+    for (int k = 0; k < od.resolution; ++k) {
+      const double m = std::min(1.0, od.table[t * od.resolution + k]);
+      num += m * od.xs[k];
+      den += m;
+    }
+    if (den > 0.0) {
+      lo = std::min(lo, num / den);
+      hi = std::max(hi, num / den);
+    }
+  }
+  // A single term (or identical centroids) leaves nothing to stretch: identity mapping.
+  od.calLow = hi > lo ? lo : var.min;
+  od.calHigh = hi > lo ? hi : var.max;
+}
+
+void CompiledFuzzyEngine::setTerms(bool output, std::size_t var,
+                                   const std::vector<MembershipFunction>& terms) {
+  std::vector<Variable>& vars = output ? outputs_ : inputs_;
+  if (var >= vars.size()) throw InvalidArgument("CompiledFuzzyEngine::setTerms: no such variable");
+  if (terms.size() != vars[var].terms.size())
+    throw InvalidArgument("CompiledFuzzyEngine::setTerms: " + vars[var].name + " has " +
+                          std::to_string(vars[var].terms.size()) + " terms");
+  vars[var].terms = terms;
+  if (output) rebuildOutput(var);
+}
+
+CompiledFuzzyEngine::RuleView CompiledFuzzyEngine::rule(std::size_t r) const {
+  const Rule& rule = rules_.at(r);
+  RuleView v;
+  v.weight = rule.weight;
+  auto split = [](const std::vector<int>& offsets, int flat) {
+    int var = 0;
+    while (var + 1 < static_cast<int>(offsets.size()) && offsets[var + 1] <= flat) ++var;
+    return std::make_pair(var, flat - offsets[var]);
+  };
+  for (const Node& n : rule.program) {
+    if (n.kind == Node::kProp)
+      v.antecedent.push_back(split(inputOffset_, n.index));
+    else if (n.kind == Node::kOr)
+      v.conjunctive = false;
+  }
+  for (int c : rule.consequents) v.consequent.push_back(split(outputOffset_, c));
+  return v;
+}
+
+void CompiledFuzzyEngine::setConsequent(std::size_t r, std::size_t output, int term) {
+  Rule& rule = rules_.at(r);
+  if (output >= outputs_.size() || term < 0 ||
+      term >= static_cast<int>(outputs_[output].terms.size()))
+    throw InvalidArgument("CompiledFuzzyEngine::setConsequent: no such output term");
+  const int base = outputOffset_[output];
+  const int end = base + static_cast<int>(outputs_[output].terms.size());
+  for (int& c : rule.consequents)
+    if (c >= base && c < end) {
+      c = base + term;
+      return;
+    }
+  throw InvalidArgument("CompiledFuzzyEngine::setConsequent: rule " + std::to_string(r + 1) +
+                        " does not conclude on " + outputs_[output].name);
+}
 
 CompiledFuzzyEngine CompiledFuzzyEngine::fromFllFile(const std::string& path) {
   return fromFllString(detail::readTextFile(path), path);

@@ -42,6 +42,9 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
   if (!root.IsMap()) throw ParseError(source, 1, "gains: expected a map of K_* values");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
+    // Read by FuzzyParams (the same file may carry the tuned look-ahead, membership functions
+    // and rule consequents).
+    if (key == "lookahead" || key == "membership" || key == "rules") continue;
     double* dst = key == "K_d"          ? &g.Kd
                   : key == "K_theta"    ? &g.Ktheta
                   : key == "K_vartheta" ? &g.Kvartheta
@@ -51,7 +54,8 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
     const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
     if (!dst)
       throw ParseError(source, line,
-                       "unknown key '" + key + "' (K_d, K_theta, K_vartheta, K_v, K_omega)");
+                       "unknown key '" + key +
+                           "' (K_d, K_theta, K_vartheta, K_v, K_omega, lookahead, membership, rules)");
     try {
       *dst = kv.second.as<double>();
     } catch (const YAML::Exception&) {

@@ -24,17 +24,41 @@ void validate(const SimOptions& o) {
     throw InvalidArgument("simulate: timeout must be positive and finite");
   const auto& d = o.disturbances;
   if (!(d.slip >= 0.0 && d.slip < 1.0)) throw InvalidArgument("simulate: slip must be in [0, 1)");
-  if (!(d.wheelSpeedNoise >= 0.0) || !(d.initialPositionStd >= 0.0) || !(d.initialYawStd >= 0.0))
+  if (!(d.wheelSpeedNoise >= 0.0) || !(d.initialPositionStd >= 0.0) || !(d.initialYawStd >= 0.0) ||
+      !(d.slipStd >= 0.0) || !(d.posePositionNoise >= 0.0) || !(d.poseYawNoise >= 0.0))
     throw InvalidArgument("simulate: noise levels must be non-negative");
+  if (!(d.maxWheelAccel > 0.0) || !(d.motorTimeConstant >= 0.0) ||
+      !std::isfinite(d.motorTimeConstant) ||
+      !(d.wheelSpeedLimitFactor > 0.0 && d.wheelSpeedLimitFactor <= 1.0))
+    throw InvalidArgument(
+        "simulate: need max wheel accel > 0, motor time constant >= 0, limit factor in (0, 1]");
   if (o.start && !o.start->isFinite()) throw InvalidArgument("simulate: start not finite");
 }
 
 }  // namespace
 
+void SimDisturbances::apply(const DisturbanceProfile& p) {
+  if (std::string r = p.invalidReason(); !r.empty())
+    throw InvalidArgument("disturbance profile " + p.name + ": " + r);
+  seed = p.seed;
+  wheelSpeedNoise = p.wheelSpeedNoise;
+  slip = p.slipMean;
+  slipStd = p.slipStd;
+  maxWheelAccel = p.maxWheelAccel;
+  motorTimeConstant = p.motorTimeConstant;
+  wheelSpeedLimitFactor = p.wheelSpeedLimitFactor;
+  posePositionNoise = p.posePositionNoise;
+  poseYawNoise = p.poseYawNoise;
+}
+
 SimResult simulateTrace(const ReferencePath& path, Controller& controller, const SimOptions& o,
                         const CollisionWorld* world) {
   validate(o);
-  const DiffDrive plant(o.robot ? *o.robot : controller.drive().robot());
+  RobotDescription plantRobot = o.robot ? *o.robot : controller.drive().robot();
+  // The profile's drive limits act on the plant (the controller keeps its own model).
+  plantRobot.maxWheelSpeed *= o.disturbances.wheelSpeedLimitFactor;
+  plantRobot.maxWheelAccel = std::min(plantRobot.maxWheelAccel, o.disturbances.maxWheelAccel);
+  const DiffDrive plant(plantRobot);
   const double dt = 1.0 / o.rate;
   const int maxSteps = static_cast<int>(std::ceil(o.timeout * o.rate - 1e-9));
   const auto& dist = o.disturbances;
@@ -79,27 +103,46 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
   double sumCt2 = 0.0, sumTh2 = 0.0, sumW2 = 0.0, sumJ2 = 0.0;
   int nJerk = 0;
   double prevV = 0.0, prevA = 0.0;
-  WheelSpeeds prevApplied{};
+  WheelSpeeds prevApplied{}, wheel{};
+  // Exact discretisation of the first-order lag for a setpoint held over the step.
+  const double lagAlpha =
+      dist.motorTimeConstant > 0.0 ? 1.0 - std::exp(-dt / dist.motorTimeConstant) : 1.0;
   double progress = 0.0;
   int k = 0;
   bool stopped = m.collided && o.stopOnCollision;
   for (; k < maxSteps && !stopped; ++k) {
     const double t = k * dt;
-    const WheelSpeeds cmd = controller.computeCommand(pose, t);
+    Pose2 seen = pose;
+    if (dist.posePositionNoise > 0.0 || dist.poseYawNoise > 0.0) {
+      seen.x += dist.posePositionNoise * gauss(rng);
+      seen.y += dist.posePositionNoise * gauss(rng);
+      seen.yaw = wrapAngle(seen.yaw + dist.poseYawNoise * gauss(rng));
+    }
+    const WheelSpeeds cmd = controller.computeCommand(seen, t);
     if (controller.goalReached()) {
       m.goalReached = true;
       m.timeToGoal = t;
       break;
     }
     WheelSpeeds u = plant.limitAcceleration(prevApplied, plant.saturate(cmd), dt);
-    prevApplied = u;  // the drive's own state; disturbances act on the ground contact
+    prevApplied = u;  // the drive's setpoint ramp; lag and disturbances act after it
+    if (lagAlpha < 1.0) {
+      wheel.uR += lagAlpha * (u.uR - wheel.uR);
+      wheel.uL += lagAlpha * (u.uL - wheel.uL);
+      u = wheel;
+    }
     if (dist.wheelSpeedNoise > 0.0) {
       u.uR += dist.wheelSpeedNoise * gauss(rng);
       u.uL += dist.wheelSpeedNoise * gauss(rng);
     }
-    if (dist.slip > 0.0) {
-      u.uR *= 1.0 - dist.slip;
-      u.uL *= 1.0 - dist.slip;
+    if (dist.slip > 0.0 || dist.slipStd > 0.0) {
+      double sR = dist.slip, sL = dist.slip;
+      if (dist.slipStd > 0.0) {
+        sR = std::clamp(sR + dist.slipStd * gauss(rng), 0.0, 0.95);
+        sL = std::clamp(sL + dist.slipStd * gauss(rng), 0.0, 0.95);
+      }
+      u.uR *= 1.0 - sR;
+      u.uL *= 1.0 - sL;
     }
 
     // Errors against the path, from the simulator's own monotone projection.

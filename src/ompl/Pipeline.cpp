@@ -93,12 +93,12 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
   std::vector<Pose2> toTrack = r.rawPath;
   std::unique_ptr<Controller> controller;
   if (options.track) {
-    if (options.controller == "fuzzy") {
+    if (options.controller == "fuzzy" && options.gains) {
       controller = std::make_unique<FuzzyController>(scene->robot, FuzzyController::defaultEngine(),
-                                                     options.gains.value_or(Gains()));
+                                                     *options.gains);
     } else {
       if (options.gains) throw InvalidArgument("--gains applies to the fuzzy controller only");
-      controller = makeController(options.controller, scene->robot);
+      controller = makeController(options.controller, scene->robot, options.controllerParams);
     }
   }
   // Curvature limit from the robot unless the caller set one: its own turning limit, and the

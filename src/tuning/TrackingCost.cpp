@@ -82,6 +82,11 @@ SimOptions TrackingCost::simOptions(const TrackingCase& c) const {
   o.nominalSpeed = sim_.referenceSpeed;
   o.recordTrace = false;
   o.stopOnCollision = true;
+  o.disturbances = sim_.disturbances;
+  // Per-case stream from the case's name, so a case sees the same noise in any set or order.
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  for (unsigned char ch : c.name) h = (h ^ ch) * 1099511628211ULL;
+  o.disturbances.seed = sim_.disturbances.seed ^ h;
   return o;
 }
 
@@ -90,9 +95,12 @@ double TrackingCost::caseCost(const TrackingMetrics& m, double referenceTime,
   const double timeout =
       sim_.timeoutFactor * referenceTime + sim_.timeoutSlack;  // same as simOptions()
   const double t = m.success && std::isfinite(m.timeToGoal) ? m.timeToGoal : timeout;
-  double cost = weights_.wheelSpeed * m.rmsWheelSpeedError + weights_.crossTrack * m.rmsCrossTrack +
-                weights_.maxCrossTrack * m.maxCrossTrack +
-                weights_.time * std::max(0.0, t / referenceTime - 1.0);
+  double cost = weights_.objective == CostObjective::kWheelSpeed
+                    ? m.rmsWheelSpeedError
+                    : weights_.wheelSpeed * m.rmsWheelSpeedError +
+                          weights_.crossTrack * m.rmsCrossTrack +
+                          weights_.maxCrossTrack * m.maxCrossTrack +
+                          weights_.time * std::max(0.0, t / referenceTime - 1.0);
   if (!m.success) {
     if (m.collided || m.leftBounds)
       cost += weights_.collision;

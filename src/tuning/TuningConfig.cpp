@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "YamlRead.h"
@@ -19,6 +20,27 @@ const std::vector<std::string>& tunableGainNames() {
   static const std::vector<std::string> names = {"K_d", "K_theta", "K_vartheta", "K_v",
                                                  "K_omega"};
   return names;
+}
+
+const std::vector<std::string>& tunableParameterNames(const std::string& controller) {
+  static const std::vector<std::string> fuzzy = {"K_d", "K_theta", "K_vartheta", "K_v", "K_omega",
+                                                 "lookahead"};
+  static const std::vector<std::string> pp = {"desired_speed", "lookahead_time", "min_lookahead",
+                                              "max_lookahead"};
+  static const std::vector<std::string> kan = {"k_x", "k_y", "k_theta"};
+  static const std::vector<std::string> none;
+  if (controller == "fuzzy" || controller == "fuzzy_ff") return fuzzy;
+  if (controller == "pure_pursuit") return pp;
+  if (controller == "kanayama") return kan;
+  return none;
+}
+
+void TuningConfig::selectController(const std::string& name) {
+  auto it = controllerGenes.find(name);
+  if (it == controllerGenes.end())
+    throw InvalidArgument("tuning config " + source + ": no genes for controller '" + name + "'");
+  controller = name;
+  genes = it->second;
 }
 
 Gains applyGenes(const Gains& base, const std::vector<GeneSpec>& genes,
@@ -40,6 +62,20 @@ Gains applyGenes(const Gains& base, const std::vector<GeneSpec>& genes,
 }
 
 namespace {
+// "LxW" -> (length, width), both positive.
+std::optional<std::pair<double, double>> rectangleOf(const std::string& t) {
+  const auto x = t.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  try {
+    std::size_t a = 0, b = 0;
+    const double l = std::stod(t.substr(0, x), &a), w = std::stod(t.substr(x + 1), &b);
+    if (a != x || b != t.size() - x - 1 || !(l > 0) || !(w > 0)) return std::nullopt;
+    return std::make_pair(l, w);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 std::string resolve(const std::string& source, const std::string& rel) {
   const fs::path p(rel);
   if (p.is_absolute()) return rel;
@@ -51,13 +87,33 @@ std::vector<TrackingCaseSpec> parseCases(const std::string& file, const YAML::No
   if (!list.IsSequence()) fail(file, list, what + ": expected a list of cases");
   std::vector<TrackingCaseSpec> out;
   for (const auto& c : list) {
-    requireMap(file, c, what + "[]", {"name", "scene", "waypoints", "order"});
-    for (const char* k : {"name", "scene", "waypoints"})
+    requireMap(file, c, what + "[]", {"name", "scene", "waypoints", "order", "poses", "footprint"});
+    for (const char* k : {"name", "scene"})
       if (!c[k]) fail(file, c, what + "[]: missing '" + k + "'");
+    if (!c["waypoints"] == !c["poses"])
+      fail(file, c, what + "[]: give exactly one of 'waypoints' and 'poses'");
     TrackingCaseSpec s;
     s.name = string(file, c["name"], what + "[].name");
     s.position = file + ":" + where(c);
     s.scene = resolve(file, string(file, c["scene"], what + "[" + s.name + "].scene"));
+    if (c["footprint"]) {
+      s.footprint = string(file, c["footprint"], what + "[" + s.name + "].footprint");
+      if (!rectangleOf(s.footprint)) s.footprint = resolve(file, s.footprint);
+    }
+    if (const YAML::Node& ps = c["poses"]) {
+      if (!ps.IsSequence() || ps.size() < 2)
+        fail(file, ps, what + "[" + s.name + "].poses: expected [[x, y, yaw], ...] (>= 2)");
+      for (const auto& p : ps) {
+        if (!p.IsSequence() || p.size() != 3)
+          fail(file, p, what + "[" + s.name + "].poses: expected [x, y, yaw]");
+        s.poses.push_back(Pose2{number(file, p[0], "pose x"), number(file, p[1], "pose y"),
+                                number(file, p[2], "pose yaw")});
+      }
+      for (const auto& o : out)
+        if (o.name == s.name) fail(file, c["name"], what + ": duplicate case '" + s.name + "'");
+      out.push_back(std::move(s));
+      continue;
+    }
     const YAML::Node& w = c["waypoints"];
     if (!w.IsSequence()) fail(file, w, what + "[" + s.name + "].waypoints: expected [[x, y], ...]");
     for (const auto& p : w) {
@@ -103,9 +159,40 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   }
   requireMap(file, root, "tuning config",
              {"fuzzy", "base_gains", "lookahead", "genes", "ga", "simulation", "cost", "training",
-              "held_out"});
+              "held_out", "validation", "controller", "groups", "membership", "rules"});
   TuningConfig c;
   c.source = file;
+  if (root["controller"]) {
+    c.controller = string(file, root["controller"], "controller");
+    if (tunableParameterNames(c.controller).empty())
+      fail(file, root["controller"],
+           "controller: '" + c.controller + "' (fuzzy, fuzzy_ff, pure_pursuit, kanayama)");
+  }
+  if (const YAML::Node g = root["groups"]) {
+    requireMap(file, g, "groups", {"scaling", "membership", "rules"});
+    if (g["scaling"]) c.groups.scaling = boolean(file, g["scaling"], "groups.scaling");
+    if (g["membership"]) c.groups.membership = boolean(file, g["membership"], "groups.membership");
+    if (g["rules"]) c.groups.rules = boolean(file, g["rules"], "groups.rules");
+  }
+  if (const YAML::Node m = root["membership"]) {
+    requireMap(file, m, "membership", {"bits", "min", "max", "variables"});
+    if (m["bits"])
+      c.groups.membershipBits = static_cast<int>(integer(file, m["bits"], "membership.bits", 1, 16));
+    if (m["min"]) c.groups.gapMin = number(file, m["min"], "membership.min");
+    if (m["max"]) c.groups.gapMax = number(file, m["max"], "membership.max");
+    if (!(c.groups.gapMin > 0 && c.groups.gapMin < c.groups.gapMax))
+      fail(file, m, "membership: need 0 < min < max");
+    if (m["variables"]) {
+      c.groups.membershipVariables.clear();
+      if (!m["variables"].IsSequence()) fail(file, m["variables"], "membership.variables: a list");
+      for (const auto& v : m["variables"])
+        c.groups.membershipVariables.push_back(string(file, v, "membership.variables[]"));
+    }
+  }
+  if (const YAML::Node r = root["rules"]) {
+    requireMap(file, r, "rules", {"symmetric"});
+    if (r["symmetric"]) c.groups.symmetricRules = boolean(file, r["symmetric"], "rules.symmetric");
+  }
   if (root["fuzzy"]) c.fuzzyFile = resolve(file, string(file, root["fuzzy"], "fuzzy"));
   if (root["base_gains"])
     c.baseGainsFile = resolve(file, string(file, root["base_gains"], "base_gains"));
@@ -114,20 +201,40 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
     if (!(c.lookahead > 0)) fail(file, root["lookahead"], "lookahead must be > 0");
   }
   if (!root["genes"]) fail(file, root, "missing 'genes'");
-  c.genes = GaConfig::parseGenes(root["genes"], file);
-  for (std::size_t i = 0; i < c.genes.size(); ++i) {
-    const auto& names = tunableGainNames();
-    if (std::find(names.begin(), names.end(), c.genes[i].name) == names.end())
-      fail(file, root["genes"][i],
-           "genes: '" + c.genes[i].name + "' is not a gain (K_d, K_theta, K_vartheta, K_v, K_omega)");
-    if (!(c.genes[i].lower > 0))
-      fail(file, root["genes"][i], "genes[" + c.genes[i].name + "]: gains must stay > 0 (min > 0)");
+  auto parseFor = [&](const std::string& ctrl, const YAML::Node& list) {
+    std::vector<GeneSpec> genes = GaConfig::parseGenes(list, file);
+    const auto& names = tunableParameterNames(ctrl);
+    if (names.empty()) fail(file, list, "genes: unknown controller '" + ctrl + "'");
+    for (std::size_t i = 0; i < genes.size(); ++i) {
+      if (std::find(names.begin(), names.end(), genes[i].name) == names.end()) {
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        fail(file, list[i], "genes: '" + genes[i].name + "' is not a parameter of " + ctrl + " (" +
+                                known + ")");
+      }
+      if (!(genes[i].lower > 0))
+        fail(file, list[i], "genes[" + genes[i].name + "]: parameters must stay > 0 (min > 0)");
+    }
+    c.controllerGenes[ctrl] = std::move(genes);
+  };
+  if (root["genes"].IsMap()) {
+    for (const auto& kv : root["genes"]) parseFor(kv.first.Scalar(), kv.second);
+  } else {
+    parseFor(c.controller, root["genes"]);
   }
+  if (!c.controllerGenes.count(c.controller))
+    fail(file, root["genes"], "genes: none for controller '" + c.controller + "'");
+  c.genes = c.controllerGenes[c.controller];
   if (root["ga"]) c.ga = GaConfig::parseParams(root["ga"], file);
   if (const YAML::Node s = root["simulation"]) {
     requireMap(file, s, "simulation",
                {"rate", "reference_speed", "timeout_factor", "timeout_slack", "goal_tolerance",
-                "yaw_tolerance"});
+                "yaw_tolerance", "disturbances"});
+    if (s["disturbances"]) {
+      c.disturbances = string(file, s["disturbances"], "simulation.disturbances");
+      if (c.disturbances != "ideal" && c.disturbances != "realistic")
+        c.disturbances = resolve(file, c.disturbances);
+    }
     auto pos = [&](const char* key, double& dst, double lo) {
       if (!s[key]) return;
       dst = number(file, s[key], std::string("simulation.") + key);
@@ -142,8 +249,17 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   }
   if (const YAML::Node w = root["cost"]) {
     requireMap(file, w, "cost",
-               {"wheel_speed", "cross_track", "max_cross_track", "time", "collision", "timeout", "not_reached",
-                "remaining"});
+               {"wheel_speed", "cross_track", "max_cross_track", "time", "collision", "timeout",
+                "not_reached", "remaining", "objective"});
+    if (w["objective"]) {
+      const std::string obj = string(file, w["objective"], "cost.objective");
+      if (obj == "composite")
+        c.cost.objective = CostObjective::kComposite;
+      else if (obj == "wheel_speed")
+        c.cost.objective = CostObjective::kWheelSpeed;
+      else
+        fail(file, w["objective"], "cost.objective: composite or wheel_speed");
+    }
     const std::pair<const char*, double*> keys[] = {
         {"wheel_speed", &c.cost.wheelSpeed}, {"cross_track", &c.cost.crossTrack},
         {"max_cross_track", &c.cost.maxCrossTrack},
@@ -152,6 +268,7 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
         {"remaining", &c.cost.remaining}};
     for (const auto& [key, dst] : keys) {
       if (!w[key]) continue;
+      if (std::string(key) == "objective") continue;
       *dst = number(file, w[key], std::string("cost.") + key);
       if (*dst < 0) fail(file, w[key], std::string("cost.") + key + ": must be >= 0");
     }
@@ -160,6 +277,7 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   c.training = parseCases(file, root["training"], "training");
   if (c.training.empty()) fail(file, root["training"], "training: no cases");
   if (root["held_out"]) c.heldOut = parseCases(file, root["held_out"], "held_out");
+  if (root["validation"]) c.validation = parseCases(file, root["validation"], "validation");
   return c;
 }
 
@@ -167,10 +285,18 @@ std::vector<TrackingCase> loadTrackingCases(const std::vector<TrackingCaseSpec>&
   std::map<std::string, std::shared_ptr<const Scene>> scenes;
   std::vector<TrackingCase> out;
   for (const auto& s : specs) {
-    auto& scene = scenes[s.scene];
-    if (!scene) scene = std::make_shared<const Scene>(loadScene(s.scene));
+    auto& scene = scenes[s.scene + "|" + s.footprint];
+    if (!scene) {
+      Scene sc = loadScene(s.scene);
+      if (const auto r = rectangleOf(s.footprint))
+        sc.robot.footprint = Polygon::rectangle(r->first, r->second);
+      else if (!s.footprint.empty())
+        sc.robot.footprint = loadFootprint(s.footprint);
+      scene = std::make_shared<const Scene>(std::move(sc));
+    }
     ReferencePath path = [&] {
       try {
+        if (!s.poses.empty()) return ReferencePath(s.poses);
         return bsplineReferencePath(s.waypoints, s.order);
       } catch (const InvalidArgument& e) {
         throw ParseError(s.position, "", "case '" + s.name + "': " + e.what());

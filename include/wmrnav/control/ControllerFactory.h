@@ -1,5 +1,12 @@
-// Controllers by name, with default parameters: "fuzzy" (default FLL and Gains()),
-// "pure_pursuit", "kanayama".
+// Controllers by name: "fuzzy" (the paper's FLC), "fuzzy_ff" (FLC + curvature feed-forward, our
+// extension), "pure_pursuit", "kanayama". Each starts from its shipped parameter file,
+// config/gains/<file> (fuzzy: default.yaml, others: <name>.yaml; written by the GA experiment,
+// see docs/RESULTS.md), or from an explicit file.
+//
+// Parameter files: fuzzy, fuzzy_ff: FuzzyParams (K_* gains, optional lookahead, membership,
+// rules). pure_pursuit: desired_speed, lookahead, velocity_scaled_lookahead (0/1),
+// lookahead_time, min_lookahead, max_lookahead. kanayama: reference_speed, k_x, k_y, k_theta,
+// max_lead. Unknown keys are errors (ParseError with file and line).
 #pragma once
 
 #include <memory>
@@ -7,11 +14,28 @@
 #include <vector>
 
 #include "wmrnav/control/Controller.h"
+#include "wmrnav/control/FuzzyParams.h"
+#include "wmrnav/control/KanayamaController.h"
+#include "wmrnav/control/PurePursuit.h"
 
 namespace wmrnav {
 
 std::vector<std::string> controllerNames();
 /// Throws InvalidArgument naming the known controllers for an unknown name.
 std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot);
+/// As above with the parameters of `paramsFile` (empty: the shipped default file).
+std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot,
+                                           const std::string& paramsFile);
+/// The shipped parameter file of a controller (config/gains/...).
+std::string defaultParamsPath(const std::string& name);
+
+PurePursuitOptions purePursuitOptionsFromYaml(const std::string& yaml, const std::string& source,
+                                              PurePursuitOptions base = PurePursuitOptions());
+std::string toYaml(const PurePursuitOptions& o);
+KanayamaOptions kanayamaOptionsFromYaml(const std::string& yaml, const std::string& source,
+                                        KanayamaOptions base = KanayamaOptions());
+std::string toYaml(const KanayamaOptions& o);
+/// Reads a whole text file; ParseError when it cannot be opened.
+std::string readParamsFile(const std::string& path);
 
 }  // namespace wmrnav

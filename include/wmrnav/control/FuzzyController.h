@@ -9,6 +9,11 @@
 //   theta_e = wrap(theta_d - theta_r), vartheta_e = atan2(eta_e, xi_e),
 // scaled by K_d, K_theta, K_vartheta and clamped to the FLL universes. Outputs ds1 (linear) and
 // ds2 (angular) are calibrated (CompiledFuzzyEngine::calibrate) and scaled by K_v, K_omega.
+// fuzzy_ff (options.curvatureFeedForward, our extension): v = profileSpeed(kappa(s)) and
+// omega = v kappa(s) + K_omega ds2, with the FLC fed the errors of the robot RELATIVE to an
+// on-path robot at its projection: d_e = distance to the foot point, theta_e and vartheta_e =
+// the robot's minus the foot pose's (both against the same look-ahead target). On the path all
+// three are 0 and the correction vanishes, so the feed-forward alone follows the curvature.
 // At the goal the yaw is aligned by the same rule base with d_e = 0 (situation S2: ds1 -> 0, ds2
 // follows theta_e).
 #pragma once
@@ -24,6 +29,10 @@ namespace wmrnav {
 
 struct FuzzyControllerOptions {
   double lookahead = 0.5;  ///< [m] arc length from the projection to the target point
+  /// `fuzzy_ff` (our extension, not the paper's controller): v = the reference speed profile,
+  /// omega = v kappa(s) + the fuzzy correction (see FuzzyController::track).
+  bool curvatureFeedForward = false;
+  double referenceSpeed = 0.5;  ///< [m/s] fuzzy_ff's speed on straight parts
   TrackerOptions tracker;
 };
 
@@ -60,10 +69,16 @@ class FuzzyController : public Controller {
   const FuzzyControllerOptions& options() const { return options_; }
   const CompiledFuzzyEngine& engine() const { return *engine_; }
 
-  std::string name() const override { return "fuzzy"; }
+  std::string name() const override {
+    return options_.curvatureFeedForward ? "fuzzy_ff" : "fuzzy";
+  }
   std::unique_ptr<Controller> clone() const override;
-  /// K_v times the calibrated ds1 on a straight path with the robot on it (d_e = lookahead).
+  /// fuzzy: K_v times the calibrated ds1 on a straight path with the robot on it
+  /// (d_e = lookahead); fuzzy_ff: referenceSpeed.
   double nominalSpeed() const override;
+  /// fuzzy_ff's speed profile: referenceSpeed, lowered where the ideal wheel speeds
+  /// v (1 +- kappa L) / r would exceed the wheel limit (the simulator's ideal, saturated).
+  double profileSpeed(double curvature) const;
 
  protected:
   Twist track(const Pose2& pose, const ReferencePath::Projection& proj, double t) override;

@@ -65,6 +65,22 @@ class CompiledFuzzyEngine {
   double calibrationLow(std::size_t output) const { return outs_.at(output).calLow; }
   double calibrationHigh(std::size_t output) const { return outs_.at(output).calHigh; }
 
+  /// A rule's structure: (variable, term) of every antecedent proposition and consequent.
+  struct RuleView {
+    std::vector<std::pair<int, int>> antecedent;  ///< (input variable, term), in rule order
+    std::vector<std::pair<int, int>> consequent;  ///< (output variable, term)
+    bool conjunctive = true;                      ///< only `and` operators
+    double weight = 1.0;
+  };
+  RuleView rule(std::size_t r) const;
+
+  /// Replaces the terms of an input (output = false) or output variable (same count); output
+  /// sample tables and calibration are rebuilt. For tuning: copy an engine, then edit the copy.
+  void setTerms(bool output, std::size_t var, const std::vector<MembershipFunction>& terms);
+  /// Sets rule r's conclusion on `output` to term index `term`. Throws InvalidArgument when the
+  /// rule does not conclude on that output or the term does not exist.
+  void setConsequent(std::size_t r, std::size_t output, int term);
+
   /// Maximum number of centroid samples an output may use (FLL `Centroid <resolution>`).
   static constexpr int kMaxResolution = 4096;
   /// Limits of the fixed evaluation buffers (checked at load time).
@@ -90,6 +106,8 @@ class CompiledFuzzyEngine {
     std::vector<double> table;                 // terms x resolution membership samples
     std::vector<std::pair<int, int>> support;  // per term: [first, last) non-zero sample
   };
+  void rebuildOutput(std::size_t o);
+
   std::string name_;
   std::vector<Variable> inputs_, outputs_;
   std::vector<int> inputOffset_, outputOffset_;  // flat term index bases

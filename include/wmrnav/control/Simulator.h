@@ -1,8 +1,10 @@
 // Closed-loop simulation of a tracker on the differential-drive model at a fixed control rate.
 //
-// Each step: the controller sees the (true) pose, its command is saturated and acceleration
-// limited (DiffDrive), disturbed (seeded wheel-speed noise, slip), held constant for one period
-// and integrated exactly (or RK4). The footprint is checked between consecutive poses with
+// Each step: the controller sees the pose (plus seeded Gaussian pose noise, if set), its command
+// is saturated (at a fraction of the wheel limit, if set) and acceleration limited (the setpoint
+// ramp of the drive), passed through a first-order motor lag (if set), disturbed on the ground
+// (seeded wheel-speed noise, mean and per-wheel random slip), held constant for one period and
+// integrated exactly (or RK4). Metrics always use the true pose. The footprint is checked between consecutive poses with
 // CollisionWorld::motionInCollision; checks are skipped while the distance the footprint can
 // have moved (|dp| + R |dtheta| summed since the last check) stays below the last clearance, which
 // is exact (cannot miss a contact) and cheap in open space. Between two 50 Hz samples the executed
@@ -21,6 +23,7 @@
 #include "wmrnav/control/Controller.h"
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/robot/DiffDrive.h"
+#include "wmrnav/robot/DisturbanceProfile.h"
 
 namespace wmrnav {
 
@@ -30,6 +33,14 @@ struct SimDisturbances {
   std::uint64_t seed = 1;
   double wheelSpeedNoise = 0.0;  ///< std-dev of additive Gaussian noise per wheel and step [rad/s]
   double slip = 0.0;             ///< fraction of wheel speed lost to slip, both wheels, [0, 1)
+  double slipStd = 0.0;          ///< per-wheel random slip added every step (std-dev)
+  double maxWheelAccel = std::numeric_limits<double>::infinity();  ///< [rad/s^2], min with robot's
+  double motorTimeConstant = 0.0;      ///< [s] first-order lag of the wheel speeds; 0: none
+  double wheelSpeedLimitFactor = 1.0;  ///< saturation at this fraction of maxWheelSpeed
+  double posePositionNoise = 0.0;      ///< [m] std-dev per axis of the pose the controller sees
+  double poseYawNoise = 0.0;           ///< [rad]
+  /// A realistic-robot profile (robot/DisturbanceProfile.h); keeps the initial-offset fields.
+  void apply(const DisturbanceProfile& p);
   Pose2 initialOffset;           ///< deterministic start offset, in the path start frame
   double initialPositionStd = 0.0;  ///< random start offset std-dev per axis [m]
   double initialYawStd = 0.0;       ///< random start yaw std-dev [rad]

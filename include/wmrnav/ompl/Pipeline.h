@@ -41,9 +41,11 @@ struct PipelineOptions {
     return o;
   }();
   bool track = true;
-  /// "fuzzy", "pure_pursuit" or "kanayama".
+  /// "fuzzy", "fuzzy_ff", "pure_pursuit" or "kanayama".
   std::string controller = "fuzzy";
-  std::optional<Gains> gains;  ///< fuzzy controller scaling factors (default: Gains())
+  std::optional<Gains> gains;  ///< fuzzy scaling factors (overrides controllerParams' gains)
+  /// Controller parameter file (ControllerFactory.h); empty: the shipped config/gains default.
+  std::string controllerParams;
   SimOptions sim;
   /// Keep A*'s expanded cell centres for pictures.
   bool recordExpanded = false;

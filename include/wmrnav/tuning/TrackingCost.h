@@ -33,7 +33,13 @@ namespace wmrnav {
 
 class CollisionWorld;
 
+/// What the GA minimises per case: the composite cost below, or the paper's implied fitness,
+/// the RMS wheel-speed error against the reference's ideal wheel speeds (plus the same failure
+/// penalties, so a crash is never "good tracking").
+enum class CostObjective { kComposite, kWheelSpeed };
+
 struct TrackingCostWeights {
+  CostObjective objective = CostObjective::kComposite;
   double wheelSpeed = 0.5;  ///< w_u [s/rad]
   double crossTrack = 20.0; ///< w_d [1/m]
   double maxCrossTrack = 0.0; ///< w_m [1/m]
@@ -51,6 +57,9 @@ struct TrackingSimSettings {
   double timeoutSlack = 10.0;    ///< [s]
   double goalPositionTolerance = 0.1;  ///< [m]
   double goalYawTolerance = 0.1;       ///< [rad]
+  /// Realistic-robot disturbances; case `name` uses seed disturbances.seed ^ FNV-1a(name) (the same noise for
+  /// every chromosome: common random numbers make their costs comparable).
+  SimDisturbances disturbances;
 };
 
 /// One reference path in one scene. world may be null (no obstacles, no collision checks).

@@ -9,10 +9,24 @@
 //   cost:   {wheel_speed, cross_track, max_cross_track, time, collision, timeout, not_reached,
 //            remaining}
 //   training: [{name, scene, waypoints: [[x, y], ...], order}]  # B-spline control points
-//   held_out: [...]                                             # same form, for evaluation only
+//             or [{name, scene, poses: [[x, y, yaw], ...]}]    # a dense path (e.g. A* + B-spline)
+//             optional footprint: "LxW" or a polygon file (maps without a robot, e.g. ROS maps)
+//   validation: [...]                 # same form: selects the reported gains (ControllerTuner)
+//   held_out: [...]                   # same form, for evaluation only
+// Extensions of the whole-controller tuning (docs/control.md, "Chromosome layout"):
+//   controller: fuzzy | fuzzy_ff | pure_pursuit | kanayama      # default fuzzy
+//   genes: a list (for `controller`) or a map controller -> list; names: K_* and lookahead
+//          (fuzzy, fuzzy_ff), desired_speed lookahead_time min_lookahead max_lookahead
+//          (pure_pursuit), k_x k_y k_theta (kanayama)
+//   groups: {scaling: true, membership: false, rules: false}    # fuzzy gene groups
+//   membership: {bits: 6, min: 0.1, max: 1.0, variables: [d_e, vartheta_e, ds1, ds2]}
+//   rules: {symmetric: true}
+//   simulation: {..., disturbances: ideal | realistic | FILE}
+//   cost: {..., objective: composite | wheel_speed}
 // Relative file names resolve against the config file's folder. Errors: ParseError.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,11 +44,29 @@ struct TrackingCaseSpec {
   std::string scene;  ///< resolved path of the scene file
   std::vector<Eigen::Vector2d> waypoints;
   int order = 4;
+  std::vector<Pose2> poses;  ///< when set: the path itself (waypoints unused)
+  std::string footprint;     ///< optional override: "LxW" rectangle or a resolved polygon file
   std::string position;  ///< "file:line:col" of the entry, for error messages
+};
+
+/// The fuzzy gene groups and their settings.
+struct FuzzyGeneGroups {
+  bool scaling = true;
+  bool membership = false;
+  bool rules = false;
+  int membershipBits = 6;
+  double gapMin = 0.1, gapMax = 1.0;  ///< relative width of each gap between adjacent peaks
+  std::vector<std::string> membershipVariables = {"d_e", "vartheta_e", "ds1", "ds2"};
+  bool symmetricRules = true;
 };
 
 struct TuningConfig {
   std::string source;
+  std::string controller = "fuzzy";
+  /// Genes per controller (the `genes` list or map); `genes` below is the one for `controller`.
+  std::map<std::string, std::vector<GeneSpec>> controllerGenes;
+  FuzzyGeneGroups groups;
+  std::string disturbances = "ideal";  ///< ideal, realistic or a profile file
   std::string fuzzyFile;      ///< empty: default engine
   std::string baseGainsFile;  ///< empty: Gains()
   double lookahead = 0.5;
@@ -43,7 +75,11 @@ struct TuningConfig {
   TrackingSimSettings sim;
   TrackingCostWeights cost;
   std::vector<TrackingCaseSpec> training;
+  std::vector<TrackingCaseSpec> validation;
   std::vector<TrackingCaseSpec> heldOut;
+
+  /// Switches to another controller's genes (InvalidArgument when the config has none for it).
+  void selectController(const std::string& name);
 
   static TuningConfig fromYamlFile(const std::string& path);
   /// `source` names the text in errors and is the base for relative file names.
@@ -54,6 +90,8 @@ struct TuningConfig {
 
 /// Gene names a tuning config may use (the fields of Gains).
 const std::vector<std::string>& tunableGainNames();
+/// Parameter gene names per controller (fuzzy, fuzzy_ff: the gains plus lookahead).
+const std::vector<std::string>& tunableParameterNames(const std::string& controller);
 /// Base gains with the named genes replaced. Throws InvalidArgument for an unknown name.
 Gains applyGenes(const Gains& base, const std::vector<GeneSpec>& genes,
                  const std::vector<double>& values);
