@@ -30,6 +30,7 @@ genes:
     - {name: k_x,     bits: 8, min: 0.5, max: 20.0}
     - {name: k_y,     bits: 8, min: 1.0, max: 100.0}
     - {name: k_theta, bits: 8, min: 0.5, max: 20.0}
+    - {name: max_reference_yaw_rate, bits: 8, min: 0.5, max: 5.0}   # v_r |kappa| bound [rad/s]
 
 groups: {scaling: true, membership: true, rules: false}
 membership: {bits: 6, min: 0.1, max: 1.0, variables: [d_e, vartheta_e, ds1, ds2]}
@@ -50,11 +51,13 @@ ga:
 simulation:
   rate: 50.0
   reference_speed: 0.5
-  timeout_factor: 3.0
-  timeout_slack: 10.0
+  timeout_factor: 2.0     # failing chromosomes cost their whole time-out: keep it short
+  timeout_slack: 5.0
   goal_tolerance: 0.1
   yaw_tolerance: 0.1
   disturbances: ideal
+  abort_cross_track: 0.5  # [m] give up: hopeless chromosomes do not run to the time-out
+  abort_stall_time: 5.0   # [s] without 5 cm of progress
 
 cost:
   objective: composite

@@ -115,6 +115,7 @@ KanayamaOptions kanayamaOptionsFromYaml(const std::string& yaml, const std::stri
                {"k_x", &o.Kx},
                {"k_y", &o.Ky},
                {"k_theta", &o.Ktheta},
+               {"max_reference_yaw_rate", &o.maxReferenceYawRate},
                {"max_lead", &o.maxLead}});
   return o;
 }
@@ -125,6 +126,7 @@ std::string toYaml(const KanayamaOptions& o) {
                   {"k_x", o.Kx},
                   {"k_y", o.Ky},
                   {"k_theta", o.Ktheta},
+                  {"max_reference_yaw_rate", o.maxReferenceYawRate},
                   {"max_lead", o.maxLead}});
 }
 

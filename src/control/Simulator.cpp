@@ -108,6 +108,7 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
   const double lagAlpha =
       dist.motorTimeConstant > 0.0 ? 1.0 - std::exp(-dt / dist.motorTimeConstant) : 1.0;
   double progress = 0.0;
+  double stallS = 0.0, stallT = 0.0;  // abortStallTime bookkeeping
   int k = 0;
   bool stopped = m.collided && o.stopOnCollision;
   for (; k < maxSteps && !stopped; ++k) {
@@ -155,6 +156,21 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
       // wheels allow at the nominal speed, the ideal is the fastest feasible exact following.
       ideal = plant.saturate(
           {vNominal * (1.0 + pr.curvature * L) / r, vNominal * (1.0 - pr.curvature * L) / r});
+    if (std::abs(pr.lateral) > o.abortCrossTrack) {
+      m.aborted = true;
+      stopped = true;
+      break;
+    }
+    if (controller.phase() == TrackingPhase::kTracking) {
+      if (pr.s > stallS + 0.05) {
+        stallS = pr.s;
+        stallT = t;
+      } else if (t - stallT > o.abortStallTime) {
+        m.aborted = true;
+        stopped = true;
+        break;
+      }
+    }
     sumCt2 += pr.lateral * pr.lateral;
     m.maxCrossTrack = std::max(m.maxCrossTrack, std::abs(pr.lateral));
     sumTh2 += headingErr * headingErr;

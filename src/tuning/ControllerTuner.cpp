@@ -231,7 +231,10 @@ ControllerMaker ControllerSpace::maker(const std::vector<double>& x) const {
   o.referenceSpeed = referenceSpeed_;
   for (std::size_t i : paramGenes_) {
     const std::string& n = genes_[i].name;
-    (n == "k_x" ? o.Kx : n == "k_y" ? o.Ky : o.Ktheta) = x[i];
+    (n == "k_x"                      ? o.Kx
+     : n == "k_y"                    ? o.Ky
+     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
+                                     : o.Ktheta) = x[i];
   }
   return [o](const RobotDescription& robot) -> std::unique_ptr<Controller> {
     return std::make_unique<KanayamaController>(robot, o);
@@ -256,7 +259,10 @@ std::string ControllerSpace::paramsYaml(const std::vector<double>& x) const {
   o.referenceSpeed = referenceSpeed_;
   for (std::size_t i : paramGenes_) {
     const std::string& n = genes_[i].name;
-    (n == "k_x" ? o.Kx : n == "k_y" ? o.Ky : o.Ktheta) = x[i];
+    (n == "k_x"                      ? o.Kx
+     : n == "k_y"                    ? o.Ky
+     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
+                                     : o.Ktheta) = x[i];
   }
   return toYaml(o);
 }

@@ -82,6 +82,8 @@ SimOptions TrackingCost::simOptions(const TrackingCase& c) const {
   o.nominalSpeed = sim_.referenceSpeed;
   o.recordTrace = false;
   o.stopOnCollision = true;
+  o.abortCrossTrack = sim_.abortCrossTrack;
+  o.abortStallTime = sim_.abortStallTime;
   o.disturbances = sim_.disturbances;
   // Per-case stream from the case's name, so a case sees the same noise in any set or order.
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a

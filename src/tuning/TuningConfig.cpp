@@ -27,7 +27,7 @@ const std::vector<std::string>& tunableParameterNames(const std::string& control
                                                  "lookahead"};
   static const std::vector<std::string> pp = {"desired_speed", "lookahead_time", "min_lookahead",
                                               "max_lookahead"};
-  static const std::vector<std::string> kan = {"k_x", "k_y", "k_theta"};
+  static const std::vector<std::string> kan = {"k_x", "k_y", "k_theta", "max_reference_yaw_rate"};
   static const std::vector<std::string> none;
   if (controller == "fuzzy" || controller == "fuzzy_ff") return fuzzy;
   if (controller == "pure_pursuit") return pp;
@@ -229,7 +229,7 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   if (const YAML::Node s = root["simulation"]) {
     requireMap(file, s, "simulation",
                {"rate", "reference_speed", "timeout_factor", "timeout_slack", "goal_tolerance",
-                "yaw_tolerance", "disturbances"});
+                "yaw_tolerance", "disturbances", "abort_cross_track", "abort_stall_time"});
     if (s["disturbances"]) {
       c.disturbances = string(file, s["disturbances"], "simulation.disturbances");
       if (c.disturbances != "ideal" && c.disturbances != "realistic")
@@ -246,6 +246,8 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
     pos("timeout_slack", c.sim.timeoutSlack, -1e-12);
     pos("goal_tolerance", c.sim.goalPositionTolerance, 0.0);
     pos("yaw_tolerance", c.sim.goalYawTolerance, 0.0);
+    pos("abort_cross_track", c.sim.abortCrossTrack, 0.0);
+    pos("abort_stall_time", c.sim.abortStallTime, 0.0);
   }
   if (const YAML::Node w = root["cost"]) {
     requireMap(file, w, "cost",

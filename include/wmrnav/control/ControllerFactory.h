@@ -6,7 +6,7 @@
 // Parameter files: fuzzy, fuzzy_ff: FuzzyParams (K_* gains, optional lookahead, membership,
 // rules). pure_pursuit: desired_speed, lookahead, velocity_scaled_lookahead (0/1),
 // lookahead_time, min_lookahead, max_lookahead. kanayama: reference_speed, k_x, k_y, k_theta,
-// max_lead. Unknown keys are errors (ParseError with file and line).
+// max_reference_yaw_rate, max_lead. Unknown keys are errors (ParseError with file and line).
 #pragma once
 
 #include <memory>

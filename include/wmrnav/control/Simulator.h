@@ -61,6 +61,11 @@ struct SimOptions {
   std::optional<Pose2> start;
   bool recordTrace = true;
   bool stopOnCollision = true;
+  /// Give up (a failure, TrackingMetrics::aborted) once |cross-track| exceeds this [m], or when
+  /// progress along the path stays within 5 cm for `abortStallTime` [s] in the tracking phase.
+  /// Off by default; the GA uses them so hopeless chromosomes do not simulate to the time-out.
+  double abortCrossTrack = std::numeric_limits<double>::infinity();
+  double abortStallTime = std::numeric_limits<double>::infinity();
   SimDisturbances disturbances;
 };
 
@@ -81,6 +86,7 @@ struct TrackingMetrics {
   bool collided = false;
   bool leftBounds = false;  ///< reference point left the scene bounds (also a failure)
   bool timedOut = false;
+  bool aborted = false;  ///< SimOptions::abortCrossTrack / abortStallTime hit
   double timeToGoal = std::numeric_limits<double>::quiet_NaN();  ///< [s], NaN unless reached
   double collisionTime = std::numeric_limits<double>::quiet_NaN();
   double rmsCrossTrack = 0.0, maxCrossTrack = 0.0;  ///< [m]

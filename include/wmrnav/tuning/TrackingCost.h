@@ -18,6 +18,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ struct TrackingSimSettings {
   double timeoutSlack = 10.0;    ///< [s]
   double goalPositionTolerance = 0.1;  ///< [m]
   double goalYawTolerance = 0.1;       ///< [rad]
+  /// Early abort of hopeless runs (SimOptions::abortCrossTrack / abortStallTime); an aborted
+  /// run is a failure ("not reached" penalty plus the remaining-distance term).
+  double abortCrossTrack = std::numeric_limits<double>::infinity();  ///< [m]
+  double abortStallTime = std::numeric_limits<double>::infinity();   ///< [s]
   /// Realistic-robot disturbances; case `name` uses seed disturbances.seed ^ FNV-1a(name) (the same noise for
   /// every chromosome: common random numbers make their costs comparable).
   SimDisturbances disturbances;
