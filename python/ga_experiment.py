@@ -188,6 +188,52 @@ def summary(rows):
             "time_ratio": mean("time", ok) / mean("reference_time", ok) if ok else float("nan")}
 
 
+def check_defaults(exe, work, controllers, disturbances="ideal"):
+    """`wmrnav track` with the shipped default parameters on every shipped scene and on the
+    Bench-MR and ROS queries of benchmarks/configs/exp1-3 (the issue's acceptance check)."""
+    rows = []
+    jobs = []
+    for cfg_name in ("exp1_shipped.yaml", "exp2_benchmr_polygon.yaml", "exp3_ros.yaml"):
+        path = os.path.join(ROOT, "benchmarks", "configs", cfg_name)
+        with open(path) as f:
+            cfg = yaml.safe_load(f)
+        for sc in cfg["scenes"]:
+            file = sc["file"].replace("${WMRNAV_DATA_DIR}", DATA)
+            if not os.path.isabs(file):
+                file = os.path.normpath(os.path.join(os.path.dirname(path), file))
+            extra = []
+            fp = sc.get("footprint")
+            if isinstance(fp, str):
+                extra += ["--footprint", fp.replace("${WMRNAV_DATA_DIR}", DATA)]
+            elif isinstance(fp, dict) and "rectangle" in fp:
+                extra += ["--footprint", "%gx%g" % tuple(fp["rectangle"])]
+            queries = sc.get("queries") or [None]
+            for i, q in enumerate(queries):
+                qa = [] if q is None else ["--start", ",".join(map(str, q["start"])), "--goal",
+                                           ",".join(map(str, q["goal"]))]
+                name = os.path.splitext(os.path.basename(file))[0] + ("" if q is None else f" q{i + 1}")
+                jobs.append((name, file, extra + qa))
+    for name, file, extra in jobs:
+        for ctrl in controllers:
+            rep = os.path.join(work, "check.json")
+            if os.path.exists(rep):
+                os.remove(rep)
+            cmd = ["nice", exe, "track", file, "--controller", ctrl, "--disturbances", disturbances,
+                   "--json", rep] + extra
+            r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            res = {"scene": name, "controller": ctrl, "exit": r.returncode}
+            if os.path.exists(rep):
+                with open(rep) as f:
+                    j = json.load(f)
+                t = j.get("tracking") or {}
+                m = t.get("metrics", t)
+                res.update(planned=j.get("status"), success=m.get("success"), collided=m.get("collision"),
+                           rms_xt=m.get("rms_cross_track_error"), time=m.get("time_to_goal_s"))
+            rows.append(res)
+            print("  check", name, ctrl, res.get("success"), res.get("planned"), flush=True)
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--wmrnav", default=os.path.join(ROOT, "build", "wmrnav"))
@@ -206,6 +252,9 @@ def main():
     ap.add_argument("--skip-tuning", action="store_true", help="reuse the runs in WORK")
     ap.add_argument("--ship", action="store_true",
                     help="copy the validation-best G_long ideal-robot parameters to config/gains/")
+    ap.add_argument("--check-defaults", action="store_true",
+                    help="also run `wmrnav track` with the shipped defaults on the benchmark queries")
+    ap.add_argument("--check-only", action="store_true", help="only the --check-defaults step")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "RESULTS.md"))
     a = ap.parse_args()
     exe = a.wmrnav
@@ -214,6 +263,14 @@ def main():
     os.makedirs(img, exist_ok=True)
     g_short, g_long = a.generations
     t_start = time.time()
+
+    check = None
+    if a.check_defaults or a.check_only:
+        check = check_defaults(exe, a.work, a.controllers)
+        with open(os.path.join(a.work, "check_defaults.json"), "w") as f:
+            json.dump(check, f, indent=1)
+    if a.check_only:
+        return
 
     # 1. paths
     cache = os.path.join(a.work, "paths.yaml")
@@ -460,6 +517,35 @@ def main():
     L.append("Wall time of one `wmrnav tune` run (G = %d, N = %d, %d training paths, `--threads %d`) under "
              "`nice` on the shared, loaded 2-core machine." % (g_long, a.population, len(cases["training"]), a.threads))
     L.append("")
+    check_p = os.path.join(a.work, "check_defaults.json")
+    if check is None and os.path.exists(check_p):
+        with open(check_p) as f:
+            check = json.load(f)
+    if check:
+        L.append("### `wmrnav track` with the shipped default parameters")
+        L.append("")
+        L.append("Every shipped scene and every Bench-MR / ROS query of `benchmarks/configs/exp1-3` "
+                 "(their footprints), ideal robot, default pipeline (A* + B-spline, 0.15 m margin).")
+        L.append("")
+        scenes_ = list(dict.fromkeys(r["scene"] for r in check))
+        ctrls_ = list(dict.fromkeys(r["controller"] for r in check))
+        L.append("| scene / query | " + " | ".join(ctrls_) + " |")
+        L.append("|---|" + "---|" * len(ctrls_))
+        for sc in scenes_:
+            cells = []
+            for c in ctrls_:
+                r = [x for x in check if x["scene"] == sc and x["controller"] == c][0]
+                if r.get("planned") != "Exact solution":
+                    cells.append("no plan (%s)" % r.get("planned"))
+                elif r.get("success"):
+                    cells.append("ok, %.1f cm" % (100 * r["rms_xt"]))
+                else:
+                    cells.append("**FAILED**%s" % (" (collision)" if r.get("collided") else ""))
+            L.append(f"| {sc} | " + " | ".join(cells) + " |")
+        ok = sum(bool(r.get("success")) for r in check)
+        L.append("")
+        L.append("%d of %d runs reach the goal without collision (cells: RMS cross-track)." % (ok, len(check)))
+        L.append("")
     section = "\n".join(L)
 
     text = open(a.results).read() if os.path.exists(a.results) else "# Results\n"

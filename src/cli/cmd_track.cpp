@@ -7,8 +7,8 @@
 #include "SceneOptions.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/control/Gains.h"
-#include "wmrnav/robot/DisturbanceProfile.h"
 #include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/robot/DisturbanceProfile.h"
 
 namespace {
 using namespace wmrnav;
@@ -44,11 +44,14 @@ std::function<int()> setupTrack(CLI::App& app) {
   app.add_option("--params", o->params,
                  "controller parameter YAML (default: its config/gains file)")
       ->check(CLI::ExistingFile);
-  app.add_option("--disturbances", o->disturbances,
-                 "robot: ideal (kinematic), realistic (config/robots/realistic.yaml) or a profile YAML")
+  app.add_option(
+         "--disturbances", o->disturbances,
+         "robot: ideal (kinematic), realistic (config/robots/realistic.yaml) or a profile YAML")
       ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile)
       ->capture_default_str();
-  app.add_option("--rate", o->rate, "control rate [Hz]")->check(cli::positiveNumber())->capture_default_str();
+  app.add_option("--rate", o->rate, "control rate [Hz]")
+      ->check(cli::positiveNumber())
+      ->capture_default_str();
   app.add_option("--timeout", o->timeout, "simulated time limit [s]")
       ->check(cli::positiveNumber())
       ->capture_default_str();

@@ -127,11 +127,13 @@ int run(const TuneOptions& o) {
   for (std::size_t g : o.select) {
     const ControllerTuner::Selection sel = tuner.select(r, g);
     std::string path = o.out;
-    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".yaml") == 0) path.resize(path.size() - 5);
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".yaml") == 0)
+      path.resize(path.size() - 5);
     path += "_g" + std::to_string(g) + ".yaml";
     std::ostringstream y;
     header(y);
-    y << "# selected on " << (tuner.validation() ? "validation" : "training") << " among the best of"
+    y << "# selected on " << (tuner.validation() ? "validation" : "training")
+      << " among the best of"
       << " generations 1.." << g << ": generation " << sel.generation << ", training cost "
       << sel.trainingCost << ", validation cost " << sel.validationCost << "\n"
       << tuner.space().paramsYaml(sel.genes);
@@ -153,33 +155,34 @@ int run(const TuneOptions& o) {
   return 0;
 }
 
-WMRNAV_COMMAND("tune", "Tune a tracker (fuzzy: scaling factors, membership functions, rules) with the binary GA",
-               [](CLI::App& sub) -> std::function<int()> {
-                 auto o = std::make_shared<TuneOptions>();
-                 sub.add_option("--config", o->config,
-                                "tuning config (default config/tuning/default.yaml)");
-                 sub.add_option("--generations,-G", o->generations, "override ga.generations")
-                     ->check(CLI::PositiveNumber);
-                 sub.add_option("--population,-N", o->population, "override ga.population")
-                     ->check(CLI::Range(2, 1000000));
-                 sub.add_option("--elitism", o->elitism, "override ga.elitism");
-                 sub.add_option("--seed", o->seed, "override ga.seed");
-                 sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores)");
-                 sub.add_option("--out", o->out, "tuned gains YAML")->required();
-                 sub.add_option("--controller", o->controller,
-                                "override the config's controller (its genes must be listed)")
-                     ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}));
-                 sub.add_option("--disturbances", o->disturbances,
-                                "ideal, realistic or a profile YAML (overrides the config)")
-                     ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile);
-                 sub.add_option("--select", o->select,
-                                "checkpoints G: also write OUT_g<G>.yaml, the validation-selected "
-                                "best of generations 1..G")
-                     ->delimiter(',');
-                 sub.add_option("--log", o->log, "per-generation CSV");
-                 sub.add_flag("--quiet,-q", o->quiet, "no progress output");
-                 return [o] { return run(*o); };
-               });
+WMRNAV_COMMAND(
+    "tune",
+    "Tune a tracker (fuzzy: scaling factors, membership functions, rules) with the binary GA",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<TuneOptions>();
+      sub.add_option("--config", o->config, "tuning config (default config/tuning/default.yaml)");
+      sub.add_option("--generations,-G", o->generations, "override ga.generations")
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--population,-N", o->population, "override ga.population")
+          ->check(CLI::Range(2, 1000000));
+      sub.add_option("--elitism", o->elitism, "override ga.elitism");
+      sub.add_option("--seed", o->seed, "override ga.seed");
+      sub.add_option("--threads", o->threads, "override ga.threads (0 = all cores)");
+      sub.add_option("--out", o->out, "tuned gains YAML")->required();
+      sub.add_option("--controller", o->controller,
+                     "override the config's controller (its genes must be listed)")
+          ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}));
+      sub.add_option("--disturbances", o->disturbances,
+                     "ideal, realistic or a profile YAML (overrides the config)")
+          ->check(CLI::IsMember({"ideal", "realistic"}) | CLI::ExistingFile);
+      sub.add_option("--select", o->select,
+                     "checkpoints G: also write OUT_g<G>.yaml, the validation-selected "
+                     "best of generations 1..G")
+          ->delimiter(',');
+      sub.add_option("--log", o->log, "per-generation CSV");
+      sub.add_flag("--quiet,-q", o->quiet, "no progress output");
+      return [o] { return run(*o); };
+    });
 
 }  // namespace
 }  // namespace wmrnav::cli

@@ -8,10 +8,10 @@
 
 #include "Command.h"
 #include "wmrnav/control/ControllerFactory.h"
-#include "wmrnav/control/Simulator.h"
-#include "wmrnav/robot/DisturbanceProfile.h"
-#include "wmrnav/core/Error.h"
 #include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/control/Simulator.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/robot/DisturbanceProfile.h"
 #include "wmrnav/tuning/TuningConfig.h"
 
 namespace wmrnav::cli {

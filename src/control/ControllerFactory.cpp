@@ -2,10 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <algorithm>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -80,8 +80,8 @@ std::string readParamsFile(const std::string& path) {
 }
 
 std::string defaultParamsPath(const std::string& name) {
-  return FuzzyController::configPath("gains/" +
-                                     (name == "fuzzy" ? std::string("default") : name) + ".yaml");
+  return FuzzyController::configPath("gains/" + (name == "fuzzy" ? std::string("default") : name) +
+                                     ".yaml");
 }
 
 PurePursuitOptions purePursuitOptionsFromYaml(const std::string& yaml, const std::string& source,

@@ -1,10 +1,9 @@
 #include "wmrnav/control/FuzzyController.h"
 
-#include <fstream>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <mutex>
 
 #include "wmrnav/core/Error.h"

@@ -53,9 +53,10 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
                                         : nullptr;
     const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
     if (!dst)
-      throw ParseError(source, line,
-                       "unknown key '" + key +
-                           "' (K_d, K_theta, K_vartheta, K_v, K_omega, lookahead, membership, rules)");
+      throw ParseError(
+          source, line,
+          "unknown key '" + key +
+              "' (K_d, K_theta, K_vartheta, K_v, K_omega, lookahead, membership, rules)");
     try {
       *dst = kv.second.as<double>();
     } catch (const YAML::Exception&) {

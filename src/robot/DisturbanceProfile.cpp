@@ -20,11 +20,12 @@ bool DisturbanceProfile::isIdeal() const {
 
 std::string DisturbanceProfile::invalidReason() const {
   if (!(maxWheelAccel > 0.0)) return "max_wheel_accel must be > 0";
-  for (const auto& [k, v] : {std::pair<const char*, double>{"motor_time_constant", motorTimeConstant},
-                             {"pose_noise_position", posePositionNoise},
-                             {"pose_noise_yaw", poseYawNoise},
-                             {"wheel_speed_noise", wheelSpeedNoise},
-                             {"slip_std", slipStd}})
+  for (const auto& [k, v] :
+       {std::pair<const char*, double>{"motor_time_constant", motorTimeConstant},
+        {"pose_noise_position", posePositionNoise},
+        {"pose_noise_yaw", poseYawNoise},
+        {"wheel_speed_noise", wheelSpeedNoise},
+        {"slip_std", slipStd}})
     if (!(v >= 0.0) || !std::isfinite(v)) return std::string(k) + " must be finite and >= 0";
   if (!(wheelSpeedLimitFactor > 0.0 && wheelSpeedLimitFactor <= 1.0))
     return "wheel_speed_limit_factor must be in (0, 1]";
@@ -45,7 +46,8 @@ DisturbanceProfile DisturbanceProfile::named(const std::string& n,
 
 DisturbanceProfile DisturbanceProfile::fromYamlFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ParseError(path, "", "cannot open disturbance profile (ideal, realistic or a file)");
+  if (!in)
+    throw ParseError(path, "", "cannot open disturbance profile (ideal, realistic or a file)");
   std::stringstream ss;
   ss << in.rdbuf();
   DisturbanceProfile p = fromYamlString(ss.str(), path);

@@ -87,8 +87,8 @@ ControllerSpace::ControllerSpace(const TuningConfig& cfg,
       v.geneCount = v.symmetric ? (n - 1) / 2 : n - 1;
       v.firstGene = genes_.size();
       for (std::size_t k = 0; k < v.geneCount; ++k) {
-        genes_.push_back({"mf:" + name + ":gap" + std::to_string(k + 1),
-                          cfg.groups.membershipBits, cfg.groups.gapMin, cfg.groups.gapMax});
+        genes_.push_back({"mf:" + name + ":gap" + std::to_string(k + 1), cfg.groups.membershipBits,
+                          cfg.groups.gapMin, cfg.groups.gapMax});
         info_.push_back({Group::kMembership, name});
       }
       mf_.push_back(v);

@@ -63,8 +63,8 @@ TrackingCost::TrackingCost(std::vector<TrackingCase> cases, TrackingCostWeights 
   if (cases_.empty()) throw InvalidArgument("TrackingCost: no cases");
   for (const auto& c : cases_)
     if (!c.path) throw InvalidArgument("TrackingCost: case '" + c.name + "' has no path");
-  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.maxCrossTrack, weights_.time, weights_.collision,
-                   weights_.timeout, weights_.notReached, weights_.remaining})
+  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.maxCrossTrack, weights_.time,
+                   weights_.collision, weights_.timeout, weights_.notReached, weights_.remaining})
     if (!(w >= 0.0) || !std::isfinite(w))
       throw InvalidArgument("TrackingCost: weights must be finite and >= 0");
   if (!(sim_.rate > 0) || !(sim_.referenceSpeed > 0) || !(sim_.timeoutFactor >= 1.0) ||

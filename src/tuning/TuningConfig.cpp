@@ -17,14 +17,13 @@ using namespace tuning_detail;
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& tunableGainNames() {
-  static const std::vector<std::string> names = {"K_d", "K_theta", "K_vartheta", "K_v",
-                                                 "K_omega"};
+  static const std::vector<std::string> names = {"K_d", "K_theta", "K_vartheta", "K_v", "K_omega"};
   return names;
 }
 
 const std::vector<std::string>& tunableParameterNames(const std::string& controller) {
-  static const std::vector<std::string> fuzzy = {"K_d", "K_theta", "K_vartheta", "K_v", "K_omega",
-                                                 "lookahead"};
+  static const std::vector<std::string> fuzzy = {"K_d", "K_theta", "K_vartheta",
+                                                 "K_v", "K_omega", "lookahead"};
   static const std::vector<std::string> pp = {"desired_speed", "lookahead_time", "min_lookahead",
                                               "max_lookahead"};
   static const std::vector<std::string> kan = {"k_x", "k_y", "k_theta", "max_reference_yaw_rate"};
@@ -124,8 +123,9 @@ std::vector<TrackingCaseSpec> parseCases(const std::string& file, const YAML::No
     if (c["order"])
       s.order = static_cast<int>(integer(file, c["order"], what + "[" + s.name + "].order", 2, 8));
     if (s.waypoints.size() < static_cast<std::size_t>(s.order))
-      fail(file, w, what + "[" + s.name + "]: need at least 'order' (" + std::to_string(s.order) +
-                        ") waypoints");
+      fail(file, w,
+           what + "[" + s.name + "]: need at least 'order' (" + std::to_string(s.order) +
+               ") waypoints");
     for (const auto& o : out)
       if (o.name == s.name) fail(file, c["name"], what + ": duplicate case '" + s.name + "'");
     out.push_back(std::move(s));
@@ -177,7 +177,8 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
   if (const YAML::Node m = root["membership"]) {
     requireMap(file, m, "membership", {"bits", "min", "max", "variables"});
     if (m["bits"])
-      c.groups.membershipBits = static_cast<int>(integer(file, m["bits"], "membership.bits", 1, 16));
+      c.groups.membershipBits =
+          static_cast<int>(integer(file, m["bits"], "membership.bits", 1, 16));
     if (m["min"]) c.groups.gapMin = number(file, m["min"], "membership.min");
     if (m["max"]) c.groups.gapMax = number(file, m["max"], "membership.max");
     if (!(c.groups.gapMin > 0 && c.groups.gapMin < c.groups.gapMax))
@@ -209,8 +210,8 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
       if (std::find(names.begin(), names.end(), genes[i].name) == names.end()) {
         std::string known;
         for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        fail(file, list[i], "genes: '" + genes[i].name + "' is not a parameter of " + ctrl + " (" +
-                                known + ")");
+        fail(file, list[i],
+             "genes: '" + genes[i].name + "' is not a parameter of " + ctrl + " (" + known + ")");
       }
       if (!(genes[i].lower > 0))
         fail(file, list[i], "genes[" + genes[i].name + "]: parameters must stay > 0 (min > 0)");
@@ -263,11 +264,10 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
         fail(file, w["objective"], "cost.objective: composite or wheel_speed");
     }
     const std::pair<const char*, double*> keys[] = {
-        {"wheel_speed", &c.cost.wheelSpeed}, {"cross_track", &c.cost.crossTrack},
-        {"max_cross_track", &c.cost.maxCrossTrack},
-        {"time", &c.cost.time},              {"collision", &c.cost.collision},
-        {"timeout", &c.cost.timeout},        {"not_reached", &c.cost.notReached},
-        {"remaining", &c.cost.remaining}};
+        {"wheel_speed", &c.cost.wheelSpeed},        {"cross_track", &c.cost.crossTrack},
+        {"max_cross_track", &c.cost.maxCrossTrack}, {"time", &c.cost.time},
+        {"collision", &c.cost.collision},           {"timeout", &c.cost.timeout},
+        {"not_reached", &c.cost.notReached},        {"remaining", &c.cost.remaining}};
     for (const auto& [key, dst] : keys) {
       if (!w[key]) continue;
       if (std::string(key) == "objective") continue;

@@ -77,7 +77,7 @@ TEST_P(EachController, CloneIsIndependentAndReproducible) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, EachController,
-                         ::testing::Values("fuzzy", "pure_pursuit", "kanayama"));
+                         ::testing::Values("fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"));
 
 TEST_P(EachController, FollowsAnUnsmoothedLatticePath) {
   // A raw grid path: 0.1 m vertices, a 90 degree corner with an in-place rotation sample, then
@@ -138,7 +138,7 @@ TEST(Controller, PhasesAndErrors) {
   c->reset();
   EXPECT_FALSE(c->goalReached());
   EXPECT_THROW(makeController("dwa", RobotDescription()), InvalidArgument);
-  EXPECT_EQ(controllerNames().size(), 3u);
+  EXPECT_EQ(controllerNames().size(), 4u);  // fuzzy, fuzzy_ff, pure_pursuit, kanayama
 }
 
 TEST(Controller, CommandsRespectWheelLimits) {

@@ -89,3 +89,28 @@ TEST(DisturbanceProfile, MotorLagAndLimitsShapeTheAppliedWheelSpeeds) {
   EXPECT_EQ(none.finalPose.x, ideal.finalPose.x);
   EXPECT_EQ(none.metrics.steps, ideal.metrics.steps);
 }
+
+TEST(Simulator, AbortsHopelessRunsOnCrossTrackAndStall) {
+  // A robot that starts 1 m off the path exceeds a 0.5 m abort bound at once.
+  SimOptions o;
+  o.timeout = 30.0;
+  o.abortCrossTrack = 0.5;
+  o.start = Pose2{0.0, 1.0, 0.0};
+  auto c = makeController("kanayama", RobotDescription());
+  const SimResult r = simulateTrace(curve(), *c, o);
+  EXPECT_TRUE(r.metrics.aborted);
+  EXPECT_FALSE(r.metrics.success);
+  EXPECT_FALSE(r.metrics.timedOut);
+  EXPECT_LT(r.metrics.steps, 5);
+  // A pure pursuit that is far too slow makes no progress: stall abort after ~2 s, not 30 s.
+  PurePursuitOptions slow;
+  slow.desiredSpeed = 0.01;
+  slow.regulatedMinSpeed = 0.005;
+  PurePursuit pp(RobotDescription(), slow);
+  SimOptions s;
+  s.timeout = 30.0;
+  s.abortStallTime = 2.0;
+  const SimResult st = simulateTrace(curve(), pp, s);
+  EXPECT_TRUE(st.metrics.aborted);
+  EXPECT_LT(st.metrics.steps, 50 * 10);
+}

@@ -55,10 +55,10 @@ TEST(ControllerSpace, PeaksFromGapsAreOrderedAndSpanTheRange) {
 }
 
 TEST(ControllerSpace, MembershipGenesKeepEveryPartitionOrderedAndInRange) {
-  const TuningConfig cfg = TuningConfig::fromYamlString(
-      config("groups: {scaling: true, membership: true}\n"
-             "membership: {bits: 4, min: 0.1, max: 1.0}\n"),
-      configDir() + "/t.yaml");
+  const TuningConfig cfg =
+      TuningConfig::fromYamlString(config("groups: {scaling: true, membership: true}\n"
+                                          "membership: {bits: 4, min: 0.1, max: 1.0}\n"),
+                                   configDir() + "/t.yaml");
   const auto engine = FuzzyController::defaultEngine();
   const ControllerSpace space(cfg, engine);
   // d_e, ds1: 3 gaps each; vartheta_e, ds2 (symmetric, 7 terms): 3 each; + 2 scaling genes.
@@ -148,13 +148,12 @@ TEST(ControllerTuner, PaperPresetReproducesTheScalingFactorGa) {
 }
 
 TEST(ControllerTuner, SelectionUsesValidationCostsAndNeverLooksPastTheCheckpoint) {
-  const TuningConfig cfg = TuningConfig::fromYamlString(
-      config(R"(validation:
+  const TuningConfig cfg = TuningConfig::fromYamlString(config(R"(validation:
   - name: west
     scene: ../../maps/default.yaml
     waypoints: [[4.5, 1.0], [4.5, 3.5], [4.6, 5.0], [4.6, 7.5], [3.0, 8.5]]
 )"),
-      configDir() + "/t.yaml");
+                                                        configDir() + "/t.yaml");
   const ControllerTuner tuner(cfg);
   const GaResult r = tuner.run();
   const auto s1 = tuner.select(r, 1), s3 = tuner.select(r, 3);
@@ -167,8 +166,9 @@ TEST(ControllerTuner, SelectionUsesValidationCostsAndNeverLooksPastTheCheckpoint
 
 TEST(ControllerTuner, TunesTheBaselinesWithTheSameMachinery) {
   // A list of genes is for the configured controller: fuzzy gains are not Kanayama's.
-  EXPECT_THROW(TuningConfig::fromYamlString(config("controller: kanayama\n"), configDir() + "/t.yaml"),
-               ParseError);
+  EXPECT_THROW(
+      TuningConfig::fromYamlString(config("controller: kanayama\n"), configDir() + "/t.yaml"),
+      ParseError);
   const std::string yaml = R"(
 controller: kanayama
 genes:

@@ -69,9 +69,7 @@ class FuzzyController : public Controller {
   const FuzzyControllerOptions& options() const { return options_; }
   const CompiledFuzzyEngine& engine() const { return *engine_; }
 
-  std::string name() const override {
-    return options_.curvatureFeedForward ? "fuzzy_ff" : "fuzzy";
-  }
+  std::string name() const override { return options_.curvatureFeedForward ? "fuzzy_ff" : "fuzzy"; }
   std::unique_ptr<Controller> clone() const override;
   /// fuzzy: K_v times the calibrated ds1 on a straight path with the robot on it
   /// (d_e = lookahead); fuzzy_ff: referenceSpeed.

@@ -30,8 +30,8 @@ namespace wmrnav {
 struct FuzzyParams {
   Gains gains;
   std::optional<double> lookahead;
-  std::map<std::string, std::vector<double>> peaks;               ///< variable -> peaks
-  std::map<std::string, std::vector<std::string>> consequents;    ///< output -> term per rule
+  std::map<std::string, std::vector<double>> peaks;             ///< variable -> peaks
+  std::map<std::string, std::vector<std::string>> consequents;  ///< output -> term per rule
 
   bool modifiesEngine() const { return !peaks.empty() || !consequents.empty(); }
   /// `base` with the peaks and consequents applied (base itself when there are none). Throws

@@ -4,12 +4,12 @@
 // is saturated (at a fraction of the wheel limit, if set) and acceleration limited (the setpoint
 // ramp of the drive), passed through a first-order motor lag (if set), disturbed on the ground
 // (seeded wheel-speed noise, mean and per-wheel random slip), held constant for one period and
-// integrated exactly (or RK4). Metrics always use the true pose. The footprint is checked between consecutive poses with
-// CollisionWorld::motionInCollision; checks are skipped while the distance the footprint can
-// have moved (|dp| + R |dtheta| summed since the last check) stays below the last clearance, which
-// is exact (cannot miss a contact) and cheap in open space. Between two 50 Hz samples the executed
-// arc and the checked straight segment differ by less than v^2 dt^2 |kappa| / 8 (~0.1 mm at
-// 1 m/s, kappa = 2).
+// integrated exactly (or RK4). Metrics always use the true pose. The footprint is checked between
+// consecutive poses with CollisionWorld::motionInCollision; checks are skipped while the distance
+// the footprint can have moved (|dp| + R |dtheta| summed since the last check) stays below the last
+// clearance, which is exact (cannot miss a contact) and cheap in open space. Between two 50 Hz
+// samples the executed arc and the checked straight segment differ by less than v^2 dt^2 |kappa| /
+// 8 (~0.1 mm at 1 m/s, kappa = 2).
 //
 // Stateless free functions; safe to call from many threads at once with distinct controllers
 // (one CollisionWorld may be shared).
@@ -41,7 +41,7 @@ struct SimDisturbances {
   double poseYawNoise = 0.0;           ///< [rad]
   /// A realistic-robot profile (robot/DisturbanceProfile.h); keeps the initial-offset fields.
   void apply(const DisturbanceProfile& p);
-  Pose2 initialOffset;           ///< deterministic start offset, in the path start frame
+  Pose2 initialOffset;              ///< deterministic start offset, in the path start frame
   double initialPositionStd = 0.0;  ///< random start offset std-dev per axis [m]
   double initialYawStd = 0.0;       ///< random start yaw std-dev [rad]
 };
@@ -71,11 +71,11 @@ struct SimOptions {
 
 struct TrackingSample {
   double t = 0.0;
-  Pose2 pose;                 ///< at the start of the step
-  WheelSpeeds command;        ///< controller output
-  WheelSpeeds applied;        ///< after saturation, acceleration limit and disturbances
-  WheelSpeeds ideal;  ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
-  double crossTrack = 0.0;    ///< signed, left of the path > 0 [m]
+  Pose2 pose;               ///< at the start of the step
+  WheelSpeeds command;      ///< controller output
+  WheelSpeeds applied;      ///< after saturation, acceleration limit and disturbances
+  WheelSpeeds ideal;        ///< v (1 +- kappa L) / r at the projection, saturated; 0 after tracking
+  double crossTrack = 0.0;  ///< signed, left of the path > 0 [m]
   double headingError = 0.0;  ///< wrap(path yaw - yaw) [rad]
   double s = 0.0;             ///< progress along the path [m]
 };

@@ -17,13 +17,12 @@
 // mean over the cases.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "wmrnav/control/Controller.h"
 #include "wmrnav/control/ReferencePath.h"
@@ -41,29 +40,29 @@ enum class CostObjective { kComposite, kWheelSpeed };
 
 struct TrackingCostWeights {
   CostObjective objective = CostObjective::kComposite;
-  double wheelSpeed = 0.5;  ///< w_u [s/rad]
-  double crossTrack = 20.0; ///< w_d [1/m]
-  double maxCrossTrack = 0.0; ///< w_m [1/m]
-  double time = 1.0;        ///< w_t, on lateness
-  double collision = 100.0; ///< collision or reference point out of bounds
+  double wheelSpeed = 0.5;     ///< w_u [s/rad]
+  double crossTrack = 20.0;    ///< w_d [1/m]
+  double maxCrossTrack = 0.0;  ///< w_m [1/m]
+  double time = 1.0;           ///< w_t, on lateness
+  double collision = 100.0;    ///< collision or reference point out of bounds
   double timeout = 50.0;
-  double notReached = 50.0; ///< stopped, but outside the goal tolerance
-  double remaining = 10.0;  ///< w_r, failures only
+  double notReached = 50.0;  ///< stopped, but outside the goal tolerance
+  double remaining = 10.0;   ///< w_r, failures only
 };
 
 struct TrackingSimSettings {
-  double rate = 50.0;            ///< control rate [Hz]
-  double referenceSpeed = 0.5;   ///< v_ref [m/s] of the ideal wheel-speed profile and of T_ref
-  double timeoutFactor = 3.0;    ///< time-out = factor * T_ref + slack
-  double timeoutSlack = 10.0;    ///< [s]
+  double rate = 50.0;           ///< control rate [Hz]
+  double referenceSpeed = 0.5;  ///< v_ref [m/s] of the ideal wheel-speed profile and of T_ref
+  double timeoutFactor = 3.0;   ///< time-out = factor * T_ref + slack
+  double timeoutSlack = 10.0;   ///< [s]
   double goalPositionTolerance = 0.1;  ///< [m]
   double goalYawTolerance = 0.1;       ///< [rad]
   /// Early abort of hopeless runs (SimOptions::abortCrossTrack / abortStallTime); an aborted
   /// run is a failure ("not reached" penalty plus the remaining-distance term).
   double abortCrossTrack = std::numeric_limits<double>::infinity();  ///< [m]
   double abortStallTime = std::numeric_limits<double>::infinity();   ///< [s]
-  /// Realistic-robot disturbances; case `name` uses seed disturbances.seed ^ FNV-1a(name) (the same noise for
-  /// every chromosome: common random numbers make their costs comparable).
+  /// Realistic-robot disturbances; case `name` uses seed disturbances.seed ^ FNV-1a(name) (the same
+  /// noise for every chromosome: common random numbers make their costs comparable).
   SimDisturbances disturbances;
 };
 

@@ -3,10 +3,10 @@
 //   fuzzy: ../fuzzy/path_tracker.fll     # optional; default FuzzyController::defaultEngine()
 //   base_gains: ../gains/default.yaml    # optional; genes not listed keep these values
 //   lookahead: 0.5                       # [m] FuzzyControllerOptions::lookahead
-//   genes:  [{name: K_d, bits: 8, min: 0.2, max: 5.0}, ...]   # names: K_d K_theta K_vartheta K_v K_omega
-//   ga:     {population: 30, generations: 100, ...}           # see GaConfig.h
-//   simulation: {rate, reference_speed, timeout_factor, timeout_slack, goal_tolerance, yaw_tolerance}
-//   cost:   {wheel_speed, cross_track, max_cross_track, time, collision, timeout, not_reached,
+//   genes:  [{name: K_d, bits: 8, min: 0.2, max: 5.0}, ...]   # names: K_d K_theta K_vartheta K_v
+//   K_omega ga:     {population: 30, generations: 100, ...}           # see GaConfig.h simulation:
+//   {rate, reference_speed, timeout_factor, timeout_slack, goal_tolerance, yaw_tolerance} cost:
+//   {wheel_speed, cross_track, max_cross_track, time, collision, timeout, not_reached,
 //            remaining}
 //   training: [{name, scene, waypoints: [[x, y], ...], order}]  # B-spline control points
 //             or [{name, scene, poses: [[x, y, yaw], ...]}]    # a dense path (e.g. A* + B-spline)
@@ -26,11 +26,10 @@
 // Relative file names resolve against the config file's folder. Errors: ParseError.
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "wmrnav/control/Gains.h"
 #include "wmrnav/tuning/BinaryGA.h"
@@ -46,7 +45,7 @@ struct TrackingCaseSpec {
   int order = 4;
   std::vector<Pose2> poses;  ///< when set: the path itself (waypoints unused)
   std::string footprint;     ///< optional override: "LxW" rectangle or a resolved polygon file
-  std::string position;  ///< "file:line:col" of the entry, for error messages
+  std::string position;      ///< "file:line:col" of the entry, for error messages
 };
 
 /// The fuzzy gene groups and their settings.
@@ -67,8 +66,8 @@ struct TuningConfig {
   std::map<std::string, std::vector<GeneSpec>> controllerGenes;
   FuzzyGeneGroups groups;
   std::string disturbances = "ideal";  ///< ideal, realistic or a profile file
-  std::string fuzzyFile;      ///< empty: default engine
-  std::string baseGainsFile;  ///< empty: Gains()
+  std::string fuzzyFile;               ///< empty: default engine
+  std::string baseGainsFile;           ///< empty: Gains()
   double lookahead = 0.5;
   std::vector<GeneSpec> genes;
   GaParams ga;
