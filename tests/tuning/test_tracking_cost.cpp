@@ -164,7 +164,7 @@ TEST(TuningConfig, ErrorsNamePosition) {
   const std::string base = smallConfig();
   EXPECT_EQ(err(base), "");
   EXPECT_NE(err("genes:\n  - {name: K_x, bits: 4, min: 0.1, max: 1}\ntraining: []\n")
-                .find("not a gain"),
+                .find("is not a parameter of fuzzy"),
             std::string::npos);
   EXPECT_NE(err("genes:\n  - {name: K_v, bits: 4, min: 0, max: 1}\ntraining: []\n")
                 .find("> 0"),
