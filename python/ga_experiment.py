@@ -189,6 +189,8 @@ def summary(rows):
 
 
 def check_defaults(exe, work, controllers, disturbances="ideal"):
+    work = os.path.join(work, "check_" + "_".join(controllers))
+    os.makedirs(work, exist_ok=True)
     """`wmrnav track` with the shipped default parameters on every shipped scene and on the
     Bench-MR and ROS queries of benchmarks/configs/exp1-3 (the issue's acceptance check)."""
     rows = []
@@ -254,6 +256,7 @@ def main():
                     help="copy the validation-best G_long ideal-robot parameters to config/gains/")
     ap.add_argument("--check-defaults", action="store_true",
                     help="also run `wmrnav track` with the shipped defaults on the benchmark queries")
+    ap.add_argument("--reuse-eval", action="store_true", help="reuse WORK/eval.csv and traces")
     ap.add_argument("--check-only", action="store_true", help="only the --check-defaults step")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "RESULTS.md"))
     a = ap.parse_args()
@@ -265,11 +268,10 @@ def main():
     t_start = time.time()
 
     check = None
-    if a.check_defaults or a.check_only:
-        check = check_defaults(exe, a.work, a.controllers)
-        with open(os.path.join(a.work, "check_defaults.json"), "w") as f:
-            json.dump(check, f, indent=1)
     if a.check_only:
+        check = check_defaults(exe, a.work, a.controllers)
+        with open(os.path.join(a.work, "check_defaults_%s.json" % "_".join(a.controllers)), "w") as f:
+            json.dump(check, f, indent=1)
         return
 
     # 1. paths
@@ -328,7 +330,8 @@ def main():
 
     # 3. evaluation
     evals = os.path.join(a.work, "eval.csv")
-    if os.path.exists(evals):
+    reuse = a.reuse_eval and os.path.exists(evals)
+    if os.path.exists(evals) and not reuse:
         os.remove(evals)
     untuned = {"fuzzy": "config/gains/paper_hand_set.yaml", "fuzzy_ff": "config/gains/paper_hand_set.yaml",
                "pure_pursuit": None, "kanayama": None}
@@ -339,7 +342,7 @@ def main():
                 "min_lookahead: 0.3\nmax_lookahead: 0.9\n")
     with open(os.path.join(builtin, "kanayama.yaml"), "w") as f:
         f.write("reference_speed: 0.5\nk_x: 10\nk_y: 25\nk_theta: 10\nmax_lead: 0.3\n")
-    for robot in a.robots:
+    for robot in ([] if reuse else a.robots):
         base = [exe, "tune-eval", "--config", cfgs[robot], "--set", "all", "--csv", evals, "--append"]
         for ctrl in a.controllers:
             p = untuned[ctrl]
@@ -362,7 +365,16 @@ def main():
     traces = os.path.join(a.work, "traces")
     os.makedirs(traces, exist_ok=True)
     fig_ctrl = "fuzzy" if "fuzzy" in a.controllers else a.controllers[0]
+    # The figure's seed: the first whose G_short and G_long selections differ (else both panels
+    # would show the same gains).
+    fig_seed = {}
     for robot in a.robots:
+        diff = [s for s in seeds_of.get((fig_ctrl, robot), [])
+                if runs[(fig_ctrl, robot, s)]["sel"][g_short]["generation"] !=
+                runs[(fig_ctrl, robot, s)]["sel"][g_long]["generation"]]
+        fig_seed[robot] = diff[0] if diff else s0
+    for robot in a.robots:
+        s0 = fig_seed[robot]
         for G in (g_short, g_long):
             # A config with only that case keeps the trace run short.
             one = os.path.join(a.work, f"fig15_{robot}.yaml")
@@ -376,6 +388,7 @@ def main():
 
     # 4. figures
     def wheel_fig(robot, out):
+        s0 = fig_seed[robot]
         fig, axes = plt.subplots(2, 2, figsize=(13, 7))
         for col, G in enumerate((g_short, g_long)):
             tr = read_csv(os.path.join(traces, f"{robot}_G{G}__{fig_case}.csv"))
@@ -421,6 +434,27 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(img, "ga_heldout.png"), dpi=100)
     plt.close(fig)
+
+    if a.ship:
+        robot = "ideal" if "ideal" in a.robots else a.robots[0]
+        for ctrl in a.controllers:
+            if not seeds_of[(ctrl, robot)]:
+                continue
+            best = min(seeds_of[(ctrl, robot)], key=lambda s: runs[(ctrl, robot, s)]["sel"][g_long]["val"])
+            src = runs[(ctrl, robot, best)]["sel"][g_long]["file"]
+            dst = os.path.join(ROOT, "config", "gains", "default.yaml" if ctrl == "fuzzy" else ctrl + ".yaml")
+            with open(src) as f:
+                body = f.read()
+            with open(dst, "w") as f:
+                f.write("# Shipped default: GA-tuned by python/ga_experiment.py (docs/RESULTS.md), %s robot, "
+                        "seed %d of %s, G = %d, selected on validation (lowest validation cost among seeds).\n" %
+                        (robot, best, " ".join(map(str, a.seeds)), g_long) + body)
+            print("shipped", dst)
+
+    if a.check_defaults:
+        check = check_defaults(exe, a.work, a.controllers)
+        with open(os.path.join(a.work, "check_defaults.json"), "w") as f:
+            json.dump(check, f, indent=1)
 
     # 5. report
     with open(cfgs[a.robots[0]]) as f:
@@ -500,10 +534,13 @@ def main():
         L.append("")
         L.append(f"![Fig. 15, {robot} robot](img/ga_fig15_{robot}.png)")
         L.append("")
-    L.append("Fig. 15 a/c: right-wheel speed of the tuned `%s` (seed %d) on held-out path `%s` against the ideal "
+    L.append("Fig. 15 a/c: right-wheel speed of the tuned `%s` (seed %s: the first seed whose G = %d and "
+             "G = %d selections differ) on held-out path `%s` against the ideal "
              "u_R from the reference speed profile (not the controller's own speed); b/d: best / average / "
              "worst fitness 1/(1 + training cost) per generation of the same run (the first %d generations "
-             "of the G = %d run are the G = %d run)." % (fig_ctrl, s0, fig_case, g_short, g_long, g_short))
+             "of the G = %d run are the G = %d run)." %
+             (fig_ctrl, ", ".join(f"{fig_seed[r]} ({r})" for r in a.robots), g_short, g_long, fig_case,
+              g_short, g_long, g_short))
     L.append("")
     L.append("![held-out cross-track](img/ga_heldout.png)")
     L.append("")
@@ -517,10 +554,12 @@ def main():
     L.append("Wall time of one `wmrnav tune` run (G = %d, N = %d, %d training paths, `--threads %d`) under "
              "`nice` on the shared, loaded 2-core machine." % (g_long, a.population, len(cases["training"]), a.threads))
     L.append("")
-    check_p = os.path.join(a.work, "check_defaults.json")
-    if check is None and os.path.exists(check_p):
-        with open(check_p) as f:
-            check = json.load(f)
+    if check is None:
+        check = []
+        for name in sorted(os.listdir(a.work)):
+            if name.startswith("check_defaults") and name.endswith(".json"):
+                with open(os.path.join(a.work, name)) as f:
+                    check += json.load(f)
     if check:
         L.append("### `wmrnav track` with the shipped default parameters")
         L.append("")
@@ -558,22 +597,6 @@ def main():
     with open(a.results, "w") as f:
         f.write(text)
     print("wrote", a.results)
-
-    if a.ship:
-        robot = "ideal" if "ideal" in a.robots else a.robots[0]
-        for ctrl in a.controllers:
-            if not seeds_of[(ctrl, robot)]:
-                continue
-            best = min(seeds_of[(ctrl, robot)], key=lambda s: runs[(ctrl, robot, s)]["sel"][g_long]["val"])
-            src = runs[(ctrl, robot, best)]["sel"][g_long]["file"]
-            dst = os.path.join(ROOT, "config", "gains", "default.yaml" if ctrl == "fuzzy" else ctrl + ".yaml")
-            with open(src) as f:
-                body = f.read()
-            with open(dst, "w") as f:
-                f.write("# Shipped default: GA-tuned by python/ga_experiment.py (docs/RESULTS.md), %s robot, "
-                        "seed %d of %s, G = %d, selected on validation (lowest validation cost among seeds).\n" %
-                        (robot, best, " ".join(map(str, a.seeds)), g_long) + body)
-            print("shipped", dst)
 
 
 if __name__ == "__main__":
