@@ -23,11 +23,12 @@ ReferencePath curve() {
   return ReferencePath(poses);
 }
 
-SimResult run(const DisturbanceProfile& p, const std::string& ctrl = "kanayama") {
+SimResult run(const DisturbanceProfile& p) {
   SimOptions o;
   o.disturbances.apply(p);
   o.timeout = 30.0;
-  auto c = makeController(ctrl, RobotDescription());
+  // Built-in gains, independent of the shipped (tuned) parameter file.
+  auto c = std::make_unique<KanayamaController>(RobotDescription());
   return simulateTrace(curve(), *c, o);
 }
 }  // namespace
@@ -84,7 +85,7 @@ TEST(DisturbanceProfile, MotorLagAndLimitsShapeTheAppliedWheelSpeeds) {
   // The ideal profile changes nothing: same as no disturbances at all.
   SimOptions o;
   o.timeout = 30.0;
-  auto c = makeController("kanayama", RobotDescription());
+  auto c = std::make_unique<KanayamaController>(RobotDescription());
   const SimResult none = simulateTrace(curve(), *c, o);
   EXPECT_EQ(none.finalPose.x, ideal.finalPose.x);
   EXPECT_EQ(none.metrics.steps, ideal.metrics.steps);
@@ -96,7 +97,7 @@ TEST(Simulator, AbortsHopelessRunsOnCrossTrackAndStall) {
   o.timeout = 30.0;
   o.abortCrossTrack = 0.5;
   o.start = Pose2{0.0, 1.0, 0.0};
-  auto c = makeController("kanayama", RobotDescription());
+  auto c = std::make_unique<KanayamaController>(RobotDescription());
   const SimResult r = simulateTrace(curve(), *c, o);
   EXPECT_TRUE(r.metrics.aborted);
   EXPECT_FALSE(r.metrics.success);

@@ -7,6 +7,7 @@
 
 #include "TestData.h"
 #include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/control/FuzzyParams.h"
 #include "wmrnav/core/Error.h"
 
 namespace wmrnav {
@@ -117,8 +118,13 @@ TEST(Gains, YamlRoundTripAndDefaultsFile) {
   g.Kd = 1.0 / 3.0;
   g.Komega = 2.718281828459045;
   EXPECT_EQ(Gains::fromYamlString(g.toYaml()), g);
-  const Gains file = Gains::fromYamlFile(FuzzyController::configPath("gains/default.yaml"));
-  EXPECT_EQ(file, Gains()) << "config/gains/default.yaml and Gains{} defaults disagree";
+  // The hand-set gains (config/gains/default.yaml holds the GA-tuned shipped defaults).
+  const Gains file = Gains::fromYamlFile(FuzzyController::configPath("gains/paper_hand_set.yaml"));
+  EXPECT_EQ(file, Gains()) << "config/gains/paper_hand_set.yaml and Gains{} defaults disagree";
+  // The shipped default parses (gains plus tuned membership functions).
+  const FuzzyParams shipped =
+      FuzzyParams::fromYamlFile(FuzzyController::configPath("gains/default.yaml"));
+  EXPECT_NO_THROW(shipped.apply(FuzzyController::defaultEngine()));
   const std::string tmp = ::testing::TempDir() + "/wmrnav_gains.yaml";
   g.saveYaml(tmp);
   EXPECT_EQ(Gains::fromYamlFile(tmp), g);

@@ -8,6 +8,7 @@
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/control/PurePursuit.h"
 #include "wmrnav/control/Simulator.h"
 #include "wmrnav/core/Error.h"
 
@@ -106,7 +107,8 @@ TEST(Simulator, SkippedChecksAgreeWithCheckingEveryStep) {
   const CollisionWorld world(scene);
   int collided = 0, free = 0;
   for (double offset : {-0.5, -0.3, 0.0, 0.3}) {
-    auto c = makeController("pure_pursuit", scene.robot);
+    // Built-in parameters (not the shipped tuned file): the offsets are chosen for them.
+    auto c = std::make_unique<PurePursuit>(scene.robot);
     SimOptions o;
     o.stopOnCollision = false;
     o.disturbances.initialOffset = Pose2(0.0, offset, 0.0);
