@@ -442,7 +442,9 @@ def main():
                 continue
             best = min(seeds_of[(ctrl, robot)], key=lambda s: runs[(ctrl, robot, s)]["sel"][g_long]["val"])
             src = runs[(ctrl, robot, best)]["sel"][g_long]["file"]
-            dst = os.path.join(ROOT, "config", "gains", "default.yaml" if ctrl == "fuzzy" else ctrl + ".yaml")
+            # `fuzzy`: the tuned set goes to fuzzy_tuned.yaml; the shipped default stays the hand-set
+            # gains because the tuned ones fail shipped scenes (docs/RESULTS.md, default check).
+            dst = os.path.join(ROOT, "config", "gains", ("fuzzy_tuned" if ctrl == "fuzzy" else ctrl) + ".yaml")
             with open(src) as f:
                 body = f.read()
             with open(dst, "w") as f:
@@ -464,9 +466,10 @@ def main():
     L.append("")
     L.append("Regenerate (build first: `./tools/build.sh`): `/usr/bin/python3 python/ga_experiment.py "
              "--seeds %s --controllers %s --robots %s --population %d --generations %d %d%s`. "
-             "Wall time of this run: %.0f min on the shared 2-core machine (other builds running)." %
+             "(Tuning runs were made in parallel chunks of this command with `--tune-only`, then assembled "
+             "with `--skip-tuning`; results do not depend on it.) Wall time of the assembling run: %.0f min." %
              (" ".join(map(str, a.seeds)), " ".join(a.controllers), " ".join(a.robots), a.population,
-              g_short, g_long, " --ship" if a.ship else "", (time.time() - t_start) / 60))
+              g_short, g_long, " --ship --check-defaults", (time.time() - t_start) / 60))
     L.append("")
     L.append("**Paths** (`out/ga/paths.yaml`, planned by `wmrnav plan --smooth bspline --order 3 --margin 0.15`, "
              "A* -> clamped cubic B-spline, 3-12 m): %s." % "; ".join(
