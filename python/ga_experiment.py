@@ -213,7 +213,8 @@ def check_defaults(exe, work, controllers, disturbances="ideal"):
             for i, q in enumerate(queries):
                 qa = [] if q is None else ["--start", ",".join(map(str, q["start"])), "--goal",
                                            ",".join(map(str, q["goal"]))]
-                name = os.path.splitext(os.path.basename(file))[0] + ("" if q is None else f" q{i + 1}")
+                base_name = sc.get("name") or os.path.splitext(os.path.basename(file))[0]
+                name = base_name + ("" if q is None else f" q{i + 1}")
                 jobs.append((name, file, extra + qa))
     for name, file, extra in jobs:
         for ctrl in controllers:

@@ -1,6 +1,6 @@
 # Shipped default of `fuzzy`: the hand-set gains (= paper_hand_set.yaml). The GA-tuned set
-# (config/gains/fuzzy_tuned.yaml) fails 3 of the 17 default-check runs of docs/RESULTS.md (narrow
-# passage, Bench-MR warehouse q1, tb3_sandbox q2), these pass them; defaults must work.
+# (config/gains/fuzzy_tuned.yaml) fails the shipped narrow-passage scene; these pass all shipped
+# scenes (they fail 4 external queries, the tuned set 3: docs/RESULTS.md, default check).
 # Read by wmrnav::Gains::fromYamlFile; the GA (module tuning) writes files of the same shape.
 # Inputs are clamped to the FLL universes after scaling.
 K_d: 1.4          # [1/m]   distance to the look-ahead target -> d_e in [0, 1]

@@ -1,5 +1,5 @@
-# GA-tuned fuzzy parameters (NOT the shipped default: with them `fuzzy` fails 3 of the 17
-# default-check runs, see docs/RESULTS.md). Use: wmrnav track --controller fuzzy --params config/gains/fuzzy_tuned.yaml
+# GA-tuned fuzzy parameters (NOT the shipped default: with them `fuzzy` fails the shipped
+# narrow-passage scene, see docs/RESULTS.md, default check). Use: wmrnav track --controller fuzzy --params config/gains/fuzzy_tuned.yaml
 # Shipped default: GA-tuned by python/ga_experiment.py (docs/RESULTS.md), ideal robot, seed 5 of 1 2 3 4 5, G = 100, selected on validation (lowest validation cost among seeds).
 # Tuned by `wmrnav tune` (binary GA, /work/wt/tracker/out/ga/tune_ideal.yaml)
 # controller fuzzy, disturbances ideal, chromosome fuzzy: parameters 5 genes/40 bits; membership 12 genes/72 bits;
