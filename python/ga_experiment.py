@@ -486,7 +486,7 @@ def main():
              "elitism %d, 5 seeds max. Chromosomes: fuzzy = scaling factors (5 x 8 bits) + membership "
              "gaps (%s, %d bits each); fuzzy_ff = K_d, K_theta, K_vartheta, K_omega, look-ahead + the "
              "same membership gaps; pure pursuit = desired speed, look-ahead time, min/max look-ahead; "
-             "Kanayama = k_x, k_y, k_theta (8 bits each). **Cost** per path (the GA minimises its mean): "
+             "Kanayama = k_x, k_y, k_theta, max_reference_yaw_rate (8 bits each). **Cost** per path (the GA minimises its mean): "
              "%g RMS wheel-speed error [rad/s] + %g RMS cross-track [m] + %g max cross-track [m] + "
              "%g lateness + failure penalties (collision %g, time-out %g, not reached %g). The paper's "
              "implied **fitness** (wheel-velocity tracking) is reported as f_u = 1 / (1 + RMS(u - u_ideal)), "
