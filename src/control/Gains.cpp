@@ -46,6 +46,9 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
     const std::string key = kv.first.Scalar();
     // yaml-cpp keeps both entries of a repeated key; "last wins" would hide a typo.
     if (!seen.insert(key).second) throw ParseError(source, keyLine, "duplicate key '" + key + "'");
+    // Read by FuzzyParams (the same file may carry the tuned look-ahead, membership functions
+    // and rule consequents).
+    if (key == "lookahead" || key == "membership" || key == "rules") continue;
     double* dst = key == "K_d"          ? &g.Kd
                   : key == "K_theta"    ? &g.Ktheta
                   : key == "K_vartheta" ? &g.Kvartheta
@@ -54,8 +57,10 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
                                         : nullptr;
     const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
     if (!dst)
-      throw ParseError(source, line,
-                       "unknown key '" + key + "' (K_d, K_theta, K_vartheta, K_v, K_omega)");
+      throw ParseError(
+          source, line,
+          "unknown key '" + key +
+              "' (K_d, K_theta, K_vartheta, K_v, K_omega, lookahead, membership, rules)");
     if (!kv.second.IsScalar()) throw ParseError(source, line, key + ": expected a number");
     try {
       *dst = kv.second.as<double>();

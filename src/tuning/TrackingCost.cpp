@@ -63,8 +63,8 @@ TrackingCost::TrackingCost(std::vector<TrackingCase> cases, TrackingCostWeights 
   if (cases_.empty()) throw InvalidArgument("TrackingCost: no cases");
   for (const auto& c : cases_)
     if (!c.path) throw InvalidArgument("TrackingCost: case '" + c.name + "' has no path");
-  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.maxCrossTrack, weights_.time, weights_.collision,
-                   weights_.timeout, weights_.notReached, weights_.remaining})
+  for (double w : {weights_.wheelSpeed, weights_.crossTrack, weights_.maxCrossTrack, weights_.time,
+                   weights_.collision, weights_.timeout, weights_.notReached, weights_.remaining})
     if (!(w >= 0.0) || !std::isfinite(w))
       throw InvalidArgument("TrackingCost: weights must be finite and >= 0");
   if (!(sim_.rate > 0) || !(sim_.referenceSpeed > 0) || !(sim_.timeoutFactor >= 1.0) ||
@@ -82,6 +82,13 @@ SimOptions TrackingCost::simOptions(const TrackingCase& c) const {
   o.nominalSpeed = sim_.referenceSpeed;
   o.recordTrace = false;
   o.stopOnCollision = true;
+  o.abortCrossTrack = sim_.abortCrossTrack;
+  o.abortStallTime = sim_.abortStallTime;
+  o.disturbances = sim_.disturbances;
+  // Per-case stream from the case's name, so a case sees the same noise in any set or order.
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  for (unsigned char ch : c.name) h = (h ^ ch) * 1099511628211ULL;
+  o.disturbances.seed = sim_.disturbances.seed ^ h;
   return o;
 }
 
@@ -90,9 +97,12 @@ double TrackingCost::caseCost(const TrackingMetrics& m, double referenceTime,
   const double timeout =
       sim_.timeoutFactor * referenceTime + sim_.timeoutSlack;  // same as simOptions()
   const double t = m.success && std::isfinite(m.timeToGoal) ? m.timeToGoal : timeout;
-  double cost = weights_.wheelSpeed * m.rmsWheelSpeedError + weights_.crossTrack * m.rmsCrossTrack +
-                weights_.maxCrossTrack * m.maxCrossTrack +
-                weights_.time * std::max(0.0, t / referenceTime - 1.0);
+  double cost = weights_.objective == CostObjective::kWheelSpeed
+                    ? m.rmsWheelSpeedError
+                    : weights_.wheelSpeed * m.rmsWheelSpeedError +
+                          weights_.crossTrack * m.rmsCrossTrack +
+                          weights_.maxCrossTrack * m.maxCrossTrack +
+                          weights_.time * std::max(0.0, t / referenceTime - 1.0);
   if (!m.success) {
     if (m.collided || m.leftBounds)
       cost += weights_.collision;
