@@ -1,10 +1,10 @@
-// D* Lite against an independent full search (GridAStar, same move model) after every change.
+// D* Lite against an independent full search (CellLatticeSearch, same move model) after every change.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "wmrnav/navigation/DStarLite.h"
-#include "wmrnav/planning/GridAStar.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 
 namespace wmrnav {
 namespace {
@@ -29,8 +29,8 @@ TEST(DStarLite, MatchesFullSearchAfterChangesAndMoves) {
     std::uniform_int_distribution<int> X(0, w - 1), Y(0, h - 1);
     for (int round = 0; round < 15; ++round) {
       const bool found = d.computeShortestPath();
-      GridAStar ref(w, h, m);
-      const GridSearchResult r = ref.search({d.start().x, d.start().y}, {g.x, g.y});
+      CellLatticeSearch ref(w, h, m);
+      const CellSearchResult r = ref.search({d.start().x, d.start().y}, {g.x, g.y});
       ASSERT_EQ(found, r.found()) << "trial " << trial << " round " << round << " "
                                   << toString(r.status) << " " << d.startDistance();
       if (found) {

@@ -5,7 +5,7 @@
 //
 // Graph: cells (x, y), row-major index y * width + x. Moves to the 8 neighbours, cost 1 and
 // sqrt(2) (cell units); a move is allowed when its target is free and, for a diagonal, both
-// orthogonal cells beside it are free (no corner cutting, as GridAStar). Heuristic: octile
+// orthogonal cells beside it are free (no corner cutting, as CellLatticeSearch). Heuristic: octile
 // distance to the start (consistent). The search runs backwards from the goal, g / rhs are
 // distances to the goal; keys k = [min(g, rhs) + h(s_start, s) + k_m, min(g, rhs)] in an indexed
 // binary heap. Ties between equal-cost paths are broken by the order of the neighbour loop.
