@@ -124,7 +124,9 @@ TEST(Lattice, OverBounds) {
 // crashed (SIGSEGV), and 1e5 m asked for an 8 TB raster. Now the pad is bounded: nothing is
 // classified Free (nothing can be proven free), Blocked stays exact, no crash, small memory.
 TEST(ConfigurationGrid, Issue15HugeFootprintNoOverflow) {
-  for (double size : {1e5, 1e9, 1e10}) {
+  // Footprints beyond the coordinate limit (1e6 m) are refused by CollisionWorld already
+  // (test_hardening); up to it the padding (1e7 cells at 0.1 m) must not overflow.
+  for (double size : {1e5, 1e6, 1.99e6}) {
     SCOPED_TRACE(size);
     Scene scene;
     scene.bounds = Bounds(0, 0, 10, 10);
