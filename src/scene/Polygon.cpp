@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "TextUtil.h"
 #include "wmrnav/core/Limits.h"
 // Boost.Geometry trips -Wmaybe-uninitialized inside its own templates (GCC 12).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -15,14 +16,7 @@
 #include "wmrnav/core/Error.h"
 
 namespace wmrnav {
-namespace {
-// Short form of a number for messages (std::to_string prints 1e300 with 300 digits).
-std::string g6(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-}  // namespace
+using detail::g6;
 namespace bg = boost::geometry;
 namespace {
 using BgPoint = bg::model::d2::point_xy<double>;

@@ -5,17 +5,11 @@
 #include <cstdio>
 #include <string>
 
+#include "TextUtil.h"
 #include "wmrnav/core/Limits.h"
 
 namespace wmrnav {
-namespace {
-// Short form of a number for messages (std::to_string prints 1e300 with 300 digits).
-std::string g6(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-}  // namespace
+using detail::g6;
 namespace {
 // A footprint wider than the whole map can never be placed: refuse it up front (it would also
 // size the configuration space's padding from an absurd radius).

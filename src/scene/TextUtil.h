@@ -15,6 +15,8 @@ bool parseInt(std::string_view s, long long& out);
 bool parseDouble(std::string_view s, double& out);
 
 std::string_view trim(std::string_view s);
+/// Short form of a number for messages, "%.6g" (std::to_string prints 1e300 with 300 digits).
+std::string g6(double v);
 /// Lower-case file extension including the dot (".yaml"), empty when none.
 std::string extensionOf(const std::string& path);
 
