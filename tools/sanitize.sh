@@ -31,7 +31,7 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="${flags/-fsanitize=fuzzer-no-link/}" \
     -DCMAKE_SHARED_LINKER_FLAGS="${flags/-fsanitize=fuzzer-no-link/}" \
-    -DWMRNAV_BUILD_CLI=OFF -DWMRNAV_BUILD_BENCHMARKS=OFF -DWMRNAV_FUZZ=$fuzz >&2
+    -DWMRNAV_BUILD_CLI=OFF -DWMRNAV_BUILD_BENCHMARKS=OFF -DWMRNAV_BUILD_PYTHON=OFF -DWMRNAV_FUZZ=$fuzz >&2
 fi
 if [[ $mode == asan ]]; then
   units=(core scene collision grid planning geometry metrics smoothing robot control tuning render

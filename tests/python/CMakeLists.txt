@@ -5,7 +5,7 @@ set_tests_properties(python_plot_tracking PROPERTIES LABELS python TIMEOUT 300)
 
 # The Python API (src/python) from the build tree; test_api.py skips only if `import wmrnav`
 # fails, which cannot happen when the module target exists.
-if(TARGET wmrnav_python)
+if(TARGET wmrnav_python AND TARGET wmrnav_cli)
   add_test(NAME python_api
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py
             ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py)
