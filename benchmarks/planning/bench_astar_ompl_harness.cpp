@@ -1,0 +1,90 @@
+// OMPL's geometric planner harness environments (tests/ompl/OmplHarnessEnvs.h: the env1 15 x 15
+// grid and the 2-D circles queries, plain ob::StateValidityChecker on a 2-D RealVectorStateSpace):
+// average solve time of wmrnav::AStar (defaults) against og::RRTConnect (range 10, as OMPL's test)
+// in the same process. Cold as OMPL's test: env1 = a fresh planner per iteration (setup + solve);
+// circles = one planner, each query after clear() + clearSolutionPaths(), the iteration time
+// divided by the query count in the counter "ms_per_query". A run that does not solve is an error.
+#include <benchmark/benchmark.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <string>
+
+#include "OmplHarnessEnvs.h"
+#include "wmrnav/planning/AStar.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace wmrnav::test::harness;
+
+namespace {
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "AStar") return std::make_shared<wmrnav::AStar>(si);
+  auto p = std::make_shared<og::RRTConnect>(si);
+  p->setRange(10.0);
+  return p;
+}
+
+void BM_Env1(benchmark::State& state, std::string planner) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto si = env1Space();
+  double length = 0.0;
+  for (auto _ : state) {
+    const auto pdef = env1Problem(si);
+    const auto p = makePlanner(planner, si);
+    p->setProblemDefinition(pdef);
+    p->setup();
+    if (p->solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) {
+      state.SkipWithError("not solved");
+      return;
+    }
+    length += pdef->getSolutionPath()->length();
+  }
+  state.counters["length"] = length / static_cast<double>(state.iterations());
+}
+
+void BM_Circles(benchmark::State& state, std::string planner) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto si = circlesSpace();
+  double length = 0.0;
+  for (auto _ : state) {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    setQuery(si, pdef, kQueries[0].sx, kQueries[0].sy, kQueries[0].gx, kQueries[0].gy);
+    const auto p = makePlanner(planner, si);
+    p->setProblemDefinition(pdef);
+    p->setup();
+    for (const Query& q : kQueries) {
+      setQuery(si, pdef, q.sx, q.sy, q.gx, q.gy);
+      p->clear();
+      pdef->clearSolutionPaths();
+      if (p->solve(5.0) != ob::PlannerStatus::EXACT_SOLUTION) {
+        state.SkipWithError("not solved");
+        return;
+      }
+      length += pdef->getSolutionPath()->length();
+    }
+  }
+  const double n = static_cast<double>(state.iterations() * kQueries.size());
+  state.counters["length"] = length / n;
+  // Inverted iteration-invariant rate = CPU time / (iterations x value): value = queries / 1000
+  // gives CPU milliseconds per query.
+  state.counters["ms_per_query"] = benchmark::Counter(
+      1e-3 * static_cast<double>(kQueries.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const char* p : {"RRTConnect", "AStar"}) {
+    benchmark::RegisterBenchmark((std::string("env1/") + p).c_str(), BM_Env1, std::string(p))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("circles/") + p).c_str(), BM_Circles, std::string(p))
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
