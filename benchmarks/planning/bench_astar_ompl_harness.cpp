@@ -3,7 +3,8 @@
 // average solve time of wmrnav::AStar (defaults) against og::RRTConnect (range 10, as OMPL's test)
 // in the same process. Cold as OMPL's test: env1 = a fresh planner per iteration (setup + solve);
 // circles = one planner, each query after clear() + clearSolutionPaths(), the iteration time
-// divided by the query count in the counter "ms_per_query". A run that does not solve is an error.
+// divided by the query count in the counter "per_query" (CPU seconds). A run that does not solve is
+// an error.
 #include <benchmark/benchmark.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -30,6 +31,7 @@ void BM_Env1(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = env1Space();
   double length = 0.0;
+  std::string label;
   for (auto _ : state) {
     const auto pdef = env1Problem(si);
     const auto p = makePlanner(planner, si);
@@ -40,7 +42,9 @@ void BM_Env1(benchmark::State& state, std::string planner) {
       return;
     }
     length += pdef->getSolutionPath()->length();
+    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) label = a->automaticChoices();
   }
+  state.SetLabel(label);
   state.counters["length"] = length / static_cast<double>(state.iterations());
 }
 
@@ -48,6 +52,7 @@ void BM_Circles(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = circlesSpace();
   double length = 0.0;
+  std::string label;
   for (auto _ : state) {
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     setQuery(si, pdef, kQueries[0].sx, kQueries[0].sy, kQueries[0].gx, kQueries[0].gy);
@@ -64,13 +69,14 @@ void BM_Circles(benchmark::State& state, std::string planner) {
       }
       length += pdef->getSolutionPath()->length();
     }
+    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) label = a->automaticChoices();
   }
+  state.SetLabel(label);
   const double n = static_cast<double>(state.iterations() * kQueries.size());
   state.counters["length"] = length / n;
-  // Inverted iteration-invariant rate = CPU time / (iterations x value): value = queries / 1000
-  // gives CPU milliseconds per query.
-  state.counters["ms_per_query"] = benchmark::Counter(
-      1e-3 * static_cast<double>(kQueries.size()),
+  // Inverted iteration-invariant rate = CPU time / (iterations x queries): CPU time per query.
+  state.counters["per_query"] = benchmark::Counter(
+      static_cast<double>(kQueries.size()),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
