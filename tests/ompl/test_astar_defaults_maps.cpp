@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct MapQuery {
   std::string footprint;  ///< SVG under polygon/, or "" for the 0.30 m x 0.30 m rectangle
   Pose2 start, goal;
 };
+
+// Readable test names in ctest (gtest would otherwise print the struct's bytes).
+void PrintTo(const MapQuery& q, std::ostream* os) { *os << q.name; }
 
 std::vector<MapQuery> allQueries() {
   std::vector<MapQuery> out;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,8 @@ std::vector<std::array<double, 2>> pathPoints(const ob::ProblemDefinitionPtr& pd
   }
   return pts;
 }
+
+void PrintTo(const Planner& p, std::ostream* os) { *os << p.name; }
 
 bool solvedExactly(ob::PlannerStatus st) { return st == ob::PlannerStatus::EXACT_SOLUTION; }
 
