@@ -93,7 +93,9 @@ double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, c
   q.push({0.0, id(start.x, start.y, start.h)});
   double best = INFINITY;
   while (!q.empty()) {
-    auto [d, i] = q.top();
+    // Not a structured binding: the lambda below captures d (C++20 for bindings; clang 14 refuses).
+    const double d = q.top().first;
+    const std::size_t i = q.top().second;
     q.pop();
     if (d > dist[i]) continue;
     const int h = int(i % n), x = int((i / n) % w), y = int(i / n / w);
