@@ -58,26 +58,33 @@ endif()
 
 # ---- library modules --------------------------------------------------------------------------
 # Each module is a static PIC library so that a module and its tests build alone; the installed
-# shared library `wmrnav` is the union of all of them. Dependencies point one way (DESIGN.md).
-wmrnav_module(core      PUBLIC_LIBS Eigen3::Eigen)
+# shared library `wmrnav` is the union of all of them. Dependencies point one way, downward
+# (docs/ARCHITECTURE.md); DEPS list exactly the modules a module includes (test
+# architecture_module_deps).
+# core: errors, limits, files, JSON/YAML access, the plugin loader (Boost.DLL; no OMPL).
+wmrnav_module(core      PUBLIC_LIBS Eigen3::Eigen yaml-cpp
+                        PRIVATE_LIBS Boost::filesystem Boost::system ${CMAKE_DL_LIBS})
 wmrnav_module(scene     DEPS core PUBLIC_LIBS Eigen3::Eigen
                         PRIVATE_LIBS yaml-cpp pugixml::pugixml PkgConfig::STB)
-wmrnav_module(collision DEPS scene PRIVATE_LIBS fcl)
-wmrnav_module(grid      DEPS scene collision)
+wmrnav_module(collision DEPS core scene PRIVATE_LIBS fcl)
+wmrnav_module(grid      DEPS core scene collision)
 wmrnav_module(planning  DEPS core grid)
-wmrnav_module(geometry  DEPS core PUBLIC_LIBS Eigen3::Eigen)
-wmrnav_module(metrics   DEPS scene collision)
-wmrnav_module(smoothing DEPS geometry collision metrics)
-wmrnav_module(robot     DEPS scene PRIVATE_LIBS yaml-cpp)
-wmrnav_module(control   DEPS robot geometry collision metrics PRIVATE_LIBS PkgConfig::FUZZYLITE yaml-cpp)
-wmrnav_module(tuning    DEPS control PRIVATE_LIBS yaml-cpp Threads::Threads)
-wmrnav_module(render    DEPS scene PRIVATE_LIBS PkgConfig::CAIRO)
+wmrnav_module(geometry  DEPS core scene PUBLIC_LIBS Eigen3::Eigen)
+wmrnav_module(metrics   DEPS core scene collision)
+wmrnav_module(smoothing DEPS core scene geometry collision)
+wmrnav_module(robot     DEPS core scene PRIVATE_LIBS yaml-cpp)
+wmrnav_module(control   DEPS core scene geometry robot collision PRIVATE_LIBS PkgConfig::FUZZYLITE yaml-cpp)
+wmrnav_module(tuning    DEPS core scene geometry collision robot control PRIVATE_LIBS yaml-cpp Threads::Threads)
+wmrnav_module(render    DEPS core scene PRIVATE_LIBS PkgConfig::CAIRO)
 # Moving obstacles, sensing, prediction and the closed plan-track loop (no OMPL inside).
 wmrnav_module(navigation DEPS core scene collision robot control
                          PRIVATE_LIBS yaml-cpp PkgConfig::CAIRO GIF::GIF)
-wmrnav_module(ompl      DEPS scene collision grid planning geometry smoothing metrics robot control
-                        PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization
-                        PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
+wmrnav_module(ompl      DEPS core scene collision grid planning smoothing robot control
+                        PUBLIC_LIBS wmrnav_ompl_dep Boost::filesystem Boost::system Boost::serialization)
+# The paper's chain as one call: scene -> plan -> smooth -> track (runPipeline).
+wmrnav_module(pipeline  DEPS core collision smoothing metrics control ompl)
+# Benchmark sweeps: YAML config, ompl::tools::Benchmark runner, the report's JSON inputs.
+wmrnav_module(bench     DEPS core scene collision metrics control ompl PRIVATE_LIBS yaml-cpp)
 
 wmrnav_shared_library()
 

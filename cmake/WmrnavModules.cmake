@@ -1,8 +1,8 @@
 # Helpers that keep module wiring in one place.
 #
 # wmrnav_module(<name> [DEPS m...] [PUBLIC_LIBS t...] [PRIVATE_LIBS t...])
-#   Builds src/<name>/*.cpp into the static PIC library wmrnav_<name> (objects: wmrnav_<name>_obj). A module with no sources
-#   yet becomes an INTERFACE library, so modules can be declared before they are written.
+#   Builds src/<name>/*.cpp into the static PIC library wmrnav_<name> (objects: wmrnav_<name>_obj).
+#   DEPS are other modules; they must equal the modules its includes name (tools/check-architecture.py).
 # wmrnav_shared_library()
 #   Links every declared module into the shared library `wmrnav` (alias wmrnav::wmrnav).
 
@@ -15,21 +15,17 @@ function(wmrnav_module name)
   foreach(d IN LISTS M_DEPS)
     list(APPEND _deps wmrnav_${d})
   endforeach()
-  if(_srcs)
-    # Objects are compiled once and shared by the static module library and by `wmrnav`.
-    add_library(wmrnav_${name}_obj OBJECT ${_srcs})
-    target_include_directories(wmrnav_${name}_obj PUBLIC ${PROJECT_SOURCE_DIR}/include)
-    target_link_libraries(wmrnav_${name}_obj PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
-    target_compile_options(wmrnav_${name}_obj PRIVATE ${WMRNAV_WARNINGS})
-    add_library(wmrnav_${name} STATIC $<TARGET_OBJECTS:wmrnav_${name}_obj>)
-    target_include_directories(wmrnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-    target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
-  else()
-    add_library(wmrnav_${name} INTERFACE)
-    target_include_directories(wmrnav_${name} INTERFACE
-      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-    target_link_libraries(wmrnav_${name} INTERFACE ${_deps} ${M_PUBLIC_LIBS})
+  if(NOT _srcs)
+    message(FATAL_ERROR "wmrnav_module(${name}): no sources in src/${name}/")
   endif()
+  # Objects are compiled once and shared by the static module library and by `wmrnav`.
+  add_library(wmrnav_${name}_obj OBJECT ${_srcs})
+  target_include_directories(wmrnav_${name}_obj PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(wmrnav_${name}_obj PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
+  target_compile_options(wmrnav_${name}_obj PRIVATE ${WMRNAV_WARNINGS})
+  add_library(wmrnav_${name} STATIC $<TARGET_OBJECTS:wmrnav_${name}_obj>)
+  target_include_directories(wmrnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(wmrnav_${name} PUBLIC ${_deps} ${M_PUBLIC_LIBS} PRIVATE ${M_PRIVATE_LIBS})
   set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULES ${name})
   set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULE_${name}_PUBLIC_LIBS ${M_PUBLIC_LIBS})
   set_property(GLOBAL APPEND PROPERTY WMRNAV_MODULE_${name}_PRIVATE_LIBS ${M_PRIVATE_LIBS})
@@ -41,10 +37,7 @@ function(wmrnav_shared_library)
   set(_pub "")
   set(_priv "")
   foreach(m IN LISTS _mods)
-    get_target_property(_type wmrnav_${m} TYPE)
-    if(_type STREQUAL "STATIC_LIBRARY")
-      list(APPEND _objs "$<TARGET_OBJECTS:wmrnav_${m}_obj>")
-    endif()
+    list(APPEND _objs "$<TARGET_OBJECTS:wmrnav_${m}_obj>")
     get_property(_p GLOBAL PROPERTY WMRNAV_MODULE_${m}_PUBLIC_LIBS)
     get_property(_q GLOBAL PROPERTY WMRNAV_MODULE_${m}_PRIVATE_LIBS)
     list(APPEND _pub ${_p})

@@ -1,16 +1,15 @@
-# Run-time plugins (Boost.DLL): shared libraries that register planners / controllers by name in
+# Run-time plugins (Boost.DLL): shared libraries that add planners / controllers by name to
 # libwmrnav's registries. They link the shared `wmrnav`, so there is one registry per process.
 # Search path: docs/plugins.md (WMRNAV_PLUGIN_PATH, <libdir>/wmrnav/plugins, this build tree).
 
 set(WMRNAV_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/wmrnav/plugins")
 set(WMRNAV_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/lib/wmrnav/plugins" CACHE INTERNAL "")
 
-# Where the loader (src/ompl/PluginLoader.cpp) looks besides WMRNAV_PLUGIN_PATH.
-target_compile_definitions(wmrnav_ompl_obj PRIVATE
+# Where the loader (src/core/PluginLoader.cpp) looks besides WMRNAV_PLUGIN_PATH.
+target_compile_definitions(wmrnav_core_obj PRIVATE
   WMRNAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/wmrnav/plugins"
   WMRNAV_BUILD_PLUGIN_DIR="${WMRNAV_PLUGIN_BUILD_DIR}"
   WMRNAV_BUILD_ROOT="${PROJECT_BINARY_DIR}")
-target_link_libraries(wmrnav_ompl_obj PRIVATE ${CMAKE_DL_LIBS})
 target_link_libraries(wmrnav PRIVATE ${CMAKE_DL_LIBS})
 
 function(wmrnav_plugin name)
@@ -28,7 +27,4 @@ function(wmrnav_plugin name)
   install(TARGETS ${name} LIBRARY DESTINATION ${WMRNAV_PLUGIN_INSTALL_DIR})
 endfunction()
 
-wmrnav_plugin(wmrnav_planners)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wmrnav_controllers)
-  wmrnav_plugin(wmrnav_controllers)
-endif()
+wmrnav_plugin(wmrnav_example)

@@ -10,6 +10,14 @@ target_compile_definitions(wmrnav_testutil PRIVATE
   WMRNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WMRNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Runs the real `wmrnav` executable (exit code, stdout, stderr, wall-clock guard): the CLI,
+# hardening and navigation tests share it.
+add_library(wmrnav_testcli STATIC common/CliRun.cpp)
+target_link_libraries(wmrnav_testcli PUBLIC wmrnav_testutil)
+if(TARGET wmrnav_cli)
+  target_compile_definitions(wmrnav_testcli PRIVATE WMRNAV_CLI_EXE="$<TARGET_FILE:wmrnav_cli>")
+endif()
+
 # wmrnav_module_tests(<dir> [LIBS extra...] [LABELS l...] [TIMEOUT s])
 # One test executable per tests/<dir>, linked against wmrnav_<dir> unless LIBS say otherwise.
 function(wmrnav_module_tests dir)

@@ -14,6 +14,8 @@
 // Car parameters for the parking maps (car.svg is 4.25 m x 2.43 m; the Bench-MR scenes do not
 // carry wheel data): wheel radius 0.3 m, half axle 0.8 m (1.6 m track), 6 rad/s (1.8 m/s top
 // speed), 6 rad/s^2 (1.8 m/s^2). Reference point = footprint vertex mean, as Bench-MR centres it.
+#include <ompl/util/Console.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,16 +24,15 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <ompl/util/Console.h>
 #include <string>
 #include <vector>
 
 #include "BenchData.h"
-#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/JsonWriter.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
+#include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace fs = std::filesystem;
@@ -58,8 +59,8 @@ std::vector<Case> loadCases(const std::string& only) {
   std::vector<Case> cases;
   for (const char* name : {"default", "office", "narrow_passage"}) {
     if (!only.empty() && std::string(name).find(only) == std::string::npos) continue;
-    cases.push_back({name, std::make_shared<const Scene>(
-                               loadScene(bench::projectMap((std::string(name) + ".yaml").c_str())))});
+    cases.push_back({name, std::make_shared<const Scene>(loadScene(
+                               bench::projectMap((std::string(name) + ".yaml").c_str())))});
   }
   const fs::path poly = bench::dataDir() / "polygon";
   if (!fs::exists(poly / "car.svg")) {
@@ -174,14 +175,21 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--csv") csvFile = next();
-    else if (a == "--json-dir") jsonDir = next();
-    else if (a == "--reps") reps = std::max(1, std::atoi(next().c_str()));
-    else if (a == "--only") only = next();
-    else if (a == "--plan-time") po.planningTime = std::atof(next().c_str());
-    else if (a == "--margin") po.safetyMargin = std::atof(next().c_str());
+    if (a == "--csv")
+      csvFile = next();
+    else if (a == "--json-dir")
+      jsonDir = next();
+    else if (a == "--reps")
+      reps = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--only")
+      only = next();
+    else if (a == "--plan-time")
+      po.planningTime = std::atof(next().c_str());
+    else if (a == "--margin")
+      po.safetyMargin = std::atof(next().c_str());
     else {
-      std::fprintf(stderr, "usage: %s [--csv FILE] [--json-dir DIR] [--reps N] [--only TEXT]\n"
+      std::fprintf(stderr,
+                   "usage: %s [--csv FILE] [--json-dir DIR] [--reps N] [--only TEXT]\n"
                    "  [--plan-time S] [--margin M]\n",
                    argv[0]);
       return 2;
@@ -197,14 +205,17 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::fprintf(csv,
-                 "case,plan_margin_m,smooth_margin_m,raw_length_m,smoothed_length_m,smoothed_valid,controller,success,"
+                 "case,plan_margin_m,smooth_margin_m,raw_length_m,smoothed_length_m,smoothed_valid,"
+                 "controller,success,"
                  "collision,timed_out,time_to_goal_s,rms_cte_m,max_cte_m,rms_wheel_err_rad_s,"
                  "final_pos_err_m,final_yaw_err_rad\n");
   }
 
-  std::printf("| scene/query | path [m] (raw → smoothed, plan / smooth margin [m]) | controller | success | "
-              "time to goal [s] | RMS CTE [cm] | max CTE [cm] | RMS wheel err [rad/s] | "
-              "failure |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| scene/query | path [m] (raw → smoothed, plan / smooth margin [m]) | controller | success "
+      "| "
+      "time to goal [s] | RMS CTE [cm] | max CTE [cm] | RMS wheel err [rad/s] | "
+      "failure |\n|---|---|---|---|---|---|---|---|---|\n");
   int runs = 0, successes = 0;
   std::shared_ptr<const CollisionWorld> defaultWorld;
   std::shared_ptr<const Scene> defaultScene;
@@ -271,11 +282,11 @@ int main(int argc, char** argv) {
       cpu.push_back(threadCpuSeconds() - c0);
     }
     // Thread CPU time as well: on a shared machine wall time includes waiting for a core.
-    std::printf("\ndefault scene, fuzzy, %d steps (%.1f s simulated at %.0f Hz, %s), %d runs: "
-                "wall median %.2f ms (min %.2f), thread CPU median %.2f ms (acceptance: <= 10 ms)\n",
-                m.steps, m.steps / sim.rate, sim.rate, m.success ? "success" : "FAILED", reps,
-                1e3 * median(wall), 1e3 * *std::min_element(wall.begin(), wall.end()),
-                1e3 * median(cpu));
+    std::printf(
+        "\ndefault scene, fuzzy, %d steps (%.1f s simulated at %.0f Hz, %s), %d runs: "
+        "wall median %.2f ms (min %.2f), thread CPU median %.2f ms (acceptance: <= 10 ms)\n",
+        m.steps, m.steps / sim.rate, sim.rate, m.success ? "success" : "FAILED", reps,
+        1e3 * median(wall), 1e3 * *std::min_element(wall.begin(), wall.end()), 1e3 * median(cpu));
   }
   return 0;
 }

@@ -1,6 +1,6 @@
 # A plain OMPL application that gets wmrnav's A* by name from the planner registry. Only
-# find_package(wmrnav) (which brings OMPL along); the planner itself comes from the
-# wmrnav_planners plugin, found at run time in <libdir>/wmrnav/plugins or $WMRNAV_PLUGIN_PATH.
+# find_package(wmrnav) (which brings OMPL along); the registry in libwmrnav has the planner
+# built in. Plugins in <libdir>/wmrnav/plugins or $WMRNAV_PLUGIN_PATH are loaded and listed.
 cmake_minimum_required(VERSION 3.16)
 project(wmrnav_plain_ompl LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)

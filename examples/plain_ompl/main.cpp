@@ -1,10 +1,11 @@
 // Plain OMPL with a planner from wmrnav's registry: SE(2) space, our own validity checker (a
-// lambda: a 10 m x 6 m room with two round pillars and a wall), wmrnav::AStar loaded by name.
+// lambda: a 10 m x 6 m room with two round pillars and a wall), wmrnav::AStar created by name.
+// Run-time plugins on the search path (docs/plugins.md) are loaded too and listed.
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+#include <wmrnav/core/PluginLoader.h>
 #include <wmrnav/ompl/PlannerRegistry.h>
-#include <wmrnav/ompl/PluginLoader.h>
 
 #include <cmath>
 #include <iostream>
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   ss.setStartAndGoalStates(start, goal, 0.1);
 
   try {
+    wmrnav::PlannerRegistry::instance().loadPlugins();  // third-party planners, if any
     ss.setPlanner(wmrnav::PlannerRegistry::instance().create(plannerName, ss.getSpaceInformation(),
                                                              {{"resolution", "0.1"}}));
   } catch (const std::exception& e) {

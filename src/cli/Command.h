@@ -8,7 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "wmrnav/control/ControllerRegistry.h"
+
 namespace wmrnav::cli {
+
+/// CLI11 check for --controller: a name the one ControllerRegistry knows (built-ins, aliases and
+/// plugins, which load on a miss), so a typo fails before any planning.
+inline CLI::Validator controllerName() {
+  return CLI::Validator(
+      [](std::string& name) -> std::string {
+        auto& r = ControllerRegistry::instance();
+        if (r.contains(name) || (r.loadPlugins(), r.contains(name))) return "";
+        std::string known;
+        for (const auto& n : r.names()) known += (known.empty() ? "" : ", ") + n;
+        return "unknown controller '" + name + "'; known controllers: " + known;
+      },
+      "CONTROLLER");
+}
 
 /// A subcommand: `setup` adds options to `sub` and returns the function that runs it (exit code).
 struct Command {
@@ -27,6 +43,6 @@ struct Registrar {
 
 #define WMRNAV_CLI_CONCAT2(a, b) a##b
 #define WMRNAV_CLI_CONCAT(a, b) WMRNAV_CLI_CONCAT2(a, b)
-#define WMRNAV_COMMAND(name, help, setupFn)                                              \
-  static ::wmrnav::cli::Registrar WMRNAV_CLI_CONCAT(wmrnavCommand_, __LINE__)(           \
-      ::wmrnav::cli::Command{name, help, setupFn})
+#define WMRNAV_COMMAND(name, help, setupFn)          \
+  static ::wmrnav::cli::Registrar WMRNAV_CLI_CONCAT( \
+      wmrnavCommand_, __LINE__)(::wmrnav::cli::Command{name, help, setupFn})

@@ -6,7 +6,7 @@
 
 #include "wmrnav/core/JsonWriter.h"
 #include "wmrnav/metrics/PathMetrics.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/render/SceneRenderer.h"
 #include "wmrnav/scene/Scene.h"
 

@@ -48,15 +48,6 @@ std::optional<Pose2> parsePose(const std::string& text) {
   return Pose2(*x, *y, wrapAngle(*yaw));
 }
 
-std::optional<std::pair<double, double>> parseRectangle(const std::string& text) {
-  auto pos = text.find_first_of("xX");
-  if (pos == std::string::npos) return std::nullopt;
-  const auto l = parseNumber(text.substr(0, pos)), w = parseNumber(text.substr(pos + 1));
-  if (!l || !w || *l <= 0.0 || *w <= 0.0) return std::nullopt;
-  if (*l > 2 * limits::kMaxCoordinate || *w > 2 * limits::kMaxCoordinate) return std::nullopt;
-  return std::make_pair(*l, *w);
-}
-
 CLI::Validator poseValidator() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -195,7 +186,7 @@ void checkStartGoal(const Scene& scene, const CollisionWorld& world) {
 
 std::vector<std::string> SceneOptions::inputFiles() const {
   std::vector<std::string> v{scenePath};
-  if (!footprint.empty() && !parseRectangle(footprint)) v.push_back(footprint);
+  if (!footprint.empty() && !parseRectangleSpec(footprint)) v.push_back(footprint);
   return v;
 }
 
@@ -209,13 +200,15 @@ void SceneOptions::add(CLI::App& app) {
   app.add_option("--goal", goal, "Override the goal pose X,Y,YAW (m, m, rad)")
       ->check(poseValidator());
   app.add_option("--footprint", footprint,
-                 "Override the footprint: an SVG/YAML polygon file, or LxW for a rectangle "
-                 "centred on the reference point (e.g. 0.5x0.4)")
+                 "Override the footprint: an SVG/YAML polygon file, LxW for a rectangle "
+                 "centred on the reference point (e.g. 0.5x0.4), or 'point'")
       ->check(CLI::Validator(
           [](std::string& s) -> std::string {
-            if (parseRectangle(s) || std::filesystem::is_regular_file(s)) return "";
+            if (s == "point" || parseRectangleSpec(s) || std::filesystem::is_regular_file(s))
+              return "";
             return "'" + s +
-                   "' is neither a footprint file nor LxW with 0 < L, W <= 2e6 m (e.g. 0.5x0.4)";
+                   "' is neither a footprint file, 'point' nor LxW with 0 < L, W <= 2e6 m (e.g. "
+                   "0.5x0.4)";
           },
           "FILE|LxW"));
   app.add_option("--wheel-radius", wheelRadius, "Override the wheel radius r [m]")
@@ -247,13 +240,7 @@ Scene SceneOptions::load() const {
   Scene s = loadScene(scenePath, lo);
   if (!start.empty()) s.start = parsePose(start);
   if (!goal.empty()) s.goal = parsePose(goal);
-  if (!footprint.empty()) {
-    if (const auto r = parseRectangle(footprint)) {
-      s.robot.footprint = Polygon::rectangle(r->first, r->second);
-    } else {
-      s.robot.footprint = loadFootprint(footprint);
-    }
-  }
+  if (!footprint.empty()) s.robot.footprint = footprintFromSpec(footprint);
   if (wheelRadius) s.robot.wheelRadius = *wheelRadius;
   if (halfAxle) s.robot.halfAxle = *halfAxle;
   if (maxWheelSpeed) s.robot.maxWheelSpeed = *maxWheelSpeed;

@@ -15,8 +15,6 @@ namespace wmrnav::cli {
 
 /// "X,Y,YAW" → pose (yaw in rad, wrapped); nullopt unless three finite numbers.
 std::optional<Pose2> parsePose(const std::string& text);
-/// "LxW" (e.g. 0.5x0.4) → positive finite length and width; nullopt otherwise.
-std::optional<std::pair<double, double>> parseRectangle(const std::string& text);
 
 /// CLI11 validators whose messages name the expected form; CLI11 prefixes the option name.
 CLI::Validator poseValidator();

@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "Command.h"
-#include "wmrnav/core/DataDir.h"
 #include "SceneOptions.h"
+#include "wmrnav/bench/BenchmarkRunner.h"
+#include "wmrnav/core/DataDir.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/BenchmarkRunner.h"
 
 namespace fs = std::filesystem;
 

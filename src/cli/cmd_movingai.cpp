@@ -9,6 +9,7 @@
 #include "Command.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
+#include "wmrnav/core/JsonWriter.h"
 #include "wmrnav/grid/GridBitmap.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
 #include "wmrnav/scene/MovingAi.h"
@@ -20,15 +21,6 @@ struct Options {
   std::string map, scen, json, heuristic = "octile";
   bool quiet = false;
 };
-
-std::string jsonEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
-}
 
 int run(const Options& o) {
   checkOutputPath("--json", o.json, {o.map, o.scen});
@@ -79,15 +71,18 @@ int run(const Options& o) {
   std::printf("\n");
   if (!o.json.empty()) {
     AtomicOutputFile out(o.json);
-    std::ostream& f = out.stream();
-    f.precision(10);
-    f << "{\"map\":\"" << jsonEscape(o.map) << "\",\"scen\":\"" << jsonEscape(o.scen)
-      << "\",\"queries\":[";
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      f << (i ? "," : "") << "{\"line\":" << rows[i].line << ",\"length\":" << rows[i].length
-        << ",\"optimal\":" << rows[i].optimal << ",\"expansions\":" << rows[i].expansions
-        << ",\"time_s\":" << rows[i].time << "}";
-    f << "],\"total_time_s\":" << total << ",\"total_expansions\":" << totalExp << "}\n";
+    JsonWriter w(out.stream(), 0);
+    w.beginObject().field("map", o.map).field("scen", o.scen).key("queries").beginArray();
+    for (const Row& row : rows)
+      w.beginObject()
+          .field("line", row.line)
+          .field("length", row.length)
+          .field("optimal", row.optimal)
+          .field("expansions", row.expansions)
+          .field("time_s", row.time)
+          .endObject();
+    w.endArray().field("total_time_s", total).field("total_expansions", totalExp).endObject();
+    out.stream() << "\n";
     out.commit();
   }
   return bad ? 1 : 0;

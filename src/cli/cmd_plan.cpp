@@ -14,7 +14,7 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
 #include "wmrnav/core/Limits.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 
 namespace wmrnav::cli {
 namespace {

@@ -11,7 +11,7 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
 #include "wmrnav/core/Limits.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/robot/DisturbanceProfile.h"
 
 namespace {
@@ -48,7 +48,7 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
   app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
-      ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}))
+      ->check(wmrnav::cli::controllerName())
       ->capture_default_str();
   app.add_option("--gains", o->gains, "fuzzy scaling factors (YAML, e.g. from wmrnav tune)")
       ->check(CLI::ExistingFile);

@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "Command.h"
-#include "wmrnav/control/ControllerFactory.h"
+#include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/control/Simulator.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
-#include "wmrnav/tuning/FuzzyTuner.h"
 #include "wmrnav/robot/DisturbanceProfile.h"
+#include "wmrnav/tuning/FuzzyTuner.h"
 #include "wmrnav/tuning/TuningConfig.h"
 
 namespace wmrnav::cli {
@@ -42,9 +42,10 @@ int run(const EvalOptions& o) {
   cfg.sim.disturbances.apply(DisturbanceProfile::named(
       cfg.disturbances, FuzzyController::configPath("robots/realistic.yaml")));
   // Parameters: --gains (alias of --params), else the controller's shipped default file.
-  (void)makeController(o.controller, RobotDescription{}, o.gains);  // bad names/files fail here
+  auto& controllers = ControllerRegistry::instance();
+  (void)controllers.create(o.controller, RobotDescription{}, o.gains);  // bad names/files fail here
   const ControllerMaker make = [name = o.controller, file = o.gains](const RobotDescription& r) {
-    return makeController(name, r, file);
+    return ControllerRegistry::instance().create(name, r, file);
   };
   const std::string label = o.label.empty() ? o.controller : o.label;
 
@@ -121,7 +122,7 @@ WMRNAV_COMMAND("tune-eval",
                      ->check(CLI::IsMember({"training", "validation", "held_out", "all"}));
                  sub.add_option("--controller", o->controller,
                                 "fuzzy, fuzzy_ff, pure_pursuit or kanayama (default fuzzy)")
-                     ->check(CLI::IsMember({"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"}));
+                     ->check(wmrnav::cli::controllerName());
                  sub.add_option("--params,--gains", o->gains,
                                 "parameter YAML (default: the controller's config/gains file)")
                      ->check(CLI::ExistingFile);

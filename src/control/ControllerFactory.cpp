@@ -1,7 +1,5 @@
 #include "wmrnav/control/ControllerFactory.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,38 +10,17 @@
 
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav {
 namespace {
 
-// A flat YAML map of numbers onto named fields; unknown keys and non-numbers are ParseErrors.
 void readNumbers(const std::string& yaml, const std::string& source,
                  const std::map<std::string, double*>& fields) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.is_null() ? 0 : e.mark.line + 1, e.msg);
-  }
-  if (root.IsNull()) return;
-  if (!root.IsMap()) throw ParseError(source, 1, "expected a map of parameters");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
-    auto it = fields.find(key);
-    if (it == fields.end()) {
-      std::string known;
-      for (const auto& [k, _] : fields) known += (known.empty() ? "" : ", ") + k;
-      throw ParseError(source, line, "unknown key '" + key + "' (" + known + ")");
-    }
-    try {
-      *it->second = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw ParseError(source, line, key + ": expected a number");
-    }
-    if (!std::isfinite(*it->second) || *it->second < 0.0)
-      throw ParseError(source, line, key + " must be finite and >= 0");
-  }
+  readNumberMap(parseYaml(yaml, source), source, "parameters", fields,
+                [](const std::string&, double v) {
+                  return std::isfinite(v) && v >= 0.0 ? "" : "must be finite and >= 0";
+                });
 }
 
 std::string numbers(const char* header, const std::vector<std::pair<const char*, double>>& kv) {
@@ -66,10 +43,6 @@ std::unique_ptr<Controller> fuzzyFromParams(const std::string& name, const Robot
 }
 
 }  // namespace
-
-std::vector<std::string> controllerNames() {
-  return {"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"};
-}
 
 std::string readParamsFile(const std::string& path) {
   std::ifstream in(path);
@@ -130,34 +103,54 @@ std::string toYaml(const KanayamaOptions& o) {
                   {"max_lead", o.maxLead}});
 }
 
-std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot) {
-  return makeController(name, robot, std::string());
+std::vector<std::string> controllerNames() {
+  return {"fuzzy", "fuzzy_ff", "pure_pursuit", "kanayama"};
 }
 
-std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot,
-                                           const std::string& paramsFile) {
-  const auto names = controllerNames();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidArgument("unknown controller '" + name + "' (known: " + known + ")");
-  }
-  // Parsed once per process and file: controllers are made per simulation.
+namespace {
+// Parsed once per process and file: controllers are made per simulation.
+std::string cachedParamsText(const std::string& file) {
   static std::mutex mutex;
   static std::map<std::string, std::string> texts;
-  std::string file = paramsFile.empty() ? defaultParamsPath(name) : paramsFile;
-  std::string text;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = texts.find(file);
-    if (it == texts.end()) it = texts.emplace(file, readParamsFile(file)).first;
-    text = it->second;
-  }
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = texts.find(file);
+  if (it == texts.end()) it = texts.emplace(file, readParamsFile(file)).first;
+  return it->second;
+}
+
+std::unique_ptr<Controller> makeBuiltin(const std::string& name, const RobotDescription& robot,
+                                        const std::string& paramsFile) {
+  const std::string file = paramsFile.empty() ? defaultParamsPath(name) : paramsFile;
+  const std::string text = cachedParamsText(file);
   if (name == "fuzzy" || name == "fuzzy_ff")
     return fuzzyFromParams(name, robot, FuzzyParams::fromYamlString(text, file));
   if (name == "pure_pursuit")
     return std::make_unique<PurePursuit>(robot, purePursuitOptionsFromYaml(text, file));
   return std::make_unique<KanayamaController>(robot, kanayamaOptionsFromYaml(text, file));
+}
+}  // namespace
+
+void registerBuiltinControllers(ControllerRegistry& registry) {
+  struct Builtin {
+    const char *name, *alias, *description;
+  };
+  for (const Builtin& b : {
+           Builtin{"wmrnav::FuzzyController", "fuzzy",
+                   "Mamdani fuzzy tracker (paper Table 2, default gains)"},
+           Builtin{"wmrnav::FuzzyFeedForwardController", "fuzzy_ff",
+                   "fuzzy tracker + curvature feed-forward (wmrnav extension)"},
+           Builtin{"wmrnav::PurePursuit", "pure_pursuit", "regulated pure pursuit"},
+           Builtin{"wmrnav::KanayamaController", "kanayama", "Kanayama tracking law"},
+       }) {
+    const std::string alias = b.alias;
+    registry.add(
+        b.name,
+        [alias](const RobotDescription& robot, const std::string& file) {
+          return makeBuiltin(alias, robot, file);
+        },
+        b.description);
+    registry.addAlias(alias, b.name);
+  }
 }
 
 }  // namespace wmrnav

@@ -1,7 +1,5 @@
 #include "wmrnav/control/Gains.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +8,7 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav {
 
@@ -29,12 +28,7 @@ Gains Gains::fromYamlFile(const std::string& path) {
 }
 
 Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.is_null() ? 0 : e.mark.line + 1, e.msg);
-  }
+  const YAML::Node root = parseYaml(yaml, source);
   Gains g;
   if (root.IsNull()) return g;
   if (!root.IsMap()) throw ParseError(source, 1, "gains: expected a map of K_* values");

@@ -8,6 +8,10 @@
 
 namespace wmrnav {
 
+bool ReferencePath::reverses() const {
+  return std::find(directions_.begin(), directions_.end(), kBackward) != directions_.end();
+}
+
 ReferencePath::ReferencePath(std::vector<Pose2> poses) {
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (!poses[i].isFinite())
@@ -22,6 +26,7 @@ ReferencePath::ReferencePath(std::vector<Pose2> poses) {
   }
   if (poses_.size() < 2)
     throw InvalidArgument("ReferencePath: needs at least two distinct positions");
+  directions_ = travelDirections(poses_);
   const std::size_t n = poses_.size();
   s_.assign(n, 0.0);
   for (std::size_t i = 1; i < n; ++i)

@@ -13,11 +13,21 @@ std::string JsonWriter::escape(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': r += "\\\""; break;
-      case '\\': r += "\\\\"; break;
-      case '\n': r += "\\n"; break;
-      case '\r': r += "\\r"; break;
-      case '\t': r += "\\t"; break;
+      case '"':
+        r += "\\\"";
+        break;
+      case '\\':
+        r += "\\\\";
+        break;
+      case '\n':
+        r += "\\n";
+        break;
+      case '\r':
+        r += "\\r";
+        break;
+      case '\t':
+        r += "\\t";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -50,7 +60,8 @@ void JsonWriter::separate() {
 }
 
 JsonWriter& JsonWriter::key(const std::string& k) {
-  if (stack_.empty() || stack_.back().array) throw InvalidArgument("JsonWriter: key outside an object");
+  if (stack_.empty() || stack_.back().array)
+    throw InvalidArgument("JsonWriter: key outside an object");
   Level& l = stack_.back();
   if (!l.empty) out_ << ',';
   l.empty = false;
@@ -68,7 +79,8 @@ JsonWriter& JsonWriter::beginObject() {
 }
 
 JsonWriter& JsonWriter::endObject() {
-  if (stack_.empty() || stack_.back().array) throw InvalidArgument("JsonWriter: unbalanced endObject");
+  if (stack_.empty() || stack_.back().array)
+    throw InvalidArgument("JsonWriter: unbalanced endObject");
   const bool empty = stack_.back().empty;
   stack_.pop_back();
   if (!empty) newline();
@@ -84,7 +96,8 @@ JsonWriter& JsonWriter::beginArray() {
 }
 
 JsonWriter& JsonWriter::endArray() {
-  if (stack_.empty() || !stack_.back().array) throw InvalidArgument("JsonWriter: unbalanced endArray");
+  if (stack_.empty() || !stack_.back().array)
+    throw InvalidArgument("JsonWriter: unbalanced endArray");
   const bool empty = stack_.back().empty;
   stack_.pop_back();
   if (!empty) newline();
@@ -125,6 +138,12 @@ JsonWriter& JsonWriter::value(bool v) {
 JsonWriter& JsonWriter::value(const std::string& v) {
   separate();
   out_ << '"' << escape(v) << '"';
+  return *this;
+}
+
+JsonWriter& JsonWriter::raw(const std::string& json) {
+  separate();
+  out_ << json;
   return *this;
 }
 

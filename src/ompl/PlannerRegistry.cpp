@@ -38,7 +38,9 @@
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/PluginLoader.h"
+#include "wmrnav/core/PluginLoader.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/planning/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -77,34 +79,53 @@ PlannerRegistry& PlannerRegistry::instance() {
   static PlannerRegistry* r = [] {
     auto* p = new PlannerRegistry();
     p->addStockPlanners();
+    p->addWmrnavPlanners();
     return p;
   }();
   return *r;
 }
 
+bool PlannerRegistry::admitLocked(const std::string& name, bool hasFactory) const {
+  checkName(name);
+  if (!hasFactory) throw InvalidArgument("planner registry: null factory for '" + name + "'");
+  if (!planners_.count(name) && !wrappers_.count(name)) return true;
+  // A built-in name, or a second plugin copy later on the search path: the first one wins.
+  if (loadingPlugins_) return false;
+  throw InvalidArgument("planner registry: '" + name + "' is already registered");
+}
+
 void PlannerRegistry::add(const std::string& name, PlannerFactory factory,
                           const std::string& description) {
-  checkName(name);
-  if (!factory) throw InvalidArgument("planner registry: null factory for '" + name + "'");
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  if (planners_.count(name) || wrappers_.count(name)) {
-    // A second plugin copy later on the search path: the first one wins (search-path order).
-    if (loadingPlugins_) return;
-    throw InvalidArgument("planner registry: '" + name + "' is already registered");
-  }
-  planners_[name] = {std::move(factory), description};
+  if (admitLocked(name, static_cast<bool>(factory)))
+    planners_[name] = {std::move(factory), description};
 }
 
 void PlannerRegistry::addWrapper(const std::string& name, PlannerWrapperFactory factory,
                                  const std::string& description) {
-  checkName(name);
-  if (!factory) throw InvalidArgument("planner registry: null factory for '" + name + "'");
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  if (planners_.count(name) || wrappers_.count(name)) {
-    if (loadingPlugins_) return;
-    throw InvalidArgument("planner registry: '" + name + "' is already registered");
-  }
-  wrappers_[name] = {std::move(factory), description};
+  if (admitLocked(name, static_cast<bool>(factory)))
+    wrappers_[name] = {std::move(factory), description};
+}
+
+void PlannerRegistry::addWmrnavPlanners() {
+  add("wmrnav::AStar", make<AStar>(),
+      "A* on a lattice over the bounds (paper section 3.1); footprint fast path with "
+      "makeSimpleSetup");
+  addWrapper(
+      "wmrnav::Simplified",
+      [](const ob::SpaceInformationPtr& si, ob::PlannerPtr inner) -> ob::PlannerPtr {
+        return std::make_shared<SmoothedPlanner>(si, std::move(inner),
+                                                 SmoothedPlanner::Options{true, false});
+      },
+      "inner planner + OMPL PathSimplifier::simplifyMax");
+  addWrapper(
+      "wmrnav::Smoothed",
+      [](const ob::SpaceInformationPtr& si, ob::PlannerPtr inner) -> ob::PlannerPtr {
+        return std::make_shared<SmoothedPlanner>(si, std::move(inner),
+                                                 SmoothedPlanner::Options{false, true});
+      },
+      "inner planner + wmrnav B-spline smoother (footprint-verified; needs makeSimpleSetup)");
 }
 
 void PlannerRegistry::addStockPlanners() {

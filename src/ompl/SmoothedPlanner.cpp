@@ -136,8 +136,8 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
     simplifier.simplifyMax(path);
     changed = true;
   }
-  lastFallbacks_ = 0;
-  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, lastFallbacks_) || changed;
+  int fallbacks = 0;  // input stretches spliced in unsmoothed (not reported)
+  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, fallbacks) || changed;
   // Keep the post-processed path only if every motion is still valid and it still ends in the
   // goal region as well as the original did.
   bool ok = changed && path.check();

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/control/Gains.h"
 #include "wmrnav/control/ReferencePath.h"
@@ -25,9 +27,8 @@
 #include "wmrnav/core/DataDir.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/metrics/PathMetrics.h"
-#include "wmrnav/ompl/ControllerRegistry.h"
-#include "wmrnav/ompl/Pipeline.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
+#include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/tuning/FuzzyTuner.h"
 #include "wmrnav/tuning/TuningConfig.h"
@@ -136,13 +137,28 @@ py::dict trackingMetricsDict(const TrackingMetrics& m) {
   return d;
 }
 
-// Why a run failed, in the words the reports use (python/track_report.py).
-std::string failureReason(const TrackingMetrics& m) {
-  if (m.success) return "";
-  if (m.collided) return "collision";
-  if (m.leftBounds) return "left bounds";
-  if (m.timedOut) return "time-out";
-  return "final error";
+// A dict of named values onto setters (aliases share one); an unknown key is an InvalidArgument
+// "<what>: unknown name 'k' (known: ...)" listing each setter's first name.
+using NamedSetter = std::pair<std::vector<const char*>, std::function<void(const py::handle&)>>;
+void applyNamed(const py::dict& d, const std::string& what,
+                const std::vector<NamedSetter>& setters) {
+  for (auto [k, v] : d) {
+    const std::string key = py::cast<std::string>(k);
+    const NamedSetter* hit = nullptr;
+    for (const auto& s : setters)
+      for (const char* name : s.first)
+        if (key == name) hit = &s;
+    if (!hit) {
+      std::string known;
+      for (const auto& s : setters) known += (known.empty() ? "" : ", ") + std::string(s.first[0]);
+      throw InvalidArgument(what + ": unknown name '" + key + "' (known: " + known + ")");
+    }
+    hit->second(v);
+  }
+}
+
+std::function<void(const py::handle&)> setDouble(double& dst) {
+  return [&dst](const py::handle& v) { dst = py::cast<double>(v); };
 }
 
 Gains gainsFrom(const py::handle& obj) {
@@ -150,23 +166,12 @@ Gains gainsFrom(const py::handle& obj) {
   if (!py::isinstance<py::dict>(obj))
     throw InvalidArgument("gains: expected a dict {K_d: .., K_theta: ..} or a YAML file path");
   Gains g;
-  for (auto [k, v] : py::cast<py::dict>(obj)) {
-    const std::string key = py::cast<std::string>(k);
-    const double val = py::cast<double>(v);
-    if (key == "K_d" || key == "Kd")
-      g.Kd = val;
-    else if (key == "K_theta" || key == "Ktheta")
-      g.Ktheta = val;
-    else if (key == "K_vartheta" || key == "Kvartheta")
-      g.Kvartheta = val;
-    else if (key == "K_v" || key == "Kv")
-      g.Kv = val;
-    else if (key == "K_omega" || key == "Komega")
-      g.Komega = val;
-    else
-      throw InvalidArgument("gains: unknown name '" + key +
-                            "' (known: K_d, K_theta, K_vartheta, K_v, K_omega)");
-  }
+  applyNamed(py::cast<py::dict>(obj), "gains",
+             {{{"K_d", "Kd"}, setDouble(g.Kd)},
+              {{"K_theta", "Ktheta"}, setDouble(g.Ktheta)},
+              {{"K_vartheta", "Kvartheta"}, setDouble(g.Kvartheta)},
+              {{"K_v", "Kv"}, setDouble(g.Kv)},
+              {{"K_omega", "Komega"}, setDouble(g.Komega)}});
   if (std::string r = g.invalidReason(); !r.empty()) throw InvalidArgument("gains: " + r);
   return g;
 }
@@ -211,7 +216,7 @@ std::shared_ptr<Scene> loadSceneWith(const std::string& path, const py::kwargs& 
   if (kw.contains("footprint")) {
     py::object f = kw["footprint"];
     if (py::isinstance<py::str>(f)) {
-      s.robot.footprint = loadFootprint(py::cast<std::string>(f));
+      s.robot.footprint = footprintFromSpec(py::cast<std::string>(f));  // file, LxW or "point"
     } else {
       const auto pts = py::cast<std::vector<std::vector<double>>>(f);
       if (pts.size() == 1 && pts[0].size() == 2)
@@ -320,26 +325,17 @@ py::dict trackImpl(const std::shared_ptr<Scene>& scene, const py::object& pathOb
   if (!timeout.is_none()) sim.timeout = py::cast<double>(timeout);
   if (!start.is_none()) sim.start = toPose(start, "start");
   if (!disturbances.is_none()) {
-    for (auto [k, v] : py::cast<py::dict>(disturbances)) {
-      const std::string key = py::cast<std::string>(k);
-      auto& dist = sim.disturbances;
-      if (key == "seed")
-        dist.seed = py::cast<std::uint64_t>(v);
-      else if (key == "wheel_speed_noise")
-        dist.wheelSpeedNoise = py::cast<double>(v);
-      else if (key == "slip")
-        dist.slip = py::cast<double>(v);
-      else if (key == "initial_offset")
-        dist.initialOffset = toPose(v, "disturbances.initial_offset");
-      else if (key == "initial_position_std")
-        dist.initialPositionStd = py::cast<double>(v);
-      else if (key == "initial_yaw_std")
-        dist.initialYawStd = py::cast<double>(v);
-      else
-        throw InvalidArgument("disturbances: unknown name '" + key +
-                              "' (known: seed, wheel_speed_noise, slip, initial_offset, "
-                              "initial_position_std, initial_yaw_std)");
-    }
+    auto& dist = sim.disturbances;
+    applyNamed(py::cast<py::dict>(disturbances), "disturbances",
+               {{{"seed"}, [&](const py::handle& v) { dist.seed = py::cast<std::uint64_t>(v); }},
+                {{"wheel_speed_noise"}, setDouble(dist.wheelSpeedNoise)},
+                {{"slip"}, setDouble(dist.slip)},
+                {{"initial_offset"},
+                 [&](const py::handle& v) {
+                   dist.initialOffset = toPose(v, "disturbances.initial_offset");
+                 }},
+                {{"initial_position_std"}, setDouble(dist.initialPositionStd)},
+                {{"initial_yaw_std"}, setDouble(dist.initialYawStd)}});
   }
   SimResult res;
   {

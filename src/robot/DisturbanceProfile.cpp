@@ -1,7 +1,5 @@
 #include "wmrnav/robot/DisturbanceProfile.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +7,7 @@
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav {
 
@@ -57,16 +56,8 @@ DisturbanceProfile DisturbanceProfile::fromYamlFile(const std::string& path) {
 
 DisturbanceProfile DisturbanceProfile::fromYamlString(const std::string& yaml,
                                                       const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.is_null() ? 0 : e.mark.line + 1, e.msg);
-  }
   DisturbanceProfile p;
   p.name = source;
-  if (root.IsNull()) return p;
-  if (!root.IsMap()) throw ParseError(source, 1, "disturbance profile: expected a map");
   double seed = 1.0;
   const std::map<std::string, double*> fields = {
       {"seed", &seed},
@@ -78,22 +69,9 @@ DisturbanceProfile DisturbanceProfile::fromYamlString(const std::string& yaml,
       {"wheel_speed_noise", &p.wheelSpeedNoise},
       {"slip_mean", &p.slipMean},
       {"slip_std", &p.slipStd}};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
-    auto it = fields.find(key);
-    if (it == fields.end()) {
-      std::string known;
-      for (const auto& [k, _] : fields) known += (known.empty() ? "" : ", ") + k;
-      throw ParseError(source, line, "unknown key '" + key + "' (" + known + ")");
-    }
-    try {
-      *it->second = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw ParseError(source, line, key + ": expected a number");
-    }
-    if (std::isnan(*it->second)) throw ParseError(source, line, key + ": not a number");
-  }
+  readNumberMap(
+      parseYaml(yaml, source), source, "disturbance profile", fields,
+      [](const std::string&, double v) { return std::isnan(v) ? "is not a number" : ""; });
   if (!(seed >= 0.0) || seed != std::floor(seed) || seed > 9.0e15)
     throw ParseError(source, 0, "seed must be a non-negative integer");
   p.seed = static_cast<std::uint64_t>(seed);

@@ -4,6 +4,7 @@
 
 #include "TextUtil.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Limits.h"
 #include "wmrnav/scene/ImageMapLoader.h"
 #include "wmrnav/scene/MovingAi.h"
 #include "wmrnav/scene/RosMapLoader.h"
@@ -53,6 +54,23 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
                    "unsupported file type '" + ext +
                        "' (supported: .yaml/.yml scene or ROS map, .map MovingAI, .svg Bench-MR, "
                        ".png/.pgm image)");
+}
+
+std::optional<std::pair<double, double>> parseRectangleSpec(const std::string& spec) {
+  const auto pos = spec.find_first_of("xX");
+  if (pos == std::string::npos) return std::nullopt;
+  double l = 0.0, w = 0.0;
+  if (!detail::parseDouble(spec.substr(0, pos), l) || !detail::parseDouble(spec.substr(pos + 1), w))
+    return std::nullopt;
+  if (!(l > 0.0 && w > 0.0)) return std::nullopt;
+  if (l > 2 * limits::kMaxCoordinate || w > 2 * limits::kMaxCoordinate) return std::nullopt;
+  return std::make_pair(l, w);
+}
+
+Polygon footprintFromSpec(const std::string& spec) {
+  if (spec == "point") return Polygon();
+  if (const auto r = parseRectangleSpec(spec)) return Polygon::rectangle(r->first, r->second);
+  return loadFootprint(spec);
 }
 
 Polygon loadFootprint(const std::string& path) {

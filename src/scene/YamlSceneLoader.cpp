@@ -35,6 +35,17 @@ Polygon rectangleObstacle(const YamlFile& f, const YAML::Node& r, const std::str
 
 Polygon footprintSpec(const YamlFile& f, const YAML::Node& n, const std::string& what,
                       bool allowFile) {
+  if (allowFile && n.IsScalar()) {
+    const std::string spec = f.string(n, what);
+    if (spec == "point" || parseRectangleSpec(spec)) return footprintFromSpec(spec);
+    try {
+      return loadFootprint(f.resolve(spec));
+    } catch (const ParseError&) {
+      throw;
+    } catch (const Error& e) {
+      f.fail(n, what + " '" + spec + "': " + e.what());
+    }
+  }
   if (n.IsSequence()) return checkedPolygon(f, n, f.points(n, what), what);
   if (n.IsMap()) {
     if (allowFile)
@@ -51,7 +62,7 @@ Polygon footprintSpec(const YamlFile& f, const YAML::Node& n, const std::string&
     return loadFootprint(f.resolve(f.string(file, what + ".file")));
   }
   f.fail(n, what + ": expected a list of [x, y] pairs, {rectangle: [length, width]}" +
-                std::string(allowFile ? " or {file: path}" : ""));
+                std::string(allowFile ? ", {file: path}, a file, 'point' or LxW" : ""));
 }
 
 Pose2 pose(const YamlFile& f, const YAML::Node& n, const std::string& what, const Bounds& b) {
@@ -157,8 +168,7 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
       rd.maxWheelSpeed = f.number(r["max_wheel_speed"], "robot.max_wheel_speed");
     if (r["max_wheel_accel"])
       rd.maxWheelAccel = f.number(r["max_wheel_accel"], "robot.max_wheel_accel");
-    if (r["max_curvature"])
-      rd.maxCurvature = f.number(r["max_curvature"], "robot.max_curvature");
+    if (r["max_curvature"]) rd.maxCurvature = f.number(r["max_curvature"], "robot.max_curvature");
     if (const std::string why = rd.invalidReason(); !why.empty()) f.fail(r, why);
   }
 
@@ -178,6 +188,10 @@ Polygon loadYamlFootprint(const std::string& path) {
                      "expected `footprint: ...` or a list of [x, y] pairs");
   f.requireMap(root, "footprint file", {"footprint"});
   return footprintSpec(f, f.required(root, "footprint", "footprint"), "footprint", false);
+}
+
+Polygon footprintFromYaml(const YAML::Node& n, const std::string& file, const std::string& what) {
+  return footprintSpec(YamlFile(file, n), n, what, true);
 }
 
 }  // namespace wmrnav

@@ -6,6 +6,7 @@
 
 #include "TextUtil.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav::detail {
 
@@ -22,12 +23,7 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   }
 }
 
-std::string YamlFile::position(const YAML::Node& n) {
-  if (!n.IsDefined()) return {};
-  const YAML::Mark m = n.Mark();
-  if (m.is_null()) return {};
-  return std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
+std::string YamlFile::position(const YAML::Node& n) { return yamlPosition(n); }
 
 void YamlFile::fail(const YAML::Node& at, const std::string& message) const {
   throw ParseError(path_, position(at), message);

@@ -15,6 +15,8 @@ class YamlFile {
  public:
   /// Reads and parses; syntax errors become ParseError at the parser's mark.
   explicit YamlFile(std::string path);
+  /// A document already parsed (a node of another reader's file), for messages and paths.
+  YamlFile(std::string path, YAML::Node root) : path_(std::move(path)), root_(std::move(root)) {}
 
   const std::string& path() const { return path_; }
   const YAML::Node& root() const { return root_; }

@@ -199,6 +199,39 @@ FuzzyParams ControllerSpace::fuzzyParams(const std::vector<double>& x) const {
   return p;
 }
 
+namespace {
+// The decoded parameter genes of pure pursuit and Kanayama (names as in config/gains files).
+PurePursuitOptions purePursuitFromGenes(const std::vector<GeneSpec>& genes,
+                                        const std::vector<std::size_t>& paramGenes,
+                                        double referenceSpeed, const std::vector<double>& x) {
+  PurePursuitOptions o;
+  o.desiredSpeed = referenceSpeed;
+  for (std::size_t i : paramGenes) {
+    const std::string& n = genes[i].name;
+    (n == "desired_speed"    ? o.desiredSpeed
+     : n == "lookahead_time" ? o.lookaheadTime
+     : n == "min_lookahead"  ? o.minLookahead
+                             : o.maxLookahead) = x[i];
+  }
+  return o;
+}
+
+KanayamaOptions kanayamaFromGenes(const std::vector<GeneSpec>& genes,
+                                  const std::vector<std::size_t>& paramGenes, double referenceSpeed,
+                                  const std::vector<double>& x) {
+  KanayamaOptions o;
+  o.referenceSpeed = referenceSpeed;
+  for (std::size_t i : paramGenes) {
+    const std::string& n = genes[i].name;
+    (n == "k_x"                      ? o.Kx
+     : n == "k_y"                    ? o.Ky
+     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
+                                     : o.Ktheta) = x[i];
+  }
+  return o;
+}
+}  // namespace
+
 ControllerMaker ControllerSpace::maker(const std::vector<double>& x) const {
   if (x.size() != genes_.size()) throw InvalidArgument("ControllerSpace: gene count mismatch");
   if (isFuzzy(controller_)) {
@@ -214,28 +247,12 @@ ControllerMaker ControllerSpace::maker(const std::vector<double>& x) const {
     };
   }
   if (controller_ == "pure_pursuit") {
-    PurePursuitOptions o;
-    o.desiredSpeed = referenceSpeed_;
-    for (std::size_t i : paramGenes_) {
-      const std::string& n = genes_[i].name;
-      (n == "desired_speed"    ? o.desiredSpeed
-       : n == "lookahead_time" ? o.lookaheadTime
-       : n == "min_lookahead"  ? o.minLookahead
-                               : o.maxLookahead) = x[i];
-    }
+    const PurePursuitOptions o = purePursuitFromGenes(genes_, paramGenes_, referenceSpeed_, x);
     return [o](const RobotDescription& robot) -> std::unique_ptr<Controller> {
       return std::make_unique<PurePursuit>(robot, o);
     };
   }
-  KanayamaOptions o;
-  o.referenceSpeed = referenceSpeed_;
-  for (std::size_t i : paramGenes_) {
-    const std::string& n = genes_[i].name;
-    (n == "k_x"                      ? o.Kx
-     : n == "k_y"                    ? o.Ky
-     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
-                                     : o.Ktheta) = x[i];
-  }
+  const KanayamaOptions o = kanayamaFromGenes(genes_, paramGenes_, referenceSpeed_, x);
   return [o](const RobotDescription& robot) -> std::unique_ptr<Controller> {
     return std::make_unique<KanayamaController>(robot, o);
   };
@@ -244,26 +261,10 @@ ControllerMaker ControllerSpace::maker(const std::vector<double>& x) const {
 std::string ControllerSpace::paramsYaml(const std::vector<double>& x) const {
   if (isFuzzy(controller_)) return fuzzyParams(x).toYaml();
   if (controller_ == "pure_pursuit") {
-    PurePursuitOptions o;
-    o.desiredSpeed = referenceSpeed_;
-    for (std::size_t i : paramGenes_) {
-      const std::string& n = genes_[i].name;
-      (n == "desired_speed"    ? o.desiredSpeed
-       : n == "lookahead_time" ? o.lookaheadTime
-       : n == "min_lookahead"  ? o.minLookahead
-                               : o.maxLookahead) = x[i];
-    }
+    const PurePursuitOptions o = purePursuitFromGenes(genes_, paramGenes_, referenceSpeed_, x);
     return toYaml(o);
   }
-  KanayamaOptions o;
-  o.referenceSpeed = referenceSpeed_;
-  for (std::size_t i : paramGenes_) {
-    const std::string& n = genes_[i].name;
-    (n == "k_x"                      ? o.Kx
-     : n == "k_y"                    ? o.Ky
-     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
-                                     : o.Ktheta) = x[i];
-  }
+  const KanayamaOptions o = kanayamaFromGenes(genes_, paramGenes_, referenceSpeed_, x);
   return toYaml(o);
 }
 

@@ -9,13 +9,11 @@
 #include <string>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav::tuning_detail {
 
-inline std::string where(const YAML::Node& n) {
-  if (!n.IsDefined() || n.Mark().is_null()) return "";
-  return std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
-}
+inline std::string where(const YAML::Node& n) { return yamlPosition(n); }
 
 [[noreturn]] inline void fail(const std::string& file, const YAML::Node& at,
                               const std::string& msg) {

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "TestData.h"
+#include "wmrnav/bench/BenchmarkConfig.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/BenchmarkConfig.h"
 
 namespace fs = std::filesystem;
 

@@ -1,9 +1,7 @@
 // End-to-end tests of the wmrnav executable's basic subcommands (info, check, render).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,21 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "CliRun.h"
 #include "TestData.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-  int errLines() const {
-    int n = 0;
-    for (char c : err) n += c == '\n';
-    return n;
-  }
-};
+using Result = wmrnav::test::CliResult;
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -49,27 +40,7 @@ struct TmpCleanup {
   }
 } tmpCleanup;
 
-Result run(const std::vector<std::string>& args) {
-  static int counter = 0;
-  const fs::path errFile = tmpDir() / ("stderr_" + std::to_string(counter++) + ".txt");
-  std::string cmd = quote(WMRNAV_CLI_EXE);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " 2>" + quote(errFile.string());
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  fs::remove(errFile);
-  return r;
-}
+Result run(const std::vector<std::string>& args) { return wmrnav::test::runCli(args, 300.0); }
 
 std::string data(const std::string& rel) { return (wmrnav::test::dataDir() / rel).string(); }
 
@@ -363,3 +334,31 @@ TEST(CliErrors, BadOptionValuesNameTheOption) {
 }
 
 }  // namespace
+
+// movingai --json writes file names through core/JsonWriter: quotes, backslashes and control
+// characters (here a tab and 0x01 in the directory name) are escaped, so the JSON stays valid.
+TEST(CliMovingAi, JsonEscapesControlCharacters) {
+  const fs::path dir = tmpDir() / "odd\t\x01\"dir\\";
+  fs::create_directories(dir);
+  const fs::path map = dir / "small.map", scen = dir / "small.map.scen";
+  fs::copy_file(smallMap(), map, fs::copy_options::overwrite_existing);
+  // Bucket, map, width, height, start x y, goal x y, optimal length (octile: 5 + 1 diagonal).
+  std::ofstream(scen) << "version 1\n0\tsmall.map\t6\t4\t0\t0\t5\t1\t" << 4 + std::sqrt(2.0)
+                      << "\n";
+  const fs::path json = tmpDir() / "movingai.json";
+  const Result r = run({"movingai", map.string(), scen.string(), "--json", json.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  std::ifstream in(json);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  for (char c : text) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 && c != '\n') << text;
+  EXPECT_NE(text.find("odd\\t\\u0001\\\"dir\\\\/small.map\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"total_expansions\":"), std::string::npos) << text;
+  // The whole document parses (Debian's python3, like the report tools).
+  const std::string check =
+      "/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1]));"
+      " assert d[\"queries\"][0][\"line\"] == 2, d' " +
+      quote(json.string());
+  EXPECT_EQ(std::system(check.c_str()), 0) << text;
+}

@@ -1,5 +1,5 @@
 // Benchmark config YAML (scenes it names are loaded: the project's maps through ../../maps).
 #include "FuzzCommon.h"
-#include "wmrnav/ompl/BenchmarkConfig.h"
+#include "wmrnav/bench/BenchmarkConfig.h"
 WMRNAV_FUZZ_TARGET((void)wmrnav::loadBenchmarkConfig(wmrnav::fuzz::writeInput(data, size,
                                                                               "bench.yaml")))

@@ -1,8 +1,7 @@
 # Regression tests for issue 15's findings (each test is named after its finding) and the CLI
 # library directly and through the real `wmrnav` executable (CLI consistency: tests/cli).
-add_executable(test_hardening test_findings.cpp test_concurrency.cpp
-  CliRun.cpp)
-target_link_libraries(test_hardening PRIVATE wmrnav wmrnav_testutil GTest::gtest GTest::gtest_main)
+add_executable(test_hardening test_findings.cpp test_concurrency.cpp)
+target_link_libraries(test_hardening PRIVATE wmrnav wmrnav_testcli GTest::gtest GTest::gtest_main)
 target_compile_options(test_hardening PRIVATE ${WMRNAV_WARNINGS})
 if(TARGET wmrnav_cli)
   target_compile_definitions(test_hardening PRIVATE WMRNAV_CLI_EXE="$<TARGET_FILE:wmrnav_cli>")

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "TestData.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace {

@@ -15,6 +15,7 @@
 #include "../scene/PngWriter.h"
 #include "CliRun.h"
 #include "TestData.h"
+#include "wmrnav/bench/BenchmarkConfig.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyliteEngine.h"
@@ -23,7 +24,6 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
 #include "wmrnav/geometry/BSpline.h"
-#include "wmrnav/ompl/BenchmarkConfig.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/scene/SvgLoader.h"
 

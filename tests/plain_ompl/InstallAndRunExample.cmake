@@ -12,9 +12,9 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install "${WMRNAV_BUILD_DIR}" --prefix "${prefix}")
-file(GLOB_RECURSE plugins "${prefix}/*/wmrnav/plugins/wmrnav_planners.so")
+file(GLOB_RECURSE plugins "${prefix}/*/wmrnav/plugins/wmrnav_example.so")
 if(NOT plugins)
-  message(FATAL_ERROR "wmrnav_planners.so not installed under ${prefix}/<libdir>/wmrnav/plugins")
+  message(FATAL_ERROR "wmrnav_example.so not installed under ${prefix}/<libdir>/wmrnav/plugins")
 endif()
 run(${CMAKE_COMMAND} -S "${EXAMPLE_SRC}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)

@@ -28,7 +28,7 @@ def planned(scene):
 
 def test_registries_list_planners_and_controllers():
     planners = wmrnav.planners()
-    assert "wmrnav::AStar" in planners  # from the wmrnav_planners plugin
+    assert "wmrnav::AStar" in planners  # built into the registry
     assert "geometric::RRTConnect" in planners
     controllers = wmrnav.controllers()
     assert {"fuzzy", "pure_pursuit", "kanayama"} <= set(controllers)

@@ -1,13 +1,17 @@
-// ControllerRegistry: the plugin's trackers by name and alias; unknown names list the known ones.
+// ControllerRegistry: the built-in trackers by name and alias, a plugin's tracker, parameter
+// files through create(); unknown names list the known ones.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
+#include "wmrnav/control/ControllerRegistry.h"
+#include "wmrnav/control/PurePursuit.h"
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/ControllerRegistry.h"
 
-TEST(ControllerRegistry, PluginTrackersByNameAndAlias) {
+TEST(ControllerRegistry, BuiltInTrackersByNameAndAlias) {
   auto& r = wmrnav::ControllerRegistry::instance();
-  r.loadPlugins();
   wmrnav::RobotDescription robot;
   robot.footprint = wmrnav::Polygon::rectangle(0.5, 0.4);
   for (const char* n : {"wmrnav::FuzzyController", "fuzzy", "wmrnav::PurePursuit", "pure_pursuit",
@@ -41,4 +45,32 @@ TEST(ControllerRegistry, UnknownNameListsAlternatives) {
   wmrnav::ControllerRegistry local;
   EXPECT_THROW(local.addAlias("x", "missing"), wmrnav::InvalidArgument);
   EXPECT_THROW(local.add("", nullptr), wmrnav::InvalidArgument);
+}
+
+TEST(ControllerRegistry, ParameterFileAndPluginController) {
+  auto& r = wmrnav::ControllerRegistry::instance();
+  const std::string file = ::testing::TempDir() + "wmrnav_registry_pp.yaml";
+  std::ofstream(file) << "desired_speed: 0.3\n";
+  wmrnav::RobotDescription robot;
+  EXPECT_DOUBLE_EQ(r.create("pure_pursuit", robot, file)->nominalSpeed(), 0.3);
+  // makeController is the same lookup.
+  EXPECT_DOUBLE_EQ(wmrnav::makeController("pure_pursuit", robot, file)->nominalSpeed(), 0.3);
+  // (parameter files are cached per process and path: a new path for the bad one)
+  const std::string bad = ::testing::TempDir() + "wmrnav_registry_bad.yaml";
+  std::ofstream(bad) << "desired_speed: 0.3\nbogus: 1\n";
+  try {
+    r.create("pure_pursuit", robot, bad);
+    FAIL() << "expected ParseError";
+  } catch (const wmrnav::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("wmrnav_registry_bad.yaml:2"), std::string::npos)
+        << e.what();
+  }
+  // A plugin's controller, found on the plugin path (plugins/wmrnav_example).
+  r.loadPlugins();
+  ASSERT_TRUE(r.contains("example::SlowPurePursuit"));
+  EXPECT_DOUBLE_EQ(r.create("example::SlowPurePursuit", robot)->nominalSpeed(),
+                   0.5 * wmrnav::PurePursuitOptions().desiredSpeed);
+  EXPECT_DOUBLE_EQ(r.create("example::SlowPurePursuit", robot, file)->nominalSpeed(), 0.15);
+  std::remove(file.c_str());
+  std::remove(bad.c_str());
 }

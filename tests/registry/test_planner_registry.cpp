@@ -12,8 +12,8 @@
 #include "TestData.h"
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/PluginLoader.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
-#include "wmrnav/ompl/PluginLoader.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/scene/SceneLoader.h"
@@ -76,6 +76,8 @@ TEST(PlannerRegistry, EveryRegisteredNameSolves) {
   ASSERT_GE(names.size(), 30u);
   for (const auto& name : names) {
     SCOPED_TRACE(name);
+    // The example plugin's straight-line planner cannot pass the wall (tested below).
+    if (name.rfind("example::", 0) == 0) continue;
     auto ss = wallProblem();
     ob::PlannerPtr p = r.create(name, ss->getSpaceInformation());
     if (name == "geometric::SST") {
@@ -181,9 +183,7 @@ TEST(PlannerRegistry, NamesAreUniqueAndValidated) {
 TEST(PlannerRegistry, SimplifiedWrapperShortensPath) {
   ompl::RNG::setSeed(1);  // RRT + simplifyMax are randomised: keep the test deterministic
   auto& r = wmrnav::PlannerRegistry::instance();
-  r.loadPlugins();
-  ASSERT_TRUE(r.contains("wmrnav::Simplified(geometric::RRT)"))
-      << "plugin wmrnav_planners not found on the plugin path";
+  ASSERT_TRUE(r.contains("wmrnav::Simplified(geometric::RRT)"));  // built in, no plugin
   auto ss = wallProblem();
   auto p = r.create("wmrnav::Simplified(geometric::RRT)", ss->getSpaceInformation(),
                     {{"range", "0.5"}});  // inner parameter, unprefixed
@@ -255,4 +255,35 @@ TEST(SmoothedPlanner, BSplineParamsDensePathAndTiming) {
   ASSERT_GT(poses.size(), 100u);
   for (std::size_t i = 0; i + 1 < poses.size(); ++i)
     ASSERT_LE(std::hypot(poses[i + 1].x - poses[i].x, poses[i + 1].y - poses[i].y), 0.05 + 1e-9);
+}
+
+// wmrnav's own planners are registered without any plugin; a plugin (plugins/wmrnav_example)
+// adds its own planner, which carries its implementation.
+TEST(PlannerRegistry, BuiltInsWithoutPluginsAndExamplePluginPlanner) {
+  wmrnav::PlannerRegistry fresh;
+  fresh.addStockPlanners();
+  fresh.addWmrnavPlanners();
+  EXPECT_TRUE(fresh.contains("wmrnav::AStar"));
+  EXPECT_TRUE(fresh.contains("wmrnav::Smoothed(geometric::RRTConnect)"));
+  EXPECT_FALSE(fresh.contains("example::StraightLine"));
+
+  auto& r = wmrnav::PlannerRegistry::instance();
+  r.loadPlugins();
+  ASSERT_TRUE(r.contains("example::StraightLine")) << "plugin wmrnav_example not on the path";
+  // Blocked by the wall: no straight motion, so no solution.
+  auto blocked = wallProblem();
+  blocked->setPlanner(r.create("example::StraightLine", blocked->getSpaceInformation()));
+  EXPECT_EQ(blocked->solve(1.0), ob::PlannerStatus::TIMEOUT);
+  // Start and goal on the same side of the wall: one motion.
+  auto open = wallProblem();
+  ob::ScopedState<ob::SE2StateSpace> a(open->getStateSpace()), b(open->getStateSpace());
+  a->setXY(1.0, 1.0);
+  a->setYaw(0.0);
+  b->setXY(3.0, 2.0);
+  b->setYaw(0.0);
+  open->setStartAndGoalStates(a, b);
+  open->setPlanner(r.create("example::StraightLine", open->getSpaceInformation()));
+  ASSERT_EQ(open->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(open->getSolutionPath().getStateCount(), 2u);
+  EXPECT_NEAR(open->getSolutionPath().length(), std::hypot(2.0, 1.0), 1e-9);
 }

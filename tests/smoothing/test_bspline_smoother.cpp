@@ -10,6 +10,7 @@
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/smoothing/BSplineSmoother.h"
+#include "wmrnav/smoothing/VertexReduction.h"
 
 namespace wmrnav {
 namespace {
@@ -322,7 +323,7 @@ TEST(BSplineSmoother, CollinearRunsAreRemoved) {
   for (int i = 0; i <= 10; ++i) raw.emplace_back(0.1 * i, 0, 0);    // run along x
   for (int i = 1; i <= 10; ++i) raw.emplace_back(1.0, 0.1 * i, 0);  // run along y
   raw.emplace_back(1.0, 1.0, 0);                                    // duplicate goal
-  const auto idx = BSplineSmoother::removeCollinear(raw, 1e-9);
+  const auto idx = removeCollinear(raw, 1e-9);
   ASSERT_EQ(idx.size(), 3u);
   EXPECT_EQ(idx[0], 0u);
   EXPECT_EQ(idx[1], 10u);
@@ -331,14 +332,14 @@ TEST(BSplineSmoother, CollinearRunsAreRemoved) {
   std::vector<Pose2> fine;
   for (int i = 0; i <= 20000; ++i) fine.emplace_back(0.001 * i, 0.002 * i, 0);
   for (int i = 1; i <= 20000; ++i) fine.emplace_back(20.0 - 0.001 * i, 40.0, 0);
-  EXPECT_EQ(BSplineSmoother::removeCollinear(fine, 1e-6).size(), 3u);
+  EXPECT_EQ(removeCollinear(fine, 1e-6).size(), 3u);
   // A reversal is not a collinear run.
-  const auto rev = BSplineSmoother::removeCollinear({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}}, 1e-9);
+  const auto rev = removeCollinear({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}}, 1e-9);
   EXPECT_EQ(rev.size(), 3u);
   // Tolerance: a 1 mm bump survives 1e-4, not 1e-2.
   const std::vector<Pose2> bump = {{0, 0, 0}, {1, 0.001, 0}, {2, 0, 0}};
-  EXPECT_EQ(BSplineSmoother::removeCollinear(bump, 1e-4).size(), 3u);
-  EXPECT_EQ(BSplineSmoother::removeCollinear(bump, 1e-2).size(), 2u);
+  EXPECT_EQ(removeCollinear(bump, 1e-4).size(), 3u);
+  EXPECT_EQ(removeCollinear(bump, 1e-2).size(), 2u);
 }
 
 TEST(BSplineSmoother, StraightPathAndShortcut) {

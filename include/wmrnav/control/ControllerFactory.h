@@ -1,5 +1,6 @@
-// Controllers by name: "fuzzy" (the paper's FLC), "fuzzy_ff" (FLC + curvature feed-forward, our
-// extension), "pure_pursuit", "kanayama". Each starts from its shipped parameter file,
+// The built-in controllers' parameter files; the controllers are made by name through
+// ControllerRegistry ("fuzzy" = the paper's FLC, "fuzzy_ff" = FLC + curvature feed-forward, our
+// extension, "pure_pursuit", "kanayama"). Each starts from its shipped parameter file,
 // config/gains/<file> (fuzzy: default.yaml, others: <name>.yaml; written by the GA experiment,
 // see docs/RESULTS.md), or from an explicit file.
 //
@@ -14,18 +15,13 @@
 #include <vector>
 
 #include "wmrnav/control/Controller.h"
+#include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/FuzzyParams.h"
 #include "wmrnav/control/KanayamaController.h"
 #include "wmrnav/control/PurePursuit.h"
 
 namespace wmrnav {
 
-std::vector<std::string> controllerNames();
-/// Throws InvalidArgument naming the known controllers for an unknown name.
-std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot);
-/// As above with the parameters of `paramsFile` (empty: the shipped default file).
-std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot,
-                                           const std::string& paramsFile);
 /// The shipped parameter file of a controller (config/gains/...).
 std::string defaultParamsPath(const std::string& name);
 

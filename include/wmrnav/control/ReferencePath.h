@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "wmrnav/geometry/Path.h"
 #include "wmrnav/scene/Pose2.h"
 
 namespace wmrnav {
@@ -35,6 +36,11 @@ class ReferencePath {
   double length() const { return s_.back(); }
   std::size_t size() const { return poses_.size(); }
   const std::vector<Pose2>& poses() const { return poses_; }
+  /// Direction of travel of each segment (geometry/Path.h: kForward / kBackward), decoded from
+  /// the poses' yaws as the smoother and the planner mean them. The trackers drive forwards;
+  /// a reference with kBackward segments (a lattice path with reversing) is theirs to refuse.
+  const std::vector<int>& directions() const { return directions_; }
+  bool reverses() const;
   const Pose2& front() const { return poses_.front(); }
   const Pose2& back() const { return poses_.back(); }
   /// Arc length at sample i.
@@ -63,6 +69,7 @@ class ReferencePath {
   std::size_t segmentAt(double s) const;  // i with s_[i] <= s < s_[i+1], clamped
   Projection projectRange(const Eigen::Vector2d& p, std::size_t i0, std::size_t i1) const;
 
+  std::vector<int> directions_;
   std::vector<Pose2> poses_;
   std::vector<double> s_;
   std::vector<double> kappa_;

@@ -103,6 +103,17 @@ struct TrackingMetrics {
   int steps = 0;
 };
 
+/// Why a tracking run failed, in the words of the reports (bench-track CSV, Python, the report
+/// tools); empty on success. The checks go in the order the simulator ends a run. "final
+/// error": stopped, but off the goal by more than the tolerance (finalPositionError).
+inline const char* failureReason(const TrackingMetrics& m) {
+  if (m.success) return "";
+  if (m.collided) return "collision";
+  if (m.leftBounds) return "left bounds";
+  if (m.timedOut) return "time-out";
+  return "final error";
+}
+
 struct SimResult {
   TrackingMetrics metrics;
   std::vector<TrackingSample> trace;  ///< empty unless SimOptions::recordTrace

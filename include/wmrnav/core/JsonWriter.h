@@ -24,12 +24,15 @@ class JsonWriter {
 
   JsonWriter& value(double v);
   JsonWriter& value(int v) { return value(static_cast<std::int64_t>(v)); }
+  JsonWriter& value(unsigned v) { return value(static_cast<std::uint64_t>(v)); }
   JsonWriter& value(std::int64_t v);
   JsonWriter& value(std::uint64_t v);
   JsonWriter& value(bool v);
   JsonWriter& value(const std::string& v);
   JsonWriter& value(const char* v) { return value(std::string(v)); }
   JsonWriter& null();
+  /// A value that is already JSON text (e.g. written by another JsonWriter), inserted as is.
+  JsonWriter& raw(const std::string& json);
   /// [a, b, c] on one line (poses, points).
   JsonWriter& numbers(const std::vector<double>& v);
 

@@ -1,6 +1,8 @@
-// Planners by name: OMPL's stock geometric planners under OMPL's own names
-// ("geometric::RRTConnect", ...), wmrnav's own ("wmrnav::AStar", ...) from plugins, and
-// wrappers applied by name ("wmrnav::Smoothed(geometric::RRTConnect)").
+// Planners by name, the one lookup used by the CLI, the pipeline, the benchmark runner and
+// Python: OMPL's stock geometric planners under OMPL's own names ("geometric::RRTConnect", ...),
+// wmrnav's own ("wmrnav::AStar"; PipelineOptions also takes "astar") and wrappers by name
+// ("wmrnav::Smoothed(geometric::RRTConnect)"), all registered by instance(); run-time plugins
+// (core/PluginLoader.h, docs/plugins.md) add more.
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -23,7 +25,7 @@ using PlannerWrapperFactory = std::function<ompl::base::PlannerPtr(
 
 class PlannerRegistry {
  public:
-  /// The process-wide registry (stock OMPL planners pre-registered). Plugins register here.
+  /// The process-wide registry (stock OMPL and wmrnav planners registered). Plugins register here.
   static PlannerRegistry& instance();
   /// An empty registry (no stock planners), for tests and embedding.
   PlannerRegistry() = default;
@@ -36,6 +38,8 @@ class PlannerRegistry {
                   const std::string& description = "");
   /// Registers OMPL's stock geometric planners under "geometric::<Name>".
   void addStockPlanners();
+  /// Registers "wmrnav::AStar" and the wrappers "wmrnav::Simplified", "wmrnav::Smoothed".
+  void addWmrnavPlanners();
 
   /// Whether `name` (a plain name or "Wrapper(inner)") can be created now (loads no plugins).
   bool contains(const std::string& name) const;
@@ -67,6 +71,8 @@ class PlannerRegistry {
     PlannerWrapperFactory factory;
     std::string description;
   };
+  /// Validates a new name; false when loading plugins repeats a taken one (skipped).
+  bool admitLocked(const std::string& name, bool hasFactory) const;
   bool containsLocked(const std::string& name) const;
   ompl::base::PlannerPtr createLocked(const std::string& name,
                                       const ompl::base::SpaceInformationPtr& si) const;

@@ -4,7 +4,7 @@
 // planner and the post-processing; the post-processing share is available as
 // lastPostProcessTime() (the runner logs it as "smoothing time").
 //
-// Registered (plugin wmrnav_planners) as the wrappers "wmrnav::Smoothed(<inner>)" (B-spline) and
+// Registered (PlannerRegistry) as the wrappers "wmrnav::Smoothed(<inner>)" (B-spline) and
 // "wmrnav::Simplified(<inner>)" (OMPL PathSimplifier::simplifyMax); parameters `simplify` and
 // `bspline` switch each step, and the inner planner's parameters are available unprefixed.
 #pragma once
@@ -50,13 +50,6 @@ class SmoothedPlanner : public ompl::base::Planner {
   void setBSpline(bool v) { options_.bspline = v; }
   bool getBSpline() const { return options_.bspline; }
 
-  /// B-spline smoother options (parameters bspline_order, bspline_shortcut,
-  /// bspline_heading_distance). The smoother needs the space's FootprintValidityChecker
-  /// (makeSimpleSetup); with another checker the B-spline step is skipped.
-  BSplineSmootherOptions& smootherOptions() { return smoother_; }
-  /// Input stretches the smoother spliced in unsmoothed in the last solve.
-  int lastFallbackStretches() const { return lastFallbacks_; }
-
   /// Seconds spent post-processing in the last solve() (0 when nothing was found).
   double lastPostProcessTime() const { return lastPostTime_; }
   /// Whether the last solve's post-processing kept the result (false = the inner planner's path
@@ -66,8 +59,8 @@ class SmoothedPlanner : public ompl::base::Planner {
  private:
   ompl::base::PlannerPtr inner_;
   Options options_;
+  /// Parameters bspline_order, bspline_shortcut, bspline_heading_distance.
   BSplineSmootherOptions smoother_;
-  int lastFallbacks_ = 0;
   double lastPostTime_ = 0.0;
   bool lastApplied_ = false;
 };

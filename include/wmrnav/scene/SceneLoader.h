@@ -8,7 +8,9 @@
 // Semantics of each format: docs/scene-format.md.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "wmrnav/scene/Scene.h"
 
@@ -29,5 +31,16 @@ Scene loadScene(const std::string& path, const LoadOptions& options = {});
 /// Loads a robot footprint polygon from an SVG (first <path>, centred on its vertex mean as
 /// Bench-MR does) or a YAML file (`footprint: [[x, y], ...]` or a bare list).
 Polygon loadFootprint(const std::string& path);
+
+// Footprint specs, one parser for every place a user names a footprint (scene robot.footprint,
+// bench configs' footprint, the CLI's --footprint). As text: "point" (no footprint),
+// "LxW" (a rectangle L m long along x, W m wide, centred on the reference point), or a file
+// for loadFootprint. In YAML (footprintFromYaml, YamlSceneLoader.h) also [[x, y], ...] and
+// {rectangle: [L, W]}.
+
+/// {L, W} of "LxW" (also "LXW") with 0 < L, W <= 2 * limits::kMaxCoordinate; nullopt otherwise.
+std::optional<std::pair<double, double>> parseRectangleSpec(const std::string& spec);
+/// "point", "LxW" or a footprint file (ParseError from the file's loader).
+Polygon footprintFromSpec(const std::string& spec);
 
 }  // namespace wmrnav

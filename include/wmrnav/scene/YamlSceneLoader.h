@@ -2,6 +2,8 @@
 // start and goal. Every key, default, unit and frame: docs/scene-format.md.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 #include "wmrnav/scene/Polygon.h"
@@ -16,6 +18,12 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options = {});
 /// A footprint YAML: `footprint: <spec>` or a bare list of [x, y] pairs, where <spec> is as in
 /// the scene's robot.footprint (vertex list or {rectangle: [length, width]}).
 Polygon loadYamlFootprint(const std::string& path);
+
+/// The footprint spec at `n` of YAML file `file` (the one parser of scene files, footprint files
+/// and bench configs): [[x, y], ...], {rectangle: [length, width]}, {file: path} (relative to
+/// `file`'s folder) or a string as footprintFromSpec ("point", "LxW", a file). ParseError at the
+/// node's line:column, `what` naming the key.
+Polygon footprintFromYaml(const YAML::Node& n, const std::string& file, const std::string& what);
 
 /// True when the YAML file is a ROS map_server map (top-level `image:` and `resolution:`).
 bool isRosMapYaml(const std::string& path);

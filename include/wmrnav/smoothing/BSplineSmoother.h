@@ -1,56 +1,18 @@
 // B-spline smoothing of a collision-free polyline, verified with the robot's real footprint
-// (paper section 3.2: A*'s corners cannot be followed by a robot of real size, a B-spline can).
+// (paper section 3.2: A*'s corners cannot be followed by a robot of real size, a B-spline can;
+// control points from the vertices, clamped uniform knots, eq. 26).
 //
-// Pipeline (details in BSplineSmoother.cpp):
-//  0. Cusps: the input is split where its direction of travel changes (a motion whose
-//     displacement points against the yaw is driven backwards: lattice planners with reversing
-//     and Reeds-Shepp paths look like that). Only when every translation of the input is
-//     along or against its yaw (within 0.35 rad); a geometric SE2 planner's path, whose yaw is
-//     interpolated independently of the motion, counts as driven forwards throughout. Each stretch is smoothed alone, a backwards one
-//     with yaw = tangent + pi; they meet at the cusp poses, with the input's own turn on the
-//     spot there if it has one. A turn on the spot wider than endTurnThreshold at the very
-//     start or end of the input is kept too. Steps 1-5 are per stretch.
-//  1. Vertices: consecutive duplicates and collinear runs (within collinearTolerance) dropped;
-//     optionally a greedy shortcut first (straight translations keeping >= 2 cm clearance,
-//     each decided exactly by CollisionWorld::sweptHullClearance).
-//  2. Control points = those vertices, plus one control point at headingDistance along the start
-//     yaw (after the start) and one against the goal yaw (before the goal), so the clamped curve
-//     leaves the start and reaches the goal with exactly those headings. Knots: clamped uniform
-//     (eq. 26).
-//  3. Verification, per knot span, continuous (no sampling gaps), and of the returned poses as
-//     a consumer reads them (consecutive poses joined linearly in x, y and yaw): conservative
-//     advancement along the curve. The pose is (P(t), tangent heading). From the derivative
-//     control points (convex hull property) the span gives |P''| <= amax, |P'''| <= jmax and
-//     |P'| >= vmin > 0 (distance from the origin to the hull of the first-derivative control
-//     points), hence a turn-rate bound omega on [tc, tc + d] (|P''| / |P'| and
-//     |P' x P''| / |P'|^2). Every footprint point then moves at most
-//     D(d) = (|P'(tc)| + R omega) d + amax d^2 / 2 (R = circumscribed radius), along the curve
-//     and along the chords between samples in that interval alike. One FCL clearance query c
-//     at tc thus certifies everything up to D(d) = c; the output samples (<= sampleStep apart)
-//     are placed so that every chord lies inside a certified interval (finer near obstacles).
-//     Where that first-order step is short (the curve runs close beside an obstacle) a
-//     second-order certificate is tried: over [tc, tc + H] every footprint vertex stays within
-//     delta(H) = H^2 / 8 max |vertex acceleration| (+ the chords' sagitta R dtheta^2 / 8) of its
-//     chord, so one CollisionWorld::sweptHullClearance(pose(tc), pose(tc + H)) > delta(H)
-//     certifies the whole interval (a straight span in one query, however small its clearance).
-//     A span collides (conservatively) when a clearance is <= 2 mm (kGrazeClearance: closer
-//     passes would take thousands of steps per metre; the repair pulls them towards the input),
-//     a probe ahead (taken when the clearance drops below 2 cm) is that close, vmin = 0
-//     (possible cusp), or after 20000 samples. The planning bounds are covered by the convex
-//     hull property: all control points of the span inside the bounds.
-//  4. Repair by local control: the corner vertices whose control points govern a colliding
-//     span get k - 1 extra control points on each adjacent leg, at distances shrinking by
-//     repairShrink per round, which pulls that piece of the curve towards the polyline; start
-//     and goal heading points move closer. Only spans whose control points or knots changed
-//     are checked again. Up to maxRepairIterations rounds.
-//  5. Fallback (counted in fallbackStretches): the path is split at the corner still blamed
-//     and smoothed as separate clamped pieces that end / begin exactly at that vertex, joined
-//     by a turn on the spot there (checked with motionInCollision). If that turn collides, or
-//     an end point is blamed, the input path between the neighbouring vertices is spliced in
-//     instead (the input's own motion: linear x, y, shortest-angle yaw, checked with
-//     motionInCollision), with turns on the spot at both seams; a colliding seam widens the
-//     stretch by one vertex. If the input itself collides where it is needed, the input is
-//     returned with valid = false: the smoother never returns a path it has not proven free.
+// Contract: smooth() returns a path that is proven collision-free for the footprint along its
+// whole length (continuous check, not samples), or the input with valid = false when the input
+// itself collides; never an unverified path. Its steps, each usable alone, in the manner of
+// og::PathSimplifier:
+//   1. splitAtCusps (GearSplitter.h): one stretch per direction of travel (geometry/Path.h);
+//   2. removeCollinear, shortcutVertices (VertexReduction.h): the control polygon;
+//   3. fit + certify + repair each piece (src/smoothing/PieceFitter.h: conservative
+//      advancement along the curve with FCL clearance queries, local repair of colliding
+//      spans);
+//   4. fall back where nothing verifies: split at the blamed corner (turn on the spot there) or
+//      splice in the input's own motion; join the stretches at their cusps.
 #pragma once
 
 #include <cstddef>
@@ -155,10 +117,6 @@ class BSplineSmoother {
   /// goal) against `world`. An input of fewer than two distinct positions is returned as is.
   /// @throws InvalidArgument for an empty or non-finite input.
   SmoothingResult smooth(const std::vector<Pose2>& raw, const CollisionWorld& world) const;
-
-  /// Collinear-run removal alone: indices of the kept vertices of `raw` (first and last always
-  /// kept, consecutive duplicates dropped).
-  static std::vector<std::size_t> removeCollinear(const std::vector<Pose2>& raw, double tolerance);
 
  private:
   BSplineSmootherOptions options_;

@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "wmrnav/core/PluginLoader.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
-#include "wmrnav/ompl/PluginLoader.h"
 
 namespace fs = std::filesystem;
 
@@ -25,12 +25,12 @@ TEST(PluginPath, EnvironmentDirectoriesComeFirst) {
 
 // Run in its own process state: the first load decides which copy of the plugin is used.
 TEST(PluginPath, PluginInEnvDirectoryIsLoadedFirst) {
-  const fs::path src = fs::path(WMRNAV_TEST_PLUGIN_DIR) / "wmrnav_planners.so";
+  const fs::path src = fs::path(WMRNAV_TEST_PLUGIN_DIR) / "wmrnav_example.so";
   ASSERT_TRUE(fs::exists(src)) << src;
   const fs::path dir =
       fs::temp_directory_path() / ("wmrnav_plugin_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  fs::copy_file(src, dir / "wmrnav_planners.so", fs::copy_options::overwrite_existing);
+  fs::copy_file(src, dir / "wmrnav_example.so", fs::copy_options::overwrite_existing);
   ::setenv("WMRNAV_PLUGIN_PATH", dir.c_str(), 1);
   auto& loader = wmrnav::PluginLoader::instance();
   ASSERT_TRUE(loader.loaded().empty()) << "another test loaded plugins first";
@@ -38,10 +38,10 @@ TEST(PluginPath, PluginInEnvDirectoryIsLoadedFirst) {
   ::unsetenv("WMRNAV_PLUGIN_PATH");
   const auto loaded = loader.loaded();
   ASSERT_FALSE(loaded.empty());
-  EXPECT_EQ(fs::path(loaded[0]), fs::weakly_canonical(dir / "wmrnav_planners.so"));
+  EXPECT_EQ(fs::path(loaded[0]), fs::weakly_canonical(dir / "wmrnav_example.so"));
   // The same file name in later directories (the build tree) is not loaded again.
   for (std::size_t i = 1; i < loaded.size(); ++i)
-    EXPECT_NE(fs::path(loaded[i]).filename(), "wmrnav_planners.so");
-  EXPECT_TRUE(wmrnav::PlannerRegistry::instance().contains("wmrnav::Simplified(geometric::RRT)"));
+    EXPECT_NE(fs::path(loaded[i]).filename(), "wmrnav_example.so");
+  EXPECT_TRUE(wmrnav::PlannerRegistry::instance().contains("example::StraightLine"));
   fs::remove_all(dir);
 }

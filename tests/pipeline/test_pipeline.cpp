@@ -8,7 +8,7 @@
 
 #include "TestData.h"
 #include "wmrnav/control/FuzzyController.h"
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 using namespace wmrnav;

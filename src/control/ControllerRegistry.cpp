@@ -1,16 +1,27 @@
-#include "wmrnav/ompl/ControllerRegistry.h"
+#include "wmrnav/control/ControllerRegistry.h"
 
 #include <algorithm>
 
 #include "wmrnav/core/Error.h"
-#include "wmrnav/ompl/PluginLoader.h"
+#include "wmrnav/core/PluginLoader.h"
 
 namespace wmrnav {
 
+void registerBuiltinControllers(ControllerRegistry& registry);  // ControllerFactory.cpp
+
 ControllerRegistry& ControllerRegistry::instance() {
   // Never destroyed: plugin factories live in libraries that are never unloaded either.
-  static ControllerRegistry* r = new ControllerRegistry();
+  static ControllerRegistry* r = [] {
+    auto* reg = new ControllerRegistry();
+    registerBuiltinControllers(*reg);
+    return reg;
+  }();
   return *r;
+}
+
+std::unique_ptr<Controller> makeController(const std::string& name, const RobotDescription& robot,
+                                           const std::string& paramsFile) {
+  return ControllerRegistry::instance().create(name, robot, paramsFile);
 }
 
 void ControllerRegistry::add(const std::string& name, ControllerFactoryFn factory,
@@ -65,7 +76,8 @@ std::string ControllerRegistry::description(const std::string& name) const {
 }
 
 std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name,
-                                                       const RobotDescription& robot) {
+                                                       const RobotDescription& robot,
+                                                       const std::string& paramsFile) {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (!entries_.count(resolve(name)) && this == &instance() && !pluginsTried_) loadPlugins();
   auto it = entries_.find(resolve(name));
@@ -75,7 +87,7 @@ std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name,
     throw InvalidArgument("unknown controller '" + name +
                           "'; known controllers: " + (list.empty() ? "(none)" : list));
   }
-  auto c = it->second.factory(robot);
+  auto c = it->second.factory(robot, paramsFile);
   if (!c) throw InvalidArgument("controller registry: factory for '" + name + "' returned null");
   return c;
 }

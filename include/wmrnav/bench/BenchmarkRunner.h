@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "wmrnav/ompl/BenchmarkConfig.h"
+#include "wmrnav/bench/BenchmarkConfig.h"
 
 namespace wmrnav {
 

@@ -1,4 +1,4 @@
-#include "wmrnav/ompl/Pipeline.h"
+#include "wmrnav/pipeline/Pipeline.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "wmrnav/control/ControllerFactory.h"
+#include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Limits.h"
@@ -66,13 +66,9 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     so.realVector = scene->robot.isPoint() && options.planner == "astar";
     ss = makeSimpleSetup(planScene, so, planWorld);
     const auto& si = ss->getSpaceInformation();
-    ob::PlannerPtr planner;
-    if (options.planner == "astar" || options.planner == "wmrnav::AStar") {
-      planner = std::make_shared<AStar>(si);
-      PlannerRegistry::setParams(*planner, options.plannerParams);
-    } else {
-      planner = PlannerRegistry::instance().create(options.planner, si, options.plannerParams);
-    }
+    const std::string plannerName = options.planner == "astar" ? "wmrnav::AStar" : options.planner;
+    const ob::PlannerPtr planner =
+        PlannerRegistry::instance().create(plannerName, si, options.plannerParams);
     ss->setPlanner(planner);
     r.plannerName = planner->getName();
     r.safetyMargin = margin;
@@ -121,7 +117,8 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
                                                      *options.gains);
     } else {
       if (options.gains) throw InvalidArgument("--gains applies to the fuzzy controller only");
-      controller = makeController(options.controller, scene->robot, options.controllerParams);
+      controller = ControllerRegistry::instance().create(options.controller, scene->robot,
+                                                         options.controllerParams);
     }
   }
   // Curvature limit from the robot unless the caller set one: its own turning limit, and the

@@ -1,5 +1,6 @@
-// Runs the real wmrnav executable for the hardening tests: exit code, stdout, stderr, with a
-// wall-clock limit so a hang fails the test instead of blocking the suite.
+// Runs the real wmrnav executable for the CLI, hardening and navigation tests: exit code,
+// stdout, stderr, with a wall-clock limit so a hang fails the test instead of blocking the suite
+// (library wmrnav_testcli).
 #pragma once
 
 #include <filesystem>

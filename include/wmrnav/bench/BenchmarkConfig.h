@@ -15,6 +15,7 @@
 //                                           # ${VAR} expands from the environment
 //       name: office                        # optional (default: the scene's own name)
 //       footprint: ${WMRNAV_DATA_DIR}/polygon/car.svg   # or [[x, y], ...], {rectangle: [l, w]},
+//       LxW,
 //                                           # or "point"; optional override of the scene's robot
 //       state_space: se2                    # or realvector (x, y only; point robots)
 //       goal_threshold: 1.0e-6              # state-space distance accepted at the goal

@@ -45,7 +45,7 @@ bool haveCli() {
 }
 
 fs::path scratch() {
-  const auto d = fs::temp_directory_path() / ("wmrnav_hardening_" + std::to_string(::getpid()));
+  const auto d = fs::temp_directory_path() / ("wmrnav_cli_run_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }

@@ -1,4 +1,4 @@
-#include "wmrnav/ompl/PluginLoader.h"
+#include "wmrnav/core/PluginLoader.h"
 
 #include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>

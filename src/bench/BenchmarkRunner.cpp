@@ -1,4 +1,4 @@
-#include "wmrnav/ompl/BenchmarkRunner.h"
+#include "wmrnav/bench/BenchmarkRunner.h"
 
 #include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -19,11 +19,12 @@
 #include <sstream>
 
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/control/Simulator.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/JsonWriter.h"
 #include "wmrnav/metrics/PathMetrics.h"
-#include "wmrnav/ompl/ControllerRegistry.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
@@ -45,67 +46,58 @@ std::string sanitizeFileName(const std::string& s) {
 
 namespace {
 
-// ---- minimal JSON output ------------------------------------------------------------------
-std::string jnum(double v) {
+// Numbers in OMPL log properties and the tracking CSV ("null" when not finite, as in the JSON).
+std::string num(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else
-      o += c;
-  }
-  return o + "\"";
-}
-std::string jpose(const Pose2& p) {
-  return "[" + jnum(p.x) + "," + jnum(p.y) + "," + jnum(p.yaw) + "]";
-}
-std::string jpoly(const Polygon& poly) {
-  std::string o = "[";
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    o += (i ? "," : "") + std::string("[") + jnum(poly[i].x()) + "," + jnum(poly[i].y()) + "]";
-  return o + "]";
+std::string poseText(const Pose2& p) {
+  return "[" + num(p.x) + "," + num(p.y) + "," + num(p.yaw) + "]";
 }
 
-std::string sceneJson(const Scene& s) {
-  std::ostringstream o;
+void writePose(JsonWriter& w, const Pose2& p) { w.numbers({p.x, p.y, p.yaw}); }
+void writePolygon(JsonWriter& w, const Polygon& poly) {
+  w.beginArray();
+  for (std::size_t i = 0; i < poly.size(); ++i) w.numbers({poly[i].x(), poly[i].y()});
+  w.endArray();
+}
+
+void writeScene(JsonWriter& w, const Scene& s) {
   const auto& b = s.bounds;
-  o << "{\"bounds\":[" << jnum(b.xmin) << "," << jnum(b.ymin) << "," << jnum(b.xmax) << ","
-    << jnum(b.ymax) << "],\"footprint\":" << jpoly(s.robot.footprint) << ",\"obstacles\":[";
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) o << (i ? "," : "") << jpoly(s.obstacles[i]);
-  o << "]";
+  w.beginObject().key("bounds").numbers({b.xmin, b.ymin, b.xmax, b.ymax}).key("footprint");
+  writePolygon(w, s.robot.footprint);
+  w.key("obstacles").beginArray();
+  for (const auto& o : s.obstacles) writePolygon(w, o);
+  w.endArray();
   if (s.hasGrid()) {
     // Run lengths of blocked/free cells, row-major from cell (0, 0), starting with free.
     const auto& g = *s.grid;
-    o << ",\"grid\":{\"width\":" << g.width() << ",\"height\":" << g.height()
-      << ",\"resolution\":" << jnum(g.resolution()) << ",\"origin\":[" << jnum(g.origin().x())
-      << "," << jnum(g.origin().y()) << "],\"runs\":[";
-    bool cur = false, first = true;
-    long run = 0;
+    w.key("grid")
+        .beginObject()
+        .field("width", g.width())
+        .field("height", g.height())
+        .field("resolution", g.resolution())
+        .key("origin")
+        .numbers({g.origin().x(), g.origin().y()})
+        .key("runs")
+        .beginArray();
+    bool cur = false;
+    std::int64_t run = 0;
     for (int y = 0; y < g.height(); ++y)
       for (int x = 0; x < g.width(); ++x) {
         const bool blk = g.blocked(x, y);
         if (blk != cur) {
-          o << (first ? "" : ",") << run;
-          first = false;
+          w.value(run);
           run = 0;
           cur = blk;
         }
         ++run;
       }
-    o << (first ? "" : ",") << run << "]}";
+    w.value(run).endArray().endObject();
   }
-  o << "}";
-  return o.str();
+  w.endObject();
 }
 
 std::string fmtClock(double s) {
@@ -164,17 +156,6 @@ struct Progress {
     if (enabled && tty) std::cerr << "\n";
   }
 };
-
-// Why a tracking run failed, for the CSV's `failure` column (empty on success); the checks in
-// the order the simulator ends a run. "final error": stopped, but off the goal by more than the
-// tolerance (see final_position_error).
-const char* trackingFailure(const TrackingMetrics& m) {
-  if (m.success) return "";
-  if (m.collided) return "collision";
-  if (m.leftBounds) return "left bounds";
-  if (m.timedOut) return "time-out";
-  return "final error";
-}
 
 // Debian's OMPL 1.5.2 defines OMPL_VERSION as "", so the log's first line reads "OMPL version "
 // and ompl_benchmark_statistics stores the version as "OMPL version". Put the number in.
@@ -242,8 +223,9 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
 
   std::map<std::size_t, std::shared_ptr<const CollisionWorld>> worlds;
   std::map<std::size_t, std::shared_ptr<const Scene>> scenes;
-  std::ostringstream expJson;
-  bool firstExp = true;
+  std::ostringstream expJson;  // the experiments array, written after the scenes it refers to
+  JsonWriter ew(expJson, 0);
+  ew.beginArray();
 
   for (const auto& [key, plannerIdx] : groups) {
     const auto& sc = config.scenes[key[0]];
@@ -271,8 +253,8 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
     bench.addExperimentParameter("scene_file", "VARCHAR(1024)", sc.file);
     bench.addExperimentParameter("query", "VARCHAR(256)", q.label);
     bench.addExperimentParameter("query_index", "INTEGER", std::to_string(key[1]));
-    bench.addExperimentParameter("start", "VARCHAR(128)", jpose(q.start));
-    bench.addExperimentParameter("goal", "VARCHAR(128)", jpose(q.goal));
+    bench.addExperimentParameter("start", "VARCHAR(128)", poseText(q.start));
+    bench.addExperimentParameter("goal", "VARCHAR(128)", poseText(q.goal));
 
     std::vector<std::string> names;
     for (std::size_t pi : plannerIdx) {
@@ -311,7 +293,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
       ++b.runs;
       const auto pdef = p->getProblemDefinition();
       const auto* smoothed = dynamic_cast<const SmoothedPlanner*>(p.get());
-      run["smoothing time REAL"] = jnum(smoothed ? smoothed->lastPostProcessTime() : 0.0);
+      run["smoothing time REAL"] = num(smoothed ? smoothed->lastPostProcessTime() : 0.0);
       if (!pdef || !pdef->hasSolution()) return;
       const auto* geo = dynamic_cast<const og::PathGeometric*>(pdef->getSolutionPath().get());
       if (!geo || geo->getStateCount() == 0) return;
@@ -326,13 +308,13 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
       for (std::size_t i = 0; !collides && i + 1 < poses.size(); ++i)
         collides = world->motionInCollision(poses[i], poses[i + 1]);
       if (poses.size() == 1) collides = collides || !world->isValid(poses[0]);
-      run["path length REAL"] = jnum(m.length);
-      run["max curvature REAL"] = jnum(m.maxCurvature);
-      run["normalized curvature REAL"] = jnum(m.normalizedCurvature);
-      run["aol REAL"] = jnum(m.aol);
+      run["path length REAL"] = num(m.length);
+      run["max curvature REAL"] = num(m.maxCurvature);
+      run["normalized curvature REAL"] = num(m.normalizedCurvature);
+      run["aol REAL"] = num(m.aol);
       run["cusps INTEGER"] = std::to_string(m.cusps);
-      run["min clearance REAL"] = jnum(m.minClearance);
-      run["mean clearance REAL"] = jnum(m.meanClearance);
+      run["min clearance REAL"] = num(m.minClearance);
+      run["mean clearance REAL"] = num(m.meanClearance);
       run["footprint collision BOOLEAN"] = collides ? "1" : "0";
       run["path states INTEGER"] = std::to_string(geo->getStateCount());
       const bool exact = pdef->hasExactSolution();
@@ -361,45 +343,62 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
     result.tasks += plannerIdx.size();
     result.runs += plannerIdx.size() * runs;
 
-    expJson << (firstExp ? "" : ",\n") << "{\"name\":" << jstr(expName)
-            << ",\"scene\":" << jstr(sc.name) << ",\"scene_file\":" << jstr(sc.file)
-            << ",\"query\":" << jstr(q.label) << ",\"query_index\":" << key[1]
-            << ",\"time_limit\":" << jnum(tl) << ",\"start\":" << jpose(q.start)
-            << ",\"goal\":" << jpose(q.goal)
-            << ",\"log\":" << jstr(fs::path(log).filename().string()) << ",\"planners\":{";
-    firstExp = false;
-    bool firstP = true;
+    ew.beginObject()
+        .field("name", expName)
+        .field("scene", sc.name)
+        .field("scene_file", sc.file)
+        .field("query", q.label)
+        .field("query_index", static_cast<std::uint64_t>(key[1]))
+        .field("time_limit", tl)
+        .key("start");
+    writePose(ew, q.start);
+    ew.key("goal");
+    writePose(ew, q.goal);
+    ew.field("log", fs::path(log).filename().string()).key("planners").beginObject();
     for (const auto& n : names) {
       const auto& b = best[n];
-      expJson << (firstP ? "" : ",") << jstr(n)
-              << ":{\"type\":" << jstr(config.planners[plannerIdx[&n - &names[0]]].type)
-              << ",\"runs\":" << b.runs << ",\"solved\":" << b.solved;
-      firstP = false;
+      ew.key(n)
+          .beginObject()
+          .field("type", config.planners[plannerIdx[&n - &names[0]]].type)
+          .field("runs", b.runs)
+          .field("solved", b.solved);
       if (b.have) {
-        expJson << ",\"best_run\":" << b.run << ",\"exact\":" << (b.exact ? "true" : "false")
-                << ",\"collides\":" << (b.collides ? "true" : "false")
-                << ",\"length\":" << jnum(b.length) << ",\"path\":[";
-        for (std::size_t i = 0; i < b.path.size(); ++i)
-          expJson << (i ? "," : "") << jpose(b.path[i]);
-        expJson << "]";
+        ew.field("best_run", b.run)
+            .field("exact", b.exact)
+            .field("collides", b.collides)
+            .field("length", b.length)
+            .key("path")
+            .beginArray();
+        for (const auto& p : b.path) writePose(ew, p);
+        ew.endArray();
       }
-      expJson << "}";
+      ew.endObject();
     }
-    expJson << "}}";
+    ew.endObject().endObject();
   }
   progress.finish();
 
   result.pathsFile =
       (fs::path(opt.outDir) / (sanitizeFileName(config.name) + shardTag + ".paths.json")).string();
+  ew.endArray();
   std::ofstream js(result.pathsFile);
-  js << "{\"format\":\"wmrnav-bench-paths/1\",\"config\":" << jstr(config.name) << ",\"shard\":["
-     << opt.shardIndex << "," << opt.shardCount << "],\"scenes\":{";
-  bool firstS = true;
-  for (const auto& [idx, s] : scenes) {
-    js << (firstS ? "" : ",\n") << jstr(config.scenes[idx].name) << ":" << sceneJson(*s);
-    firstS = false;
+  JsonWriter w(js, 0);
+  w.beginObject()
+      .field("format", "wmrnav-bench-paths/1")
+      .field("config", config.name)
+      .key("shard")
+      .beginArray()
+      .value(static_cast<std::int64_t>(opt.shardIndex))
+      .value(static_cast<std::int64_t>(opt.shardCount))
+      .endArray()
+      .key("scenes")
+      .beginObject();
+  for (const auto& [idx, sceneInfo] : scenes) {
+    w.key(config.scenes[idx].name);
+    writeScene(w, *sceneInfo);
   }
-  js << "},\n\"experiments\":[\n" << expJson.str() << "\n]}\n";
+  w.endObject().key("experiments").raw(expJson.str()).endObject();
+  js << "\n";
   if (!js) throw Error("bench: cannot write '" + result.pathsFile + "'");
   return result;
 }
@@ -410,8 +409,7 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   if (!tc.enabled) throw InvalidArgument(config.sourcePath + ": no tracking: section");
   auto& controllers = ControllerRegistry::instance();
   for (const auto& c : tc.controllers)
-    if (!controllers.contains(c) && (controllers.loadPlugins(), !controllers.contains(c)))
-      (void)controllers.create(c, RobotDescription{});  // throws, listing the known names
+    (void)controllers.create(c, RobotDescription{});  // unknown names throw, listing the known
   const auto pc =
       std::find_if(config.planners.begin(), config.planners.end(),
                    [&](const BenchmarkPlannerConfig& p) { return p.name == tc.pathPlanner; });
@@ -427,14 +425,19 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   csv << "scene,query,controller,run,success,goal_reached,collided,timed_out,time_to_goal,"
          "rms_cross_track,max_cross_track,rms_heading_error,control_effort,executed_length,"
          "reference_length,final_position_error,wall_time,failure\n";
-  std::ostringstream js;
-  js << "{\"format\":\"wmrnav-tracking/1\",\"config\":" << jstr(config.name)
-     << ",\"path_planner\":" << jstr(tc.pathPlanner) << ",\"scenes\":{";
-  for (std::size_t i = 0; i < config.scenes.size(); ++i)
-    js << (i ? ",\n" : "") << jstr(config.scenes[i].name) << ":"
-       << sceneJson(config.scenes[i].scene);
-  js << "},\n\"experiments\":[\n";
-  bool firstExp = true;
+  std::ofstream js(res.tracesFile);
+  JsonWriter w(js, 0);
+  w.beginObject()
+      .field("format", "wmrnav-tracking/1")
+      .field("config", config.name)
+      .field("path_planner", tc.pathPlanner)
+      .key("scenes")
+      .beginObject();
+  for (const auto& sc : config.scenes) {
+    w.key(sc.name);
+    writeScene(w, sc.scene);
+  }
+  w.endObject().key("experiments").beginArray();
   for (const auto& sc : config.scenes) {
     const auto world = std::make_shared<const CollisionWorld>(sc.scene);
     for (std::size_t qi = 0; qi < sc.queries.size(); ++qi) {
@@ -468,12 +471,13 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
       }
       const std::vector<Pose2> ref = pathToPoses(ss->getSolutionPath());
       const ReferencePath path(ref);
-      js << (firstExp ? "" : ",\n") << "{\"scene\":" << jstr(sc.name)
-         << ",\"query\":" << jstr(q.label) << ",\"start\":" << jpose(q.start)
-         << ",\"goal\":" << jpose(q.goal) << ",\"reference\":[";
-      firstExp = false;
-      for (std::size_t i = 0; i < ref.size(); ++i) js << (i ? "," : "") << jpose(ref[i]);
-      js << "],\"traces\":{";
+      w.beginObject().field("scene", sc.name).field("query", q.label).key("start");
+      writePose(w, q.start);
+      w.key("goal");
+      writePose(w, q.goal);
+      w.key("reference").beginArray();
+      for (const auto& p : ref) writePose(w, p);
+      w.endArray().key("traces").beginObject();
       for (std::size_t ci = 0; ci < tc.controllers.size(); ++ci) {
         const std::string& cname = tc.controllers[ci];
         auto ctrl = controllers.create(cname, sc.scene.robot);
@@ -489,31 +493,28 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const auto& m = r.metrics;
           csv << sc.name << "," << q.label << "," << cname << "," << run << "," << m.success << ","
-              << m.goalReached << "," << m.collided << "," << m.timedOut << ","
-              << jnum(m.timeToGoal) << "," << jnum(m.rmsCrossTrack) << "," << jnum(m.maxCrossTrack)
-              << "," << jnum(m.rmsHeadingError) << "," << jnum(m.controlEffort) << ","
-              << jnum(m.pathLength) << "," << jnum(path.length()) << ","
-              << jnum(m.finalPositionError) << "," << jnum(wall) << "," << trackingFailure(m)
-              << "\n";
+              << m.goalReached << "," << m.collided << "," << m.timedOut << "," << num(m.timeToGoal)
+              << "," << num(m.rmsCrossTrack) << "," << num(m.maxCrossTrack) << ","
+              << num(m.rmsHeadingError) << "," << num(m.controlEffort) << "," << num(m.pathLength)
+              << "," << num(path.length()) << "," << num(m.finalPositionError) << "," << num(wall)
+              << "," << failureReason(m) << "\n";
           ++res.runs;
           if (run == 0) {
-            js << (ci ? "," : "") << jstr(cname)
-               << ":{\"success\":" << (m.success ? "true" : "false") << ",\"trace\":[";
+            w.key(cname).beginObject().field("success", m.success).key("trace").beginArray();
             // Every 5th sample (10 Hz at the default 50 Hz) keeps the file small.
             for (std::size_t i = 0; i < r.trace.size(); i += 5)
-              js << (i ? "," : "") << "[" << jnum(r.trace[i].pose.x) << ","
-                 << jnum(r.trace[i].pose.y) << "]";
-            js << ","
-               << "[" << jnum(r.finalPose.x) << "," << jnum(r.finalPose.y) << "]]}";
+              w.numbers({r.trace[i].pose.x, r.trace[i].pose.y});
+            w.numbers({r.finalPose.x, r.finalPose.y}).endArray().endObject();
           }
         }
         if (progress) std::cerr << "track:   " << cname << ": " << tc.runs << " runs\n";
       }
-      js << "}}";
+      w.endObject().endObject();
     }
   }
-  js << "\n]}\n";
-  std::ofstream(res.tracesFile) << js.str();
+  w.endArray().endObject();
+  js << "\n";
+  if (!js) throw Error("bench-track: cannot write '" + res.tracesFile + "'");
   if (!csv) throw Error("bench-track: cannot write '" + res.csvFile + "'");
   return res;
 }

@@ -1,4 +1,4 @@
-#include "wmrnav/ompl/BenchmarkConfig.h"
+#include "wmrnav/bench/BenchmarkConfig.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,8 +13,10 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
 #include "wmrnav/core/Limits.h"
+#include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/MovingAi.h"
 #include "wmrnav/scene/SceneLoader.h"
+#include "wmrnav/scene/YamlSceneLoader.h"
 
 namespace fs = std::filesystem;
 
@@ -27,10 +29,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    std::string pos;
-    if (n.IsDefined() && n.Mark().line >= 0)
-      pos = std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
-    throw ParseError(file_, pos, msg);
+    throw ParseError(file_, yamlPosition(n), msg);
   }
   [[noreturn]] void failTop(const std::string& msg) const { throw ParseError(file_, "", msg); }
 
@@ -125,9 +124,10 @@ std::string scalarText(const YAML::Node& n) {
   return e.c_str();
 }
 
+// One footprint parser for scenes and bench configs (scene/YamlSceneLoader.h); a path here
+// also expands ${VAR} and resolves against the config's folder.
 Polygon readFootprint(const Reader& r, const YAML::Node& n) {
-  if (n.IsScalar()) {
-    if (n.Scalar() == "point") return Polygon();
+  if (n.IsScalar() && n.Scalar() != "point" && !parseRectangleSpec(n.Scalar())) {
     const std::string p = r.path(n, "footprint");
     try {
       return loadFootprint(p);
@@ -137,27 +137,7 @@ Polygon readFootprint(const Reader& r, const YAML::Node& n) {
       r.fail(n, "footprint '" + p + "': " + e.what());
     }
   }
-  if (n.IsMap()) {
-    r.onlyKeys(n, {"rectangle"}, "footprint");
-    const auto& rect = n["rectangle"];
-    if (!rect.IsSequence() || rect.size() != 2)
-      r.fail(rect, "footprint.rectangle: expected [l, w]");
-    const double l = r.number(rect[0], "footprint length"),
-                 w = r.number(rect[1], "footprint width");
-    if (l <= 0 || w <= 0) r.fail(rect, "footprint.rectangle: sizes must be positive");
-    return Polygon::rectangle(l, w);
-  }
-  if (!n.IsSequence())
-    r.fail(n, "footprint: expected a file, 'point', {rectangle: [l, w]} or a list");
-  std::vector<Polygon::Point> pts;
-  for (const auto& v : n) {
-    if (!v.IsSequence() || v.size() != 2) r.fail(v, "footprint: expected [x, y] pairs");
-    pts.emplace_back(r.number(v[0], "footprint x"), r.number(v[1], "footprint y"));
-  }
-  Polygon poly(std::move(pts));
-  poly.normalise();
-  if (const auto why = poly.invalidReason(); !why.empty()) r.fail(n, "footprint: " + why);
-  return poly;
+  return footprintFromYaml(n, r.file(), "footprint");
 }
 
 void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world, const Pose2& p,
