@@ -36,3 +36,13 @@ TEST(JsonWriter, MisuseThrows) {
   EXPECT_THROW(w.endArray(), wmrnav::InvalidArgument);
   EXPECT_EQ(JsonWriter::escape(std::string("\x01", 1)), "\\u0001");
 }
+
+TEST(JsonWriter, RawValuesAndUnsigned) {
+  std::ostringstream inner;
+  wmrnav::JsonWriter iw(inner, 0);
+  iw.beginArray().value(1u).value("a\x01").endArray();
+  std::ostringstream out;
+  wmrnav::JsonWriter w(out, 0);
+  w.beginObject().field("n", 7u).key("inner").raw(inner.str()).field("z", false).endObject();
+  EXPECT_EQ(out.str(), "{\"n\":7,\"inner\":[1,\"a\\u0001\"],\"z\":false}");
+}

@@ -26,7 +26,7 @@ endforeach()
 set(_lib_fll wmrnav_control)
 set(_lib_gains wmrnav_control)
 set(_lib_tuning wmrnav_tuning)
-set(_lib_bench wmrnav_ompl)
+set(_lib_bench wmrnav_bench)
 set(WMRNAV_FUZZ_TARGETS movingai_map movingai_scen ros_yaml pgm png svg_map svg_footprint
     scene_yaml fll gains tuning bench)
 set(WMRNAV_FUZZ_TARGETS ${WMRNAV_FUZZ_TARGETS} PARENT_SCOPE)

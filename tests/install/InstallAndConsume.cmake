@@ -47,7 +47,7 @@ run(${wmrnav} tune --generations 2 --population 4 --threads 1 --out "${WORK_DIR}
 if(NOT EXISTS "${WORK_DIR}/elsewhere/g.yaml")
   message(FATAL_ERROR "tune wrote no gains file")
 endif()
-# bench --report from the moved prefix: plugin (wmrnav::AStar) and report script found next to
+# bench --report from the moved prefix: wmrnav::AStar by name and the report script found next to
 # the library, the database's version column filled in.
 file(WRITE "${WORK_DIR}/elsewhere/tiny.yaml" "name: tiny\ntime_limit: 1.0\nruns: 1\n"
      "planner_configs:\n  AStar: {type: wmrnav::AStar, resolution: 0.25}\n"
