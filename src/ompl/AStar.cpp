@@ -21,6 +21,7 @@
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
 #include "wmrnav/grid/HeadingCSpace.h"
+#include "wmrnav/ompl/AStarDefaults.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
@@ -289,41 +290,27 @@ void AStar::setup() {
   const Bounds bounds(rb.low[0], rb.low[1], rb.high[0], rb.high[1]);
   const FootprintValidityChecker* fc = footprintChecker(*si_);
   m.fast = fc != nullptr && (m.se2 || fc->scene().robot.isPoint());
-  // Automatic choices (docs/plugins.md, "A*: automatic lattice, headings, resolution").
-  const bool point = !fc || fc->scene().robot.isPoint();
-  const double rIn = fc && !point ? fc->world().inscribedRadius() : 0.0;
-  const double rCirc = fc && !point ? fc->world().circumscribedRadius() : 0.0;
-  // Lattice: the heading lattice unless the footprint is (close to) a disc, whose rotations in
-  // place cost nothing; without footprint information (a plain StateValidityChecker) the cell
-  // lattice.
-  if (latticeSetting_ == "auto")
-    headingLattice_ = m.se2 && fc && !point && rIn < kDiscRatio * rCirc;
-  // Headings: 32 for elongated footprints (cars: leaving a parallel spot needs turn steps of
-  // 8-14 deg), 16 otherwise.
-  if (headingsSetting_ == 0) headings_ = rCirc >= kElongated * rIn && !point ? 32 : 16;
-  double res = resolution_;
-  if (!(res > 0.0)) {
-    const double area = bounds.width() * bounds.height();
-    const double mapCell = fc && fc->scene().grid ? fc->scene().grid->resolution() : 0.0;
-    if (m.fast && point && mapCell > 0.0) {
-      res = mapCell;  // the plain bitmap search on the map's own cells (exact)
-    } else {
-      // The extent: at most kAutoCells cells (kAutoCells / 4 on the heading lattice, whose states
-      // are cells x headings); the footprint: an eighth of its inscribed diameter; the map: no
-      // finer than its cells; without a footprint, the validity-checking resolution.
-      const double cap = headingLattice_ ? kAutoCells / 4.0 : kAutoCells;
-      const double rExt = std::sqrt(area / cap);
-      const double rFp = 2.0 * rIn / 4.0;
-      const double rVc = si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
-      res = std::max({rExt, mapCell, fc && !point ? rFp : rVc});
-    }
-  }
-  autoNote_ = "lattice " + std::string(headingLattice_ ? "heading" : "cell") +
-              (latticeSetting_ == "auto" ? " (auto)" : "") +
-              (headingLattice_ ? ", " + std::to_string(headings_) + " headings" +
-                                     (headingsSetting_ == 0 ? " (auto)" : "")
-                               : std::string()) +
-              ", resolution " + std::to_string(res) + " m" + (resolution_ > 0.0 ? "" : " (auto)");
+  // Automatic choices (AStarDefaults.h, docs/plugins.md "Automatic choices").
+  AStarProblemTraits traits;
+  traits.se2 = m.se2;
+  traits.footprintChecker = fc != nullptr;
+  traits.fastPath = m.fast;
+  traits.pointRobot = !fc || fc->scene().robot.isPoint();
+  traits.inscribedRadius = fc && !traits.pointRobot ? fc->world().inscribedRadius() : 0.0;
+  traits.circumscribedRadius = fc && !traits.pointRobot ? fc->world().circumscribedRadius() : 0.0;
+  traits.width = bounds.width();
+  traits.height = bounds.height();
+  traits.mapCell = fc && fc->scene().grid ? fc->scene().grid->resolution() : 0.0;
+  traits.validityResolution = si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
+  AStarSettings settings;
+  settings.lattice = latticeSetting_;
+  settings.headings = headingsSetting_;
+  settings.resolution = resolution_;
+  const AStarChoices choice = astar_defaults::choose(traits, settings);
+  headingLattice_ = choice.headingLattice;
+  headings_ = choice.headings;
+  const double res = choice.resolution;
+  autoNote_ = choice.note;
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
     m.lattice = Lattice::over(bounds, res);

@@ -113,7 +113,7 @@ class AStar : public ompl::base::Planner {
   unsigned long getMaxExpansions() const { return maxExpansions_; }
   void setApproximateSolutions(bool b) { approximate_ = b; }
   bool getApproximateSolutions() const { return approximate_; }
-  /// "auto" (default: "heading" unless the footprint is close to a disc, inscribed radius >= 0.9
+  /// "auto" (default: "heading" unless the footprint is close to a disc, inscribed radius >= 0.68
   /// x circumscribed, or the space is not SE2 / the checker is not a footprint checker), "cell"
   /// (the search over cells above) or "heading" (the (cell, heading) lattice).
   void setLattice(const std::string& l);
@@ -179,7 +179,6 @@ class AStar : public ompl::base::Planner {
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
   double lastLength_ = 0.0;
-  static constexpr double kDiscRatio = 0.68, kElongated = 1.75, kAutoCells = 1048576.0;
   std::string latticeSetting_ = "auto", autoNote_;
   bool headingLattice_ = false;
   int headingsSetting_ = 0;
