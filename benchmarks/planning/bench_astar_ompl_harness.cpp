@@ -30,8 +30,10 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
 void BM_Env1(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = env1Space();
-  double length = 0.0;
+  double length = 0.0, expansions = 0.0;
   std::string label;
+  const auto mv = si->getMotionValidator();
+  const unsigned motions0 = mv->getValidMotionCount() + mv->getInvalidMotionCount();
   for (auto _ : state) {
     const auto pdef = env1Problem(si);
     const auto p = makePlanner(planner, si);
@@ -42,17 +44,27 @@ void BM_Env1(benchmark::State& state, std::string planner) {
       return;
     }
     length += pdef->getSolutionPath()->length();
-    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) label = a->automaticChoices();
+    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) {
+      label = a->automaticChoices();
+      expansions += static_cast<double>(a->expansions());
+    }
   }
   state.SetLabel(label);
-  state.counters["length"] = length / static_cast<double>(state.iterations());
+  const double it = static_cast<double>(state.iterations());
+  state.counters["length"] = length / it;
+  state.counters["expansions"] = expansions / it;
+  // si->checkMotion calls per solve (the solution's verification included).
+  state.counters["motions"] =
+      (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / it;
 }
 
 void BM_Circles(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = circlesSpace();
-  double length = 0.0;
+  double length = 0.0, expansions = 0.0;
   std::string label;
+  const auto mv = si->getMotionValidator();
+  const unsigned motions0 = mv->getValidMotionCount() + mv->getInvalidMotionCount();
   for (auto _ : state) {
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     setQuery(si, pdef, kQueries[0].sx, kQueries[0].sy, kQueries[0].gx, kQueries[0].gy);
@@ -68,12 +80,17 @@ void BM_Circles(benchmark::State& state, std::string planner) {
         return;
       }
       length += pdef->getSolutionPath()->length();
+      if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get()))
+        expansions += static_cast<double>(a->expansions());
     }
     if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) label = a->automaticChoices();
   }
   state.SetLabel(label);
   const double n = static_cast<double>(state.iterations() * kQueries.size());
   state.counters["length"] = length / n;
+  state.counters["expansions"] = expansions / n;
+  state.counters["motions"] =
+      (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / n;
   // Inverted iteration-invariant rate = CPU time / (iterations x queries): CPU time per query.
   state.counters["per_query"] = benchmark::Counter(
       static_cast<double>(kQueries.size()),
