@@ -27,7 +27,7 @@
 #include "wmrnav/navigation/KnownMap.h"
 #include "wmrnav/navigation/Navigator.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 

@@ -14,7 +14,8 @@
 #include "BenchData.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;

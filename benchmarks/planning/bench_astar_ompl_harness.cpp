@@ -12,7 +12,7 @@
 #include <string>
 
 #include "OmplHarnessEnvs.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

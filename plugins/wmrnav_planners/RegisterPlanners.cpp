@@ -3,7 +3,7 @@
 
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 

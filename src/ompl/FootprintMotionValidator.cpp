@@ -4,6 +4,7 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/StateConversion.h"
 
 namespace ob = ompl::base;
 

@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/ompl/StateConversion.h"
 
 namespace ob = ompl::base;
 
@@ -14,39 +15,6 @@ bool isRealVector2(const ob::StateSpace& space) {
   return space.getType() == ob::STATE_SPACE_REAL_VECTOR && space.getDimension() == 2;
 }
 }  // namespace
-
-Pose2 stateToPose(const ob::StateSpace& space, const ob::State* state) {
-  if (isSE2(space)) {
-    const auto* s = state->as<ob::SE2StateSpace::StateType>();
-    return {s->getX(), s->getY(), s->getYaw()};
-  }
-  if (isRealVector2(space)) {
-    const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-    return {s->values[0], s->values[1], 0.0};
-  }
-  throw InvalidArgument("wmrnav: state space '" + space.getName() +
-                        "' is neither SE2 nor 2-D RealVector");
-}
-
-void poseToState(const ob::StateSpace& space, const Pose2& pose, ob::State* state) {
-  if (isSE2(space)) {
-    auto* s = state->as<ob::SE2StateSpace::StateType>();
-    s->setXY(pose.x, pose.y);
-    // OMPL's SO2 range is [-pi, pi); wrapAngle gives (-pi, pi].
-    double yaw = wrapAngle(pose.yaw);
-    if (yaw >= kPi) yaw -= 2.0 * kPi;
-    s->setYaw(yaw);
-    return;
-  }
-  if (isRealVector2(space)) {
-    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-    s->values[0] = pose.x;
-    s->values[1] = pose.y;
-    return;
-  }
-  throw InvalidArgument("wmrnav: state space '" + space.getName() +
-                        "' is neither SE2 nor 2-D RealVector");
-}
 
 FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr& si,
                                                    std::shared_ptr<const Scene> scene,

@@ -14,7 +14,7 @@
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

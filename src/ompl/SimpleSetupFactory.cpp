@@ -6,6 +6,7 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintMotionValidator.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/StateConversion.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -8,31 +8,12 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/ompl/StateConversion.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace wmrnav {
-
-std::vector<Pose2> pathToPoses(const og::PathGeometric& path) {
-  const auto& space = *path.getSpaceInformation()->getStateSpace();
-  std::vector<Pose2> out;
-  out.reserve(path.getStateCount());
-  for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    out.push_back(stateToPose(space, path.getState(i)));
-  return out;
-}
-
-og::PathGeometric posesToPath(const ob::SpaceInformationPtr& si, const std::vector<Pose2>& poses) {
-  og::PathGeometric path(si);
-  ob::State* s = si->allocState();
-  for (const auto& p : poses) {
-    poseToState(*si->getStateSpace(), p, s);
-    path.append(s);  // append copies the state
-  }
-  si->freeState(s);
-  return path;
-}
 
 SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerPtr inner,
                                  Options options)

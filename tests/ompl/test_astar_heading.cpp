@@ -19,7 +19,8 @@
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 

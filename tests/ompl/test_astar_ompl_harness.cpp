@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "OmplHarnessEnvs.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -12,6 +12,7 @@
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/ompl/ControlSetup.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
+#include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;

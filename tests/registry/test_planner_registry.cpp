@@ -16,6 +16,7 @@
 #include "wmrnav/ompl/PluginLoader.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;

@@ -1,20 +1,16 @@
 // OMPL state validity for the robot's real footprint (the OMPL adapter of CollisionWorld).
 #pragma once
 
-#include <memory>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include <memory>
+
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/StateConversion.h"  // stateToPose / poseToState (moved there)
 #include "wmrnav/scene/Scene.h"
 
 namespace wmrnav {
-
-/// Reads a Pose2 from an SE2 state (x, y, yaw) or a 2-D RealVector state (x, y; yaw 0 = point robot).
-/// Throws InvalidArgument for any other state space.
-Pose2 stateToPose(const ompl::base::StateSpace& space, const ompl::base::State* state);
-/// Writes a Pose2 into an SE2 or 2-D RealVector state (yaw dropped for RealVector).
-void poseToState(const ompl::base::StateSpace& space, const Pose2& pose, ompl::base::State* state);
 
 /// ompl::base::StateValidityChecker for SE2StateSpace and 2-D RealVectorStateSpace.
 /// Valid = reference point within the scene bounds and footprint collision-free

@@ -15,15 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "wmrnav/ompl/StateConversion.h"  // pathToPoses / posesToPath (moved there)
 #include "wmrnav/scene/Pose2.h"
 #include "wmrnav/smoothing/BSplineSmoother.h"
 
 namespace wmrnav {
-
-/// og::PathGeometric <-> poses (SE2 or 2-D RealVector spaces; see stateToPose).
-std::vector<Pose2> pathToPoses(const ompl::geometric::PathGeometric& path);
-ompl::geometric::PathGeometric posesToPath(const ompl::base::SpaceInformationPtr& si,
-                                           const std::vector<Pose2>& poses);
 
 class SmoothedPlanner : public ompl::base::Planner {
  public:

@@ -1,6 +1,9 @@
 // wmrnav::AStar: A* on a lattice of cell centres over the state-space bounds, as an
 // ompl::base::Planner for ob::SE2StateSpace and 2-D ob::RealVectorStateSpace.
-// (Header in planning/ as the public name; the source is src/ompl/AStar.cpp since it uses OMPL.)
+// Sources by job: AStar.cpp (parameters, setup, clear, solve, planner data), AStarCellLattice.cpp
+// and AStarHeadingLattice.cpp (the two searches), AStarDefaults (automatic choices),
+// LatticePlanner (query, path submission), LatticeValidity (configuration-space and generic
+// validity), LatticeConnections (start / goal connections).
 //
 // Defaults (issue 11): lattice, headings and resolution are automatic (setLattice / setHeadings /
 // setResolution below; docs/plugins.md): the heading lattice unless the footprint is close to a
@@ -65,19 +68,18 @@
 //  * getPlannerData: vertices = expanded (cell, heading) states + starts.
 #pragma once
 
-#include <ompl/base/Planner.h>
-
 #include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "wmrnav/grid/Lattice.h"
+#include "wmrnav/ompl/LatticePlanner.h"
 #include "wmrnav/scene/Pose2.h"
 
 namespace wmrnav {
 
-class AStar : public ompl::base::Planner {
+class AStar : public LatticePlanner {
  public:
   explicit AStar(const ompl::base::SpaceInformationPtr& si);
   ~AStar() override;
@@ -96,10 +98,10 @@ class AStar : public ompl::base::Planner {
   /// parent edges, plus the start state(s): vertices = expansions + starts, edges = expansions.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// Lattice cell size [m]; 0 = automatic: a point robot on a grid map uses the map's cells;
-  /// otherwise the largest of sqrt(area / 2^20) (2^18 on the heading lattice), the map's cell,
-  /// and an eighth of the footprint's inscribed diameter (without a footprint checker: the
-  /// validity-checking resolution x the space's maximum extent).
+  /// Lattice cell size [m]; 0 = automatic (AStarDefaults.h): a point robot on a grid map uses
+  /// the map's cells; otherwise the largest of sqrt(area / 2^20) (2^18 on the heading lattice),
+  /// the map's cell, and a quarter of the footprint's inscribed diameter (without a footprint
+  /// checker: the validity-checking resolution x the space's maximum extent).
   void setResolution(double r);
   double getResolution() const;
   void setConnectivity(int c);  ///< 4 or 8 (default 8)
@@ -133,8 +135,6 @@ class AStar : public ompl::base::Planner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
-  /// Backward moves (lattice and connections) in the last solution ("heading" lattice).
-  std::size_t lastBackwardMoves() const { return lastBackward_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -142,34 +142,24 @@ class AStar : public ompl::base::Planner {
   /// Counters of the last solve.
   std::uint64_t expansions() const { return expansions_.load(); }
   std::size_t maxOpenSize() const { return maxOpen_.load(); }
-  /// Why the last solve returned no exact solution, one line ("" after an exact solution):
-  /// invalid start/goal with the reason, no lattice connection, search exhausted after N
-  /// expansions (with a suggestion), time limit, ...
-  const std::string& lastFailure() const { return lastFailure_; }
   /// CPU seconds the last solve spent building map-derived data (configuration space).
   double lastMapBuildSeconds() const;
   /// Exact collision checks run by the configuration space / grid of the last solve (fast path).
   std::uint64_t exactChecks() const;
-  /// Euclidean (x, y) length of the last solution [m], 0 if none.
-  double lastPathLength() const { return lastLength_; }
 
  private:
-  /// Builds the solution from the lattice poses (merged: straight runs joined), re-verifies it
-  /// with the SpaceInformation (falling back to the unmerged poses) and adds it to pdef_.
-  ompl::base::PlannerStatus submitPath(const std::vector<Pose2>& poses,
-                                       const std::vector<Pose2>& merged, bool exact,
-                                       double difference);
-
   void resetCaches();
-  ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, const std::string& why);
-  /// Why state s is invalid (bounds, the footprint's obstacle, the checker).
-  std::string invalidReason(const ompl::base::State* s) const;
   /// Builds the map-derived data under ptc; false when ptc stopped it.
   bool prepareMap(const ompl::base::PlannerTerminationCondition& ptc);
+  ompl::base::PlannerStatus solveCell(const ompl::base::PlannerTerminationCondition& ptc,
+                                      const ompl::base::GoalRegion* region);
+  ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc,
+                                         const ompl::base::GoalRegion* region);
+  void cellPlannerData(ompl::base::PlannerData& data) const;
+  void headingPlannerData(ompl::base::PlannerData& data) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::string lastFailure_;
   double resolution_ = 0.0;
   int connectivity_ = 8;
   int heuristic_ = 0;  // GridHeuristic
@@ -178,7 +168,6 @@ class AStar : public ompl::base::Planner {
   bool approximate_ = false;
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
-  double lastLength_ = 0.0;
   std::string latticeSetting_ = "auto", autoNote_;
   bool headingLattice_ = false;
   int headingsSetting_ = 0;
@@ -186,9 +175,6 @@ class AStar : public ompl::base::Planner {
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
-  std::size_t lastBackward_ = 0;
-
-  ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc);
 };
 
 }  // namespace wmrnav

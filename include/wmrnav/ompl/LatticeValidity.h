@@ -1,0 +1,116 @@
+// Validity of lattice nodes and edges for wmrnav::AStar, behind one interface with two
+// implementations:
+//  * CSpaceLatticeValidity: the SpaceInformation's checker is wmrnav::FootprintValidityChecker
+//    (SE2, or 2-D RealVector with a point robot). Map-derived data is built under the planner's
+//    termination condition: the per-heading configuration space (HeadingCSpace: the lattice
+//    headings on the heading lattice, the 8 directions on the cell lattice) for a footprint, the
+//    ConfigurationGrid for a point robot. Moves and turn sectors are table lookups; exact
+//    CollisionWorld checks run only where a layer is uncertain, cached.
+//  * GenericLatticeValidity: any other StateValidityChecker: si->isValid at lattice nodes and
+//    si->checkMotion for every move and rotation, cached per query.
+// Both answer exactly what si->isValid / si->checkMotion would accept or stricter (never a pose
+// or motion they reject); the planner re-verifies the returned path with the SpaceInformation.
+// Caches live as long as the object: the planner makes a new one per query (clear() forgets).
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "wmrnav/grid/Lattice.h"
+#include "wmrnav/planning/HeadingLatticeSearch.h"
+#include "wmrnav/scene/Pose2.h"
+
+namespace wmrnav {
+
+class FootprintValidityChecker;
+
+class LatticeValidity {
+ public:
+  /// `headings`: 0 = the cell lattice (8 directions), else the heading lattice's heading count.
+  LatticeValidity(ompl::base::SpaceInformationPtr si, const Lattice& lattice, bool se2,
+                  int headings);
+  virtual ~LatticeValidity();
+  LatticeValidity(const LatticeValidity&) = delete;
+  LatticeValidity& operator=(const LatticeValidity&) = delete;
+
+  /// The implementation for the SpaceInformation's checker (footprint checker: the
+  /// configuration space; otherwise generic).
+  static std::unique_ptr<LatticeValidity> make(const ompl::base::SpaceInformationPtr& si,
+                                               const Lattice& lattice, bool se2, int headings);
+
+  /// Builds map-derived data under `stop`; false when stopped (call again to resume).
+  virtual bool prepare(const std::function<bool()>& stop) = 0;
+  /// CPU seconds spent in prepare().
+  double buildSeconds() const { return buildSeconds_; }
+  /// Exact collision checks run so far (configuration space / grid; 0 on the generic path).
+  virtual std::uint64_t exactChecks() const { return 0; }
+  /// Whether this is the configuration-space (fast) path.
+  virtual bool fast() const = 0;
+
+  /// Starts a query: expensive checks poll ptc (every 16) and set timedOut().
+  void begin(const ompl::base::PlannerTerminationCondition& ptc);
+  bool timedOut() const { return timedOut_; }
+
+  // ---- cell lattice (8 directions, heading of direction d = griddir::heading(d)) ----
+  /// A candidate for a start/goal connection (inside, not certainly blocked).
+  virtual bool cellUsable(int x, int y) = 0;
+  /// The blocked bitmap for CellLatticeSearch::setMap (nonzero = never entered).
+  virtual std::vector<std::uint8_t> cellBitmap() = 0;
+  /// The bitmap is exact (a point robot on its own grid): no per-edge call needed.
+  virtual bool cellBitmapExact() const { return false; }
+  /// The move from (x, y) to its neighbour in direction d, heading along d.
+  virtual bool cellMove(int x, int y, int d) = 0;
+  /// Turning in place at (x, y) between the lattice directions dirIn and dirOut.
+  virtual bool cellTurn(int x, int y, int dirIn, int dirOut) = 0;
+  /// Turning in place at (x, y) between two arbitrary yaws (connections).
+  virtual bool cellTurnYaw(int x, int y, double from, double to);
+
+  // ---- heading lattice (HeadingLatticeSearch states) ----
+  /// The search whose state indexing and moves the heading-lattice queries use.
+  void setHeadingSearch(const HeadingLatticeSearch* s) { hsearch_ = s; }
+  /// A candidate for a start/goal connection (inside, not Blocked at every heading).
+  virtual bool headingCellUsable(int x, int y) = 0;
+  /// One step forward from a (a backward move is the same segment from the other end).
+  virtual bool headingForward(const HeadingState& a) = 0;
+  /// Turning in place from a.h to the next heading (CCW).
+  virtual bool headingTurn(const HeadingState& a) = 0;
+  /// Turning in place at (x, y) between two arbitrary yaws (connections).
+  virtual bool headingTurnYaw(int x, int y, double from, double to);
+
+  /// The exact motion a -> b by si->checkMotion (counted as an expensive check).
+  bool motion(const Pose2& a, const Pose2& b);
+  /// The same, counted as an expensive check (polls the ptc every 16).
+  bool expensiveMotion(const Pose2& a, const Pose2& b) {
+    expensive();
+    return motion(a, b);
+  }
+
+ protected:
+  /// Counts an expensive check; polls the ptc every 16.
+  void expensive();
+  /// Polls the ptc every 16 exact checks run elsewhere (the configuration space).
+  void pollExact();
+  ompl::base::State* st(int i) { return scratch_[i]; }
+  Pose2 centre(int x, int y, double yaw) const;
+
+  ompl::base::SpaceInformationPtr si_;
+  Lattice lattice_;
+  bool se2_;
+  int headings_;
+  const HeadingLatticeSearch* hsearch_ = nullptr;
+  double buildSeconds_ = 0.0;
+
+ private:
+  std::vector<ompl::base::State*> scratch_;
+  const ompl::base::PlannerTerminationCondition* ptc_ = nullptr;
+  bool timedOut_ = false;
+  unsigned expensive_ = 0;
+  std::uint64_t polledAt_ = 0;
+};
+
+}  // namespace wmrnav

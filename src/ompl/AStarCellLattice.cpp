@@ -1,0 +1,270 @@
+// wmrnav::AStar on the cell lattice: A* over cells (8 directions); the robot heads along each
+// move and turns in place at cell centres (AStar.h). Validity: LatticeValidity.
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "AStarImpl.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/ompl/LatticeConnections.h"
+#include "wmrnav/ompl/StateConversion.h"
+
+namespace ob = ompl::base;
+
+namespace wmrnav {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Direction of the step from a to b (neighbours), or -1.
+int stepDir(const GridCell& a, const GridCell& b) {
+  for (int d = 0; d < 8; ++d)
+    if (b.x - a.x == griddir::kDx[d] && b.y - a.y == griddir::kDy[d]) return d;
+  return -1;
+}
+}  // namespace
+
+ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
+                                   const ob::GoalRegion* region) {
+  Impl& m = *impl_;
+  const ob::StateSpace& space = *si_->getStateSpace();
+  const Lattice& lat = m.lattice;
+  const double res = lat.resolution;
+  LatticeValidity& v = *m.validity;
+  m.lastHeading = false;
+  auto centre = [&](int x, int y, double yaw) {
+    const Eigen::Vector2d c = lat.centre(x, y);
+    return Pose2(c.x(), c.y(), m.se2 ? yaw : 0.0);
+  };
+  const LatticeConnections conn(lat, [&](int x, int y) { return v.cellUsable(x, y); });
+
+  // Sources: the 3 x 3 cells around each start reachable by turning towards the cell centre
+  // and driving straight there.
+  m.sources.clear();
+  std::vector<GridSource> seeds;
+  for (const Pose2& s : m.starts) {
+    for (const LatticeConnection& c :
+         conn.connections(s, LatticeConnections::Side::Start, false, 0.0)) {
+      if (c.distance >= 1e-9 * res) {
+        const Pose2 turned(s.x, s.y, m.se2 ? c.yaw : 0.0);
+        if (m.se2 && !v.motion(s, turned)) continue;
+        if (!v.motion(turned, centre(c.cell.x, c.cell.y, c.yaw))) continue;
+      }
+      m.sources.push_back({c.cell, c.yaw});
+      seeds.push_back({c.cell, c.distance / res});
+    }
+  }
+  if (seeds.empty()) {
+    return fail(ob::PlannerStatus::INVALID_START,
+                "invalid start: no lattice connection (no collision-free straight move from the "
+                "start to a lattice cell around it; try lattice=heading or a finer resolution)");
+  }
+
+  // Goal links: the 3 x 3 cells around each goal sample from which the goal is reached by
+  // turning towards it, driving straight and turning to its yaw (a zero-length link: only the
+  // final turn, checked at goal-test time).
+  for (std::size_t gi = 0; gi < m.goals.size(); ++gi) {
+    const Pose2& g = m.goals[gi];
+    for (const LatticeConnection& c :
+         conn.connections(g, LatticeConnections::Side::Goal, false, 0.0)) {
+      if (c.distance >= 1e-9 * res) {
+        const Pose2 at(g.x, g.y, m.se2 ? c.yaw : 0.0);
+        if (!v.motion(centre(c.cell.x, c.cell.y, c.yaw), at)) continue;
+        if (m.se2 && !v.motion(at, g)) continue;
+      }
+      m.links.push_back({c.cell, static_cast<int>(gi), c.yaw});
+    }
+  }
+
+  // ---- validity hooks --------------------------------------------------------------------
+  auto sourceOf = [&](int x, int y) -> Impl::Source* {
+    for (auto& s : m.sources)
+      if (s.cell.x == x && s.cell.y == y) return &s;
+    return nullptr;
+  };
+  // Turning in place at (x, y) from the entry heading (dirIn; -1: a start connection's) to the
+  // direction dirOut (-1: to yawOut, a goal link's).
+  auto turnOk = [&](int x, int y, int dirIn, int dirOut, double yawOut) -> bool {
+    if (!m.se2) return true;
+    if (dirIn >= 0 && dirOut >= 0) return v.cellTurn(x, y, dirIn, dirOut);
+    double yawIn = griddir::heading(dirIn >= 0 ? dirIn : 0);
+    if (dirIn < 0) {
+      const Impl::Source* s = sourceOf(x, y);
+      if (!s) return false;
+      yawIn = s->entryYaw;
+    }
+    return v.cellTurnYaw(x, y, yawIn, yawOut);
+  };
+  auto hook = [&](int x, int y, int dirIn, int dirOut, double base) -> double {
+    if (v.timedOut()) return kInf;
+    if (!turnOk(x, y, dirIn, dirOut, griddir::heading(dirOut))) return kInf;
+    if (!v.cellMove(x, y, dirOut)) return kInf;
+    return base;
+  };
+  auto isGoalCell = [&](int x, int y, int dirIn) -> bool {
+    if (v.timedOut()) return false;
+    for (const auto& l : m.links) {
+      if (l.cell.x != x || l.cell.y != y) continue;
+      const Eigen::Vector2d c = lat.centre(x, y);
+      const Pose2& g = m.goals[l.goal];
+      const bool zero = std::hypot(g.x - c.x(), g.y - c.y()) < 1e-9 * res;
+      if (turnOk(x, y, dirIn, -1, zero ? g.yaw : l.yaw)) {
+        m.reachedLink = l;
+        return true;
+      }
+    }
+    double yaw = 0.0;
+    if (dirIn >= 0)
+      yaw = griddir::heading(dirIn);
+    else if (const Impl::Source* s = sourceOf(x, y))
+      yaw = s->entryYaw;
+    poseToState(space, centre(x, y, yaw), scratch(1));
+    return region->isSatisfied(scratch(1));
+  };
+
+  // ---- search ----------------------------------------------------------------------------
+  SearchParams p;
+  p.connectivity = connectivity_;
+  p.heuristic = static_cast<GridHeuristic>(heuristic_);
+  p.weight = weight_;
+  p.maxExpansions = maxExpansions_;
+  p.checkInterval = 128;
+  p.terminate = [&] { return v.timedOut() || ptc(); };
+  p.progress = [&](std::uint64_t e, std::size_t open) {
+    expansions_ = e;
+    openSize_ = open;
+  };
+  GridCell target{0, 0};
+  if (m.goals.size() == 1) {
+    lat.cellOf(m.goals[0].x, m.goals[0].y, target.x, target.y);
+    // Nodes within the region's threshold, and the goal links up to one diagonal step from
+    // the target cell, satisfy the goal test: keep h admissible for them.
+    p.hOffset = std::max(0.0, region->getThreshold()) / res + griddir::kSqrt2;
+  } else {
+    if (p.heuristic != GridHeuristic::Zero)
+      OMPL_INFORM("%s: goal is not a single state; searching with the zero heuristic",
+                  getName().c_str());
+    p.heuristic = GridHeuristic::Zero;
+  }
+  expansions_ = 0;
+  openSize_ = 0;
+  CellSearchResult r;
+  if (v.cellBitmapExact())  // point robot on its own grid
+    r = m.search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
+  else
+    r = m.search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
+  m.hadSearch = true;
+  expansions_ = r.expansions;
+  maxOpen_ = r.maxOpenSize;
+  openSize_ = 0;
+
+  const bool timedOut = v.timedOut() || r.status == SearchStatus::Terminated;
+  const bool found = r.found() && !v.timedOut();
+  const ob::PlannerStatus failStatus =
+      timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+  if (!found) {
+    const std::string n = std::to_string(r.expansions);
+    const std::string why =
+        timedOut ? "time limit reached after " + n + " expansions"
+        : r.status == SearchStatus::ExpansionLimit
+            ? "max_expansions reached (" + n + " expansions)"
+            : "no path on the cell lattice: search exhausted after " + n + " expansions" +
+                  (m.se2 ? " (the cell lattice turns on the spot at cell centres; try "
+                           "lattice=heading, which drives and reverses along the heading, or a "
+                           "finer resolution)"
+                         : " (try a finer resolution)");
+    if (!(approximate_ && !r.path.empty())) return fail(failStatus, why);
+    lastFailure_ = why;
+  }
+
+  // ---- path ------------------------------------------------------------------------------
+  const std::vector<GridCell>& cells = r.path;
+  const Impl::Source* src = sourceOf(cells.front().x, cells.front().y);
+  if (!src)
+    return fail(ob::PlannerStatus::CRASH, "internal error: path does not begin at a source");
+  // The start that produced this source: the nearest one.
+  Pose2 start = m.starts.front();
+  {
+    const Eigen::Vector2d c = lat.centre(src->cell.x, src->cell.y);
+    double best = kInf;
+    for (const Pose2& s : m.starts) {
+      const double d = std::hypot(c.x() - s.x, c.y() - s.y);
+      if (d < best) {
+        best = d;
+        start = s;
+      }
+    }
+  }
+  std::vector<Pose2> poses;
+  auto push = [&](const Pose2& q) { appendLatticePose(poses, q, m.se2); };
+  push(start);
+  double yaw = src->entryYaw;
+  push(Pose2(start.x, start.y, m.se2 ? yaw : 0.0));
+  push(centre(cells.front().x, cells.front().y, yaw));
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    const int d = stepDir(cells[i - 1], cells[i]);
+    yaw = griddir::heading(d);
+    push(centre(cells[i - 1].x, cells[i - 1].y, yaw));
+    push(centre(cells[i].x, cells[i].y, yaw));
+  }
+  bool exact = false;
+  const double difference = r.closestDistance * res;
+  if (found && m.reachedLink && m.reachedLink->cell == cells.back()) {
+    const Pose2& g = m.goals[m.reachedLink->goal];
+    push(centre(cells.back().x, cells.back().y, m.reachedLink->yaw));
+    push(Pose2(g.x, g.y, m.se2 ? m.reachedLink->yaw : 0.0));
+    push(g);
+    exact = true;
+  } else if (found) {
+    exact = true;  // a lattice node inside the goal region
+  }
+  // Merge straight runs (same heading, no turn): the union of the cell moves.
+  return submitPath(poses, mergeStraightRuns(poses, m.se2, res), exact, difference);
+}
+
+void AStar::cellPlannerData(ob::PlannerData& data) const {
+  const Impl& m = *impl_;
+  const Lattice& lat = m.lattice;
+  std::vector<ob::State*> owned;
+  std::unordered_map<std::size_t, unsigned> vertexOf;
+  std::vector<std::pair<GridCell, GridCell>> expanded;
+  m.search.forEachExpanded([&](GridCell c, GridCell parent) { expanded.push_back({c, parent}); });
+  // Start vertices first.
+  const std::vector<unsigned> startIdx = addStartVertices(data, m.starts, owned);
+  for (const auto& [c, parent] : expanded) {
+    const int d = c == parent ? -1 : stepDir(parent, c);
+    const Eigen::Vector2d p = lat.centre(c.x, c.y);
+    vertexOf[lat.index(c.x, c.y)] =
+        addVertex(data, Pose2(p.x(), p.y(), d >= 0 ? griddir::heading(d) : 0.0), owned);
+  }
+  for (const auto& [c, parent] : expanded) {
+    const unsigned v = vertexOf.at(lat.index(c.x, c.y));
+    if (c == parent) {
+      // A source: connected to the nearest start.
+      std::size_t best = 0;
+      double bd = kInf;
+      const Eigen::Vector2d p = lat.centre(c.x, c.y);
+      for (std::size_t i = 0; i < m.starts.size(); ++i) {
+        const double dd = std::hypot(p.x() - m.starts[i].x, p.y() - m.starts[i].y);
+        if (dd < bd) {
+          bd = dd;
+          best = i;
+        }
+      }
+      data.addEdge(startIdx[best], v);
+    } else {
+      data.addEdge(vertexOf.at(lat.index(parent.x, parent.y)), v);
+    }
+  }
+  if (m.reachedLink) {
+    auto it = vertexOf.find(lat.index(m.reachedLink->cell.x, m.reachedLink->cell.y));
+    if (it != vertexOf.end()) data.tagState(data.getVertex(it->second).getState(), 1);
+  }
+  // PlannerData keeps pointers; let it own copies so ours can go.
+  data.decoupleFromPlanner();
+  for (ob::State* s : owned) si_->freeState(s);
+}
+
+}  // namespace wmrnav

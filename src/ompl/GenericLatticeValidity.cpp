@@ -1,0 +1,155 @@
+// LatticeValidity for any StateValidityChecker (LatticeValidity.h): si->isValid at lattice nodes
+// (per cell and heading on SE2), si->checkMotion for every move and rotation, cached.
+#include <cmath>
+#include <unordered_map>
+
+#include "wmrnav/ompl/LatticeValidity.h"
+#include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
+
+namespace ob = ompl::base;
+
+namespace wmrnav {
+namespace {
+
+/// Zero-initialised bytes allocated in 4 KiB chunks on first touch: the per-(cell, heading)
+/// validity cache of a large map then costs memory only where the search goes, and a solve with
+/// a short time limit does not start by clearing tens of megabytes.
+class LazyBytes {
+ public:
+  void reset(std::size_t n) {
+    chunks_.clear();
+    chunks_.resize((n >> kBits) + 1);
+    size_ = n;
+  }
+  std::size_t size() const { return size_; }
+  std::uint8_t& operator[](std::size_t i) {
+    auto& c = chunks_[i >> kBits];
+    if (!c) c.reset(new std::uint8_t[std::size_t(1) << kBits]());
+    return c[i & ((std::size_t(1) << kBits) - 1)];
+  }
+
+ private:
+  static constexpr std::size_t kBits = 12;
+  std::vector<std::unique_ptr<std::uint8_t[]>> chunks_;
+  std::size_t size_ = 0;
+};
+
+// Validity cache bits per (cell, heading) of the heading lattice.
+constexpr std::uint8_t kFwdKnown = 1, kFwdOk = 2, kRotKnown = 4, kRotOk = 8, kNodeKnown = 16,
+                       kNodeOk = 32;
+
+class GenericLatticeValidity final : public LatticeValidity {
+ public:
+  GenericLatticeValidity(const ob::SpaceInformationPtr& si, const Lattice& lattice, bool se2,
+                         int headings)
+      : LatticeValidity(si, lattice, se2, headings) {
+    const std::size_t n = lattice_.cellCount();
+    nodeKnown_.reset(n);
+    nodeOk_.reset(n);
+    moveKnown_.reset(n);
+    moveOk_.reset(n);
+  }
+
+  bool fast() const override { return false; }
+  bool prepare(const std::function<bool()>&) override { return true; }
+
+  // ---- cell lattice: per cell, bit d = heading d (SE2) or bit 0 (RealVector) ----
+  bool cellUsable(int x, int y) override { return lattice_.inside(x, y); }
+  std::vector<std::uint8_t> cellBitmap() override {
+    return std::vector<std::uint8_t>(lattice_.cellCount(), 0);
+  }
+  bool cellMove(int x, int y, int d) override {
+    const std::size_t i = lattice_.index(x, y);
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << d);
+    if (moveKnown_[i] & bit) return (moveOk_[i] & bit) != 0;
+    const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
+    const std::size_t j = lattice_.index(nx, ny);
+    const std::uint8_t nbit = static_cast<std::uint8_t>(se2_ ? (1u << d) : 1u);
+    const double yaw = griddir::heading(d);
+    bool ok;
+    if (nodeKnown_[j] & nbit) {
+      ok = (nodeOk_[j] & nbit) != 0;
+    } else {
+      expensive();
+      poseToState(*si_->getStateSpace(), centre(nx, ny, yaw), st(0));
+      ok = si_->isValid(st(0));
+      nodeKnown_[j] |= nbit;
+      if (ok) nodeOk_[j] |= nbit;
+    }
+    if (ok) {
+      expensive();
+      ok = motion(centre(x, y, yaw), centre(nx, ny, yaw));
+    }
+    moveKnown_[i] |= bit;
+    if (ok) moveOk_[i] |= bit;
+    return ok;
+  }
+  bool cellTurn(int x, int y, int dirIn, int dirOut) override {
+    if (!se2_ || dirIn == dirOut) return true;
+    const std::uint64_t key = lattice_.index(x, y) * 64u + std::uint64_t(dirIn) * 8u + dirOut;
+    auto it = rotCache_.find(key);
+    if (it != rotCache_.end()) return it->second;
+    expensive();
+    const bool ok =
+        motion(centre(x, y, griddir::heading(dirIn)), centre(x, y, griddir::heading(dirOut)));
+    rotCache_.emplace(key, ok);
+    return ok;
+  }
+
+  // ---- heading lattice ----
+  bool headingCellUsable(int x, int y) override { return lattice_.inside(x, y); }
+  bool headingForward(const HeadingState& a) override {
+    const HeadingState b = hsearch_->apply(a, HeadingMove::Forward);
+    if (!lattice_.inside(a.x, a.y) || !lattice_.inside(b.x, b.y)) return false;
+    return cachedMotion(a, b, kFwdKnown, kFwdOk);
+  }
+  bool headingTurn(const HeadingState& a) override {
+    return cachedMotion(a, HeadingState{a.x, a.y, hsearch_->headings().next(a.h)}, kRotKnown,
+                        kRotOk);
+  }
+
+ private:
+  Pose2 statePose(const HeadingState& s) const {
+    return centre(s.x, s.y, hsearch_->headings().yaw(s.h));
+  }
+  std::uint8_t& hcache(const HeadingState& s) {
+    if (hcache_.size() != hsearch_->stateCount()) hcache_.reset(hsearch_->stateCount());
+    return hcache_[hsearch_->index(s)];
+  }
+  bool nodeValid(const HeadingState& s) {
+    std::uint8_t& c = hcache(s);
+    if (c & kNodeKnown) return (c & kNodeOk) != 0;
+    expensive();
+    poseToState(*si_->getStateSpace(), statePose(s), st(0));
+    const bool ok = si_->isValid(st(0));
+    c |= kNodeKnown | (ok ? kNodeOk : 0);
+    return ok;
+  }
+  // The exact check of the motion a -> b, cached in a's bits (known, ok).
+  bool cachedMotion(const HeadingState& a, const HeadingState& b, std::uint8_t known,
+                    std::uint8_t okBit) {
+    if (hcache(a) & known) return (hcache(a) & okBit) != 0;
+    bool ok = nodeValid(a) && nodeValid(b);
+    if (ok) {
+      expensive();
+      ok = motion(statePose(a), statePose(b));
+    }
+    hcache(a) |= known | (ok ? okBit : 0);
+    return ok;
+  }
+
+  LazyBytes nodeKnown_, nodeOk_, moveKnown_, moveOk_;
+  std::unordered_map<std::uint64_t, bool> rotCache_;
+  LazyBytes hcache_;
+};
+
+}  // namespace
+
+std::unique_ptr<LatticeValidity> makeGenericLatticeValidity(const ob::SpaceInformationPtr& si,
+                                                            const Lattice& lattice, bool se2,
+                                                            int headings) {
+  return std::make_unique<GenericLatticeValidity>(si, lattice, se2, headings);
+}
+
+}  // namespace wmrnav
