@@ -19,10 +19,10 @@ OMPL_ALLOWED = {"ompl", "pipeline", "bench", "cli", "python"}
 MAX_LINES = 700
 # Being split on other branches (issues 11, 16, 17); each entry goes when its file is under the
 # limit (a note says which are still over). Navigator.cpp: 715 lines on s4-nav2.
-TEMPORARILY_LONG = {"src/ompl/AStar.cpp", "src/grid/HeadingCSpace.cpp",
+TEMPORARILY_LONG = {"src/grid/HeadingCSpace.cpp",
                     "src/navigation/Navigator.cpp"}
 # Files that sit in one module but belong to another until a branch moves them (path -> module).
-TEMPORARILY_MISPLACED = {"include/wmrnav/planning/AStar.h": "ompl"}
+TEMPORARILY_MISPLACED = {}
 SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc"}
 
 INCLUDE_RE = re.compile(r'^\s*#\s*include\s*[<"](wmrnav/([A-Za-z0-9_]+)/[^>"]*)[>"]', re.M)

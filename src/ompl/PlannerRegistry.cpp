@@ -40,7 +40,7 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/PluginLoader.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
-#include "wmrnav/planning/AStar.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

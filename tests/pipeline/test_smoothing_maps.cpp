@@ -46,8 +46,9 @@
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/pipeline/Pipeline.h"
-#include "wmrnav/planning/AStar.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
