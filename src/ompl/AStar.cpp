@@ -158,6 +158,13 @@ void AStar::setup() {
     setup_ = false;
     throw ompl::Exception(std::string("wmrnav::AStar: ") + e.what());
   }
+  // Coarse-to-fine levels (AStarDefaults.h); each keeps its search workspace across queries.
+  m.coarse.clear();
+  m.coarse.reserve(choice.coarseFactors.size());
+  for (int k : choice.coarseFactors) {
+    m.coarse.emplace_back();
+    m.coarse.back().lattice = Lattice::over(bounds, res * k);
+  }
   // Map-derived data (configuration space / grid, search map) is built by solve() under its
   // termination condition and dropped by clear(): every solve after clear() starts cold.
   OMPL_DEBUG("%s: %s path, lattice %d x %d at %g m", getName().c_str(), m.fast ? "fast" : "generic",
@@ -175,7 +182,13 @@ void AStar::resetCaches() {
   Impl& m = *impl_;
   m.validity.reset();
   m.mapReady = false;
+  for (Impl::CellLevel& l : m.coarse) {
+    l.validity.reset();
+    l.ready = false;
+  }
 }
+
+double AStar::lastResolution() const { return impl_->solvedResolution; }
 
 bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   Impl& m = *impl_;
@@ -223,7 +236,22 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     m.validity->begin(ptc);
     if (m.se2 && headingLattice_) return solveHeading(ptc, region);
-    return solveCell(ptc, region);
+    bool finer = false;
+    for (Impl::CellLevel& l : m.coarse) {
+      if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
+      if (!l.ready) {
+        l.validity->prepare([&ptc] { return ptc(); });  // generic: nothing to build
+        l.search.setMap(l.lattice.width, l.lattice.height, l.validity->cellBitmap());
+        l.ready = true;
+      }
+      l.validity->begin(ptc);
+      const ob::PlannerStatus st =
+          solveCell(ptc, region, l.lattice, *l.validity, l.search, false, finer);
+      if (!finer) return st;
+      m.links.clear();
+      m.reachedLink.reset();
+    }
+    return solveCell(ptc, region, m.lattice, *m.validity, m.search, true, finer);
   } catch (const std::exception& e) {
     return fail(ob::PlannerStatus::CRASH, std::string("internal error: ") + e.what());
   }

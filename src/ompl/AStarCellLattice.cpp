@@ -2,9 +2,13 @@
 // move and turns in place at cell centres (AStar.h). Validity: LatticeValidity.
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 #include <unordered_map>
 
 #include "AStarImpl.h"
@@ -27,13 +31,14 @@ int stepDir(const GridCell& a, const GridCell& b) {
 }  // namespace
 
 ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
-                                   const ob::GoalRegion* region) {
+                                   const ob::GoalRegion* region, const Lattice& lat,
+                                   LatticeValidity& v, CellLatticeSearch& search, bool last,
+                                   bool& finer) {
   Impl& m = *impl_;
   const ob::StateSpace& space = *si_->getStateSpace();
-  const Lattice& lat = m.lattice;
   const double res = lat.resolution;
-  LatticeValidity& v = *m.validity;
   m.lastHeading = false;
+  finer = false;
   auto centre = [&](int x, int y, double yaw) {
     const Eigen::Vector2d c = lat.centre(x, y);
     return Pose2(c.x(), c.y(), m.se2 ? yaw : 0.0);
@@ -57,6 +62,10 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
     }
   }
   if (seeds.empty()) {
+    if (!last) {
+      finer = true;  // a coarse level: try the next finer one
+      return ob::PlannerStatus::ABORT;
+    }
     return fail(ob::PlannerStatus::INVALID_START,
                 "invalid start: no lattice connection (no collision-free straight move from the "
                 "start to a lattice cell around it; try lattice=heading or a finer resolution)");
@@ -103,6 +112,36 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
     if (!v.cellMove(x, y, dirOut)) return kInf;
     return base;
   };
+  // A GoalState / GoalStates region is satisfied only within threshold / w of one of its
+  // states (w: the x-y weight of the space's distance; on SE2 and 2-D RealVector distanceGoal
+  // >= w x the x-y distance): farther cells skip the virtual isSatisfied call.
+  std::vector<Pose2> goalPoints;
+  double nearSq = -1.0;  // < 0: no filter
+  {
+    const ob::Goal& goal = *pdef_->getGoal();
+    double w = 1.0;
+    if (m.se2) w = space.as<ob::CompoundStateSpace>()->getSubspaceWeight(0);
+    if (typeid(goal) == typeid(ob::GoalState)) {
+      goalPoints.push_back(stateToPose(space, goal.as<ob::GoalState>()->getState()));
+    } else if (typeid(goal) == typeid(ob::GoalStates)) {
+      const auto* gs = goal.as<ob::GoalStates>();
+      for (std::size_t i = 0; i < gs->getStateCount(); ++i)
+        goalPoints.push_back(stateToPose(space, gs->getState(static_cast<unsigned>(i))));
+    }
+    if (!goalPoints.empty() && w > 0.0) {
+      const double r = std::max(0.0, region->getThreshold()) / w * (1.0 + 1e-9) + 1e-9 * res;
+      nearSq = r * r;
+    }
+  }
+  auto mayBeInRegion = [&](int x, int y) {
+    if (nearSq < 0.0) return true;
+    const Eigen::Vector2d c = lat.centre(x, y);
+    for (const Pose2& g : goalPoints) {
+      const double dx = c.x() - g.x, dy = c.y() - g.y;
+      if (dx * dx + dy * dy <= nearSq) return true;
+    }
+    return false;
+  };
   auto isGoalCell = [&](int x, int y, int dirIn) -> bool {
     if (v.timedOut()) return false;
     for (const auto& l : m.links) {
@@ -115,6 +154,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
         return true;
       }
     }
+    if (!mayBeInRegion(x, y)) return false;
     double yaw = 0.0;
     if (dirIn >= 0)
       yaw = griddir::heading(dirIn);
@@ -152,10 +192,12 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   openSize_ = 0;
   CellSearchResult r;
   if (v.cellBitmapExact())  // point robot on its own grid
-    r = m.search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
+    r = search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
   else
-    r = m.search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
+    r = search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
   m.hadSearch = true;
+  m.solvedLattice = &lat;
+  m.solvedSearch = &search;
   expansions_ = r.expansions;
   maxOpen_ = r.maxOpenSize;
   openSize_ = 0;
@@ -164,6 +206,10 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   const bool found = r.found() && !v.timedOut();
   const ob::PlannerStatus failStatus =
       timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+  if (!found && !timedOut && !last) {
+    finer = true;  // a coarse level: try the next finer one
+    return ob::PlannerStatus::ABORT;
+  }
   if (!found) {
     const std::string n = std::to_string(r.expansions);
     const std::string why =
@@ -221,16 +267,25 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
     exact = true;  // a lattice node inside the goal region
   }
   // Merge straight runs (same heading, no turn): the union of the cell moves.
+  m.solvedResolution = res;
+  if (!v.fast()) {
+    // Generic path: every motion of `poses` was si->checkMotion in the search.
+    return submitPath(poses, poses, exact, difference,
+                      [&v](const Pose2& a, const Pose2& b) { return v.accepted(a, b); });
+  }
   return submitPath(poses, mergeStraightRuns(poses, m.se2, res), exact, difference);
 }
 
 void AStar::cellPlannerData(ob::PlannerData& data) const {
   const Impl& m = *impl_;
-  const Lattice& lat = m.lattice;
+  if (!m.solvedLattice || !m.solvedSearch) return;
+  const Lattice& lat = *m.solvedLattice;
   std::vector<ob::State*> owned;
   std::unordered_map<std::size_t, unsigned> vertexOf;
   std::vector<std::pair<GridCell, GridCell>> expanded;
-  m.search.forEachExpanded([&](GridCell c, GridCell parent) { expanded.push_back({c, parent}); });
+  m.solvedSearch->forEachExpanded([&](GridCell c, GridCell parent) {
+    expanded.push_back({c, parent});
+  });
   // Start vertices first.
   const std::vector<unsigned> startIdx = addStartVertices(data, m.starts, owned);
   for (const auto& [c, parent] : expanded) {

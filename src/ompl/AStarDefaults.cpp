@@ -24,6 +24,17 @@ double autoResolution(const AStarProblemTraits& p, bool headingLattice) {
   return std::max({rExt, p.mapCell, footprint ? rFp : p.validityResolution});
 }
 
+std::vector<int> coarseFactors(const AStarProblemTraits& p, const AStarSettings& s,
+                               bool headingLattice, double resolution) {
+  std::vector<int> f;
+  if (s.resolution > 0.0 || p.footprintChecker || (headingLattice && p.se2) || !(resolution > 0.0))
+    return f;
+  const double across = std::min(p.width, p.height) / resolution;
+  for (int k = kCoarseMaxFactor; k >= 2; k /= 2)
+    if (across / k >= kCoarseMinCells) f.push_back(k);
+  return f;
+}
+
 AStarChoices choose(const AStarProblemTraits& p, const AStarSettings& s) {
   AStarChoices c;
   const bool autoLattice = s.lattice == "auto";
@@ -37,6 +48,11 @@ AStarChoices choose(const AStarProblemTraits& p, const AStarSettings& s) {
            ? ", " + std::to_string(c.headings) + " headings" + (s.headings == 0 ? " (auto)" : "")
            : std::string()) +
       ", resolution " + std::to_string(c.resolution) + " m" + (s.resolution > 0.0 ? "" : " (auto)");
+  c.coarseFactors = coarseFactors(p, s, c.headingLattice, c.resolution);
+  if (!c.coarseFactors.empty()) {
+    c.note += ", coarse-to-fine";
+    for (int k : c.coarseFactors) c.note += " x" + std::to_string(k);
+  }
   return c;
 }
 

@@ -18,6 +18,15 @@ namespace wmrnav {
 constexpr double kLineReach = 3.0;
 
 struct AStar::Impl {
+  /// A coarse level of the coarse-to-fine cell lattice (generic path, automatic resolution):
+  /// solved first; the next finer level only when it has no path.
+  struct CellLevel {
+    Lattice lattice;
+    std::unique_ptr<LatticeValidity> validity;  // per query (clear() drops it)
+    CellLatticeSearch search;                   // its workspace is kept across queries
+    bool ready = false;
+  };
+
   bool se2 = false;
   bool fast = false;
   Lattice lattice;
@@ -25,8 +34,13 @@ struct AStar::Impl {
   HeadingLatticeSearch hsearch;
   // Map-derived data and validity caches; dropped by clear() (a new query starts cold).
   std::unique_ptr<LatticeValidity> validity;
-  bool mapReady = false;      // validity prepared and the search map set for this setup
-  double buildSeconds = 0.0;  // CPU time of the last map build (inside solve)
+  bool mapReady = false;          // validity prepared and the search map set for this setup
+  double buildSeconds = 0.0;      // CPU time of the last map build (inside solve)
+  std::vector<CellLevel> coarse;  // coarsest first; empty: the lattice alone
+  // The lattice and search of the last cell-lattice solve (planner data).
+  const Lattice* solvedLattice = nullptr;
+  const CellLatticeSearch* solvedSearch = nullptr;
+  double solvedResolution = 0.0;
 
   // Per-query data, cell lattice.
   struct Source {
@@ -69,6 +83,9 @@ struct AStar::Impl {
 
   void clearQuery() {
     hadSearch = false;
+    solvedLattice = nullptr;
+    solvedSearch = nullptr;
+    solvedResolution = 0.0;
     sources.clear();
     starts.clear();
     goals.clear();

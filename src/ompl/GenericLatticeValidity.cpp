@@ -44,6 +44,7 @@ class GenericLatticeValidity final : public LatticeValidity {
   GenericLatticeValidity(const ob::SpaceInformationPtr& si, const Lattice& lattice, bool se2,
                          int headings)
       : LatticeValidity(si, lattice, se2, headings) {
+    recordMotions_ = true;
     const std::size_t n = lattice_.cellCount();
     nodeKnown_.reset(n);
     nodeOk_.reset(n);

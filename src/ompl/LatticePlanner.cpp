@@ -165,9 +165,9 @@ bool LatticePlanner::readQuery(std::vector<Pose2>& starts, std::vector<Pose2>& g
   return true;
 }
 
-ob::PlannerStatus LatticePlanner::submitPath(const std::vector<Pose2>& poses,
-                                             const std::vector<Pose2>& merged, bool exact,
-                                             double difference) {
+ob::PlannerStatus LatticePlanner::submitPath(
+    const std::vector<Pose2>& poses, const std::vector<Pose2>& merged, bool exact,
+    double difference, const std::function<bool(const Pose2&, const Pose2&)>& checked) {
   // Independent verification with the SpaceInformation (the same checks any user would run).
   auto verified = [&](og::PathGeometric& path) {
     const auto& states = path.getStates();
@@ -177,6 +177,25 @@ ob::PlannerStatus LatticePlanner::submitPath(const std::vector<Pose2>& poses,
     }
     return true;
   };
+  if (checked) {
+    // Every motion of `poses` that `checked` accepted was si->checkMotion on these very states.
+    bool ok = true;
+    for (std::size_t i = 0; i < poses.size() && ok; ++i) {
+      poseToState(*si_->getStateSpace(), poses[i], scratch(0));
+      ok = si_->isValid(scratch(0));
+      if (ok && i > 0 && !checked(poses[i - 1], poses[i])) {
+        poseToState(*si_->getStateSpace(), poses[i - 1], scratch(1));
+        ok = si_->checkMotion(scratch(1), scratch(0));
+      }
+    }
+    if (!ok) {
+      return fail(ob::PlannerStatus::ABORT,
+                  "internal error: the lattice path failed verification with si->checkMotion; "
+                  "no path returned");
+    }
+    return addPath(std::make_shared<og::PathGeometric>(posesToPath(si_, poses)), poses, exact,
+                   difference);
+  }
   auto path = std::make_shared<og::PathGeometric>(posesToPath(si_, merged));
   if (!verified(*path)) {
     // A validator that samples may judge merged segments differently.
@@ -187,6 +206,12 @@ ob::PlannerStatus LatticePlanner::submitPath(const std::vector<Pose2>& poses,
                   "no path returned");
     }
   }
+  return addPath(path, merged, exact, difference);
+}
+
+ob::PlannerStatus LatticePlanner::addPath(const std::shared_ptr<og::PathGeometric>& path,
+                                          const std::vector<Pose2>& merged, bool exact,
+                                          double difference) {
   lastLength_ = 0.0;
   lastBackward_ = 0;
   for (std::size_t i = 1; i < merged.size(); ++i) {

@@ -69,7 +69,19 @@ bool LatticeValidity::motion(const Pose2& a, const Pose2& b) {
   const ob::StateSpace& space = *si_->getStateSpace();
   poseToState(space, a, st(1));
   poseToState(space, b, st(2));
-  return si_->checkMotion(st(1), st(2));
+  const bool ok = si_->checkMotion(st(1), st(2));
+  if (ok && recordMotions_) accepted_.insert({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
+  return ok;
+}
+
+bool LatticeValidity::accepted(const Pose2& a, const Pose2& b) const {
+  return recordMotions_ && accepted_.count({a.x, a.y, a.yaw, b.x, b.y, b.yaw}) > 0;
+}
+
+std::size_t LatticeValidity::MotionHash::operator()(const std::array<double, 6>& k) const {
+  std::size_t h = 1469598103934665603ull;
+  for (double d : k) h = (h ^ std::hash<double>()(d)) * 1099511628211ull;
+  return h;
 }
 
 bool LatticeValidity::cellTurnYaw(int x, int y, double from, double to) {

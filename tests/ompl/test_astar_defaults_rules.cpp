@@ -83,3 +83,17 @@ TEST(AStarDefaults, ExplicitSettingsWinAndTheNoteSaysWhichWereAutomatic) {
   EXPECT_EQ(c.headings, 8);
   EXPECT_EQ(c.note, "lattice heading, 8 headings, resolution 0.100000 m");
 }
+
+TEST(AStarDefaults, CoarseToFineOnlyForPlainCheckersAtAutomaticResolution) {
+  AStarProblemTraits generic;  // OMPL's env1: 15 x 15, validity resolution 0.016 x 21.2
+  generic.width = generic.height = 15.0;
+  generic.validityResolution = 0.016 * std::hypot(15.0, 15.0);
+  AStarSettings s;
+  AStarChoices c = astar_defaults::choose(generic, s);
+  // 44 cells across: x8 (5.5 cells), x4 and x2; x16 (2.75 cells) is too coarse.
+  EXPECT_EQ(c.coarseFactors, (std::vector<int>{8, 4, 2}));
+  EXPECT_NE(c.note.find(", coarse-to-fine x8 x4 x2"), std::string::npos) << c.note;
+  s.resolution = 0.1;  // an explicit resolution is used as given
+  EXPECT_TRUE(astar_defaults::choose(generic, s).coarseFactors.empty());
+  EXPECT_TRUE(astar_defaults::choose(footprint(0.2, 0.25), AStarSettings{}).coarseFactors.empty());
+}

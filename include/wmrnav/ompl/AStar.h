@@ -75,6 +75,8 @@
 
 #include "wmrnav/grid/Lattice.h"
 #include "wmrnav/ompl/LatticePlanner.h"
+#include "wmrnav/ompl/LatticeValidity.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 #include "wmrnav/scene/Pose2.h"
 
 namespace wmrnav {
@@ -146,13 +148,21 @@ class AStar : public LatticePlanner {
   double lastMapBuildSeconds() const;
   /// Exact collision checks run by the configuration space / grid of the last solve (fast path).
   std::uint64_t exactChecks() const;
+  /// The lattice resolution of the last solution [m] (a coarse level's, coarse-to-fine), 0 if
+  /// none.
+  double lastResolution() const;
 
  private:
   void resetCaches();
   /// Builds the map-derived data under ptc; false when ptc stopped it.
   bool prepareMap(const ompl::base::PlannerTerminationCondition& ptc);
+  /// The cell-lattice search on one lattice; `last` = false (a coarse level): when it finds no
+  /// path it returns without fail() and sets `finer`.
   ompl::base::PlannerStatus solveCell(const ompl::base::PlannerTerminationCondition& ptc,
-                                      const ompl::base::GoalRegion* region);
+                                      const ompl::base::GoalRegion* region, const Lattice& lat,
+                                      LatticeValidity& v, CellLatticeSearch& search, bool last,
+                                      bool& finer);
+
   ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc,
                                          const ompl::base::GoalRegion* region);
   void cellPlannerData(ompl::base::PlannerData& data) const;

@@ -14,9 +14,16 @@
 //    the heading lattice, whose states are cells x headings), the map's cell, and a quarter of
 //    the footprint's inscribed diameter; without a footprint the last term is the validity-
 //    checking resolution x the space's maximum extent (what si->checkMotion resolves anyway).
+//  * coarse-to-fine (automatic resolution, cell lattice, plain StateValidityChecker only): the
+//    search runs first on lattices kCoarseMaxFactor, ..., 4, 2 times coarser (those at least
+//    kCoarseMinCells cells across) and on the next finer one only when a coarser one has no
+//    path; the finest is the resolution above, so resolution completeness is kept. Each edge is
+//    still checked by si->checkMotion (at the space's validity-checking resolution), so a coarse
+//    path is as valid as a fine one; it is optimal on its own lattice only.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace wmrnav {
 
@@ -45,7 +52,10 @@ struct AStarChoices {
   bool headingLattice = false;
   int headings = 16;
   double resolution = 0.0;
-  /// One line, e.g. "lattice heading (auto), 32 headings (auto), resolution 0.553150 m (auto)".
+  /// Coarse-to-fine: the factors of the coarse levels, coarsest first (empty: none).
+  std::vector<int> coarseFactors;
+  /// One line, e.g. "lattice heading (auto), 32 headings (auto), resolution 0.553150 m (auto)",
+  /// with ", coarse-to-fine x4 x2" when coarse levels are used.
   std::string note;
 };
 
@@ -57,6 +67,11 @@ constexpr double kDiscRatio = 0.68;
 constexpr double kElongated = 1.75;
 /// Lattice cells the extent term allows on the cell lattice (2^20).
 constexpr double kAutoCells = 1048576.0;
+/// The coarsest coarse-to-fine level (a power of 2), and the fewest cells across a level.
+/// (Measured on OMPL's env1 / circles harness: a failed very coarse level costs little, a solved
+/// one saves most of the edge checks; 4 x 4-cell levels still find env1's path.)
+constexpr int kCoarseMaxFactor = 16;
+constexpr double kCoarseMinCells = 4.0;
 
 /// lattice = auto: true for the heading lattice.
 bool autoHeadingLattice(const AStarProblemTraits& p);
@@ -64,6 +79,10 @@ bool autoHeadingLattice(const AStarProblemTraits& p);
 int autoHeadings(const AStarProblemTraits& p);
 /// resolution = 0 on the given lattice [m].
 double autoResolution(const AStarProblemTraits& p, bool headingLattice);
+/// Coarse-to-fine factors (coarsest first) for a lattice of the given resolution; empty unless
+/// the resolution is automatic, the lattice is the cell lattice and the checker is not wmrnav's.
+std::vector<int> coarseFactors(const AStarProblemTraits& p, const AStarSettings& s,
+                               bool headingLattice, double resolution);
 /// Applies the rules to the settings that are automatic.
 AStarChoices choose(const AStarProblemTraits& p, const AStarSettings& s);
 

@@ -9,7 +9,10 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/geometric/PathGeometric.h>
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,9 +52,15 @@ class LatticePlanner : public ompl::base::Planner {
   ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, const std::string& why);
   /// Builds the solution from the lattice poses (`merged`: straight runs joined), re-verifies it
   /// with the SpaceInformation (falling back to the unmerged poses) and adds it to pdef_.
-  ompl::base::PlannerStatus submitPath(const std::vector<Pose2>& poses,
-                                       const std::vector<Pose2>& merged, bool exact,
-                                       double difference);
+  /// With `checked` (the generic path, whose every lattice motion was a si->checkMotion call on
+  /// the same states): the unmerged poses are submitted, and only motions `checked` did not
+  /// accept are checked again (states are always re-checked with si->isValid).
+  ompl::base::PlannerStatus submitPath(
+      const std::vector<Pose2>& poses, const std::vector<Pose2>& merged, bool exact,
+      double difference, const std::function<bool(const Pose2&, const Pose2&)>& checked = {});
+  /// Adds a verified path to pdef_ (length and backward moves from its poses).
+  ompl::base::PlannerStatus addPath(const std::shared_ptr<ompl::geometric::PathGeometric>& path,
+                                    const std::vector<Pose2>& poses, bool exact, double difference);
   /// Adds the poses as start vertices (states owned by `owned`, freed by the caller after
   /// data.decoupleFromPlanner()); returns their vertex indices.
   std::vector<unsigned> addStartVertices(ompl::base::PlannerData& data,

@@ -16,9 +16,11 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 #include "wmrnav/grid/Lattice.h"
@@ -82,8 +84,12 @@ class LatticeValidity {
   /// Turning in place at (x, y) between two arbitrary yaws (connections).
   virtual bool headingTurnYaw(int x, int y, double from, double to);
 
-  /// The exact motion a -> b by si->checkMotion (counted as an expensive check).
+  /// The exact motion a -> b by si->checkMotion. The generic path records the motions it accepts
+  /// (accepted()), so the path it returns needs no second si->checkMotion of the same motions.
   bool motion(const Pose2& a, const Pose2& b);
+  /// Whether si->checkMotion accepted exactly a -> b during this object's life (generic path;
+  /// always false on the configuration-space path, whose paths are fully re-verified).
+  bool accepted(const Pose2& a, const Pose2& b) const;
   /// The same, counted as an expensive check (polls the ptc every 16).
   bool expensiveMotion(const Pose2& a, const Pose2& b) {
     expensive();
@@ -98,6 +104,7 @@ class LatticeValidity {
   ompl::base::State* st(int i) { return scratch_[i]; }
   Pose2 centre(int x, int y, double yaw) const;
 
+  bool recordMotions_ = false;  // set by the generic implementation
   ompl::base::SpaceInformationPtr si_;
   Lattice lattice_;
   bool se2_;
@@ -111,6 +118,10 @@ class LatticeValidity {
   bool timedOut_ = false;
   unsigned expensive_ = 0;
   std::uint64_t polledAt_ = 0;
+  struct MotionHash {
+    std::size_t operator()(const std::array<double, 6>& k) const;
+  };
+  std::unordered_set<std::array<double, 6>, MotionHash> accepted_;
 };
 
 }  // namespace wmrnav
