@@ -1,9 +1,8 @@
 #include "wmrnav/ompl/ControlSetup.h"
 
+#include <cmath>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
-
-#include <cmath>
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -32,8 +31,7 @@ DiffDriveStatePropagator::DiffDriveStatePropagator(const oc::SpaceInformationPtr
 void DiffDriveStatePropagator::propagate(const ob::State* state, const oc::Control* control,
                                          double duration, ob::State* result) const {
   const auto* s = state->as<ob::SE2StateSpace::StateType>();
-  const Pose2 p =
-      drive_.stepExact({s->getX(), s->getY(), s->getYaw()}, toWheels(control), duration);
+  const Pose2 p = drive_.stepExact({s->getX(), s->getY(), s->getYaw()}, toWheels(control), duration);
   // poseToState keeps OMPL's SO2 range [-pi, pi) (our wrap is (-pi, pi]) and leaves x, y
   // unclamped, so leaving the bounds stays detectable.
   poseToState(*si_->getStateSpace(), p, result);
@@ -147,10 +145,8 @@ unsigned int FuzzySteeringSampler::sampleTo(oc::Control* control, const ob::Stat
     // for the target, which alone explores poorly where the way there is not straight.
     if (!controlSampler_) controlSampler_ = csi_->allocControlSampler();
     controlSampler_->sample(trial);
-    const unsigned int duration =
-        csi_->getMinControlDuration() +
-        rng_.uniformInt(
-            0, static_cast<int>(csi_->getMaxControlDuration() - csi_->getMinControlDuration()));
+    const unsigned int duration = csi_->getMinControlDuration() +
+        rng_.uniformInt(0, static_cast<int>(csi_->getMaxControlDuration() - csi_->getMinControlDuration()));
     const unsigned int steps = csi_->propagateWhileValid(source, trial, duration, reached);
     consider(steps, reached);
   }
@@ -184,12 +180,10 @@ oc::PathControl toPathControl(const oc::SpaceInformationPtr& si, const SimResult
   ob::State* s = si->allocState();
   poseToState(space, run.trace.front().pose, s);
   path.append(s);
-  const auto steps =
-      static_cast<unsigned int>(std::lround(controlPeriod / si->getPropagationStepSize()));
+  const auto steps = static_cast<unsigned int>(std::lround(controlPeriod / si->getPropagationStepSize()));
   if (steps == 0 || std::abs(steps * si->getPropagationStepSize() - controlPeriod) > 1e-9)
-    throw InvalidArgument(
-        "toPathControl: the control period must be a multiple of the "
-        "propagation step size");
+    throw InvalidArgument("toPathControl: the control period must be a multiple of the "
+                          "propagation step size");
   oc::Control* c = si->allocControl();
   ob::State* next = si->allocState();
   for (const auto& sample : run.trace) {

@@ -23,12 +23,9 @@ bool FootprintMotionValidator::checkMotion(const ob::State* s1, const ob::State*
   // OMPL's contract: s1 is assumed valid, s2 must be checked. The swept test covers both ends
   // and everything between; bounds are checked at s2 (the segment is convex in x, y, so the
   // reference point stays inside the bounds box when both ends are).
-  const bool ok =
-      si_->satisfiesBounds(s2) && world_->isValid(b) && !world_->motionInCollision(a, b);
-  if (ok)
-    ++valid_;
-  else
-    ++invalid_;
+  const bool ok = si_->satisfiesBounds(s2) && world_->isValid(b) && !world_->motionInCollision(a, b);
+  if (ok) ++valid_;
+  else ++invalid_;
   return ok;
 }
 
@@ -43,10 +40,8 @@ bool FootprintMotionValidator::checkMotion(const ob::State* s1, const ob::State*
   for (int i = 0; i < 30 && hi - lo > 1e-6; ++i) {
     const double mid = 0.5 * (lo + hi);
     const Pose2 m = interpolate(a, b, mid);
-    if (world_->isValid(m) && !world_->motionInCollision(a, m))
-      lo = mid;
-    else
-      hi = mid;
+    if (world_->isValid(m) && !world_->motionInCollision(a, m)) lo = mid;
+    else hi = mid;
   }
   if (lastValid.first != nullptr) space.interpolate(s1, s2, lo, lastValid.first);
   lastValid.second = lo;

@@ -10,11 +10,11 @@
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Limits.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
