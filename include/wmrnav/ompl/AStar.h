@@ -21,7 +21,9 @@
 //    only where a layer is uncertain, cached. For a point robot on an aligned grid map the search
 //    is the plain bitmap search (ConfigurationGrid, no per-edge calls).
 //  * generic path: any other StateValidityChecker. si->isValid at lattice nodes (per cell and
-//    heading on SE2, cached), si->checkMotion for every move and rotation (cached).
+//    heading on SE2, cached), si->checkMotion for every move and rotation (cached). At the
+//    automatic resolution on the cell lattice it solves coarse-to-fine (AStarDefaults.h) and
+//    returns the unmerged lattice path (its motions are the si->checkMotion calls of the search).
 // On SE2 the robot heads along each move and turns in place at lattice vertices (the path has a
 // rotation state there); the last state has the goal's yaw. Every state and motion of the
 // returned path is re-verified with si->isValid / si->checkMotion.
