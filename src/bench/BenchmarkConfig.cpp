@@ -24,98 +24,13 @@ namespace wmrnav {
 
 namespace {
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    throw ParseError(file_, yamlPosition(n), msg);
-  }
-  [[noreturn]] void failTop(const std::string& msg) const { throw ParseError(file_, "", msg); }
-
-  void onlyKeys(const YAML::Node& map, const std::set<std::string>& allowed,
-                const std::string& what) const {
-    if (!map.IsMap()) fail(map, what + ": expected a mapping");
-    for (const auto& kv : map) {
-      const std::string k = key(kv.first, what);
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, what + ": unknown key '" + k + "' (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + ": expected a number");
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(n, what + ": must be finite");
-    return v;
-  }
-
-  /// An integer in [lo, hi]: rejects fractions ("2.7"), exponents beyond the range ("1e308") and
-  /// values that would wrap in the target type ("4294967297" for a 32-bit count).
-  long long integer(const YAML::Node& n, const std::string& what, long long lo,
-                    long long hi) const {
-    const double v = number(n, what);
-    if (v != std::floor(v))
-      fail(n, what + ": expected " + (lo >= 1 ? "a positive integer" : "an integer") + ", got '" +
-                  n.Scalar() + "'");
-    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-      fail(n, what + ": " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
-    return static_cast<long long>(v);
-  }
-
-  /// Map keys must be scalars (yaml-cpp's own message for a list key is "bad conversion").
-  std::string key(const YAML::Node& k, const std::string& what) const {
-    if (!k.IsScalar()) fail(k, what + ": a key must be a plain name, not a list or mapping");
-    return k.Scalar();
-  }
-
-  std::string string(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + ": expected a string");
-    return n.Scalar();
-  }
-
-  Pose2 pose(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence() || (n.size() != 3 && n.size() != 2))
-      fail(n, what + ": expected [x, y, yaw] (or [x, y])");
-    const double yaw = n.size() == 3 ? number(n[2], what + " yaw") : 0.0;
-    return {number(n[0], what + " x"), number(n[1], what + " y"), wrapAngle(yaw)};
-  }
-
-  /// ${VAR} from the environment, then relative paths against the config's folder.
-  std::string path(const YAML::Node& n, const std::string& what) const {
-    std::string s = string(n, what), out;
-    for (std::size_t i = 0; i < s.size();) {
-      if (s.compare(i, 2, "${") == 0) {
-        const auto close = s.find('}', i);
-        if (close == std::string::npos) fail(n, what + ": unterminated ${");
-        const std::string var = s.substr(i + 2, close - i - 2);
-        const char* val = std::getenv(var.c_str());
-        if (!val) fail(n, what + ": environment variable " + var + " is not set");
-        out += val;
-        i = close + 1;
-      } else {
-        out += s[i++];
-      }
-    }
-    fs::path p(out);
-    if (p.is_relative()) p = fs::path(file_).parent_path() / p;
-    return p.lexically_normal().string();
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+/// [x, y, yaw] or [x, y] (yaw 0), yaw wrapped to (-pi, pi].
+Pose2 readPose(const YamlFile& r, const YAML::Node& n, const std::string& what) {
+  if (!n.IsSequence() || (n.size() != 3 && n.size() != 2))
+    r.fail(n, what + ": expected [x, y, yaw] (or [x, y])");
+  const double yaw = n.size() == 3 ? r.number(n[2], what + " yaw") : 0.0;
+  return {r.number(n[0], what + " x"), r.number(n[1], what + " y"), wrapAngle(yaw)};
+}
 
 std::string scalarText(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
@@ -126,9 +41,9 @@ std::string scalarText(const YAML::Node& n) {
 
 // One footprint parser for scenes and bench configs (scene/YamlSceneLoader.h); a path here
 // also expands ${VAR} and resolves against the config's folder.
-Polygon readFootprint(const Reader& r, const YAML::Node& n) {
+Polygon readFootprint(const YamlFile& r, const YAML::Node& n) {
   if (n.IsScalar() && n.Scalar() != "point" && !parseRectangleSpec(n.Scalar())) {
-    const std::string p = r.path(n, "footprint");
+    const std::string p = r.filePath(n, "footprint");
     try {
       return loadFootprint(p);
     } catch (const ParseError&) {
@@ -137,25 +52,24 @@ Polygon readFootprint(const Reader& r, const YAML::Node& n) {
       r.fail(n, "footprint '" + p + "': " + e.what());
     }
   }
-  return footprintFromYaml(n, r.file(), "footprint");
+  return footprintFromYaml(n, r.path(), "footprint");
 }
 
-void checkPose(const Reader& r, const YAML::Node& n, const CollisionWorld& world, const Pose2& p,
+void checkPose(const YamlFile& r, const YAML::Node& n, const CollisionWorld& world, const Pose2& p,
                const std::string& what) {
   if (!world.isValid(p))
     r.fail(n, what + " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
                   std::to_string(p.yaw) + ") is out of bounds or in collision");
 }
 
-BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t index) {
+BenchmarkSceneConfig readScene(const YamlFile& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "scenes[" + std::to_string(index) + "]";
-  r.onlyKeys(n,
-             {"file", "name", "footprint", "state_space", "goal_threshold", "queries",
-              "movingai_scenarios"},
-             what);
+  r.requireMap(n, what,
+               {"file", "name", "footprint", "state_space", "goal_threshold", "queries",
+                "movingai_scenarios"});
   if (!n["file"]) r.fail(n, what + ": missing 'file'");
   BenchmarkSceneConfig sc;
-  sc.file = r.path(n["file"], what + ".file");
+  sc.file = r.filePath(n["file"], what + ".file");
   if (!fs::exists(sc.file)) r.fail(n["file"], what + ".file: no such file '" + sc.file + "'");
   sc.scene = loadScene(sc.file);
   sc.name = n["name"] ? r.string(n["name"], what + ".name") : sc.scene.name;
@@ -179,9 +93,10 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
     if (!qs.IsSequence()) r.fail(qs, what + ".queries: expected a list");
     for (std::size_t i = 0; i < qs.size(); ++i) {
       const std::string qw = what + ".queries[" + std::to_string(i) + "]";
-      r.onlyKeys(qs[i], {"start", "goal"}, qw);
+      r.requireMap(qs[i], qw, {"start", "goal"});
       if (!qs[i]["start"] || !qs[i]["goal"]) r.fail(qs[i], qw + ": needs start and goal");
-      BenchmarkQuery q{r.pose(qs[i]["start"], qw + ".start"), r.pose(qs[i]["goal"], qw + ".goal"),
+      BenchmarkQuery q{readPose(r, qs[i]["start"], qw + ".start"),
+                       readPose(r, qs[i]["goal"], qw + ".goal"),
                        "q" + std::to_string(sc.queries.size())};
       checkPose(r, qs[i]["start"], world, q.start, qw + ".start");
       checkPose(r, qs[i]["goal"], world, q.goal, qw + ".goal");
@@ -190,11 +105,11 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
   }
   if (const auto& ms = n["movingai_scenarios"]) {
     const std::string mw = what + ".movingai_scenarios";
-    r.onlyKeys(ms, {"file", "lines"}, mw);
+    r.requireMap(ms, mw, {"file", "lines"});
     if (!ms["file"] || !ms["lines"] || !ms["lines"].IsSequence())
       r.fail(ms, mw + ": needs file and a list of lines");
     if (!sc.scene.hasGrid()) r.fail(ms, mw + ": the scene has no grid");
-    const std::string scen = r.path(ms["file"], mw + ".file");
+    const std::string scen = r.filePath(ms["file"], mw + ".file");
     const auto all = loadMovingAiScenarios(scen);
     for (const auto& ln : ms["lines"]) {
       const int line = static_cast<int>(r.integer(ln, mw + ".lines", 1, 100000000));
@@ -225,22 +140,21 @@ BenchmarkSceneConfig readScene(const Reader& r, const YAML::Node& n, std::size_t
 }  // namespace
 
 BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
-  Reader r(path);
   YAML::Node root;
   try {
     requireRegularFile(path);  // a FIFO would block YAML::LoadFile
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    r.failTop("cannot read benchmark config");
+    throw ParseError(path, "", "cannot read benchmark config");
   } catch (const YAML::ParserException& e) {
     throw ParseError(
         path, std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
   }
-  if (!root.IsMap()) r.failTop("expected a mapping at the top level");
-  r.onlyKeys(root,
-             {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs", "planners",
-              "scenes", "tracking"},
-             "benchmark config");
+  const YamlFile r(path, root);
+  if (!root.IsMap()) r.fail("expected a mapping at the top level");
+  r.requireMap(root, "benchmark config",
+               {"name", "time_limit", "memory_limit", "runs", "seed", "planner_configs", "planners",
+                "scenes", "tracking"});
   BenchmarkConfig c;
   c.sourcePath = path;
   c.name = root["name"] ? r.string(root["name"], "name") : fs::path(path).stem().string();
@@ -312,10 +226,9 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
       r.fail(scenes[i], "scenes: duplicate name '" + c.scenes.back().name + "' (set name:)");
   }
   if (const auto& t = root["tracking"]) {
-    r.onlyKeys(t,
-               {"path_planner", "plan_time", "controllers", "runs", "wheel_speed_noise",
-                "initial_offset", "plan_inflation"},
-               "tracking");
+    r.requireMap(t, "tracking",
+                 {"path_planner", "plan_time", "controllers", "runs", "wheel_speed_noise",
+                  "initial_offset", "plan_inflation"});
     auto& tc = c.tracking;
     tc.enabled = true;
     if (!t["path_planner"]) r.fail(t, "tracking: missing path_planner");
@@ -346,7 +259,7 @@ BenchmarkConfig loadBenchmarkConfig(const std::string& path) {
         r.fail(t["plan_inflation"], "tracking.plan_inflation: must be >= 0");
     }
     if (t["initial_offset"])
-      tc.initialOffset = r.pose(t["initial_offset"], "tracking.initial_offset");
+      tc.initialOffset = readPose(r, t["initial_offset"], "tracking.initial_offset");
   }
   return c;
 }

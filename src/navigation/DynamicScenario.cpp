@@ -3,15 +3,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "../scene/YamlUtil.h"  // the scene loaders' yaml-cpp helpers (file:line:column errors)
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace wmrnav {
 namespace {
-
-using detail::YamlFile;
 
 Polygon checked(const YamlFile& f, const YAML::Node& at, std::vector<Eigen::Vector2d> v,
                 const std::string& what) {

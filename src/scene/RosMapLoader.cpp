@@ -3,14 +3,14 @@
 #include <cmath>
 #include <filesystem>
 
-#include "YamlUtil.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/RasterImage.h"
 
 namespace wmrnav {
 namespace {
 
-RosMapInfo readInfo(const detail::YamlFile& f) {
+RosMapInfo readInfo(const YamlFile& f) {
   const YAML::Node& root = f.root();
   if (!root.IsMap())
     throw ParseError(f.path(), "",
@@ -54,12 +54,10 @@ RosMapInfo readInfo(const detail::YamlFile& f) {
 
 }  // namespace
 
-RosMapInfo loadRosMapInfo(const std::string& yamlPath) {
-  return readInfo(detail::YamlFile(yamlPath));
-}
+RosMapInfo loadRosMapInfo(const std::string& yamlPath) { return readInfo(YamlFile(yamlPath)); }
 
 OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied) {
-  const detail::YamlFile f(yamlPath);
+  const YamlFile f(yamlPath);
   const RosMapInfo info = readInfo(f);
   if (!std::filesystem::exists(info.image))
     f.fail(f.root()["image"], "image file '" + info.image + "' not found");

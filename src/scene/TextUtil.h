@@ -1,8 +1,10 @@
-// Private helpers shared by the scene loaders: whole-file reads and strict number parsing.
+// Private helpers shared by the scene loaders: whole-file reads and number formatting.
 #pragma once
 
 #include <string>
 #include <string_view>
+
+#include "wmrnav/core/Text.h"
 
 namespace wmrnav::detail {
 
@@ -10,11 +12,11 @@ namespace wmrnav::detail {
 /// not a regular file (a FIFO would block forever) or above kMaxInputFileBytes.
 std::string readFile(const std::string& path);
 
-/// Strict parses: the whole (trimmed) text must be the number. False on any junk or overflow.
-bool parseInt(std::string_view s, long long& out);
-bool parseDouble(std::string_view s, double& out);
+// The strict number parses live in core (YamlFile uses them too).
+using wmrnav::parseDouble;
+using wmrnav::parseInt;
+using wmrnav::trim;
 
-std::string_view trim(std::string_view s);
 /// Short form of a number for messages, "%.6g" (std::to_string prints 1e300 with 300 digits).
 std::string g6(double v);
 /// Lower-case file extension including the dot (".yaml"), empty when none.

@@ -4,14 +4,12 @@
 #include <filesystem>
 
 #include "TextUtil.h"
-#include "YamlUtil.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 
 namespace wmrnav {
 namespace {
-
-using detail::YamlFile;
 
 /// Validates and orients a polygon read from `at`; errors carry the node's position.
 Polygon checkedPolygon(const YamlFile& f, const YAML::Node& at, std::vector<Eigen::Vector2d> v,

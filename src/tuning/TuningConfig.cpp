@@ -7,13 +7,13 @@
 #include <optional>
 #include <sstream>
 
-#include "YamlRead.h"
 #include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/core/Error.h"
+#include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/tuning/GaConfig.h"
 
 namespace wmrnav {
-using namespace tuning_detail;
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& tunableGainNames() {
@@ -75,59 +75,52 @@ std::optional<std::pair<double, double>> rectangleOf(const std::string& t) {
   }
 }
 
-std::string resolve(const std::string& source, const std::string& rel) {
-  const fs::path p(rel);
-  if (p.is_absolute()) return rel;
-  return (fs::path(source).parent_path() / p).lexically_normal().string();
-}
-
-std::vector<TrackingCaseSpec> parseCases(const std::string& file, const YAML::Node& list,
+std::vector<TrackingCaseSpec> parseCases(const YamlFile& f, const YAML::Node& list,
                                          const std::string& what) {
-  if (!list.IsSequence()) fail(file, list, what + ": expected a list of cases");
+  if (!list.IsSequence()) f.fail(list, what + ": expected a list of cases");
   std::vector<TrackingCaseSpec> out;
   for (const auto& c : list) {
-    requireMap(file, c, what + "[]", {"name", "scene", "waypoints", "order", "poses", "footprint"});
+    f.requireMap(c, what + "[]", {"name", "scene", "waypoints", "order", "poses", "footprint"});
     for (const char* k : {"name", "scene"})
-      if (!c[k]) fail(file, c, what + "[]: missing '" + k + "'");
+      if (!c[k]) f.fail(c, what + "[]: missing '" + k + "'");
     if (!c["waypoints"] == !c["poses"])
-      fail(file, c, what + "[]: give exactly one of 'waypoints' and 'poses'");
+      f.fail(c, what + "[]: give exactly one of 'waypoints' and 'poses'");
     TrackingCaseSpec s;
-    s.name = string(file, c["name"], what + "[].name");
-    s.position = file + ":" + where(c);
-    s.scene = resolve(file, string(file, c["scene"], what + "[" + s.name + "].scene"));
+    s.name = f.string(c["name"], what + "[].name");
+    s.position = f.path() + ":" + YamlFile::position(c);
+    s.scene = f.resolve(f.string(c["scene"], what + "[" + s.name + "].scene"));
     if (c["footprint"]) {
-      s.footprint = string(file, c["footprint"], what + "[" + s.name + "].footprint");
-      if (!rectangleOf(s.footprint)) s.footprint = resolve(file, s.footprint);
+      s.footprint = f.string(c["footprint"], what + "[" + s.name + "].footprint");
+      if (!rectangleOf(s.footprint)) s.footprint = f.resolve(s.footprint);
     }
     if (const YAML::Node& ps = c["poses"]) {
       if (!ps.IsSequence() || ps.size() < 2)
-        fail(file, ps, what + "[" + s.name + "].poses: expected [[x, y, yaw], ...] (>= 2)");
+        f.fail(ps, what + "[" + s.name + "].poses: expected [[x, y, yaw], ...] (>= 2)");
       for (const auto& p : ps) {
         if (!p.IsSequence() || p.size() != 3)
-          fail(file, p, what + "[" + s.name + "].poses: expected [x, y, yaw]");
-        s.poses.push_back(Pose2{number(file, p[0], "pose x"), number(file, p[1], "pose y"),
-                                number(file, p[2], "pose yaw")});
+          f.fail(p, what + "[" + s.name + "].poses: expected [x, y, yaw]");
+        s.poses.push_back(
+            Pose2{f.number(p[0], "pose x"), f.number(p[1], "pose y"), f.number(p[2], "pose yaw")});
       }
       for (const auto& o : out)
-        if (o.name == s.name) fail(file, c["name"], what + ": duplicate case '" + s.name + "'");
+        if (o.name == s.name) f.fail(c["name"], what + ": duplicate case '" + s.name + "'");
       out.push_back(std::move(s));
       continue;
     }
     const YAML::Node& w = c["waypoints"];
-    if (!w.IsSequence()) fail(file, w, what + "[" + s.name + "].waypoints: expected [[x, y], ...]");
+    if (!w.IsSequence()) f.fail(w, what + "[" + s.name + "].waypoints: expected [[x, y], ...]");
     for (const auto& p : w) {
       if (!p.IsSequence() || p.size() != 2)
-        fail(file, p, what + "[" + s.name + "].waypoints: expected [x, y]");
-      s.waypoints.emplace_back(number(file, p[0], "waypoint x"), number(file, p[1], "waypoint y"));
+        f.fail(p, what + "[" + s.name + "].waypoints: expected [x, y]");
+      s.waypoints.emplace_back(f.number(p[0], "waypoint x"), f.number(p[1], "waypoint y"));
     }
     if (c["order"])
-      s.order = static_cast<int>(integer(file, c["order"], what + "[" + s.name + "].order", 2, 8));
+      s.order = static_cast<int>(f.integer(c["order"], what + "[" + s.name + "].order", 2, 8));
     if (s.waypoints.size() < static_cast<std::size_t>(s.order))
-      fail(file, w,
-           what + "[" + s.name + "]: need at least 'order' (" + std::to_string(s.order) +
-               ") waypoints");
+      f.fail(w, what + "[" + s.name + "]: need at least 'order' (" + std::to_string(s.order) +
+                    ") waypoints");
     for (const auto& o : out)
-      if (o.name == s.name) fail(file, c["name"], what + ": duplicate case '" + s.name + "'");
+      if (o.name == s.name) f.fail(c["name"], what + ": duplicate case '" + s.name + "'");
     out.push_back(std::move(s));
   }
   return out;
@@ -157,64 +150,63 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
                                             std::to_string(e.mark.column + 1),
                      e.msg);
   }
-  requireMap(file, root, "tuning config",
-             {"fuzzy", "base_gains", "lookahead", "genes", "ga", "simulation", "cost", "training",
-              "held_out", "validation", "controller", "groups", "membership", "rules"});
+  const YamlFile f(file, root);
+  f.requireMap(root, "tuning config",
+               {"fuzzy", "base_gains", "lookahead", "genes", "ga", "simulation", "cost", "training",
+                "held_out", "validation", "controller", "groups", "membership", "rules"});
   TuningConfig c;
   c.source = file;
   if (root["controller"]) {
-    c.controller = string(file, root["controller"], "controller");
+    c.controller = f.string(root["controller"], "controller");
     if (tunableParameterNames(c.controller).empty())
-      fail(file, root["controller"],
-           "controller: '" + c.controller + "' (fuzzy, fuzzy_ff, pure_pursuit, kanayama)");
+      f.fail(root["controller"],
+             "controller: '" + c.controller + "' (fuzzy, fuzzy_ff, pure_pursuit, kanayama)");
   }
   if (const YAML::Node g = root["groups"]) {
-    requireMap(file, g, "groups", {"scaling", "membership", "rules"});
-    if (g["scaling"]) c.groups.scaling = boolean(file, g["scaling"], "groups.scaling");
-    if (g["membership"]) c.groups.membership = boolean(file, g["membership"], "groups.membership");
-    if (g["rules"]) c.groups.rules = boolean(file, g["rules"], "groups.rules");
+    f.requireMap(g, "groups", {"scaling", "membership", "rules"});
+    if (g["scaling"]) c.groups.scaling = f.boolean(g["scaling"], "groups.scaling");
+    if (g["membership"]) c.groups.membership = f.boolean(g["membership"], "groups.membership");
+    if (g["rules"]) c.groups.rules = f.boolean(g["rules"], "groups.rules");
   }
   if (const YAML::Node m = root["membership"]) {
-    requireMap(file, m, "membership", {"bits", "min", "max", "variables"});
+    f.requireMap(m, "membership", {"bits", "min", "max", "variables"});
     if (m["bits"])
-      c.groups.membershipBits =
-          static_cast<int>(integer(file, m["bits"], "membership.bits", 1, 16));
-    if (m["min"]) c.groups.gapMin = number(file, m["min"], "membership.min");
-    if (m["max"]) c.groups.gapMax = number(file, m["max"], "membership.max");
+      c.groups.membershipBits = static_cast<int>(f.integer(m["bits"], "membership.bits", 1, 16));
+    if (m["min"]) c.groups.gapMin = f.number(m["min"], "membership.min");
+    if (m["max"]) c.groups.gapMax = f.number(m["max"], "membership.max");
     if (!(c.groups.gapMin > 0 && c.groups.gapMin < c.groups.gapMax))
-      fail(file, m, "membership: need 0 < min < max");
+      f.fail(m, "membership: need 0 < min < max");
     if (m["variables"]) {
       c.groups.membershipVariables.clear();
-      if (!m["variables"].IsSequence()) fail(file, m["variables"], "membership.variables: a list");
+      if (!m["variables"].IsSequence()) f.fail(m["variables"], "membership.variables: a list");
       for (const auto& v : m["variables"])
-        c.groups.membershipVariables.push_back(string(file, v, "membership.variables[]"));
+        c.groups.membershipVariables.push_back(f.string(v, "membership.variables[]"));
     }
   }
   if (const YAML::Node r = root["rules"]) {
-    requireMap(file, r, "rules", {"symmetric"});
-    if (r["symmetric"]) c.groups.symmetricRules = boolean(file, r["symmetric"], "rules.symmetric");
+    f.requireMap(r, "rules", {"symmetric"});
+    if (r["symmetric"]) c.groups.symmetricRules = f.boolean(r["symmetric"], "rules.symmetric");
   }
-  if (root["fuzzy"]) c.fuzzyFile = resolve(file, string(file, root["fuzzy"], "fuzzy"));
-  if (root["base_gains"])
-    c.baseGainsFile = resolve(file, string(file, root["base_gains"], "base_gains"));
+  if (root["fuzzy"]) c.fuzzyFile = f.resolve(f.string(root["fuzzy"], "fuzzy"));
+  if (root["base_gains"]) c.baseGainsFile = f.resolve(f.string(root["base_gains"], "base_gains"));
   if (root["lookahead"]) {
-    c.lookahead = number(file, root["lookahead"], "lookahead");
-    if (!(c.lookahead > 0)) fail(file, root["lookahead"], "lookahead must be > 0");
+    c.lookahead = f.number(root["lookahead"], "lookahead");
+    if (!(c.lookahead > 0)) f.fail(root["lookahead"], "lookahead must be > 0");
   }
-  if (!root["genes"]) fail(file, root, "missing 'genes'");
+  if (!root["genes"]) f.fail(root, "missing 'genes'");
   auto parseFor = [&](const std::string& ctrl, const YAML::Node& list) {
     std::vector<GeneSpec> genes = GaConfig::parseGenes(list, file);
     const auto& names = tunableParameterNames(ctrl);
-    if (names.empty()) fail(file, list, "genes: unknown controller '" + ctrl + "'");
+    if (names.empty()) f.fail(list, "genes: unknown controller '" + ctrl + "'");
     for (std::size_t i = 0; i < genes.size(); ++i) {
       if (std::find(names.begin(), names.end(), genes[i].name) == names.end()) {
         std::string known;
         for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        fail(file, list[i],
-             "genes: '" + genes[i].name + "' is not a parameter of " + ctrl + " (" + known + ")");
+        f.fail(list[i],
+               "genes: '" + genes[i].name + "' is not a parameter of " + ctrl + " (" + known + ")");
       }
       if (!(genes[i].lower > 0))
-        fail(file, list[i], "genes[" + genes[i].name + "]: parameters must stay > 0 (min > 0)");
+        f.fail(list[i], "genes[" + genes[i].name + "]: parameters must stay > 0 (min > 0)");
     }
     c.controllerGenes[ctrl] = std::move(genes);
   };
@@ -224,22 +216,22 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
     parseFor(c.controller, root["genes"]);
   }
   if (!c.controllerGenes.count(c.controller))
-    fail(file, root["genes"], "genes: none for controller '" + c.controller + "'");
+    f.fail(root["genes"], "genes: none for controller '" + c.controller + "'");
   c.genes = c.controllerGenes[c.controller];
   if (root["ga"]) c.ga = GaConfig::parseParams(root["ga"], file);
   if (const YAML::Node s = root["simulation"]) {
-    requireMap(file, s, "simulation",
-               {"rate", "reference_speed", "timeout_factor", "timeout_slack", "goal_tolerance",
-                "yaw_tolerance", "disturbances", "abort_cross_track", "abort_stall_time"});
+    f.requireMap(s, "simulation",
+                 {"rate", "reference_speed", "timeout_factor", "timeout_slack", "goal_tolerance",
+                  "yaw_tolerance", "disturbances", "abort_cross_track", "abort_stall_time"});
     if (s["disturbances"]) {
-      c.disturbances = string(file, s["disturbances"], "simulation.disturbances");
+      c.disturbances = f.string(s["disturbances"], "simulation.disturbances");
       if (c.disturbances != "ideal" && c.disturbances != "realistic")
-        c.disturbances = resolve(file, c.disturbances);
+        c.disturbances = f.resolve(c.disturbances);
     }
     auto pos = [&](const char* key, double& dst, double lo) {
       if (!s[key]) return;
-      dst = number(file, s[key], std::string("simulation.") + key);
-      if (!(dst > lo)) fail(file, s[key], std::string("simulation.") + key + ": out of range");
+      dst = f.number(s[key], std::string("simulation.") + key);
+      if (!(dst > lo)) f.fail(s[key], std::string("simulation.") + key + ": out of range");
     };
     pos("rate", c.sim.rate, 0.0);
     pos("reference_speed", c.sim.referenceSpeed, 0.0);
@@ -251,17 +243,17 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
     pos("abort_stall_time", c.sim.abortStallTime, 0.0);
   }
   if (const YAML::Node w = root["cost"]) {
-    requireMap(file, w, "cost",
-               {"wheel_speed", "cross_track", "max_cross_track", "time", "collision", "timeout",
-                "not_reached", "remaining", "objective"});
+    f.requireMap(w, "cost",
+                 {"wheel_speed", "cross_track", "max_cross_track", "time", "collision", "timeout",
+                  "not_reached", "remaining", "objective"});
     if (w["objective"]) {
-      const std::string obj = string(file, w["objective"], "cost.objective");
+      const std::string obj = f.string(w["objective"], "cost.objective");
       if (obj == "composite")
         c.cost.objective = CostObjective::kComposite;
       else if (obj == "wheel_speed")
         c.cost.objective = CostObjective::kWheelSpeed;
       else
-        fail(file, w["objective"], "cost.objective: composite or wheel_speed");
+        f.fail(w["objective"], "cost.objective: composite or wheel_speed");
     }
     const std::pair<const char*, double*> keys[] = {
         {"wheel_speed", &c.cost.wheelSpeed},        {"cross_track", &c.cost.crossTrack},
@@ -271,15 +263,15 @@ TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::st
     for (const auto& [key, dst] : keys) {
       if (!w[key]) continue;
       if (std::string(key) == "objective") continue;
-      *dst = number(file, w[key], std::string("cost.") + key);
-      if (*dst < 0) fail(file, w[key], std::string("cost.") + key + ": must be >= 0");
+      *dst = f.number(w[key], std::string("cost.") + key);
+      if (*dst < 0) f.fail(w[key], std::string("cost.") + key + ": must be >= 0");
     }
   }
-  if (!root["training"]) fail(file, root, "missing 'training'");
-  c.training = parseCases(file, root["training"], "training");
-  if (c.training.empty()) fail(file, root["training"], "training: no cases");
-  if (root["held_out"]) c.heldOut = parseCases(file, root["held_out"], "held_out");
-  if (root["validation"]) c.validation = parseCases(file, root["validation"], "validation");
+  if (!root["training"]) f.fail(root, "missing 'training'");
+  c.training = parseCases(f, root["training"], "training");
+  if (c.training.empty()) f.fail(root["training"], "training: no cases");
+  if (root["held_out"]) c.heldOut = parseCases(f, root["held_out"], "held_out");
+  if (root["validation"]) c.validation = parseCases(f, root["validation"], "validation");
   return c;
 }
 
