@@ -66,10 +66,10 @@ wmrnav_module(core      PUBLIC_LIBS Eigen3::Eigen yaml-cpp
                         PRIVATE_LIBS Boost::filesystem Boost::system ${CMAKE_DL_LIBS})
 wmrnav_module(scene     DEPS core PUBLIC_LIBS Eigen3::Eigen
                         PRIVATE_LIBS yaml-cpp pugixml::pugixml PkgConfig::STB)
-wmrnav_module(collision DEPS core scene PRIVATE_LIBS fcl)
+wmrnav_module(geometry  DEPS core scene PUBLIC_LIBS Eigen3::Eigen)
+wmrnav_module(collision DEPS core scene geometry PRIVATE_LIBS fcl)
 wmrnav_module(grid      DEPS core scene collision)
 wmrnav_module(planning  DEPS core grid)
-wmrnav_module(geometry  DEPS core scene PUBLIC_LIBS Eigen3::Eigen)
 wmrnav_module(metrics   DEPS core scene collision)
 wmrnav_module(smoothing DEPS core scene geometry collision)
 wmrnav_module(robot     DEPS core scene PRIVATE_LIBS yaml-cpp)

@@ -8,9 +8,9 @@
 // og::PathSimplifier:
 //   1. splitAtCusps (GearSplitter.h): one stretch per direction of travel (geometry/Path.h);
 //   2. removeCollinear, shortcutVertices (VertexReduction.h): the control polygon;
-//   3. fit + certify + repair each piece (src/smoothing/PieceFitter.h: conservative
-//      advancement along the curve with FCL clearance queries, local repair of colliding
-//      spans);
+//   3. fit + repair each piece (src/smoothing/PieceFitter.h: local repair of colliding
+//      spans), each span certified by CurveCertifier (collision/CurveCertifier.h: conservative
+//      advancement along the curve with FCL clearance queries);
 //   4. fall back where nothing verifies: split at the blamed corner (turn on the spot there) or
 //      splice in the input's own motion; join the stretches at their cusps.
 #pragma once
