@@ -107,6 +107,21 @@ class Loop {
   std::vector<Vec> pull(const std::vector<DStarLite::Cell>& cells, const Vec& from) const;
   void governor(double t, const Pose2& pose, double& gap, double& closing) const;
   void record(double t, const Pose2& pose, double scale);
+  // Safety layer (Navigator.h).
+  WheelSpeeds safetyFilter(double t, const Pose2& pose, const WheelSpeeds& applied,
+                           const WheelSpeeds& cmd);
+  bool staticSafe(const Pose2& pose, double c0, const WheelSpeeds& applied,
+                  const WheelSpeeds& cmd) const;
+  double movingClearance(const Pose2& pose, const WheelSpeeds& applied, const WheelSpeeds& target,
+                         Pose2* end = nullptr) const;
+  void predictForSafety(double t, const Pose2& pose);
+  void rebuildKnownWorld();
+  /// The plan and the governor use confirmed tracks updated within the tracker's maxCoast;
+  /// tracks coasting out of the sensor's view are for the safety layer only (their growing
+  /// uncertainty would close passages far from the robot).
+  bool planningTrack(const Track& tr) const {
+    return tr.confirmed && tracker_.time() - tr.lastUpdate <= tracker_.params().maxCoast + 1e-9;
+  }
   DStarLite::Cell startCell(const Vec& p, const std::vector<std::pair<Vec, double>>& discs);
 
   const DynamicScenario& sc_;
@@ -134,6 +149,26 @@ class Loop {
   bool mapChanged_ = false, initialised_ = false;
   double vnom_ = 0.5, rr_ = 0.0;
   NavResult r_;
+  /// The known static world (initial map + revealed obstacles): what the safety layer may use.
+  std::unique_ptr<CollisionWorld> knownWorld_;
+  bool knownDirty_ = true;
+  /// Per relevant track: predicted centre and exclusion radius (robot disc + obstacle + its
+  /// uncertainty) at the safety layer's samples k * kSafetyStep, k = 1..n.
+  struct SafetyPrediction {
+    std::vector<Vec> mean;
+    std::vector<double> radius;
+    /// Reachable-set bound: the obstacle stays within reach[k] of `now` (speed-bounded).
+    Vec now = Vec::Zero();
+    std::vector<double> reach;
+  };
+  std::vector<SafetyPrediction> safetyPred_;
+  static constexpr double kSafetyStep = 0.1;
+  /// Deadlock recovery (Nav2's "back up" behaviour, in small): when the safety layer has held
+  /// the robot still for kStuckTime although the tracker asks it to move (e.g. nose to a wall
+  /// with a plan that turns in place), it drives, for kRecoveryTime, the safe candidate that
+  /// gains the most clearance to the known static obstacles.
+  static constexpr double kStuckTime = 1.0, kRecoveryTime = 1.5;
+  double heldSince_ = -1.0, recoverUntil_ = -1.0;
 };
 
 void Loop::sense(double t, const Pose2& pose) {
@@ -151,7 +186,11 @@ void Loop::sense(double t, const Pose2& pose) {
     s.truth = static_cast<int>(i);
     scan.push_back(s);
   }
-  tracker_.update(t, scan);
+  // Where the sensor could have seen a tracked obstacle (its centre within range and the
+  // field of view): tracks elsewhere coast on their prediction (ObstacleTracker).
+  tracker_.update(t, scan, [&](const Vec& c) {
+    return (c - p).norm() <= sc_.sensor.range && bearingOk(pose, c, sc_.sensor.fov);
+  });
   for (std::size_t k = 0; k < sc_.unknown.size(); ++k) {
     if (revealed_[k]) continue;
     const Polygon& u = sc_.unknown[k];
@@ -161,6 +200,7 @@ void Loop::sense(double t, const Pose2& pose) {
     for (const Vec& v : u.vertices()) seen = seen || bearingOk(pose, v, sc_.sensor.fov);
     if (!seen) continue;
     revealed_[k] = true;
+    knownDirty_ = true;
     ++r_.revealed;
     const auto changed = map_.addObstacle(u);
     if (!changed.empty()) mapChanged_ = true;
@@ -242,7 +282,7 @@ bool Loop::replan(double t, const Pose2& pose) {
   const double margin = o_.safetyMargin;
   if (!o_.usePrediction) {
     for (const Track& tr : tracker_.tracks())
-      if (tr.confirmed && allowed(tr.position(), tr.radius + margin))
+      if (planningTrack(tr) && allowed(tr.position(), tr.radius + margin))
         discs.emplace_back(tr.position(), tr.radius + margin);
   }
   auto solve = [&](const std::vector<std::pair<Vec, double>>& d) {
@@ -262,7 +302,7 @@ bool Loop::replan(double t, const Pose2& pose) {
     for (int it = 0; it < o_.maxSpaceTimeIterations; ++it) {
       std::vector<std::pair<Vec, double>> add;
       for (const Track& tr : tracker_.tracks()) {
-        if (!tr.confirmed) continue;
+        if (!planningTrack(tr)) continue;
         double sAlong = 0.0;
         Vec prev = p;
         for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -328,7 +368,7 @@ void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) c
   const Vec vr = vnom_ * Vec(std::cos(pose.yaw), std::sin(pose.yaw));
   const double s0 = path_ ? controller_->lastProjection().s : 0.0;
   for (const Track& tr : tracker_.tracks()) {
-    if (!tr.confirmed) continue;
+    if (!planningTrack(tr)) continue;
     const Vec o = tracker_.predict(tr, lag).mean;
     if (!o_.usePrediction) {
       // Current picture: obstacles in front (or touching distance) only.
@@ -354,6 +394,182 @@ void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) c
       closing = n > 1e-9 ? std::max(0.0, -d.dot(vr - tr.velocity()) / n) : 0.0;
     }
   }
+}
+
+void Loop::rebuildKnownWorld() {
+  Scene known = sc_.scene;
+  for (std::size_t k = 0; k < sc_.unknown.size(); ++k)
+    if (revealed_[k]) known.obstacles.push_back(sc_.unknown[k]);
+  knownWorld_ = std::make_unique<CollisionWorld>(known);
+  knownDirty_ = false;
+}
+
+void Loop::predictForSafety(double t, const Pose2& pose) {
+  safetyPred_.clear();
+  const int n = static_cast<int>(std::ceil(o_.safetyHorizon / kSafetyStep - 1e-9));
+  const double lag = t - tracker_.time();
+  const double reachRobot = std::max(vnom_, drive_.robot().maxLinearSpeed()) * o_.safetyHorizon;
+  for (const Track& tr : tracker_.tracks()) {
+    if (!tr.confirmed) continue;
+    const Prediction end = tracker_.predict(tr, lag + o_.safetyHorizon);
+    const double speed = o_.usePrediction ? tr.velocity().norm() : 0.0;
+    const double reach = reachRobot + speed * o_.safetyHorizon + o_.sigmaScale * end.sigma() +
+                         end.manoeuvre + o_.safetyClearance;
+    const Vec now = tracker_.predict(tr, lag).mean;
+    if ((now - pose.position()).norm() - rr_ - tr.radius > reach) continue;
+    SafetyPrediction sp;
+    // Reachable disc: for a track the sensor sees, around its current estimate with its speed
+    // (+ two sigma of it); for one coasting out of view, around where it was last seen, which
+    // stays tight while the Gaussian prediction spreads (ObstacleTracker::reachRadius).
+    const bool coasting = o_.tightCoastingReach && !planningTrack(tr);
+    sp.now = coasting ? tr.updatePosition : now;
+    const double vmax = speed + 2.0 * std::sqrt(std::max(tr.P(2, 2), tr.P(3, 3)));
+    for (int k = 1; k <= n; ++k) {
+      const double tau = k * kSafetyStep;
+      if (!o_.usePrediction) {
+        // The current picture: the obstacle stays where it is seen.
+        sp.mean.push_back(now);
+        sp.radius.push_back(rr_ + tr.radius);
+        sp.reach.push_back(std::numeric_limits<double>::infinity());
+        continue;
+      }
+      const Prediction pr = tracker_.predict(tr, lag + tau);
+      const double s2 = o_.sigmaScale * pr.sigma();
+      sp.mean.push_back(pr.mean);
+      sp.radius.push_back(rr_ + tr.radius + s2 + pr.manoeuvre);
+      sp.reach.push_back(rr_ + tr.radius +
+                         (coasting ? tracker_.reachRadius(tr, lag + tau) : s2 + vmax * tau));
+    }
+    safetyPred_.push_back(std::move(sp));
+  }
+}
+
+double Loop::movingClearance(const Pose2& pose, const WheelSpeeds& applied,
+                             const WheelSpeeds& target, Pose2* end) const {
+  double c = std::numeric_limits<double>::infinity();
+  if (safetyPred_.empty() && !end) return c;
+  Pose2 p = pose;
+  WheelSpeeds w = applied;
+  const std::size_t n = static_cast<std::size_t>(std::ceil(o_.safetyHorizon / kSafetyStep - 1e-9));
+  for (std::size_t k = 0; k < n; ++k) {
+    w = drive_.limitAcceleration(w, target, kSafetyStep);
+    p = drive_.step(p, w, kSafetyStep);
+    // The obstacle is in both the manoeuvre disc around the CV mean and its reachable disc,
+    // so the larger of the two clearances still bounds the distance to it from below.
+    for (const SafetyPrediction& sp : safetyPred_)
+      c = std::min(c, std::max((p.position() - sp.mean[k]).norm() - sp.radius[k],
+                               (p.position() - sp.now).norm() - sp.reach[k]));
+  }
+  if (end) *end = p;
+  return c;
+}
+
+bool Loop::staticSafe(const Pose2& pose, double c0, const WheelSpeeds& applied,
+                      const WheelSpeeds& cmd) const {
+  // The command for one control step, then full braking: every swept motion free and every
+  // pose at least staticClearance from the known obstacles (or no closer than now, when the
+  // robot already is nearer than that).
+  const double dt = 1.0 / o_.rate;
+  const double need = std::min(o_.staticClearance, c0) - 1e-4;
+  WheelSpeeds w = drive_.limitAcceleration(applied, cmd, dt);
+  Pose2 a = pose;
+  for (int i = 0; i < 1000; ++i) {
+    const Pose2 b = drive_.step(a, w, dt);
+    if (knownWorld_->motionInCollision(a, b) || knownWorld_->clearance(b, need + 0.01) < need)
+      return false;
+    if (w.uR == 0.0 && w.uL == 0.0) break;
+    a = b;
+    w = drive_.limitAcceleration(w, WheelSpeeds{}, dt);
+  }
+  return true;
+}
+
+WheelSpeeds Loop::safetyFilter(double t, const Pose2& pose, const WheelSpeeds& applied,
+                               const WheelSpeeds& cmd) {
+  if (knownDirty_) rebuildKnownWorld();
+  const double dt = 1.0 / o_.rate;
+  // Cheap static test first: nothing within the distance any footprint point can travel
+  // during one step plus braking (point speed <= |v| + |omega| rr).
+  auto travel = [&](const WheelSpeeds& w) {
+    const WheelSpeeds w1 = drive_.limitAcceleration(applied, w, dt);
+    const Twist tw = drive_.toTwist(w1);
+    const double acc = drive_.robot().maxWheelAccel;
+    const double tStop =
+        std::isfinite(acc) ? std::max(std::abs(w1.uR), std::abs(w1.uL)) / acc : 0.0;
+    return (std::abs(tw.v) + std::abs(tw.omega) * rr_) * (dt + tStop);
+  };
+  const double bound = travel(cmd) + o_.staticClearance + 0.05;
+  const double c0 = knownWorld_->clearance(pose, std::max(bound, 1.0));
+  predictForSafety(t, pose);
+  const auto ok = [&](const WheelSpeeds& w, double* moving, Pose2* end) {
+    *moving = movingClearance(pose, applied, w, end);
+    if (*moving < o_.safetyClearance) return false;
+    return c0 > travel(w) + o_.staticClearance + 0.05 || staticSafe(pose, c0, applied, w);
+  };
+  double mc = 0.0;
+  const bool recovering = t < recoverUntil_;
+  if (!recovering && ok(cmd, &mc, nullptr)) {
+    heldSince_ = -1.0;
+    return cmd;
+  }
+  ++r_.safetyInterventions;
+  // Candidates: the command scaled down, and a (v, omega) grid from backing off to full speed.
+  // Among the safe ones: closest to the command, and to where the plan wants the robot after
+  // the horizon (so that a robot the layer has stopped, e.g. nose to a wall, backs out
+  // instead of waiting for a command that never becomes safe).
+  const Twist tc = drive_.toTwist(cmd);
+  const bool haveCarrot = static_cast<bool>(path_);
+  const Vec carrot =
+      haveCarrot
+          ? path_->sample(controller_->lastProjection().s + vnom_ * o_.safetyHorizon).position()
+          : pose.position();
+  std::vector<WheelSpeeds> cands{WheelSpeeds{}, WheelSpeeds{0.5 * cmd.uR, 0.5 * cmd.uL},
+                                 WheelSpeeds{0.25 * cmd.uR, 0.25 * cmd.uL}};
+  for (double fv : {-0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0})
+    for (double om : {0.0, -0.4, 0.4, -0.8, 0.8, -1.6, 1.6})
+      cands.push_back(drive_.toWheelsSaturated(Twist{fv * vnom_, om}));
+  const WheelSpeeds* best = nullptr;
+  double bestCost = std::numeric_limits<double>::infinity();
+  const WheelSpeeds* fallbackBest = nullptr;
+  double fallbackClear = -std::numeric_limits<double>::infinity();
+  for (const WheelSpeeds& w : cands) {
+    double m = 0.0;
+    Pose2 end;
+    if (ok(w, &m, &end)) {
+      const Twist tw = drive_.toTwist(w);
+      double cost =
+          std::abs(tw.v - tc.v) / std::max(vnom_, 1e-3) + 0.25 * std::abs(tw.omega - tc.omega);
+      if (haveCarrot)
+        cost += (end.position() - carrot).norm() / std::max(vnom_ * o_.safetyHorizon, 1e-3);
+      if (recovering) cost -= 100.0 * knownWorld_->clearance(end, 1.0);
+      if (cost < bestCost) bestCost = cost, best = &w;
+    } else if (m > fallbackClear &&
+               (c0 > travel(w) + o_.staticClearance + 0.05 || staticSafe(pose, c0, applied, w))) {
+      fallbackClear = m, fallbackBest = &w;
+    }
+  }
+  if (best) {
+    const Twist tb = drive_.toTwist(*best);
+    const bool held = std::abs(tb.v) < 0.02 && std::abs(tb.omega) < 0.05 &&
+                      (std::abs(tc.v) > 0.05 || std::abs(tc.omega) > 0.1);
+    if (!held || recovering) {
+      heldSince_ = -1.0;
+    } else if (heldSince_ < 0.0) {
+      heldSince_ = t;
+    } else if (t - heldSince_ > kStuckTime) {
+      fallback("safety layer: robot held still while the tracker asks to move: backed off", t);
+      recoverUntil_ = t + kRecoveryTime;
+      heldSince_ = -1.0;
+    }
+    return *best;
+  }
+  fallback(
+      "safety layer: no motion keeps the predicted clearance to the moving obstacles; drove the "
+      "statically safe one with the largest",
+      t);
+  if (fallbackBest) return *fallbackBest;
+  fallback("safety layer: no statically safe motion found; braking", t);
+  return WheelSpeeds{};
 }
 
 void Loop::record(double t, const Pose2& pose, double scale) {
@@ -431,8 +647,8 @@ NavResult Loop::run() {
       for (std::size_t i = 0; i < obstacles_.size(); ++i) ob.push_back(obstacles_.pose(i));
       r_.traceObstacles.push_back(std::move(ob));
     }
-    WheelSpeeds w{scale * cmd.uR, scale * cmd.uL};
-    w = drive_.saturate(w);
+    WheelSpeeds w = drive_.saturate(WheelSpeeds{scale * cmd.uR, scale * cmd.uL});
+    if (o_.safetyLayer) w = safetyFilter(t, pose, applied, w);
     w = drive_.limitAcceleration(applied, w, dt);
     applied = w;
     const Pose2 next = drive_.step(pose, w, dt);

@@ -27,8 +27,11 @@ Eigen::Matrix4d processNoise(double dt, double q) {
 }  // namespace
 
 double Prediction::sigma() const {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
+  // Largest eigenvalue of the symmetric 2x2 covariance, closed form (called per candidate
+  // motion by the safety layer).
+  const double a = cov(0, 0), b = 0.5 * (cov(0, 1) + cov(1, 0)), c = cov(1, 1);
+  const double h = 0.5 * (a - c);
+  return std::sqrt(std::max(0.0, 0.5 * (a + c) + std::sqrt(h * h + b * b)));
 }
 
 ObstacleTracker::ObstacleTracker(const TrackerParams& params) : params_(params) {}
@@ -41,6 +44,25 @@ void ObstacleTracker::propagate(Track& tr, double dt) const {
   tr.P = F * tr.P * F.transpose() + processNoise(dt, q);
 }
 
+void ObstacleTracker::observeManoeuvre(Track& tr, double t) const {
+  const double vVar = std::max(tr.P(2, 2), tr.P(3, 3));
+  if (tr.tRef < 0.0) {
+    tr.vRef = tr.velocity();
+    tr.vRefVar = vVar;
+    tr.tRef = t;
+    return;
+  }
+  const double w = t - tr.tRef;
+  if (w < params_.manoeuvreWindow) return;
+  // The part of the velocity change that the estimates' own uncertainty does not explain.
+  const double dv = (tr.velocity() - tr.vRef).norm() - 2.0 * std::sqrt(vVar + tr.vRefVar);
+  const double a = std::min(params_.maxManoeuvreAccel, std::max(0.0, dv) / w);
+  tr.accel = std::max(a, tr.accel * std::exp(-w / params_.manoeuvreDecay));
+  tr.vRef = tr.velocity();
+  tr.vRefVar = vVar;
+  tr.tRef = t;
+}
+
 void ObstacleTracker::predictTo(double t) {
   if (!(t > t_)) return;
   for (Track& tr : tracks_) propagate(tr, t - t_);
@@ -48,15 +70,20 @@ void ObstacleTracker::predictTo(double t) {
 }
 
 Prediction ObstacleTracker::predict(const Track& track, double tau) const {
-  Track tmp = track;
-  propagate(tmp, std::max(0.0, tau));
+  // Positional block of F P F^T + Q in closed form (F = [I tau I; 0 I]).
+  const double t = std::max(0.0, tau);
+  const double q = params_.accelNoise * params_.accelNoise;
+  const Eigen::Matrix4d& P = track.P;
   Prediction p;
-  p.mean = tmp.x.head<2>();
-  p.cov = tmp.P.topLeftCorner<2, 2>();
+  p.mean = track.x.head<2>() + t * track.x.tail<2>();
+  p.cov = P.topLeftCorner<2, 2>() + t * (P.topRightCorner<2, 2>() + P.bottomLeftCorner<2, 2>()) +
+          t * t * P.bottomRightCorner<2, 2>() + Eigen::Matrix2d::Identity() * (q * t * t * t / 3.0);
+  p.manoeuvre = 0.5 * track.accel * t * t;
   return p;
 }
 
-void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan) {
+void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan,
+                             const std::function<bool(const Eigen::Vector2d&)>& inView) {
   predictTo(t);
   const double r2 = params_.measurementNoise * params_.measurementNoise;
   const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * r2;
@@ -88,12 +115,23 @@ void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan) {
     tr.radius = std::max(tr.radius, scan[j].radius);
     tr.lastUpdate = t;
     if (++tr.hits >= params_.confirmHits) tr.confirmed = true;
+    observeManoeuvre(tr, t);
+    tr.updatePosition = tr.position();
+    tr.updateSigma = std::sqrt(std::max(tr.P(0, 0), tr.P(1, 1)));
+    tr.speedBound = tr.velocity().norm() + 2.0 * std::sqrt(std::max(tr.P(2, 2), tr.P(3, 3))) +
+                    params_.speedMargin;
   }
-  // Drop stale tracks, then start new ones from the unmatched returns.
-  tracks_.erase(
-      std::remove_if(tracks_.begin(), tracks_.end(),
-                     [&](const Track& tr) { return t - tr.lastUpdate > params_.maxCoast; }),
-      tracks_.end());
+  // Drop stale tracks: maxCoast after the last update while the sensor could see them,
+  // maxCoastHidden while it could not. Then start new ones from the unmatched returns.
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (trackUsed[i] || !inView || inView(tracks_[i].position())) tracks_[i].lastInView = t;
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const Track& tr) {
+                                 const double seenFor = tr.lastInView - tr.lastUpdate;
+                                 return seenFor > params_.maxCoast ||
+                                        t - tr.lastUpdate > params_.maxCoastHidden;
+                               }),
+                tracks_.end());
   for (std::size_t j = 0; j < scan.size(); ++j) {
     if (retUsed[j]) continue;
     Track tr;
@@ -104,6 +142,10 @@ void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan) {
     tr.P(2, 2) = tr.P(3, 3) = params_.initialSpeedStd * params_.initialSpeedStd;
     tr.radius = scan[j].radius;
     tr.lastUpdate = t;
+    tr.lastInView = t;
+    tr.updatePosition = scan[j].position;
+    tr.updateSigma = params_.measurementNoise;
+    tr.speedBound = 2.0 * params_.initialSpeedStd + params_.speedMargin;
     tr.hits = 1;
     tr.confirmed = params_.confirmHits <= 1;
     tracks_.push_back(tr);

@@ -13,6 +13,23 @@
 //                                    tracker (fuzzy, pure_pursuit or kanayama, unchanged)
 //   every control step               SpeedGovernor: fuzzy (gap, closing speed) -> wheel-speed
 //                                    scale; slows, stops and resumes the tracker
+//   every control step               safety layer (a minimal-intervention filter on the
+//                                    command): (a) static: the command for one step followed by
+//                                    full braking must stay clear of every known obstacle
+//                                    (exact swept footprint, CollisionWorld of the known map),
+//                                    so the robot can always stop before static contact; (b)
+//                                    moving: the command held for safetyHorizon s (wheel
+//                                    acceleration limits) must keep the robot's disc clear of
+//                                    every track's predicted region: the disc of radius +
+//                                    sigmaScale sigma(t) + the track's manoeuvre term
+//                                    0.5 a_obs t^2 (ObstacleTracker) around the predicted
+//                                    mean, intersected with the reachable disc (speed + 2 sigma
+//                                    of it) x t around where it is now, plus safetyClearance.
+//                                    If the
+//                                    tracker's command fails, the passing candidate (v, omega)
+//                                    closest to it is driven (slow, stop, swerve or back off);
+//                                    if none passes, the statically safe one with the largest
+//                                    predicted clearance (a fall-back, counted in the notes)
 //
 // Without prediction (usePrediction = false, the baseline of docs/results/navigation.md) the
 // plan avoids discs at the tracks' current positions only and the governor sees the current gap
@@ -51,7 +68,15 @@ struct NavigatorOptions {
   double maxSigmaInflation = 0.4;
   int maxSpaceTimeIterations = 4;
   double governorHorizon = 1.5;  ///< look-ahead of the governor's predicted gap [s]
-  double goalTolerance = 0.2;    ///< success: reference point within this of the goal [m]
+  /// Reactive safety layer (see the header comment); off only to measure what it adds.
+  bool safetyLayer = true;
+  double safetyHorizon = 1.5;     ///< moving-obstacle look-ahead of the safety layer [s]
+  double safetyClearance = 0.05;  ///< required predicted clearance to moving obstacles [m]
+  double staticClearance = 0.02;  ///< required clearance to known static obstacles [m]
+  /// Reachable disc of a track coasting out of view around its last-seen position
+  /// (ObstacleTracker::reachRadius) instead of around its spreading prediction.
+  bool tightCoastingReach = false;
+  double goalTolerance = 0.2;  ///< success: reference point within this of the goal [m]
   /// Empty: the scenario's timeout.
   double timeout = 0.0;
   /// Governor FLL; empty: config/navigation/speed_governor.fll.
@@ -91,8 +116,9 @@ struct NavResult {
   int replans = 0;
   double replanTime = 0.0;  ///< thread CPU time spent planning [s]
   std::uint64_t replanExpansions = 0;
-  int revealed = 0;      ///< unknown obstacles seen
-  int blockedSteps = 0;  ///< control steps without a plan
+  int revealed = 0;             ///< unknown obstacles seen
+  int blockedSteps = 0;         ///< control steps without a plan
+  int safetyInterventions = 0;  ///< control steps where the safety layer replaced the command
   double pathLength = 0.0;
   int steps = 0;
   std::vector<std::string> notes;  ///< adjusted values and fall-backs, for the JSON
