@@ -188,9 +188,14 @@ void Loop::sense(double t, const Pose2& pose) {
   }
   // Where the sensor could have seen a tracked obstacle (its centre within range and the
   // field of view): tracks elsewhere coast on their prediction (ObstacleTracker).
-  tracker_.update(t, scan, [&](const Vec& c) {
-    return (c - p).norm() <= sc_.sensor.range && bearingOk(pose, c, sc_.sensor.fov);
-  });
+  // Tracks coasting near the robot are kept whatever their age: dropping an obstacle that is
+  // about to reach a robot which has turned away from it is how a limited field of view hits.
+  tracker_.update(
+      t, scan,
+      [&](const Vec& c) {
+        return (c - p).norm() <= sc_.sensor.range && bearingOk(pose, c, sc_.sensor.fov);
+      },
+      [&](const Vec& c) { return (c - p).norm() < o_.coastKeepDistance + rr_; });
   for (std::size_t k = 0; k < sc_.unknown.size(); ++k) {
     if (revealed_[k]) continue;
     const Polygon& u = sc_.unknown[k];

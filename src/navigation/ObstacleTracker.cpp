@@ -83,7 +83,8 @@ Prediction ObstacleTracker::predict(const Track& track, double tau) const {
 }
 
 void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan,
-                             const std::function<bool(const Eigen::Vector2d&)>& inView) {
+                             const std::function<bool(const Eigen::Vector2d&)>& inView,
+                             const std::function<bool(const Eigen::Vector2d&)>& keep) {
   predictTo(t);
   const double r2 = params_.measurementNoise * params_.measurementNoise;
   const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * r2;
@@ -128,8 +129,9 @@ void ObstacleTracker::update(double t, const std::vector<SensorReturn>& scan,
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const Track& tr) {
                                  const double seenFor = tr.lastInView - tr.lastUpdate;
-                                 return seenFor > params_.maxCoast ||
-                                        t - tr.lastUpdate > params_.maxCoastHidden;
+                                 if (seenFor > params_.maxCoast) return true;
+                                 return t - tr.lastUpdate > params_.maxCoastHidden &&
+                                        !(keep && tr.lastInView < t && keep(tr.position()));
                                }),
                 tracks_.end());
   for (std::size_t j = 0; j < scan.size(); ++j) {

@@ -35,24 +35,17 @@ TEST(NavigationScenarios, ShipsTheSixScenarios) {
   for (const auto& p : s) EXPECT_NO_THROW(loadDynamicScenario(p)) << p;
 }
 
-// Acceptance, per (scenario, controller) with prediction, 20 seeds: no collision in any seed
-// (checked here, independently), goal reached in >= 95 % (19 of 20), and every failed run
-// names its reason. One measured shortfall is kept visible instead of hidden: the test fails
-// if it gets worse and must be tightened when it is fixed (docs/results/navigation.md): in
-// blocked_aisle the fuzzy tracker's slow U-turn at the pallet plus a retreat from the worker
-// walking at it down the detour aisle leave it 6 of 20 times short of the 60 s budget (no
-// collision; the other trackers reach 19/20 and 20/20).
-struct Shortfall {
-  const char* scenario;
-  const char* controller;
-  int minReached;
-};
-constexpr Shortfall kKnownShortfalls[] = {{"blocked_aisle", "fuzzy", 14}};
-
+// Acceptance, per (scenario, controller) with prediction, seeds 1..20: no collision in any
+// seed (checked here, independently), goal reached in >= 95 % (19 of 20), and every failed
+// run names its reason. Held-out seeds 21..40 are measured in docs/results/navigation.md.
 struct Case {
   std::string scenario;  // file path
   std::string controller;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << std::filesystem::path(c.scenario).stem().string() << " / " << c.controller;
+}
 
 std::vector<Case> cases() {
   std::vector<Case> out;
@@ -72,9 +65,6 @@ TEST_P(NavigationAcceptance, TwentySeedsNoCollisionGoalReached) {
   const Polygon footprint =
       sc.scene.robot.isPoint() ? Polygon::rectangle(1e-6, 1e-6) : sc.scene.robot.footprint;
   int reached = 0;
-  const Shortfall* known = nullptr;
-  for (const auto& k : kKnownShortfalls)
-    if (sc.name == k.scenario && controller == k.controller) known = &k;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     NavigatorOptions o;
     o.controller = controller;
@@ -112,14 +102,8 @@ TEST_P(NavigationAcceptance, TwentySeedsNoCollisionGoalReached) {
     EXPECT_GE(r.minObstacleDistance, 0.0);
     EXPECT_GE(r.replans, 1);
   }
-  if (known) {
-    EXPECT_GE(reached, known->minReached) << sc.name << " / " << controller;
-    std::cout << "[ KNOWN SHORTFALL ] " << sc.name << " / " << controller << ": " << reached << "/"
-              << kSeeds << " reached (acceptance: 19)\n";
-  } else {
-    EXPECT_GE(reached, (kSeeds * 95 + 99) / 100)
-        << sc.name << " / " << controller << ": " << reached << "/" << kSeeds;
-  }
+  EXPECT_GE(reached, (kSeeds * 95 + 99) / 100)
+      << sc.name << " / " << controller << ": " << reached << "/" << kSeeds;
   std::cout << "[ info ] " << sc.name << " / " << controller << ": goal reached " << reached << "/"
             << kSeeds << "\n";
 }

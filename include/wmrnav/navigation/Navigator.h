@@ -74,8 +74,11 @@ struct NavigatorOptions {
   double safetyClearance = 0.05;  ///< required predicted clearance to moving obstacles [m]
   double staticClearance = 0.02;  ///< required clearance to known static obstacles [m]
   /// Reachable disc of a track coasting out of view around its last-seen position
-  /// (ObstacleTracker::reachRadius) instead of around its spreading prediction.
+  /// (ObstacleTracker::reachRadius) instead of around its spreading prediction. Off: measured
+  /// worse (blocked_aisle fuzzy 8/20 vs 14/20 at the time); kept to reproduce that.
   bool tightCoastingReach = false;
+  /// A track coasting out of the sensor's view within this of the robot is not dropped [m].
+  double coastKeepDistance = 1.0;
   double goalTolerance = 0.2;  ///< success: reference point within this of the goal [m]
   /// Empty: the scenario's timeout.
   double timeout = 0.0;

@@ -48,7 +48,7 @@ struct TrackerParams {
   /// [s] without an update while out of the sensor's view (behind the robot, beyond range):
   /// the track coasts on its prediction, with its growing uncertainty, so that a robot
   /// turning away from an obstacle does not forget it.
-  double maxCoastHidden = 5.0;
+  double maxCoastHidden = 3.5;
   double manoeuvreWindow = 0.5;    ///< [s] velocity-change measurement window
   double manoeuvreDecay = 4.0;     ///< [s] e-folding time of the observed acceleration
   double maxManoeuvreAccel = 3.0;  ///< [m/s^2] cap of the observed acceleration
@@ -96,8 +96,11 @@ class ObstacleTracker {
   /// Propagates all tracks to time t and fuses the scan taken at t. inView(p) (optional) says
   /// whether the sensor could have seen an obstacle at p in this scan; tracks outside it are
   /// kept for maxCoastHidden instead of maxCoast. Without it every track counts as in view.
+  /// keep(p) (optional): a track out of view whose predicted position satisfies it is kept
+  /// beyond maxCoastHidden (e.g. one close to a robot that has turned away from it).
   void update(double t, const std::vector<SensorReturn>& scan,
-              const std::function<bool(const Eigen::Vector2d&)>& inView = {});
+              const std::function<bool(const Eigen::Vector2d&)>& inView = {},
+              const std::function<bool(const Eigen::Vector2d&)>& keep = {});
   /// Propagates all tracks to t without a measurement (no-op for t <= time()).
   void predictTo(double t);
   double time() const { return t_; }
