@@ -6,7 +6,9 @@
 //     changed map, and wmrnav::AStar (cell lattice, OMPL) on the changed scene (setup + solve,
 //     and solve alone). Ratio = row / D* Lite from scratch and row / AStar setup + solve.
 //  2. The closed loop: 60 s simulated with the 10 walkers of maps/dynamic/crowd.yaml (goal
-//     tolerance 0, so the run lasts the full 60 s), per controller.
+//     tolerance 0, so the run lasts the full 60 s), per controller, safety layer included.
+//  --sweep N [--first-seed S] [--held-out]: the scenario x controller x variant table of
+//  docs/results/navigation.md (--held-out: the default variant only).
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Console.h>
 #include <time.h>
@@ -164,9 +166,13 @@ void replanBench(const char* label, Scene scene, double resolution, double boxSi
 
 }  // namespace
 
-/// Every shipped scenario x controller x prediction on/off x seeds: success, collisions,
-/// reasons, time to goal, minimum distance (the docs/results/navigation.md table).
-void sweep(int seeds) {
+/// Every shipped scenario x controller x variant x seeds: success, collisions, reasons, time to
+/// goal, minimum distance, safety-layer interventions (the docs/results/navigation.md table).
+/// Variants: prediction on (the default), off (plain replanning on the current sensor
+/// picture; the safety layer then treats obstacles as standing still), and prediction on
+/// with the safety layer off (what the loop did before the layer existed). heldOut: only the
+/// default variant.
+void sweep(int firstSeed, int seeds, bool heldOut) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(
            std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps/dynamic"))
@@ -174,22 +180,30 @@ void sweep(int seeds) {
         e.path().filename().string().find(".scene.") == std::string::npos)
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  std::printf("\n## Scenarios x controllers x prediction, %d seeds each\n\n", seeds);
+  std::printf("\n## Scenarios x controllers x variants, seeds %d..%d\n\n", firstSeed,
+              firstSeed + seeds - 1);
   std::printf(
-      "| scenario | controller | prediction | success | collisions | other failures | "
-      "mean time to goal [s] | min distance [m] (worst run) | mean min distance [m] | "
-      "replans (mean) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+      "| scenario | controller | prediction | safety layer | success | collisions | other "
+      "failures | mean time to goal [s] | min distance [m] (worst run) | mean min distance [m] | "
+      "replans (mean) | interventions (mean steps) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  struct Variant {
+    bool pred, safety;
+  };
+  std::vector<Variant> variants{{true, true}};
+  if (!heldOut) variants = {{true, true}, {false, true}, {true, false}};
   for (const auto& f : files) {
     const DynamicScenario sc = loadDynamicScenario(f);
     for (const char* c : {"fuzzy", "pure_pursuit", "kanayama"})
-      for (bool pred : {true, false}) {
+      for (const Variant& v : variants) {
         int ok = 0, coll = 0, other = 0;
-        double tsum = 0, dmin = 1e9, dsum = 0, rsum = 0;
+        double tsum = 0, dmin = 1e9, dsum = 0, rsum = 0, isum = 0;
         std::string reasons;
-        for (int seed = 1; seed <= seeds; ++seed) {
+        for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
           NavigatorOptions o;
           o.controller = c;
-          o.usePrediction = pred;
+          o.usePrediction = v.pred;
+          o.safetyLayer = v.safety;
           o.seed = static_cast<std::uint64_t>(seed);
           const NavResult r = navigate(sc, o);
           if (r.success) {
@@ -204,23 +218,30 @@ void sweep(int seeds) {
           dmin = std::min(dmin, r.minObstacleDistance);
           dsum += r.minObstacleDistance;
           rsum += r.replans;
+          isum += r.safetyInterventions;
         }
-        std::printf("| %s | %s | %s | %d/%d | %d | %d%s | %.1f | %.3f | %.3f | %.1f |\n",
-                    sc.name.c_str(), c, pred ? "on" : "off", ok, seeds, coll, other,
-                    reasons.c_str(), ok ? tsum / ok : 0.0, dmin, dsum / seeds, rsum / seeds);
+        std::printf(
+            "| %s | %s | %s | %s | %d/%d | %d | %d%s | %.1f | %.3f | %.3f | %.1f | %.0f |\n",
+            sc.name.c_str(), c, v.pred ? "on" : "off", v.safety ? "on" : "off", ok, seeds, coll,
+            other, reasons.c_str(), ok ? tsum / ok : 0.0, dmin, dsum / seeds, rsum / seeds,
+            isum / seeds);
       }
   }
 }
 
 int main(int argc, char** argv) {
-  int reps = 5, seeds = 0;
-  for (int i = 1; i + 1 < argc; ++i) {
+  int reps = 5, seeds = 0, firstSeed = 1;
+  bool heldOut = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--held-out")) heldOut = true;
+    if (i + 1 >= argc) continue;
     if (!std::strcmp(argv[i], "--reps")) reps = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--sweep")) seeds = std::max(1, std::atoi(argv[i + 1]));
+    if (!std::strcmp(argv[i], "--first-seed")) firstSeed = std::max(1, std::atoi(argv[i + 1]));
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   if (seeds > 0) {
-    sweep(seeds);
+    sweep(firstSeed, seeds, heldOut);
     return 0;
   }
   std::printf("## Replanning after a local map change (CPU ms, median of %d)\n\n", reps);

@@ -35,6 +35,7 @@ void writeJson(const std::string& file, const DynamicScenario& sc, const Navigat
   j.field("replan_expansions", r.replanExpansions);
   j.field("revealed_obstacles", r.revealed).field("blocked_steps", r.blockedSteps);
   j.field("path_length", r.pathLength).field("steps", r.steps);
+  j.field("safety_layer", no.safetyLayer).field("safety_interventions", r.safetyInterventions);
   j.key("notes").beginArray();
   for (const auto& n : r.notes) j.value(n);
   j.endArray();
@@ -46,7 +47,7 @@ std::function<int()> setupNavigate(CLI::App& app) {
   struct Opts {
     std::string scenario, controller = "fuzzy", json, png, gif;
     std::uint64_t seed = 1;
-    bool noPrediction = false;
+    bool noPrediction = false, noSafetyLayer = false;
     double frameInterval = 0.2;
     double timeout = 0.0;
   };
@@ -61,6 +62,8 @@ std::function<int()> setupNavigate(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--no-prediction", o->noPrediction,
                "baseline: replan on the current sensor picture only (no Kalman prediction)");
+  app.add_flag("--no-safety-layer", o->noSafetyLayer,
+               "for comparison only: drive the tracker's (governed) command unfiltered");
   app.add_option("--timeout", o->timeout, "simulated time limit [s] (default: the scenario's)")
       ->check(CLI::PositiveNumber);
   app.add_option("--json", o->json, "write the report here");
@@ -75,6 +78,7 @@ std::function<int()> setupNavigate(CLI::App& app) {
     no.controller = o->controller;
     no.seed = o->seed;
     no.usePrediction = !o->noPrediction;
+    no.safetyLayer = !o->noSafetyLayer;
     no.timeout = o->timeout;
     if (!o->png.empty() || !o->gif.empty()) no.frameInterval = o->frameInterval;
     const NavResult r = navigate(sc, no);
@@ -89,6 +93,8 @@ std::function<int()> setupNavigate(CLI::App& app) {
                 r.minObstacleDistance, r.minStaticDistance, r.minMovingDistance, r.pathLength);
     std::printf("replans %d, replanning CPU time %.4f s, unknown obstacles revealed %d\n",
                 r.replans, r.replanTime, r.revealed);
+    std::printf("safety layer %s: replaced the command in %d of %d steps\n",
+                no.safetyLayer ? "on" : "off", r.safetyInterventions, r.steps);
     for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
     if (!o->json.empty()) writeJson(o->json, sc, no, r);
     if (!o->png.empty()) writeNavigationPng(sc, r, o->png);

@@ -610,6 +610,18 @@ NavResult Loop::run() {
     r_.notes.push_back("goal cell is blocked in the known map (inflated footprint)");
     return r_;
   }
+  // The inflated bitmap is sound for the footprint at any heading only if the margin covers
+  // the distance from a free cell centre to the plan between centres (docs/results/navigation.md).
+  const double needMargin = o_.resolution * (1.0 / std::sqrt(2.0) + 0.125);
+  if (o_.safetyMargin < needMargin) {
+    char buf[200];
+    std::snprintf(
+        buf, sizeof buf,
+        "safety margin %.3f m < %.3f m (resolution x (1/sqrt 2 + 1/8)): the plan may pass "
+        "closer than the footprint's circumscribed radius to an obstacle",
+        o_.safetyMargin, needMargin);
+    r_.notes.push_back(buf);
+  }
   const double scanPeriod = 1.0 / sc_.sensor.rate;
   double nextScan = 0.0, nextReplan = 0.0, nextFrame = 0.0;
   WheelSpeeds applied;
