@@ -119,6 +119,27 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
 INSTANTIATE_TEST_SUITE_P(AllScenarios, NavigationAcceptance, ::testing::ValuesIn(cases()),
                          caseName);
 
+// The run that made the safety layer necessary (doorway_crossing, fuzzy, seed 17: without the
+// layer the cart catches the robot from behind in its lane, docs/results/navigation.md): with
+// the layer it intervenes and the robot gets through without contact.
+TEST(NavigationSafetyLayer, DoorwaySeed17) {
+  const DynamicScenario sc =
+      loadDynamicScenario((test::sourceDir() / "maps/dynamic/doorway_crossing.yaml").string());
+  NavigatorOptions o;
+  o.seed = 17;
+  const NavResult on = navigate(sc, o);
+  EXPECT_TRUE(on.success) << on.reason;
+  EXPECT_FALSE(on.collided);
+  EXPECT_GT(on.safetyInterventions, 0);
+  EXPECT_GT(on.minMovingDistance, 0.0);
+  o.safetyLayer = false;
+  const NavResult off = navigate(sc, o);
+  EXPECT_EQ(off.safetyInterventions, 0);
+  std::cout << "[ info ] without the safety layer: "
+            << (off.collided ? "collision" : "no collision") << ", min moving distance "
+            << off.minMovingDistance << " m (with: " << on.minMovingDistance << " m)\n";
+}
+
 TEST(NavigationScenarios, ParseErrorsNameFileAndLine) {
   const auto dir = std::filesystem::temp_directory_path() / "wmrnav_nav_test";
   std::filesystem::create_directories(dir);

@@ -54,6 +54,78 @@ TEST(ObstacleTracker, DropsTracksThatAreNoLongerSeen) {
   EXPECT_TRUE(tr.tracks().empty());
 }
 
+// Out of the sensor's view a track coasts for maxCoastHidden (and beyond while keep() holds);
+// in view but unseen it is dropped after maxCoast.
+TEST(ObstacleTracker, CoastsOutOfViewAndKeepsWhatIsNear) {
+  const auto seen = [](ObstacleTracker& tr) {
+    SensorReturn r;
+    r.position = {1, 1};
+    tr.update(0.0, {r});
+    tr.update(0.1, {r});
+  };
+  const auto hidden = [](const Eigen::Vector2d&) { return false; };
+  const auto near = [](const Eigen::Vector2d&) { return true; };
+  ObstacleTracker a;
+  seen(a);
+  a.update(3.0, {}, hidden);
+  EXPECT_EQ(a.tracks().size(), 1u);  // 2.9 s < maxCoastHidden = 3.5 s
+  a.update(3.7, {}, hidden);
+  EXPECT_TRUE(a.tracks().empty());
+  ObstacleTracker b;
+  seen(b);
+  b.update(3.0, {}, hidden, near);
+  b.update(6.0, {}, hidden, near);
+  EXPECT_EQ(b.tracks().size(), 1u);  // kept: near the robot
+  // Its coasting uncertainty has grown, its reachable disc is bounded by its speed bound.
+  const Track& t = b.tracks().front();
+  EXPECT_GT(b.predict(t, 0.0).sigma(), 0.5);
+  EXPECT_NEAR(b.reachRadius(t, 1.0), 2.0 * t.updateSigma + t.speedBound * (6.0 - 0.1 + 1.0), 1e-12);
+  // In view but not seen: dropped after maxCoast even with keep().
+  b.update(6.5, {}, near, near);
+  b.update(7.2, {}, near, near);
+  EXPECT_TRUE(b.tracks().empty());
+}
+
+// The observed manoeuvre acceleration: ~0 for a steady obstacle, large once it brakes and
+// turns back (here smoothly, 0.8 m/s^2, so that the track keeps its association; an instant
+// reversal leaves the chi-square gate and restarts the track, see docs/results/navigation.md),
+// and it widens the prediction by 0.5 a tau^2.
+TEST(ObstacleTracker, ManoeuvreTermGrowsWhenTheObstacleTurnsBack) {
+  ObstacleTracker tr;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 0.03);
+  double y = 0.0, v = 0.6, peak = 0.0;
+  const double dt = 0.1;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = k * dt;
+    if (k > 0) {
+      if (t > 6.0 && v > -0.6) v = std::max(-0.6, v - 0.8 * dt);
+      y += v * dt;
+    }
+    SensorReturn r;
+    r.position = Eigen::Vector2d(0.0, y) + Eigen::Vector2d(n(rng), n(rng));
+    r.radius = 0.35;
+    tr.update(t, {r});
+    if (!tr.tracks().empty()) peak = std::max(peak, tr.tracks().front().accel);
+    if (k == 59) {
+      ASSERT_EQ(tr.tracks().size(), 1u);
+      EXPECT_LT(tr.tracks().front().accel, 0.2) << "steady";
+      EXPECT_NEAR(tr.predict(tr.tracks().front(), 1.0).manoeuvre, 0.5 * tr.tracks().front().accel,
+                  1e-12);
+    }
+  }
+  ASSERT_EQ(tr.tracks().size(), 1u) << "the track must follow the obstacle through the turn";
+  const Track& t = tr.tracks().front();
+  EXPECT_LT(t.velocity().y(), -0.3);
+  // Measured, not exact: the Kalman lag and the 2-sigma allowance make it underestimate the
+  // true 0.8 m/s^2; it then decays (e-folding 4 s).
+  EXPECT_GT(peak, 0.25);
+  EXPECT_LT(peak, 0.8);
+  EXPECT_GT(t.accel, 0.0);
+  EXPECT_LT(t.accel, peak);
+  EXPECT_NEAR(tr.predict(t, 2.0).manoeuvre, 0.5 * t.accel * 4.0, 1e-12);
+}
+
 TEST(MovingObstacles, WaypointsAndConstantVelocity) {
   MovingObstacleSpec a;
   a.motion = MovingObstacleSpec::Motion::kWaypoints;
