@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
@@ -16,6 +17,7 @@
 #include "wmrnav/navigation/DStarLite.h"
 #include "wmrnav/navigation/KnownMap.h"
 #include "wmrnav/navigation/MovingObstacles.h"
+#include "wmrnav/navigation/SafetyLayer.h"
 #include "wmrnav/navigation/SpeedGovernor.h"
 #include "wmrnav/robot/DiffDrive.h"
 
@@ -80,13 +82,17 @@ class Loop {
         governor_(o.governorFll),
         drive_(sc.scene.robot),
         rng_(o.seed * 7919 + 3),
-        revealed_(sc.unknown.size(), false) {
+        revealed_(sc.unknown.size(), false),
+        safety_(
+            o, drive_, tracker_, [this](const Track& tr) { return planningTrack(tr); },
+            [this](const std::string& what, double t) { fallback(what, t); }) {
     controller_ = makeController(o.controller, sc.scene.robot);
     TrackerOptions to = controller_->trackerOptions();
     to.alignFinalYaw = false;  // the navigation goal is a position (goalTolerance)
     controller_->setTrackerOptions(to);
     vnom_ = o.nominalSpeed > 0.0 ? o.nominalSpeed : controller_->nominalSpeed();
     rr_ = sc.scene.robot.isPoint() ? 0.0 : sc.scene.robot.footprint.circumscribedRadius();
+    safety_.setRobot(vnom_, rr_);
   }
 
   NavResult run();
@@ -107,14 +113,6 @@ class Loop {
   std::vector<Vec> pull(const std::vector<DStarLite::Cell>& cells, const Vec& from) const;
   void governor(double t, const Pose2& pose, double& gap, double& closing) const;
   void record(double t, const Pose2& pose, double scale);
-  // Safety layer (Navigator.h).
-  WheelSpeeds safetyFilter(double t, const Pose2& pose, const WheelSpeeds& applied,
-                           const WheelSpeeds& cmd);
-  bool staticSafe(const Pose2& pose, double c0, const WheelSpeeds& applied,
-                  const WheelSpeeds& cmd) const;
-  double movingClearance(const Pose2& pose, const WheelSpeeds& applied, const WheelSpeeds& target,
-                         Pose2* end = nullptr) const;
-  void predictForSafety(double t, const Pose2& pose);
   void rebuildKnownWorld();
   /// The plan and the governor use confirmed tracks updated within the tracker's maxCoast;
   /// tracks coasting out of the sensor's view are for the safety layer only (their growing
@@ -122,6 +120,28 @@ class Loop {
   bool planningTrack(const Track& tr) const {
     return tr.confirmed && tracker_.time() - tr.lastUpdate <= tracker_.params().maxCoast + 1e-9;
   }
+  void sideBias(int id, const Vec& p, const Vec& m, double rad,
+                const std::function<bool(const Vec&, double)>& allowed,
+                std::vector<std::pair<Vec, double>>* bias) const;
+  double cellsLength(const std::vector<DStarLite::Cell>& cells, const Vec& from) const {
+    double l = 0.0;
+    Vec prev = from;
+    for (const auto& c : cells) {
+      const Vec q = map_.centre(c.x, c.y);
+      l += (q - prev).norm();
+      prev = q;
+    }
+    return l;
+  }
+  void commitSides(const Vec& p, const std::map<int, std::pair<Vec, Vec>>& conflicts);
+  std::map<int, double> side_;  ///< track id -> side (+1 left, -1 right) the plan passes it on
+  /// Side commitment: wall length [m]; the committed side is kept unless kSideLonger [m]
+  /// longer; minimum closing speed [m/s] and cos of the angle
+  /// between the obstacle's velocity and the line of sight for a head-on encounter.
+  static constexpr double kSideWall = 3.0, kSideLonger = 0.5, kCommitClosing = 0.3,
+                          kCommitAlign = 0.87;
+  /// ... and no observed manoeuvre beyond this [m/s^2] (a steady approach).
+  static constexpr double kCommitManoeuvre = 0.1;
   DStarLite::Cell startCell(const Vec& p, const std::vector<std::pair<Vec, double>>& discs);
 
   const DynamicScenario& sc_;
@@ -149,26 +169,8 @@ class Loop {
   bool mapChanged_ = false, initialised_ = false;
   double vnom_ = 0.5, rr_ = 0.0;
   NavResult r_;
-  /// The known static world (initial map + revealed obstacles): what the safety layer may use.
-  std::unique_ptr<CollisionWorld> knownWorld_;
+  SafetyLayer safety_;  // after tracker_, drive_, vnom_, rr_ (its constructor uses them)
   bool knownDirty_ = true;
-  /// Per relevant track: predicted centre and exclusion radius (robot disc + obstacle + its
-  /// uncertainty) at the safety layer's samples k * kSafetyStep, k = 1..n.
-  struct SafetyPrediction {
-    std::vector<Vec> mean;
-    std::vector<double> radius;
-    /// Reachable-set bound: the obstacle stays within reach[k] of `now` (speed-bounded).
-    Vec now = Vec::Zero();
-    std::vector<double> reach;
-  };
-  std::vector<SafetyPrediction> safetyPred_;
-  static constexpr double kSafetyStep = 0.1;
-  /// Deadlock recovery (Nav2's "back up" behaviour, in small): when the safety layer has held
-  /// the robot still for kStuckTime although the tracker asks it to move (e.g. nose to a wall
-  /// with a plan that turns in place), it drives, for kRecoveryTime, the safe candidate that
-  /// gains the most clearance to the known static obstacles.
-  static constexpr double kStuckTime = 1.0, kRecoveryTime = 1.5;
-  double heldSince_ = -1.0, recoverUntil_ = -1.0;
 };
 
 void Loop::sense(double t, const Pose2& pose) {
@@ -300,12 +302,13 @@ bool Loop::replan(double t, const Pose2& pose) {
     ok = solve(discs);
   }
   std::vector<DStarLite::Cell> cells = ok ? dstar_.path() : std::vector<DStarLite::Cell>{};
+  std::map<int, std::pair<Vec, Vec>> conflicts;  // track id -> (disc centre, velocity)
   if (o_.usePrediction && ok) {
     // Space-time check: where will each predicted obstacle be when the robot gets to a path
     // cell (driving at the nominal speed from its current position)?
     const double lag = t - tracker_.time();
     for (int it = 0; it < o_.maxSpaceTimeIterations; ++it) {
-      std::vector<std::pair<Vec, double>> add;
+      std::vector<std::pair<Vec, double>> add, bias;
       for (const Track& tr : tracker_.tracks()) {
         if (!planningTrack(tr)) continue;
         double sAlong = 0.0;
@@ -320,7 +323,11 @@ bool Loop::replan(double t, const Pose2& pose) {
           const double rad =
               tr.radius + margin + std::min(o_.maxSigmaInflation, o_.sigmaScale * pr.sigma());
           if ((c - pr.mean).norm() < rad + infl) {
-            if (allowed(pr.mean, rad)) add.emplace_back(pr.mean, rad);
+            if (allowed(pr.mean, rad)) {
+              add.emplace_back(pr.mean, rad);
+              if (tr.accel <= kCommitManoeuvre) conflicts[tr.id] = {pr.mean, tr.velocity()};
+              sideBias(tr.id, p, pr.mean, rad, allowed, &bias);
+            }
             break;
           }
         }
@@ -328,7 +335,22 @@ bool Loop::replan(double t, const Pose2& pose) {
       if (add.empty()) break;
       std::vector<std::pair<Vec, double>> more = discs;
       more.insert(more.end(), add.begin(), add.end());
-      if (!solve(more)) {
+      bool solved = solve(more);
+      if (solved && !bias.empty()) {
+        // Keep to the committed side unless the other one is clearly shorter (by more than
+        // max(kSideLonger, 10 %)).
+        const double lu = cellsLength(dstar_.path(), p);
+        std::vector<std::pair<Vec, double>> biased = more;
+        biased.insert(biased.end(), bias.begin(), bias.end());
+        if (solve(biased) &&
+            cellsLength(dstar_.path(), p) <= lu + std::max(kSideLonger, 0.1 * lu)) {
+          more.swap(biased);
+        } else {
+          fallback("side commitment released: the other side of the obstacle is shorter", t);
+          solved = solve(more);
+        }
+      }
+      if (!solved) {
         // No way around these predicted discs: keep the last plan that avoided the earlier
         // ones; the governor slows or stops where it still conflicts.
         fallback(
@@ -352,6 +374,7 @@ bool Loop::replan(double t, const Pose2& pose) {
   }
   if (ok && !cells.empty()) {
     plan_ = pull(cells, p);
+    commitSides(p, conflicts);
     if (plan_.size() < 2 || (plan_.front() - plan_.back()).norm() < 1e-6)
       plan_ = {p, goal + Vec(1e-3, 0)};
     path_ = std::make_shared<const ReferencePath>(
@@ -360,9 +383,54 @@ bool Loop::replan(double t, const Pose2& pose) {
   } else {
     plan_.clear();
     path_.reset();
+    side_.clear();
   }
   r_.replanTime += cpuNow() - c0;
   return static_cast<bool>(path_);
+}
+
+void Loop::sideBias(int id, const Vec& p, const Vec& m, double rad,
+                    const std::function<bool(const Vec&, double)>& allowed,
+                    std::vector<std::pair<Vec, double>>* bias) const {
+  // Side commitment: a track the current plan passes on one side gets a wall of discs across
+  // the other side (rad apart, kSideWall long, none over the robot), so that the repaired
+  // plan keeps to the side the robot is already moving to.
+  const auto it = side_.find(id);
+  const double n = (m - p).norm();
+  if (it == side_.end() || n < 1e-6) return;
+  const Vec dir = (m - p) / n, perp(-dir.y(), dir.x());
+  const double step = std::max(rad, map_.resolution());
+  const double infl = map_.inflation();
+  for (double off = step; off <= kSideWall + 1e-9; off += step) {
+    const Vec c = m - it->second * off * perp;
+    if ((c - p).norm() < rad + infl + map_.resolution() || !allowed(c, rad)) continue;
+    bias->emplace_back(c, rad);
+  }
+}
+
+void Loop::commitSides(const Vec& p, const std::map<int, std::pair<Vec, Vec>>& conflicts) {
+  side_.clear();
+  for (const auto& [id, mv] : conflicts) {
+    const Vec& m = mv.first;
+    const double n = (m - p).norm();
+    if (n < 1e-6) continue;
+    const Vec dir = (m - p) / n;
+    // Only head-on encounters: an obstacle coming at the robot, along the line of sight (the
+    // symmetric case whose cheaper side flips). Wanderers (a crowd) turn; committing to a side
+    // of them measured worse (crowd, pure pursuit: 36/40 vs 38/40 goals, seeds 1..40).
+    const double closing = -mv.second.dot(dir), speed = mv.second.norm();
+    if (closing < kCommitClosing || closing < kCommitAlign * speed) continue;
+    // The plan's point nearest to the disc says on which side it passes.
+    Vec q = plan_.front();
+    for (std::size_t i = 0; i + 1 < plan_.size(); ++i) {
+      const Vec a = plan_[i], d = plan_[i + 1] - a;
+      const double l2 = d.squaredNorm();
+      const Vec f = a + (l2 > 0.0 ? std::clamp((m - a).dot(d) / l2, 0.0, 1.0) : 0.0) * d;
+      if ((f - m).norm() < (q - m).norm()) q = f;
+    }
+    const double c = dir.x() * (q - m).y() - dir.y() * (q - m).x();
+    if (std::abs(c) > map_.resolution()) side_[id] = c > 0.0 ? 1.0 : -1.0;
+  }
 }
 
 void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) const {
@@ -405,176 +473,8 @@ void Loop::rebuildKnownWorld() {
   Scene known = sc_.scene;
   for (std::size_t k = 0; k < sc_.unknown.size(); ++k)
     if (revealed_[k]) known.obstacles.push_back(sc_.unknown[k]);
-  knownWorld_ = std::make_unique<CollisionWorld>(known);
+  safety_.setKnownWorld(known);
   knownDirty_ = false;
-}
-
-void Loop::predictForSafety(double t, const Pose2& pose) {
-  safetyPred_.clear();
-  const int n = static_cast<int>(std::ceil(o_.safetyHorizon / kSafetyStep - 1e-9));
-  const double lag = t - tracker_.time();
-  const double reachRobot = std::max(vnom_, drive_.robot().maxLinearSpeed()) * o_.safetyHorizon;
-  for (const Track& tr : tracker_.tracks()) {
-    if (!tr.confirmed) continue;
-    const Prediction end = tracker_.predict(tr, lag + o_.safetyHorizon);
-    const double speed = o_.usePrediction ? tr.velocity().norm() : 0.0;
-    const double reach = reachRobot + speed * o_.safetyHorizon + o_.sigmaScale * end.sigma() +
-                         end.manoeuvre + o_.safetyClearance;
-    const Vec now = tracker_.predict(tr, lag).mean;
-    if ((now - pose.position()).norm() - rr_ - tr.radius > reach) continue;
-    SafetyPrediction sp;
-    // Reachable disc: for a track the sensor sees, around its current estimate with its speed
-    // (+ two sigma of it); for one coasting out of view, around where it was last seen, which
-    // stays tight while the Gaussian prediction spreads (ObstacleTracker::reachRadius).
-    const bool coasting = o_.tightCoastingReach && !planningTrack(tr);
-    sp.now = coasting ? tr.updatePosition : now;
-    const double vmax = speed + 2.0 * std::sqrt(std::max(tr.P(2, 2), tr.P(3, 3)));
-    for (int k = 1; k <= n; ++k) {
-      const double tau = k * kSafetyStep;
-      if (!o_.usePrediction) {
-        // The current picture: the obstacle stays where it is seen.
-        sp.mean.push_back(now);
-        sp.radius.push_back(rr_ + tr.radius);
-        sp.reach.push_back(std::numeric_limits<double>::infinity());
-        continue;
-      }
-      const Prediction pr = tracker_.predict(tr, lag + tau);
-      const double s2 = o_.sigmaScale * pr.sigma();
-      sp.mean.push_back(pr.mean);
-      sp.radius.push_back(rr_ + tr.radius + s2 + pr.manoeuvre);
-      sp.reach.push_back(rr_ + tr.radius +
-                         (coasting ? tracker_.reachRadius(tr, lag + tau) : s2 + vmax * tau));
-    }
-    safetyPred_.push_back(std::move(sp));
-  }
-}
-
-double Loop::movingClearance(const Pose2& pose, const WheelSpeeds& applied,
-                             const WheelSpeeds& target, Pose2* end) const {
-  double c = std::numeric_limits<double>::infinity();
-  if (safetyPred_.empty() && !end) return c;
-  Pose2 p = pose;
-  WheelSpeeds w = applied;
-  const std::size_t n = static_cast<std::size_t>(std::ceil(o_.safetyHorizon / kSafetyStep - 1e-9));
-  for (std::size_t k = 0; k < n; ++k) {
-    w = drive_.limitAcceleration(w, target, kSafetyStep);
-    p = drive_.step(p, w, kSafetyStep);
-    // The obstacle is in both the manoeuvre disc around the CV mean and its reachable disc,
-    // so the larger of the two clearances still bounds the distance to it from below.
-    for (const SafetyPrediction& sp : safetyPred_)
-      c = std::min(c, std::max((p.position() - sp.mean[k]).norm() - sp.radius[k],
-                               (p.position() - sp.now).norm() - sp.reach[k]));
-  }
-  if (end) *end = p;
-  return c;
-}
-
-bool Loop::staticSafe(const Pose2& pose, double c0, const WheelSpeeds& applied,
-                      const WheelSpeeds& cmd) const {
-  // The command for one control step, then full braking: every swept motion free and every
-  // pose at least staticClearance from the known obstacles (or no closer than now, when the
-  // robot already is nearer than that).
-  const double dt = 1.0 / o_.rate;
-  const double need = std::min(o_.staticClearance, c0) - 1e-4;
-  WheelSpeeds w = drive_.limitAcceleration(applied, cmd, dt);
-  Pose2 a = pose;
-  for (int i = 0; i < 1000; ++i) {
-    const Pose2 b = drive_.step(a, w, dt);
-    if (knownWorld_->motionInCollision(a, b) || knownWorld_->clearance(b, need + 0.01) < need)
-      return false;
-    if (w.uR == 0.0 && w.uL == 0.0) break;
-    a = b;
-    w = drive_.limitAcceleration(w, WheelSpeeds{}, dt);
-  }
-  return true;
-}
-
-WheelSpeeds Loop::safetyFilter(double t, const Pose2& pose, const WheelSpeeds& applied,
-                               const WheelSpeeds& cmd) {
-  if (knownDirty_) rebuildKnownWorld();
-  const double dt = 1.0 / o_.rate;
-  // Cheap static test first: nothing within the distance any footprint point can travel
-  // during one step plus braking (point speed <= |v| + |omega| rr).
-  auto travel = [&](const WheelSpeeds& w) {
-    const WheelSpeeds w1 = drive_.limitAcceleration(applied, w, dt);
-    const Twist tw = drive_.toTwist(w1);
-    const double acc = drive_.robot().maxWheelAccel;
-    const double tStop =
-        std::isfinite(acc) ? std::max(std::abs(w1.uR), std::abs(w1.uL)) / acc : 0.0;
-    return (std::abs(tw.v) + std::abs(tw.omega) * rr_) * (dt + tStop);
-  };
-  const double bound = travel(cmd) + o_.staticClearance + 0.05;
-  const double c0 = knownWorld_->clearance(pose, std::max(bound, 1.0));
-  predictForSafety(t, pose);
-  const auto ok = [&](const WheelSpeeds& w, double* moving, Pose2* end) {
-    *moving = movingClearance(pose, applied, w, end);
-    if (*moving < o_.safetyClearance) return false;
-    return c0 > travel(w) + o_.staticClearance + 0.05 || staticSafe(pose, c0, applied, w);
-  };
-  double mc = 0.0;
-  const bool recovering = t < recoverUntil_;
-  if (!recovering && ok(cmd, &mc, nullptr)) {
-    heldSince_ = -1.0;
-    return cmd;
-  }
-  ++r_.safetyInterventions;
-  // Candidates: the command scaled down, and a (v, omega) grid from backing off to full speed.
-  // Among the safe ones: closest to the command, and to where the plan wants the robot after
-  // the horizon (so that a robot the layer has stopped, e.g. nose to a wall, backs out
-  // instead of waiting for a command that never becomes safe).
-  const Twist tc = drive_.toTwist(cmd);
-  const bool haveCarrot = static_cast<bool>(path_);
-  const Vec carrot =
-      haveCarrot
-          ? path_->sample(controller_->lastProjection().s + vnom_ * o_.safetyHorizon).position()
-          : pose.position();
-  std::vector<WheelSpeeds> cands{WheelSpeeds{}, WheelSpeeds{0.5 * cmd.uR, 0.5 * cmd.uL},
-                                 WheelSpeeds{0.25 * cmd.uR, 0.25 * cmd.uL}};
-  for (double fv : {-0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0})
-    for (double om : {0.0, -0.4, 0.4, -0.8, 0.8, -1.6, 1.6})
-      cands.push_back(drive_.toWheelsSaturated(Twist{fv * vnom_, om}));
-  const WheelSpeeds* best = nullptr;
-  double bestCost = std::numeric_limits<double>::infinity();
-  const WheelSpeeds* fallbackBest = nullptr;
-  double fallbackClear = -std::numeric_limits<double>::infinity();
-  for (const WheelSpeeds& w : cands) {
-    double m = 0.0;
-    Pose2 end;
-    if (ok(w, &m, &end)) {
-      const Twist tw = drive_.toTwist(w);
-      double cost =
-          std::abs(tw.v - tc.v) / std::max(vnom_, 1e-3) + 0.25 * std::abs(tw.omega - tc.omega);
-      if (haveCarrot)
-        cost += (end.position() - carrot).norm() / std::max(vnom_ * o_.safetyHorizon, 1e-3);
-      if (recovering) cost -= 100.0 * knownWorld_->clearance(end, 1.0);
-      if (cost < bestCost) bestCost = cost, best = &w;
-    } else if (m > fallbackClear &&
-               (c0 > travel(w) + o_.staticClearance + 0.05 || staticSafe(pose, c0, applied, w))) {
-      fallbackClear = m, fallbackBest = &w;
-    }
-  }
-  if (best) {
-    const Twist tb = drive_.toTwist(*best);
-    const bool held = std::abs(tb.v) < 0.02 && std::abs(tb.omega) < 0.05 &&
-                      (std::abs(tc.v) > 0.05 || std::abs(tc.omega) > 0.1);
-    if (!held || recovering) {
-      heldSince_ = -1.0;
-    } else if (heldSince_ < 0.0) {
-      heldSince_ = t;
-    } else if (t - heldSince_ > kStuckTime) {
-      fallback("safety layer: robot held still while the tracker asks to move: backed off", t);
-      recoverUntil_ = t + kRecoveryTime;
-      heldSince_ = -1.0;
-    }
-    return *best;
-  }
-  fallback(
-      "safety layer: no motion keeps the predicted clearance to the moving obstacles; drove the "
-      "statically safe one with the largest",
-      t);
-  if (fallbackBest) return *fallbackBest;
-  fallback("safety layer: no statically safe motion found; braking", t);
-  return WheelSpeeds{};
 }
 
 void Loop::record(double t, const Pose2& pose, double scale) {
@@ -665,7 +565,16 @@ NavResult Loop::run() {
       r_.traceObstacles.push_back(std::move(ob));
     }
     WheelSpeeds w = drive_.saturate(WheelSpeeds{scale * cmd.uR, scale * cmd.uL});
-    if (o_.safetyLayer) w = safetyFilter(t, pose, applied, w);
+    if (o_.safetyLayer) {
+      if (knownDirty_) rebuildKnownWorld();
+      // Where the plan wants the robot after the layer's horizon (so that a robot it has
+      // stopped, e.g. nose to a wall, backs out instead of waiting).
+      Vec ahead = pose.position();
+      if (path_)
+        ahead =
+            path_->sample(controller_->lastProjection().s + vnom_ * o_.safetyHorizon).position();
+      w = safety_.filter(t, pose, applied, w, path_ ? &ahead : nullptr);
+    }
     w = drive_.limitAcceleration(applied, w, dt);
     applied = w;
     const Pose2 next = drive_.step(pose, w, dt);
@@ -708,6 +617,7 @@ NavResult Loop::run() {
     std::snprintf(buf, sizeof buf, ": %d time(s), first at t = %.2f s", f.first, f.second);
     r_.notes.push_back(what + buf);
   }
+  r_.safetyInterventions = safety_.interventions();
   r_.steps = step;
   r_.time = step * dt;
   r_.minObstacleDistance = std::min(r_.minStaticDistance, r_.minMovingDistance);
