@@ -9,15 +9,18 @@
 //                                    sigmaScale * sigma(t), plus its radius) will be when the
 //                                    robot gets there, draws that predicted disc into the
 //                                    temporary layer and repairs again (<= maxSpaceTimeIterations);
+//                                    a track passed head-on keeps the side the plan passed it
+//                                    on (a wall of discs across the other side, unless clearly
+//                                    longer): no flipping between equal ways round it;
 //                                    the plan is string-pulled on the bitmap and handed to the
 //                                    tracker (fuzzy, pure_pursuit or kanayama, unchanged)
 //   every control step               SpeedGovernor: fuzzy (gap, closing speed) -> wheel-speed
 //                                    scale; slows, stops and resumes the tracker
-//   every control step               safety layer (a minimal-intervention filter on the
-//                                    command): (a) static: the command for one step followed by
-//                                    full braking must stay clear of every known obstacle
-//                                    (exact swept footprint, CollisionWorld of the known map),
-//                                    so the robot can always stop before static contact; (b)
+//   every control step               safety layer (SafetyLayer.h), a minimal-intervention
+//                                    filter on the command: (a) static: the command for one step
+//                                    followed by full braking must stay clear of every known
+//                                    obstacle (exact swept footprint, CollisionWorld of the known
+//                                    map), so the robot can always stop before static contact; (b)
 //                                    moving: the command held for safetyHorizon s (wheel
 //                                    acceleration limits) must keep the robot's disc clear of
 //                                    every track's predicted region: the disc of radius +
