@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
@@ -16,6 +17,7 @@
 #include "wmrnav/navigation/DStarLite.h"
 #include "wmrnav/navigation/KnownMap.h"
 #include "wmrnav/navigation/MovingObstacles.h"
+#include "wmrnav/navigation/SafetyLayer.h"
 #include "wmrnav/navigation/SpeedGovernor.h"
 #include "wmrnav/robot/DiffDrive.h"
 
@@ -80,13 +82,17 @@ class Loop {
         governor_(o.governorFll),
         drive_(sc.scene.robot),
         rng_(o.seed * 7919 + 3),
-        revealed_(sc.unknown.size(), false) {
+        revealed_(sc.unknown.size(), false),
+        safety_(
+            o, drive_, tracker_, [this](const Track& tr) { return planningTrack(tr); },
+            [this](const std::string& what, double t) { fallback(what, t); }) {
     controller_ = makeController(o.controller, sc.scene.robot);
     TrackerOptions to = controller_->trackerOptions();
     to.alignFinalYaw = false;  // the navigation goal is a position (goalTolerance)
     controller_->setTrackerOptions(to);
     vnom_ = o.nominalSpeed > 0.0 ? o.nominalSpeed : controller_->nominalSpeed();
     rr_ = sc.scene.robot.isPoint() ? 0.0 : sc.scene.robot.footprint.circumscribedRadius();
+    safety_.setRobot(vnom_, rr_);
   }
 
   NavResult run();
@@ -107,6 +113,35 @@ class Loop {
   std::vector<Vec> pull(const std::vector<DStarLite::Cell>& cells, const Vec& from) const;
   void governor(double t, const Pose2& pose, double& gap, double& closing) const;
   void record(double t, const Pose2& pose, double scale);
+  void rebuildKnownWorld();
+  /// The plan and the governor use confirmed tracks updated within the tracker's maxCoast;
+  /// tracks coasting out of the sensor's view are for the safety layer only (their growing
+  /// uncertainty would close passages far from the robot).
+  bool planningTrack(const Track& tr) const {
+    return tr.confirmed && tracker_.time() - tr.lastUpdate <= tracker_.params().maxCoast + 1e-9;
+  }
+  void sideBias(int id, const Vec& p, const Vec& m, double rad,
+                const std::function<bool(const Vec&, double)>& allowed,
+                std::vector<std::pair<Vec, double>>* bias) const;
+  double cellsLength(const std::vector<DStarLite::Cell>& cells, const Vec& from) const {
+    double l = 0.0;
+    Vec prev = from;
+    for (const auto& c : cells) {
+      const Vec q = map_.centre(c.x, c.y);
+      l += (q - prev).norm();
+      prev = q;
+    }
+    return l;
+  }
+  void commitSides(const Vec& p, const std::map<int, std::pair<Vec, Vec>>& conflicts);
+  std::map<int, double> side_;  ///< track id -> side (+1 left, -1 right) the plan passes it on
+  /// Side commitment: wall length [m]; the committed side is kept unless kSideLonger [m]
+  /// longer; minimum closing speed [m/s] and cos of the angle
+  /// between the obstacle's velocity and the line of sight for a head-on encounter.
+  static constexpr double kSideWall = 3.0, kSideLonger = 0.5, kCommitClosing = 0.3,
+                          kCommitAlign = 0.87;
+  /// ... and no observed manoeuvre beyond this [m/s^2] (a steady approach).
+  static constexpr double kCommitManoeuvre = 0.1;
   DStarLite::Cell startCell(const Vec& p, const std::vector<std::pair<Vec, double>>& discs);
 
   const DynamicScenario& sc_;
@@ -134,6 +169,8 @@ class Loop {
   bool mapChanged_ = false, initialised_ = false;
   double vnom_ = 0.5, rr_ = 0.0;
   NavResult r_;
+  SafetyLayer safety_;  // after tracker_, drive_, vnom_, rr_ (its constructor uses them)
+  bool knownDirty_ = true;
 };
 
 void Loop::sense(double t, const Pose2& pose) {
@@ -151,7 +188,16 @@ void Loop::sense(double t, const Pose2& pose) {
     s.truth = static_cast<int>(i);
     scan.push_back(s);
   }
-  tracker_.update(t, scan);
+  // Where the sensor could have seen a tracked obstacle (its centre within range and the
+  // field of view): tracks elsewhere coast on their prediction (ObstacleTracker).
+  // Tracks coasting near the robot are kept whatever their age: dropping an obstacle that is
+  // about to reach a robot which has turned away from it is how a limited field of view hits.
+  tracker_.update(
+      t, scan,
+      [&](const Vec& c) {
+        return (c - p).norm() <= sc_.sensor.range && bearingOk(pose, c, sc_.sensor.fov);
+      },
+      [&](const Vec& c) { return (c - p).norm() < o_.coastKeepDistance + rr_; });
   for (std::size_t k = 0; k < sc_.unknown.size(); ++k) {
     if (revealed_[k]) continue;
     const Polygon& u = sc_.unknown[k];
@@ -161,6 +207,7 @@ void Loop::sense(double t, const Pose2& pose) {
     for (const Vec& v : u.vertices()) seen = seen || bearingOk(pose, v, sc_.sensor.fov);
     if (!seen) continue;
     revealed_[k] = true;
+    knownDirty_ = true;
     ++r_.revealed;
     const auto changed = map_.addObstacle(u);
     if (!changed.empty()) mapChanged_ = true;
@@ -242,7 +289,7 @@ bool Loop::replan(double t, const Pose2& pose) {
   const double margin = o_.safetyMargin;
   if (!o_.usePrediction) {
     for (const Track& tr : tracker_.tracks())
-      if (tr.confirmed && allowed(tr.position(), tr.radius + margin))
+      if (planningTrack(tr) && allowed(tr.position(), tr.radius + margin))
         discs.emplace_back(tr.position(), tr.radius + margin);
   }
   auto solve = [&](const std::vector<std::pair<Vec, double>>& d) {
@@ -255,14 +302,15 @@ bool Loop::replan(double t, const Pose2& pose) {
     ok = solve(discs);
   }
   std::vector<DStarLite::Cell> cells = ok ? dstar_.path() : std::vector<DStarLite::Cell>{};
+  std::map<int, std::pair<Vec, Vec>> conflicts;  // track id -> (disc centre, velocity)
   if (o_.usePrediction && ok) {
     // Space-time check: where will each predicted obstacle be when the robot gets to a path
     // cell (driving at the nominal speed from its current position)?
     const double lag = t - tracker_.time();
     for (int it = 0; it < o_.maxSpaceTimeIterations; ++it) {
-      std::vector<std::pair<Vec, double>> add;
+      std::vector<std::pair<Vec, double>> add, bias;
       for (const Track& tr : tracker_.tracks()) {
-        if (!tr.confirmed) continue;
+        if (!planningTrack(tr)) continue;
         double sAlong = 0.0;
         Vec prev = p;
         for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -275,7 +323,11 @@ bool Loop::replan(double t, const Pose2& pose) {
           const double rad =
               tr.radius + margin + std::min(o_.maxSigmaInflation, o_.sigmaScale * pr.sigma());
           if ((c - pr.mean).norm() < rad + infl) {
-            if (allowed(pr.mean, rad)) add.emplace_back(pr.mean, rad);
+            if (allowed(pr.mean, rad)) {
+              add.emplace_back(pr.mean, rad);
+              if (tr.accel <= kCommitManoeuvre) conflicts[tr.id] = {pr.mean, tr.velocity()};
+              sideBias(tr.id, p, pr.mean, rad, allowed, &bias);
+            }
             break;
           }
         }
@@ -283,7 +335,22 @@ bool Loop::replan(double t, const Pose2& pose) {
       if (add.empty()) break;
       std::vector<std::pair<Vec, double>> more = discs;
       more.insert(more.end(), add.begin(), add.end());
-      if (!solve(more)) {
+      bool solved = solve(more);
+      if (solved && !bias.empty()) {
+        // Keep to the committed side unless the other one is clearly shorter (by more than
+        // max(kSideLonger, 10 %)).
+        const double lu = cellsLength(dstar_.path(), p);
+        std::vector<std::pair<Vec, double>> biased = more;
+        biased.insert(biased.end(), bias.begin(), bias.end());
+        if (solve(biased) &&
+            cellsLength(dstar_.path(), p) <= lu + std::max(kSideLonger, 0.1 * lu)) {
+          more.swap(biased);
+        } else {
+          fallback("side commitment released: the other side of the obstacle is shorter", t);
+          solved = solve(more);
+        }
+      }
+      if (!solved) {
         // No way around these predicted discs: keep the last plan that avoided the earlier
         // ones; the governor slows or stops where it still conflicts.
         fallback(
@@ -307,6 +374,7 @@ bool Loop::replan(double t, const Pose2& pose) {
   }
   if (ok && !cells.empty()) {
     plan_ = pull(cells, p);
+    commitSides(p, conflicts);
     if (plan_.size() < 2 || (plan_.front() - plan_.back()).norm() < 1e-6)
       plan_ = {p, goal + Vec(1e-3, 0)};
     path_ = std::make_shared<const ReferencePath>(
@@ -315,9 +383,54 @@ bool Loop::replan(double t, const Pose2& pose) {
   } else {
     plan_.clear();
     path_.reset();
+    side_.clear();
   }
   r_.replanTime += cpuNow() - c0;
   return static_cast<bool>(path_);
+}
+
+void Loop::sideBias(int id, const Vec& p, const Vec& m, double rad,
+                    const std::function<bool(const Vec&, double)>& allowed,
+                    std::vector<std::pair<Vec, double>>* bias) const {
+  // Side commitment: a track the current plan passes on one side gets a wall of discs across
+  // the other side (rad apart, kSideWall long, none over the robot), so that the repaired
+  // plan keeps to the side the robot is already moving to.
+  const auto it = side_.find(id);
+  const double n = (m - p).norm();
+  if (it == side_.end() || n < 1e-6) return;
+  const Vec dir = (m - p) / n, perp(-dir.y(), dir.x());
+  const double step = std::max(rad, map_.resolution());
+  const double infl = map_.inflation();
+  for (double off = step; off <= kSideWall + 1e-9; off += step) {
+    const Vec c = m - it->second * off * perp;
+    if ((c - p).norm() < rad + infl + map_.resolution() || !allowed(c, rad)) continue;
+    bias->emplace_back(c, rad);
+  }
+}
+
+void Loop::commitSides(const Vec& p, const std::map<int, std::pair<Vec, Vec>>& conflicts) {
+  side_.clear();
+  for (const auto& [id, mv] : conflicts) {
+    const Vec& m = mv.first;
+    const double n = (m - p).norm();
+    if (n < 1e-6) continue;
+    const Vec dir = (m - p) / n;
+    // Only head-on encounters: an obstacle coming at the robot, along the line of sight (the
+    // symmetric case whose cheaper side flips). Wanderers (a crowd) turn; committing to a side
+    // of them measured worse (crowd, pure pursuit: 36/40 vs 38/40 goals, seeds 1..40).
+    const double closing = -mv.second.dot(dir), speed = mv.second.norm();
+    if (closing < kCommitClosing || closing < kCommitAlign * speed) continue;
+    // The plan's point nearest to the disc says on which side it passes.
+    Vec q = plan_.front();
+    for (std::size_t i = 0; i + 1 < plan_.size(); ++i) {
+      const Vec a = plan_[i], d = plan_[i + 1] - a;
+      const double l2 = d.squaredNorm();
+      const Vec f = a + (l2 > 0.0 ? std::clamp((m - a).dot(d) / l2, 0.0, 1.0) : 0.0) * d;
+      if ((f - m).norm() < (q - m).norm()) q = f;
+    }
+    const double c = dir.x() * (q - m).y() - dir.y() * (q - m).x();
+    if (std::abs(c) > map_.resolution()) side_[id] = c > 0.0 ? 1.0 : -1.0;
+  }
 }
 
 void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) const {
@@ -328,7 +441,7 @@ void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) c
   const Vec vr = vnom_ * Vec(std::cos(pose.yaw), std::sin(pose.yaw));
   const double s0 = path_ ? controller_->lastProjection().s : 0.0;
   for (const Track& tr : tracker_.tracks()) {
-    if (!tr.confirmed) continue;
+    if (!planningTrack(tr)) continue;
     const Vec o = tracker_.predict(tr, lag).mean;
     if (!o_.usePrediction) {
       // Current picture: obstacles in front (or touching distance) only.
@@ -354,6 +467,14 @@ void Loop::governor(double t, const Pose2& pose, double& gap, double& closing) c
       closing = n > 1e-9 ? std::max(0.0, -d.dot(vr - tr.velocity()) / n) : 0.0;
     }
   }
+}
+
+void Loop::rebuildKnownWorld() {
+  Scene known = sc_.scene;
+  for (std::size_t k = 0; k < sc_.unknown.size(); ++k)
+    if (revealed_[k]) known.obstacles.push_back(sc_.unknown[k]);
+  safety_.setKnownWorld(known);
+  knownDirty_ = false;
 }
 
 void Loop::record(double t, const Pose2& pose, double scale) {
@@ -388,6 +509,18 @@ NavResult Loop::run() {
     r_.reason = "blocked";
     r_.notes.push_back("goal cell is blocked in the known map (inflated footprint)");
     return r_;
+  }
+  // The inflated bitmap is sound for the footprint at any heading only if the margin covers
+  // the distance from a free cell centre to the plan between centres (docs/results/navigation.md).
+  const double needMargin = o_.resolution * (1.0 / std::sqrt(2.0) + 0.125);
+  if (o_.safetyMargin < needMargin) {
+    char buf[200];
+    std::snprintf(
+        buf, sizeof buf,
+        "safety margin %.3f m < %.3f m (resolution x (1/sqrt 2 + 1/8)): the plan may pass "
+        "closer than the footprint's circumscribed radius to an obstacle",
+        o_.safetyMargin, needMargin);
+    r_.notes.push_back(buf);
   }
   const double scanPeriod = 1.0 / sc_.sensor.rate;
   double nextScan = 0.0, nextReplan = 0.0, nextFrame = 0.0;
@@ -431,8 +564,17 @@ NavResult Loop::run() {
       for (std::size_t i = 0; i < obstacles_.size(); ++i) ob.push_back(obstacles_.pose(i));
       r_.traceObstacles.push_back(std::move(ob));
     }
-    WheelSpeeds w{scale * cmd.uR, scale * cmd.uL};
-    w = drive_.saturate(w);
+    WheelSpeeds w = drive_.saturate(WheelSpeeds{scale * cmd.uR, scale * cmd.uL});
+    if (o_.safetyLayer) {
+      if (knownDirty_) rebuildKnownWorld();
+      // Where the plan wants the robot after the layer's horizon (so that a robot it has
+      // stopped, e.g. nose to a wall, backs out instead of waiting).
+      Vec ahead = pose.position();
+      if (path_)
+        ahead =
+            path_->sample(controller_->lastProjection().s + vnom_ * o_.safetyHorizon).position();
+      w = safety_.filter(t, pose, applied, w, path_ ? &ahead : nullptr);
+    }
     w = drive_.limitAcceleration(applied, w, dt);
     applied = w;
     const Pose2 next = drive_.step(pose, w, dt);
@@ -475,6 +617,7 @@ NavResult Loop::run() {
     std::snprintf(buf, sizeof buf, ": %d time(s), first at t = %.2f s", f.first, f.second);
     r_.notes.push_back(what + buf);
   }
+  r_.safetyInterventions = safety_.interventions();
   r_.steps = step;
   r_.time = step * dt;
   r_.minObstacleDistance = std::min(r_.minStaticDistance, r_.minMovingDistance);
