@@ -17,10 +17,8 @@ ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__)
 # Library modules allowed to include OMPL, plus the applications under src/ that are no module.
 OMPL_ALLOWED = {"ompl", "pipeline", "bench", "cli", "python"}
 MAX_LINES = 700
-# Being split on other branches (issues 11, 16, 17); each entry goes when its file is under the
-# limit (a note says which are still over). Navigator.cpp: 715 lines on s4-nav2.
-TEMPORARILY_LONG = {"src/grid/HeadingCSpace.cpp",
-                    "src/navigation/Navigator.cpp"}
+# Being split on another branch (issue 11); the entry goes when the file is under the limit.
+TEMPORARILY_LONG = {"src/grid/HeadingCSpace.cpp"}
 # Files that sit in one module but belong to another until a branch moves them (path -> module).
 TEMPORARILY_MISPLACED = {}
 SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc"}
