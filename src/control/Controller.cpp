@@ -15,6 +15,7 @@ Controller::~Controller() = default;
 void Controller::setPath(std::shared_ptr<const ReferencePath> path) {
   if (!path) throw InvalidArgument("Controller::setPath: null path");
   path_ = std::move(path);
+  legs_ = splitAtCusps(path_);
   reset();
 }
 
@@ -24,7 +25,10 @@ void Controller::setPath(const ReferencePath& path) {
 
 void Controller::reset() {
   progress_ = 0.0;
+  leg_ = 0;
+  legStarted_ = turning_ = false;
   proj_ = {};
+  lastProj_ = {};
   phase_ = TrackingPhase::kTracking;
   onReset();
 }
@@ -36,24 +40,63 @@ double Controller::alignRate(const Pose2&, double yawError) {
 WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
   if (!path_) throw InvalidArgument(name() + ": computeCommand without a path");
   if (!pose.isFinite()) throw InvalidArgument(name() + ": pose is not finite");
-  const ReferencePath& path = *path_;
-  proj_ = path.project(pose.position(), progress_, options_.projectionWindow);
+  // The virtual forward vehicle of a reverse leg: same position, heading flipped.
+  auto virtualPose = [&] {
+    return gear() > 0 ? pose : Pose2(pose.x, pose.y, wrapAngle(pose.yaw + M_PI));
+  };
+  Pose2 vpose = virtualPose();
+  proj_ = pathRef().project(vpose.position(), progress_, options_.projectionWindow);
   progress_ = proj_.s;
-  const Pose2& goal = path.back();
-  const double dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
-  const double remaining = path.length() - proj_.s;
 
   if (phase_ == TrackingPhase::kTracking) {
-    // Done with position when close to the goal near the path's end, or when the robot has gone
-    // past the goal's perpendicular (projection clamped to the end, goal behind the robot).
-    const bool close = dist <= options_.goalPositionTolerance && remaining <= 0.5;
-    const bool passed = remaining <= 1e-9 && goal.inverseTransform(pose.position()).x() >= 0.0;
-    if (close || passed)
+    while (true) {
+      const ReferencePath& leg = pathRef();
+      const Pose2& end = leg.back();
+      const double dist = std::hypot(end.x - pose.x, end.y - pose.y);
+      const double remaining = leg.length() - proj_.s;
+      // Done with position when close to the end near the leg's end, or when the robot has
+      // gone past the end's perpendicular (projection clamped to the end, end behind it).
+      const bool close = dist <= options_.goalPositionTolerance && remaining <= 0.5;
+      const bool passed = remaining <= 1e-9 && end.inverseTransform(vpose.position()).x() >= 0.0;
+      if (!(close || passed)) break;
+      if (leg_ + 1 < legs_.size()) {  // at a cusp: change gear, start the next leg
+        ++leg_;
+        legStarted_ = false;
+        progress_ = 0.0;
+        onReset();
+        vpose = virtualPose();
+        proj_ = pathRef().project(vpose.position(), progress_, options_.projectionWindow);
+        progress_ = proj_.s;
+        continue;
+      }
       phase_ = options_.alignFinalYaw ? TrackingPhase::kAligning : TrackingPhase::kDone;
+      break;
+    }
   }
+  if (phase_ == TrackingPhase::kTracking) {
+    const GearLeg& leg = legs_[leg_];
+    const double legYaw = leg.gear > 0 ? leg.path->front().yaw : leg.path->front().yaw + M_PI;
+    const double e = angleDiff(legYaw, pose.yaw);
+    if (!legStarted_) {
+      legStarted_ = true;
+      turning_ = std::abs(e) > options_.turnInPlaceAngle;
+    }
+    if (turning_ && std::abs(e) <= options_.turnInPlaceTolerance) {
+      turning_ = false;
+      onReset();  // the tracker starts its leg now (Kanayama's reference, pure pursuit's speed)
+    }
+    if (turning_) {
+      lastProj_ = proj_;
+      lastProj_.s += leg.s0;
+      return drive_.toWheelsSaturated(Twist{0.0, alignRate(pose, e)});
+    }
+  }
+  lastProj_ = proj_;
+  lastProj_.s += legs_[leg_].s0;
   Twist tw;
   if (phase_ == TrackingPhase::kTracking) {
-    tw = track(pose, proj_, t);
+    tw = track(vpose, proj_, t);
+    const double remaining = pathRef().length() - proj_.s;
     const double vmax = std::max(options_.minApproachSpeed, std::sqrt(2.0 * options_.approachDecel *
                                                                       std::max(0.0, remaining)));
     if (tw.v > vmax) {
@@ -61,9 +104,10 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
       tw.v *= k;
       tw.omega *= k;
     }
+    if (gear() < 0) tw.v = -tw.v;
   }
   if (phase_ == TrackingPhase::kAligning) {
-    const double e = angleDiff(goal.yaw, pose.yaw);
+    const double e = angleDiff(path_->back().yaw, pose.yaw);
     if (std::abs(e) <= options_.goalYawTolerance)
       phase_ = TrackingPhase::kDone;
     else

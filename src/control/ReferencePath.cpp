@@ -142,4 +142,52 @@ ReferencePath::Projection ReferencePath::project(const Eigen::Vector2d& p, doubl
   return projectRange(p, i0, i1);
 }
 
+std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path) {
+  if (!path) throw InvalidArgument("splitAtCusps: null path");
+  const std::vector<Pose2>& p = path->poses();
+  const std::size_t n = p.size();
+  std::vector<int> gear(n - 1, 1);
+  std::vector<double> dir(n - 1);  // direction of travel of each segment
+  int last = 1;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double dx = p[i + 1].x - p[i].x, dy = p[i + 1].y - p[i].y;
+    dir[i] = std::atan2(dy, dx);
+    const double hx = std::cos(p[i].yaw) + std::cos(p[i + 1].yaw);
+    const double hy = std::sin(p[i].yaw) + std::sin(p[i + 1].yaw);
+    const double norm = std::hypot(dx, dy) * std::hypot(hx, hy);
+    const double c = norm > 0.0 ? (dx * hx + dy * hy) / norm : 0.0;
+    if (std::abs(c) >= 0.3) last = c > 0.0 ? 1 : -1;
+    gear[i] = last;
+  }
+  // A new leg where the gear changes or the travel turns by more than kCornerAngle at one
+  // sample (a rotation in place of the lattice path, merged into one sample).
+  auto breakAfter = [&](std::size_t i) {
+    return gear[i + 1] != gear[i] ||
+           (gear[i + 1] == gear[i] && std::abs(angleDiff(dir[i + 1], dir[i])) > kCornerAngle);
+  };
+  bool single = gear[0] == 1;
+  for (std::size_t i = 0; single && i + 2 < n; ++i) single = !breakAfter(i);
+  std::vector<GearLeg> legs;
+  if (single) {
+    legs.push_back({path, 1, 0.0});
+    return legs;
+  }
+  std::size_t a = 0;
+  while (a + 1 < n) {
+    std::size_t b = a;  // segments a..b form a leg: samples a..b+1
+    while (b + 2 < n && !breakAfter(b)) ++b;
+    std::vector<Pose2> q(p.begin() + static_cast<std::ptrdiff_t>(a),
+                         p.begin() + static_cast<std::ptrdiff_t>(b + 2));
+    if (gear[a] < 0)
+      for (Pose2& x : q) x.yaw = wrapAngle(x.yaw + M_PI);
+    // The end samples are shared with the neighbouring legs (and carry the merged rotation's
+    // yaw): give them this leg's own direction of travel.
+    q.front().yaw = dir[a];
+    q.back().yaw = dir[b];
+    legs.push_back({std::make_shared<const ReferencePath>(std::move(q)), gear[a], path->arcLength(a)});
+    a = b + 1;
+  }
+  return legs;
+}
+
 }  // namespace wmrnav

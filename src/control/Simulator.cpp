@@ -115,7 +115,8 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
   // Exact discretisation of the first-order lag for a setpoint held over the step.
   const double lagAlpha =
       dist.motorTimeConstant > 0.0 ? 1.0 - std::exp(-dt / dist.motorTimeConstant) : 1.0;
-  double progress = 0.0;
+  std::size_t leg = 0;
+  double legProgress = 0.0;
   double stallS = 0.0, stallT = 0.0;  // abortStallTime bookkeeping
   int k = 0;
   bool stopped = m.collided && o.stopOnCollision;
@@ -154,23 +155,34 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
       u.uL *= 1.0 - sL;
     }
 
-    // Errors against the path, from the simulator's own monotone projection.
-    const ReferencePath::Projection pr = path.project(pose.position(), progress, kWindow);
-    progress = pr.s;
-    const double headingErr = angleDiff(pr.pose.yaw, pose.yaw);
+    // Errors against the path, from the simulator's own monotone projection on the leg the
+    // controller drives (a path with cusps folds back on itself: a projection on the whole path
+    // would jump across the cusp).
+    const std::size_t legIdx = controller.legIndex();
+    if (legIdx != leg) {
+      leg = legIdx;
+      legProgress = 0.0;
+    }
+    const GearLeg& gl = controller.legs()[leg];
+    ReferencePath::Projection pr = gl.path->project(pose.position(), legProgress, kWindow);
+    legProgress = pr.s;
+    pr.s += gl.s0;
+    const double g = gl.gear;
+    const double headingErr = angleDiff(pr.pose.yaw, g > 0 ? pose.yaw : pose.yaw + M_PI);
     WheelSpeeds ideal{};
-    if (controller.phase() == TrackingPhase::kTracking)
+    if (controller.phase() == TrackingPhase::kTracking && !controller.turningInPlace())
       // Saturated like any command (curvature kept): where the path bends tighter than the
       // wheels allow at the nominal speed, the ideal is the fastest feasible exact following.
-      ideal = plant.saturate(
-          {vNominal * (1.0 + pr.curvature * L) / r, vNominal * (1.0 - pr.curvature * L) / r});
+      // Reversing: v = -v_nominal, omega = v_nominal kappa (kappa along the travel).
+      ideal = plant.saturate({g * vNominal * (1.0 + g * pr.curvature * L) / r,
+                              g * vNominal * (1.0 - g * pr.curvature * L) / r});
     if (std::abs(pr.lateral) > o.abortCrossTrack) {
       m.aborted = true;
       stopped = true;
       break;
     }
     if (controller.phase() == TrackingPhase::kTracking) {
-      if (pr.s > stallS + 0.05) {
+      if (pr.s > stallS + 0.05 || controller.turningInPlace()) {
         stallS = pr.s;
         stallT = t;
       } else if (t - stallT > o.abortStallTime) {

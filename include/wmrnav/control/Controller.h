@@ -4,11 +4,18 @@
 // computeCommand() projects the robot onto the path (windowed, monotone), lets the derived class
 // compute a twist, limits the speed on the approach (v <= sqrt(2 a d_remaining), scaling omega by
 // the same factor so the commanded curvature is kept) and returns saturated wheel speeds.
+// Gears: a path with cusps (a parking manoeuvre of the reversing A* lattice) is tracked one leg
+// at a time (splitAtCusps). On a reverse leg the derived class sees the virtual forward vehicle
+// (yaw + pi, the leg's flipped poses) and its v is negated; the approach limit brings the robot
+// to the cusp slowly, and the next leg starts when the leg's end is reached (the same test as
+// the goal's position). A leg whose start heading is far from the robot's (a rotation in place
+// of the lattice path, or a start pose off the path's heading) begins with a turn on the spot.
 // Instances are not thread-safe; use one per thread (clone()).
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/robot/DiffDrive.h"
@@ -27,6 +34,11 @@ struct TrackerOptions {
   double projectionWindow = 1.0;        ///< [m] searched ahead of the last progress
   double alignGain = 2.0;               ///< [1/s] default rotate-to-heading law omega = k e
   double maxAlignRate = 1.5;            ///< [rad/s] its limit
+  /// At the start of a leg (the path's start, a cusp, a rotation in place of the path) the robot
+  /// first turns on the spot (alignRate) when its heading is off the leg's by more than this
+  /// [rad], until within turnInPlaceTolerance; smaller errors are left to the tracker.
+  double turnInPlaceAngle = 0.5;
+  double turnInPlaceTolerance = 0.1;  ///< [rad]
 };
 
 enum class TrackingPhase { kTracking, kAligning, kDone };
@@ -56,8 +68,16 @@ class Controller {
   /// use it unless SimOptions give one.
   virtual double nominalSpeed() const = 0;
 
-  /// Projection of the last pose passed to computeCommand().
-  const ReferencePath::Projection& lastProjection() const { return proj_; }
+  /// Projection of the last pose passed to computeCommand() (s: on the whole path; the other
+  /// fields on the current leg, whose poses are flipped on a reverse leg).
+  const ReferencePath::Projection& lastProjection() const { return lastProj_; }
+  /// The path's gears (one leg when it has no cusp) and the one being tracked.
+  const std::vector<GearLeg>& legs() const { return legs_; }
+  std::size_t legIndex() const { return leg_; }
+  /// True while turning on the spot at the start of a leg (see TrackerOptions::turnInPlaceAngle).
+  bool turningInPlace() const { return turning_; }
+  /// +1 forwards, -1 reversing (the current leg's).
+  int gear() const { return legs_.empty() ? 1 : legs_[leg_].gear; }
   const DiffDrive& drive() const { return drive_; }
   const TrackerOptions& trackerOptions() const { return options_; }
   void setTrackerOptions(const TrackerOptions& o) { options_ = o; }
@@ -74,13 +94,17 @@ class Controller {
   /// Called by setPath() and reset().
   virtual void onReset() {}
 
-  const ReferencePath& pathRef() const { return *path_; }
+  /// The leg being tracked (the whole path when it has no cusp), in the virtual forward frame.
+  const ReferencePath& pathRef() const { return *legs_[leg_].path; }
 
  private:
   DiffDrive drive_;
   TrackerOptions options_;
   std::shared_ptr<const ReferencePath> path_;
-  ReferencePath::Projection proj_;
+  std::vector<GearLeg> legs_;
+  std::size_t leg_ = 0;
+  bool legStarted_ = false, turning_ = false;
+  ReferencePath::Projection proj_, lastProj_;
   double progress_ = 0.0;
   TrackingPhase phase_ = TrackingPhase::kTracking;
 };

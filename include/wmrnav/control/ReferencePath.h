@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "wmrnav/scene/Pose2.h"
@@ -67,5 +68,26 @@ class ReferencePath {
   std::vector<double> s_;
   std::vector<double> kappa_;
 };
+
+/// One gear of a path: the stretch between two cusps (changes of direction), driven forwards
+/// (gear +1) or backwards (gear -1). A reverse leg's poses carry yaw + pi, so a tracker follows it
+/// as a forward path with the robot's yaw flipped and the sign of v changed (the virtual forward
+/// vehicle: same position, same yaw rate, opposite heading and speed).
+struct GearLeg {
+  std::shared_ptr<const ReferencePath> path;
+  int gear = 1;
+  double s0 = 0.0;  ///< arc length of the leg's start on the whole path [m]
+};
+
+/// Turning of the travel direction at one sample above which splitAtCusps starts a new leg.
+constexpr double kCornerAngle = 1.0;  // [rad]
+
+/// Splits at cusps and at corners (the travel direction turns by more than kCornerAngle at one
+/// sample: a rotation in place of a lattice path, which the path stores as one sample). A path
+/// segment is reversed where its direction of travel points against the
+/// sample yaws (the robot's heading: the planner's and the smoother's poses carry it); segments
+/// whose yaw is nearly perpendicular to the travel (rotation in place, |cos| < 0.3) keep the
+/// previous gear. A path without cusps gives one forward leg that shares `path` (no copy).
+std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path);
 
 }  // namespace wmrnav
