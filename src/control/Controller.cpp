@@ -79,7 +79,9 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
     const double e = angleDiff(legYaw, pose.yaw);
     if (!legStarted_) {
       legStarted_ = true;
-      turning_ = std::abs(e) > options_.turnInPlaceAngle;
+      // After a cusp or corner the robot is at rest at the leg's start: any heading error beyond
+      // the tolerance is turned away on the spot (a corner is a turn the path asks for there).
+      turning_ = std::abs(e) > (leg_ == 0 ? options_.turnInPlaceAngle : options_.turnInPlaceTolerance);
     }
     if (turning_ && std::abs(e) <= options_.turnInPlaceTolerance) {
       turning_ = false;

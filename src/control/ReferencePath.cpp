@@ -147,11 +147,9 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
   const std::vector<Pose2>& p = path->poses();
   const std::size_t n = p.size();
   std::vector<int> gear(n - 1, 1);
-  std::vector<double> dir(n - 1);  // direction of travel of each segment
   int last = 1;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double dx = p[i + 1].x - p[i].x, dy = p[i + 1].y - p[i].y;
-    dir[i] = std::atan2(dy, dx);
     const double hx = std::cos(p[i].yaw) + std::cos(p[i + 1].yaw);
     const double hy = std::sin(p[i].yaw) + std::sin(p[i + 1].yaw);
     const double norm = std::hypot(dx, dy) * std::hypot(hx, hy);
@@ -159,33 +157,74 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
     if (std::abs(c) >= 0.3) last = c > 0.0 ? 1 : -1;
     gear[i] = last;
   }
-  // A new leg where the gear changes or the travel turns by more than kCornerAngle at one
-  // sample (a rotation in place of the lattice path, merged into one sample).
-  auto breakAfter = [&](std::size_t i) {
-    return gear[i + 1] != gear[i] ||
-           (gear[i + 1] == gear[i] && std::abs(angleDiff(dir[i + 1], dir[i])) > kCornerAngle);
+  // Breaks: every gear change, and the sharpest sample of each corner of a gear run. Directions
+  // in and out of a sample are chords over kCornerArc of the same gear run, so a kink spread
+  // over a few millimetres of samples is seen as one corner.
+  auto dirTo = [&](std::size_t a, std::size_t b) {
+    return std::atan2(p[b].y - p[a].y, p[b].x - p[a].x);
   };
-  bool single = gear[0] == 1;
-  for (std::size_t i = 0; single && i + 2 < n; ++i) single = !breakAfter(i);
+  std::vector<std::size_t> breaks;           // sample indices that end a leg
+  std::vector<double> inDir(n), outDir(n);  // chord directions at breaks
+  std::size_t run = 0;                      // first segment of the current gear run
+  for (std::size_t i = 1; i < n; ++i) {
+    if (i + 1 < n && gear[i] == gear[run]) continue;
+    // Gear run: segments run..i-1, samples run..i.
+    double bestTurn = 0.0;
+    std::size_t best = 0;
+    for (std::size_t k = run + 1; k < i; ++k) {
+      std::size_t b = k, f = k;
+      while (b > run && path->arcLength(k) - path->arcLength(b) < kCornerArc) --b;
+      while (f < i && path->arcLength(f) - path->arcLength(k) < kCornerArc) ++f;
+      const double in = dirTo(b, k), out = dirTo(k, f);
+      const double turn = std::abs(angleDiff(out, in));
+      inDir[k] = in;
+      outDir[k] = out;
+      if (turn > kCornerAngle && turn > bestTurn) {
+        bestTurn = turn;
+        best = k;
+      }
+      const bool regionEnds = turn <= kCornerAngle || k + 1 == i;
+      if (regionEnds && bestTurn > 0.0) {
+        breaks.push_back(best);
+        bestTurn = 0.0;
+      }
+    }
+    if (i + 1 < n) {  // gear change at sample i
+      breaks.push_back(i);
+      inDir[i] = dirTo(i - 1, i);
+      outDir[i] = dirTo(i, i + 1);
+    }
+    run = i;
+  }
   std::vector<GearLeg> legs;
-  if (single) {
+  if (breaks.empty() && gear[0] == 1) {
     legs.push_back({path, 1, 0.0});
     return legs;
   }
+  breaks.push_back(n - 1);
   std::size_t a = 0;
-  while (a + 1 < n) {
-    std::size_t b = a;  // segments a..b form a leg: samples a..b+1
-    while (b + 2 < n && !breakAfter(b)) ++b;
-    std::vector<Pose2> q(p.begin() + static_cast<std::ptrdiff_t>(a),
-                         p.begin() + static_cast<std::ptrdiff_t>(b + 2));
-    if (gear[a] < 0)
+  for (std::size_t e : breaks) {
+    // Next to a corner the leg follows the chord (the in/out direction) instead of the kink's
+    // samples, whose curvature would otherwise feed forward into a hard turn at speed.
+    const bool cornerA = a > 0 && gear[a - 1] == gear[a];
+    const bool cornerE = e + 1 < n && gear[e - 1] == gear[e];
+    std::vector<Pose2> q;
+    for (std::size_t k = a; k <= e; ++k) {
+      const bool inner = k != a && k != e &&
+                         ((cornerA && path->arcLength(k) - path->arcLength(a) < kCornerArc) ||
+                          (cornerE && path->arcLength(e) - path->arcLength(k) < kCornerArc));
+      if (!inner) q.push_back(p[k]);
+    }
+    const int g = gear[a];
+    if (g < 0)
       for (Pose2& x : q) x.yaw = wrapAngle(x.yaw + M_PI);
-    // The end samples are shared with the neighbouring legs (and carry the merged rotation's
-    // yaw): give them this leg's own direction of travel.
-    q.front().yaw = dir[a];
-    q.back().yaw = dir[b];
-    legs.push_back({std::make_shared<const ReferencePath>(std::move(q)), gear[a], path->arcLength(a)});
-    a = b + 1;
+    // The end samples are shared with the neighbouring legs (and carry a merged rotation's
+    // yaw): give them this leg's own direction of travel (the virtual heading).
+    q.front().yaw = a == 0 ? dirTo(0, 1) : outDir[a];
+    if (e + 1 < n) q.back().yaw = inDir[e];
+    else if (g < 0) q.back().yaw = wrapAngle(p.back().yaw + M_PI);
+    legs.push_back({std::make_shared<const ReferencePath>(std::move(q)), g, path->arcLength(a)});
+    a = e;
   }
   return legs;
 }

@@ -34,9 +34,10 @@ struct TrackerOptions {
   double projectionWindow = 1.0;        ///< [m] searched ahead of the last progress
   double alignGain = 2.0;               ///< [1/s] default rotate-to-heading law omega = k e
   double maxAlignRate = 1.5;            ///< [rad/s] its limit
-  /// At the start of a leg (the path's start, a cusp, a rotation in place of the path) the robot
-  /// first turns on the spot (alignRate) when its heading is off the leg's by more than this
-  /// [rad], until within turnInPlaceTolerance; smaller errors are left to the tracker.
+  /// At the path's start the robot first turns on the spot (alignRate) when its heading is off
+  /// the path's by more than this [rad], until within turnInPlaceTolerance; smaller errors are
+  /// left to the tracker. At the start of a later leg (after a cusp or corner) it turns whenever
+  /// the error exceeds turnInPlaceTolerance.
   double turnInPlaceAngle = 0.5;
   double turnInPlaceTolerance = 0.1;  ///< [rad]
 };

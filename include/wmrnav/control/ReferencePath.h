@@ -79,12 +79,14 @@ struct GearLeg {
   double s0 = 0.0;  ///< arc length of the leg's start on the whole path [m]
 };
 
-/// Turning of the travel direction at one sample above which splitAtCusps starts a new leg.
-constexpr double kCornerAngle = 1.0;  // [rad]
+/// A corner for splitAtCusps: the chords over kCornerArc before and after a sample differ by more
+/// than kCornerAngle (a sustained curvature above ~kCornerAngle / kCornerArc = 10 1/m, or a kink).
+constexpr double kCornerAngle = 0.3;  // [rad]
+constexpr double kCornerArc = 0.03;   // [m]
 
-/// Splits at cusps and at corners (the travel direction turns by more than kCornerAngle at one
-/// sample: a rotation in place of a lattice path, which the path stores as one sample). A path
-/// segment is reversed where its direction of travel points against the
+/// Splits at cusps and at corners (a rotation in place of a lattice path, which the path stores
+/// as one sample, or a kink of the spline no tracker can follow at speed; the leg after a corner
+/// starts with a turn on the spot, see Controller). A path segment is reversed where its direction of travel points against the
 /// sample yaws (the robot's heading: the planner's and the smoother's poses carry it); segments
 /// whose yaw is nearly perpendicular to the travel (rotation in place, |cos| < 0.3) keep the
 /// previous gear. A path without cusps gives one forward leg that shares `path` (no copy).
