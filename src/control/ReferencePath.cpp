@@ -197,7 +197,12 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
     run = i;
   }
   std::vector<GearLeg> legs;
-  if (breaks.empty() && gear[0] == 1) {
+  // The last sample carries the goal yaw (the final alignment turns to it); when that is far
+  // from the direction of travel (a rotation in place at the goal, merged into the last sample),
+  // the last segment would twist the reference heading: the leg ends on its travel direction.
+  const bool endTwisted =
+      std::abs(angleDiff(p.back().yaw, dirTo(n - 2, n - 1))) > kCornerAngle;
+  if (breaks.empty() && gear[0] == 1 && !endTwisted) {
     legs.push_back({path, 1, 0.0});
     return legs;
   }
@@ -222,6 +227,7 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
     // yaw): give them this leg's own direction of travel (the virtual heading).
     q.front().yaw = a == 0 ? dirTo(0, 1) : outDir[a];
     if (e + 1 < n) q.back().yaw = inDir[e];
+    else if (endTwisted) q.back().yaw = dirTo(n - 2, n - 1);  // the virtual heading in either gear
     else if (g < 0) q.back().yaw = wrapAngle(p.back().yaw + M_PI);
     legs.push_back({std::make_shared<const ReferencePath>(std::move(q)), g, path->arcLength(a)});
     a = e;
