@@ -6,6 +6,12 @@
 #include "wmrnav/core/Error.h"
 
 namespace wmrnav {
+namespace {
+// Docking (the final approach when the tracker passed the goal off tolerance): drive only when
+// the goal is within this bearing of the nose (or tail), at most this fast.
+constexpr double kDockTurnAngle = 0.3;  // [rad]
+constexpr double kDockSpeed = 0.1;      // [m/s]
+}  // namespace
 
 Controller::Controller(const RobotDescription& robot, const TrackerOptions& options)
     : drive_(robot), options_(options) {}
@@ -26,7 +32,7 @@ void Controller::setPath(const ReferencePath& path) {
 void Controller::reset() {
   progress_ = 0.0;
   leg_ = 0;
-  legStarted_ = turning_ = false;
+  legStarted_ = turning_ = docking_ = false;
   proj_ = {};
   lastProj_ = {};
   phase_ = TrackingPhase::kTracking;
@@ -69,8 +75,36 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
         progress_ = proj_.s;
         continue;
       }
+      // Past the goal but not within tolerance (a tracker that cut the final hook): dock, i.e.
+      // turn towards the goal and drive to it straight, forwards or backwards, then align.
+      if (!close && dist > options_.goalPositionTolerance) {
+        docking_ = true;
+        break;
+      }
       phase_ = options_.alignFinalYaw ? TrackingPhase::kAligning : TrackingPhase::kDone;
       break;
+    }
+  }
+  if (phase_ == TrackingPhase::kTracking && docking_) {
+    const Pose2& goal = path_->back();
+    const double dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
+    lastProj_ = proj_;
+    lastProj_.s += legs_[leg_].s0;
+    if (dist <= options_.goalPositionTolerance) {
+      docking_ = false;
+      phase_ = options_.alignFinalYaw ? TrackingPhase::kAligning : TrackingPhase::kDone;
+    } else {
+      const double bearing = angleDiff(std::atan2(goal.y - pose.y, goal.x - pose.x), pose.yaw);
+      const bool back = std::abs(bearing) > 0.5 * M_PI;  // goal behind: reverse to it
+      const double e = back ? angleDiff(bearing, M_PI) : bearing;
+      const double w = std::clamp(options_.alignGain * e, -options_.maxAlignRate,
+                                  options_.maxAlignRate);
+      const double v = std::abs(e) > kDockTurnAngle
+                           ? 0.0
+                           : std::max(options_.minApproachSpeed,
+                                      std::sqrt(2.0 * options_.approachDecel * dist)) *
+                                 std::cos(e);
+      return drive_.toWheelsSaturated(Twist{back ? -std::min(v, kDockSpeed) : std::min(v, kDockSpeed), w});
     }
   }
   if (phase_ == TrackingPhase::kTracking) {

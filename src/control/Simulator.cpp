@@ -170,7 +170,8 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
     const double g = gl.gear;
     const double headingErr = angleDiff(pr.pose.yaw, g > 0 ? pose.yaw : pose.yaw + M_PI);
     WheelSpeeds ideal{};
-    if (controller.phase() == TrackingPhase::kTracking && !controller.turningInPlace())
+    if (controller.phase() == TrackingPhase::kTracking && !controller.turningInPlace() &&
+        !controller.docking())
       // Saturated like any command (curvature kept): where the path bends tighter than the
       // wheels allow at the nominal speed, the ideal is the fastest feasible exact following.
       // Reversing: v = -v_nominal, omega = v_nominal kappa (kappa along the travel).
@@ -182,7 +183,7 @@ SimResult simulateTrace(const ReferencePath& path, Controller& controller, const
       break;
     }
     if (controller.phase() == TrackingPhase::kTracking) {
-      if (pr.s > stallS + 0.05 || controller.turningInPlace()) {
+      if (pr.s > stallS + 0.05 || controller.turningInPlace() || controller.docking()) {
         stallS = pr.s;
         stallT = t;
       } else if (t - stallT > o.abortStallTime) {

@@ -83,6 +83,7 @@ def main():
     ap.add_argument("--controllers", nargs="+")
     ap.add_argument("--json", help="write the per-run results here")
     a = ap.parse_args()
+    a.data = os.environ.get("WMRNAV_DATA_DIR") or a.data  # the run-time override of the tests
     if not os.path.isdir(a.data):
         print("SKIP: data dir %s not found (set WMRNAV_DATA_DIR)" % a.data)
         return 0

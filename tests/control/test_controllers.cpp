@@ -111,10 +111,16 @@ TEST(Controller, FuzzyTurnsAroundWhenStartingBackwards) {
   const TrackingMetrics m = simulate(test::straightPath(5.0), *c, o);
   EXPECT_TRUE(m.success);
   EXPECT_LT(m.maxCrossTrack, 1.2);
-  // The literal Table 2 has the dead zone and drives away.
+  // The literal Table 2 has the dead zone and drives away (the rule base alone: the turn on the
+  // spot the tracker makes first at a start off the path's heading is switched off).
   auto lit = std::make_shared<const CompiledFuzzyEngine>(CompiledFuzzyEngine::fromFllFile(
       FuzzyController::configPath("fuzzy/path_tracker_literal.fll")));
-  FuzzyController literal(RobotDescription(), lit);
+  FuzzyControllerOptions fo;
+  fo.tracker.turnInPlaceAngle = 4.0;  // > pi: never
+  FuzzyController literal(RobotDescription(), lit, Gains(), fo);
+  // With it (the default) even the literal table starts right.
+  FuzzyController literalTurning(RobotDescription(), lit);
+  EXPECT_TRUE(simulate(test::straightPath(5.0), literalTurning, o).success);
   o.timeout = 30.0;
   const TrackingMetrics ml = simulate(test::straightPath(5.0), literal, o);
   EXPECT_FALSE(ml.success);

@@ -10,6 +10,7 @@
 // to the cusp slowly, and the next leg starts when the leg's end is reached (the same test as
 // the goal's position). A leg whose start heading is far from the robot's (a rotation in place
 // of the lattice path, or a start pose off the path's heading) begins with a turn on the spot.
+// A robot that passes the goal outside the position tolerance docks (docking()) before aligning.
 // Instances are not thread-safe; use one per thread (clone()).
 #pragma once
 
@@ -77,6 +78,9 @@ class Controller {
   std::size_t legIndex() const { return leg_; }
   /// True while turning on the spot at the start of a leg (see TrackerOptions::turnInPlaceAngle).
   bool turningInPlace() const { return turning_; }
+  /// True while docking: the tracker passed the goal outside the position tolerance, and the
+  /// robot turns towards the goal and drives to it on a straight line (forwards or backwards).
+  bool docking() const { return docking_; }
   /// +1 forwards, -1 reversing (the current leg's).
   int gear() const { return legs_.empty() ? 1 : legs_[leg_].gear; }
   const DiffDrive& drive() const { return drive_; }
@@ -104,7 +108,7 @@ class Controller {
   std::shared_ptr<const ReferencePath> path_;
   std::vector<GearLeg> legs_;
   std::size_t leg_ = 0;
-  bool legStarted_ = false, turning_ = false;
+  bool legStarted_ = false, turning_ = false, docking_ = false;
   ReferencePath::Projection proj_, lastProj_;
   double progress_ = 0.0;
   TrackingPhase phase_ = TrackingPhase::kTracking;
