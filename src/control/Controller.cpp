@@ -77,7 +77,8 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
       }
       // Past the goal but not within tolerance (a tracker that cut the final hook): dock, i.e.
       // turn towards the goal and drive to it straight, forwards or backwards, then align.
-      if (!close && dist > options_.goalPositionTolerance) {
+      // (Not on a path without headings: the navigation loop judges its goal itself.)
+      if (!close && dist > options_.goalPositionTolerance && path_->hasHeadings()) {
         docking_ = true;
         break;
       }
@@ -115,7 +116,9 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
       legStarted_ = true;
       // After a cusp or corner the robot is at rest at the leg's start: any heading error beyond
       // the tolerance is turned away on the spot (a corner is a turn the path asks for there).
-      turning_ = std::abs(e) > (leg_ == 0 ? options_.turnInPlaceAngle : options_.turnInPlaceTolerance);
+      // A path without headings (fromPoints) asks for none at its start.
+      turning_ = (leg_ > 0 || path_->hasHeadings()) &&
+                 std::abs(e) > (leg_ == 0 ? options_.turnInPlaceAngle : options_.turnInPlaceTolerance);
     }
     if (turning_ && std::abs(e) <= options_.turnInPlaceTolerance) {
       turning_ = false;

@@ -53,7 +53,9 @@ ReferencePath ReferencePath::fromPoints(const std::vector<Eigen::Vector2d>& pts,
     poses[i] = Pose2(q[i].x(), q[i].y(), std::atan2(d.y(), d.x()));
   }
   if (std::isfinite(finalYaw)) poses.back().yaw = wrapAngle(finalYaw);
-  return ReferencePath(std::move(poses));
+  ReferencePath path(std::move(poses));
+  path.hasHeadings_ = false;
+  return path;
 }
 
 std::size_t ReferencePath::segmentAt(double s) const {
@@ -144,6 +146,7 @@ ReferencePath::Projection ReferencePath::project(const Eigen::Vector2d& p, doubl
 
 std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path) {
   if (!path) throw InvalidArgument("splitAtCusps: null path");
+  if (!path->hasHeadings()) return {GearLeg{path, 1, 0.0}};
   const std::vector<Pose2>& p = path->poses();
   const std::size_t n = p.size();
   std::vector<int> gear(n - 1, 1);

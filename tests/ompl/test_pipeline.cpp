@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include "TestData.h"
+#include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/ompl/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
@@ -85,8 +86,7 @@ TEST(Pipeline, CurvatureLimitComesFromTheRobot) {
   PipelineOptions po;
   po.track = true;
   po.sim.timeout = 0.5;  // only the limit is under test here, not the tracking
-  const double v =
-      FuzzyController(base.robot, FuzzyController::defaultEngine(), Gains()).nominalSpeed();
+  const double v = makeController("fuzzy", base.robot)->nominalSpeed();  // the shipped default
   ASSERT_GT(v, 0.0);
   {
     auto scene = std::make_shared<const Scene>(base);

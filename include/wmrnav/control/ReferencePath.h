@@ -33,6 +33,9 @@ class ReferencePath {
   static ReferencePath fromPoints(const std::vector<Eigen::Vector2d>& points,
                                   double finalYaw = std::numeric_limits<double>::quiet_NaN());
 
+  /// False for fromPoints() paths: their yaws are made up from the travel direction, so they
+  /// carry no heading (no gear, no rotation in place) of their own; see splitAtCusps.
+  bool hasHeadings() const { return hasHeadings_; }
   double length() const { return s_.back(); }
   std::size_t size() const { return poses_.size(); }
   const std::vector<Pose2>& poses() const { return poses_; }
@@ -67,6 +70,7 @@ class ReferencePath {
   std::vector<Pose2> poses_;
   std::vector<double> s_;
   std::vector<double> kappa_;
+  bool hasHeadings_ = true;
 };
 
 /// One gear of a path: the stretch between two cusps (changes of direction), driven forwards
@@ -89,7 +93,9 @@ constexpr double kCornerArc = 0.03;   // [m]
 /// starts with a turn on the spot, see Controller). A path segment is reversed where its direction of travel points against the
 /// sample yaws (the robot's heading: the planner's and the smoother's poses carry it); segments
 /// whose yaw is nearly perpendicular to the travel (rotation in place, |cos| < 0.3) keep the
-/// previous gear. A path without cusps gives one forward leg that shares `path` (no copy).
+/// previous gear. A path without cusps, or without headings (fromPoints: a polyline whose corners
+/// the tracker rounds, as the navigation loop's string-pulled paths), gives one forward leg that
+/// shares `path` (no copy).
 std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path);
 
 }  // namespace wmrnav
