@@ -443,9 +443,9 @@ def main():
                 continue
             best = min(seeds_of[(ctrl, robot)], key=lambda s: runs[(ctrl, robot, s)]["sel"][g_long]["val"])
             src = runs[(ctrl, robot, best)]["sel"][g_long]["file"]
-            # `fuzzy` ships as default.yaml (the tuned set reaches every default-check goal since
-            # session 4; the hand-set gains stay in paper_hand_set.yaml, the "untuned" baseline).
-            dst = os.path.join(ROOT, "config", "gains", ("default" if ctrl == "fuzzy" else ctrl) + ".yaml")
+            # `fuzzy`: the tuned set goes to fuzzy_tuned.yaml; the shipped default stays the hand-set
+            # gains because the tuned ones fail shipped scenes (docs/RESULTS.md, default check).
+            dst = os.path.join(ROOT, "config", "gains", ("fuzzy_tuned" if ctrl == "fuzzy" else ctrl) + ".yaml")
             with open(src) as f:
                 body = f.read()
             with open(dst, "w") as f:
