@@ -98,14 +98,15 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
       const double bearing = angleDiff(std::atan2(goal.y - pose.y, goal.x - pose.x), pose.yaw);
       const bool back = std::abs(bearing) > 0.5 * M_PI;  // goal behind: reverse to it
       const double e = back ? angleDiff(bearing, M_PI) : bearing;
-      const double w = std::clamp(options_.alignGain * e, -options_.maxAlignRate,
-                                  options_.maxAlignRate);
+      const double w =
+          std::clamp(options_.alignGain * e, -options_.maxAlignRate, options_.maxAlignRate);
       const double v = std::abs(e) > kDockTurnAngle
                            ? 0.0
                            : std::max(options_.minApproachSpeed,
                                       std::sqrt(2.0 * options_.approachDecel * dist)) *
                                  std::cos(e);
-      return drive_.toWheelsSaturated(Twist{back ? -std::min(v, kDockSpeed) : std::min(v, kDockSpeed), w});
+      return drive_.toWheelsSaturated(
+          Twist{back ? -std::min(v, kDockSpeed) : std::min(v, kDockSpeed), w});
     }
   }
   if (phase_ == TrackingPhase::kTracking) {
@@ -117,8 +118,9 @@ WheelSpeeds Controller::computeCommand(const Pose2& pose, double t) {
       // After a cusp or corner the robot is at rest at the leg's start: any heading error beyond
       // the tolerance is turned away on the spot (a corner is a turn the path asks for there).
       // A path without headings (fromPoints) asks for none at its start.
-      turning_ = (leg_ > 0 || path_->hasHeadings()) &&
-                 std::abs(e) > (leg_ == 0 ? options_.turnInPlaceAngle : options_.turnInPlaceTolerance);
+      turning_ =
+          (leg_ > 0 || path_->hasHeadings()) &&
+          std::abs(e) > (leg_ == 0 ? options_.turnInPlaceAngle : options_.turnInPlaceTolerance);
     }
     if (turning_ && std::abs(e) <= options_.turnInPlaceTolerance) {
       turning_ = false;

@@ -166,7 +166,7 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
   auto dirTo = [&](std::size_t a, std::size_t b) {
     return std::atan2(p[b].y - p[a].y, p[b].x - p[a].x);
   };
-  std::vector<std::size_t> breaks;           // sample indices that end a leg
+  std::vector<std::size_t> breaks;          // sample indices that end a leg
   std::vector<double> inDir(n), outDir(n);  // chord directions at breaks
   std::size_t run = 0;                      // first segment of the current gear run
   for (std::size_t i = 1; i < n; ++i) {
@@ -203,8 +203,7 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
   // The last sample carries the goal yaw (the final alignment turns to it); when that is far
   // from the direction of travel (a rotation in place at the goal, merged into the last sample),
   // the last segment would twist the reference heading: the leg ends on its travel direction.
-  const bool endTwisted =
-      std::abs(angleDiff(p.back().yaw, dirTo(n - 2, n - 1))) > kCornerAngle;
+  const bool endTwisted = std::abs(angleDiff(p.back().yaw, dirTo(n - 2, n - 1))) > kCornerAngle;
   if (breaks.empty() && gear[0] == 1 && !endTwisted) {
     legs.push_back({path, 1, 0.0});
     return legs;
@@ -229,9 +228,12 @@ std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& pa
     // The end samples are shared with the neighbouring legs (and carry a merged rotation's
     // yaw): give them this leg's own direction of travel (the virtual heading).
     q.front().yaw = a == 0 ? dirTo(0, 1) : outDir[a];
-    if (e + 1 < n) q.back().yaw = inDir[e];
-    else if (endTwisted) q.back().yaw = dirTo(n - 2, n - 1);  // the virtual heading in either gear
-    else if (g < 0) q.back().yaw = wrapAngle(p.back().yaw + M_PI);
+    if (e + 1 < n)
+      q.back().yaw = inDir[e];
+    else if (endTwisted)
+      q.back().yaw = dirTo(n - 2, n - 1);  // the virtual heading in either gear
+    else if (g < 0)
+      q.back().yaw = wrapAngle(p.back().yaw + M_PI);
     legs.push_back({std::make_shared<const ReferencePath>(std::move(q)), g, path->arcLength(a)});
     a = e;
   }

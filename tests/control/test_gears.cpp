@@ -18,7 +18,7 @@ std::vector<Pose2> reverseThenForward() {
   for (int i = 1; i <= 75; ++i) p.emplace_back(-0.02 * i, 0.0, 0.0);  // reverse, heading 0
   // reverse along an arc: the robot's heading turns while it backs up (centre at (-1.5, 1))
   for (int i = 1; i <= 50; ++i) {
-    const double a = 0.5 * i / 50.0;  // rad
+    const double a = 0.5 * i / 50.0;                           // rad
     p.emplace_back(-1.5 - std::sin(a), 1.0 - std::cos(a), a);  // heading a, travel a + pi
   }
   // cusp: forwards along the last heading

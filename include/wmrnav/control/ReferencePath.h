@@ -90,12 +90,12 @@ constexpr double kCornerArc = 0.03;   // [m]
 
 /// Splits at cusps and at corners (a rotation in place of a lattice path, which the path stores
 /// as one sample, or a kink of the spline no tracker can follow at speed; the leg after a corner
-/// starts with a turn on the spot, see Controller). A path segment is reversed where its direction of travel points against the
-/// sample yaws (the robot's heading: the planner's and the smoother's poses carry it); segments
-/// whose yaw is nearly perpendicular to the travel (rotation in place, |cos| < 0.3) keep the
-/// previous gear. A path without cusps, or without headings (fromPoints: a polyline whose corners
-/// the tracker rounds, as the navigation loop's string-pulled paths), gives one forward leg that
-/// shares `path` (no copy).
+/// starts with a turn on the spot, see Controller). A path segment is reversed where its direction
+/// of travel points against the sample yaws (the robot's heading: the planner's and the smoother's
+/// poses carry it); segments whose yaw is nearly perpendicular to the travel (rotation in place,
+/// |cos| < 0.3) keep the previous gear. A path without cusps, or without headings (fromPoints: a
+/// polyline whose corners the tracker rounds, as the navigation loop's string-pulled paths), gives
+/// one forward leg that shares `path` (no copy).
 std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path);
 
 }  // namespace wmrnav
