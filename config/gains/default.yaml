@@ -1,6 +1,9 @@
-# Shipped default of `fuzzy`: the hand-set gains (= paper_hand_set.yaml). The GA-tuned set
-# (config/gains/fuzzy_tuned.yaml) fails the shipped narrow-passage scene; these pass all shipped
-# scenes (they fail 4 external queries, the tuned set 3: docs/RESULTS.md, default check).
+# Shipped default of `fuzzy`: the hand-set gains (= paper_hand_set.yaml). With gear-aware tracking and
+# docking (session 4) they reach the goal without collision on every shipped scene and benchmark-config
+# query (tests/control/check_track_defaults.py). The GA-tuned set (config/gains/fuzzy_tuned.yaml) does
+# too, with a lower RMS cross-track on 16 of 17 queries, but makes the fuzzy-governed navigation loop
+# collide more among moving obstacles (crowd 18/20, corridor_oncoming 19/20: tests/navigation), so it
+# is not the default yet (docs/RESULTS.md).
 # Read by wmrnav::Gains::fromYamlFile; the GA (module tuning) writes files of the same shape.
 # Inputs are clamped to the FLL universes after scaling.
 K_d: 1.4          # [1/m]   distance to the look-ahead target -> d_e in [0, 1]

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "wmrnav/geometry/Path.h"
@@ -33,6 +34,9 @@ class ReferencePath {
   static ReferencePath fromPoints(const std::vector<Eigen::Vector2d>& points,
                                   double finalYaw = std::numeric_limits<double>::quiet_NaN());
 
+  /// False for fromPoints() paths: their yaws are made up from the travel direction, so they
+  /// carry no heading (no gear, no rotation in place) of their own; see splitAtCusps.
+  bool hasHeadings() const { return hasHeadings_; }
   double length() const { return s_.back(); }
   std::size_t size() const { return poses_.size(); }
   const std::vector<Pose2>& poses() const { return poses_; }
@@ -73,6 +77,32 @@ class ReferencePath {
   std::vector<Pose2> poses_;
   std::vector<double> s_;
   std::vector<double> kappa_;
+  bool hasHeadings_ = true;
 };
+
+/// One gear of a path: the stretch between two cusps (changes of direction), driven forwards
+/// (gear +1) or backwards (gear -1). A reverse leg's poses carry yaw + pi, so a tracker follows it
+/// as a forward path with the robot's yaw flipped and the sign of v changed (the virtual forward
+/// vehicle: same position, same yaw rate, opposite heading and speed).
+struct GearLeg {
+  std::shared_ptr<const ReferencePath> path;
+  int gear = 1;
+  double s0 = 0.0;  ///< arc length of the leg's start on the whole path [m]
+};
+
+/// A corner for splitAtCusps: the chords over kCornerArc before and after a sample differ by more
+/// than kCornerAngle (a sustained curvature above ~kCornerAngle / kCornerArc = 10 1/m, or a kink).
+constexpr double kCornerAngle = 0.3;  // [rad]
+constexpr double kCornerArc = 0.03;   // [m]
+
+/// Splits at cusps and at corners (a rotation in place of a lattice path, which the path stores
+/// as one sample, or a kink of the spline no tracker can follow at speed; the leg after a corner
+/// starts with a turn on the spot, see Controller). A path segment is reversed where its direction
+/// of travel points against the sample yaws (the robot's heading: the planner's and the smoother's
+/// poses carry it); segments whose yaw is nearly perpendicular to the travel (rotation in place,
+/// |cos| < 0.3) keep the previous gear. A path without cusps, or without headings (fromPoints: a
+/// polyline whose corners the tracker rounds, as the navigation loop's string-pulled paths), gives
+/// one forward leg that shares `path` (no copy).
+std::vector<GearLeg> splitAtCusps(const std::shared_ptr<const ReferencePath>& path);
 
 }  // namespace wmrnav
