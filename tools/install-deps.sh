@@ -11,6 +11,8 @@ PACKAGES=(
   libfuzzylite-dev libgif-dev pybind11-dev ompl-demos sqlite3
   python3 python3-matplotlib python3-numpy python3-pytest python3-dev python3-pybind11
   chromium slurm-wlm munge
+  # sanitizer stage (tools/sanitize.sh): clang, its ASan/UBSan/TSan/libFuzzer runtimes, the symbolizer
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

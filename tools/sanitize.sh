@@ -41,7 +41,7 @@ if [[ $mode == asan ]]; then
   targets+=(test_bench_config)
   for f in "$root"/tests/fuzz/fuzz_*.cpp; do targets+=("$(basename "${f%.cpp}")"); done
 else
-  targets=(test_ompl test_tuning)
+  targets=(test_hardening)  # the 8-thread identical-results test (test_concurrency.cpp)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" >&2
 [[ "${WMRNAV_SKIP_TESTS:-0}" == 1 ]] && exit 0
@@ -52,6 +52,9 @@ export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_afte
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+# Symbolized stacks: readable reports, and LSan suppressions match function names, not only
+# library names (tools/lsan.supp). llvm-14's llvm-symbolizer is found on PATH.
+export PATH=/usr/lib/llvm-14/bin:$PATH
 export WMRNAV_FUZZ_SECONDS=${WMRNAV_FUZZ_SECONDS:-4}
 if [[ $mode == asan ]]; then
   # Unit tests of the built binaries only (NOT_BUILT: the CLI, plugin and install tests run in
@@ -59,8 +62,8 @@ if [[ $mode == asan ]]; then
   ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' -E 'NOT_BUILT' \
     --timeout 900
 else
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurren|Thread|Parallel' \
-    -E 'NOT_BUILT' --timeout 900
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurrency' -E 'NOT_BUILT' \
+    --timeout 900
 fi
 t2=$(date +%s)
 echo "sanitize: $mode tests in $((t2 - t1)) s, stage total $((t2 - t0)) s" >&2

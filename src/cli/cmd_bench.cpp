@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "Command.h"
-#include "wmrnav/core/DataDir.h"
 #include "SceneOptions.h"
+#include "wmrnav/core/DataDir.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/BenchmarkRunner.h"
 
@@ -63,6 +63,7 @@ void checkFreshOut(const std::string& out, std::string configName, const std::st
   for (char& c : configName)  // as BenchmarkRunner names its files
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
   std::size_t n = 0;
+  bool sidecar = false;  // written last: without it the sweep was interrupted
   for (const auto& e : fs::directory_iterator(out, ec)) {
     const std::string f = e.path().filename().string();
     const bool ours = f.rfind(configName + ".", 0) == 0 &&
@@ -70,7 +71,14 @@ void checkFreshOut(const std::string& out, std::string configName, const std::st
     const bool thisShard = shardTag.empty() ? f.find(".shard-") == std::string::npos
                                             : f.find(shardTag + ".") != std::string::npos;
     if (ours && thisShard) ++n;
+    if (ours && thisShard && f == configName + shardTag + ".paths.json") sidecar = true;
   }
+  if (n > 0 && !overwrite && !sidecar)
+    throw wmrnav::InvalidArgument(
+        "--out '" + out + "' holds an interrupted sweep of '" + configName + "' (" +
+        std::to_string(n) +
+        " complete experiment logs, no paths sidecar); its logs are kept: give a new folder, or "
+        "--overwrite to run the sweep again from the start");
   if (n > 0 && !overwrite)
     throw wmrnav::InvalidArgument("--out '" + out + "' already holds " + std::to_string(n) +
                                   " result files of '" + configName +

@@ -67,13 +67,32 @@ void checkOutputPath(const std::string& option, const std::string& output,
 }
 
 AtomicOutputFile::AtomicOutputFile(std::string path, std::ios::openmode mode)
-    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+    : path_(std::move(path)) {
+  std::error_code ec;
+  const auto st = fs::status(path_, ec);  // follows symlinks
+  if (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)) {
+    // A device or FIFO (/dev/stdout, /dev/null, /dev/full, a pipe) is written in place: renaming
+    // a temporary onto it would replace the node itself (as root, /dev/full for every user).
+    direct_ = true;
+    out_.open(path_, (mode & ~std::ios::trunc) | std::ios::out);
+    if (!out_) throw Error("cannot write " + path_);
+    return;
+  }
+  // A symlink to a file: the temporary goes next to, and is renamed onto, the file it names
+  // (renaming onto the link would replace the link with a plain file).
+  std::string target = path_;
+  if (fs::is_symlink(fs::symlink_status(path_, ec)) && fs::exists(st)) {
+    const auto resolved = fs::canonical(path_, ec);
+    if (!ec) target = resolved.string();
+  }
+  target_ = target;
+  tmp_ = target + ".tmp." + std::to_string(::getpid());
   out_.open(tmp_, mode | std::ios::out | std::ios::trunc);
   if (!out_) throw Error("cannot write " + path_ + " (temporary " + tmp_ + ")");
 }
 
 AtomicOutputFile::~AtomicOutputFile() {
-  if (!committed_) {
+  if (!committed_ && !direct_) {
     out_.close();
     std::error_code ec;
     fs::remove(tmp_, ec);
@@ -81,9 +100,17 @@ AtomicOutputFile::~AtomicOutputFile() {
 }
 
 void AtomicOutputFile::commit() {
+  errno = 0;
   out_.flush();
   const bool ok = static_cast<bool>(out_);
   out_.close();
+  if (direct_) {
+    const int err = errno;
+    committed_ = true;
+    if (!ok || out_.fail())
+      throw Error("error writing " + path_ + (err ? std::string(": ") + std::strerror(err) : ""));
+    return;
+  }
   if (!ok || out_.fail()) {
     const int err = errno;
     std::error_code ec;
@@ -93,7 +120,7 @@ void AtomicOutputFile::commit() {
                 " (nothing written)");
   }
   std::error_code ec;
-  fs::rename(tmp_, path_, ec);
+  fs::rename(tmp_, target_, ec);
   committed_ = true;
   if (ec) {
     fs::remove(tmp_, ec);

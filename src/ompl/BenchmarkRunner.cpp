@@ -22,6 +22,7 @@
 #include "wmrnav/control/ReferencePath.h"
 #include "wmrnav/control/Simulator.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/metrics/PathMetrics.h"
 #include "wmrnav/ompl/ControllerRegistry.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
@@ -178,19 +179,14 @@ const char* trackingFailure(const TrackingMetrics& m) {
 
 // Debian's OMPL 1.5.2 defines OMPL_VERSION as "", so the log's first line reads "OMPL version "
 // and ompl_benchmark_statistics stores the version as "OMPL version". Put the number in.
-void fixVersionLine(const std::string& log) {
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+std::string fixVersionLine(std::string text) {
   const std::string bad = "OMPL version \n";
-  if (text.compare(0, bad.size(), bad) != 0) return;
+  if (text.compare(0, bad.size(), bad) != 0) return text;
   text.replace(0, bad.size(),
                "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
                    std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) +
                    "\n");
-  in.close();
-  std::ofstream(log, std::ios::trunc) << text;
+  return text;
 }
 
 struct BestPath {
@@ -355,8 +351,15 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
          (sanitizeFileName(config.name + "." + sc.name + "." + q.label + "." + tlbuf + "s") +
           shardTag + ".log"))
             .string();
-    if (!bench.saveResultsToFile(log.c_str())) throw Error("bench: cannot write '" + log + "'");
-    fixVersionLine(log);
+    // Written to a temporary and renamed when complete: a sweep killed (or a disk full) half-way
+    // keeps the logs of its completed experiments and leaves no partial log.
+    {
+      std::ostringstream text;
+      if (!bench.saveResultsToStream(text)) throw Error("bench: cannot write '" + log + "'");
+      AtomicOutputFile f(log);
+      f.stream() << fixVersionLine(text.str());
+      f.commit();
+    }
     result.logFiles.push_back(log);
     result.tasks += plannerIdx.size();
     result.runs += plannerIdx.size() * runs;
@@ -391,7 +394,8 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
 
   result.pathsFile =
       (fs::path(opt.outDir) / (sanitizeFileName(config.name) + shardTag + ".paths.json")).string();
-  std::ofstream js(result.pathsFile);
+  AtomicOutputFile jsFile(result.pathsFile);
+  auto& js = jsFile.stream();
   js << "{\"format\":\"wmrnav-bench-paths/1\",\"config\":" << jstr(config.name) << ",\"shard\":["
      << opt.shardIndex << "," << opt.shardCount << "],\"scenes\":{";
   bool firstS = true;
@@ -400,7 +404,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
     firstS = false;
   }
   js << "},\n\"experiments\":[\n" << expJson.str() << "\n]}\n";
-  if (!js) throw Error("bench: cannot write '" + result.pathsFile + "'");
+  jsFile.commit();  // throws "error writing ..." (disk full), leaving no partial sidecar
   return result;
 }
 
@@ -423,7 +427,8 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
   TrackingRunResult res;
   res.csvFile = (fs::path(outDir) / (sanitizeFileName(config.name) + ".tracking.csv")).string();
   res.tracesFile = (fs::path(outDir) / (sanitizeFileName(config.name) + ".tracking.json")).string();
-  std::ofstream csv(res.csvFile);
+  AtomicOutputFile csvFile(res.csvFile);  // renamed into place when the sweep completes
+  auto& csv = csvFile.stream();
   csv << "scene,query,controller,run,success,goal_reached,collided,timed_out,time_to_goal,"
          "rms_cross_track,max_cross_track,rms_heading_error,control_effort,executed_length,"
          "reference_length,final_position_error,wall_time,failure\n";
@@ -513,8 +518,10 @@ TrackingRunResult runTrackingBenchmark(const BenchmarkConfig& config, const std:
     }
   }
   js << "\n]}\n";
-  std::ofstream(res.tracesFile) << js.str();
-  if (!csv) throw Error("bench-track: cannot write '" + res.csvFile + "'");
+  AtomicOutputFile traces(res.tracesFile);
+  traces.stream() << js.str();
+  traces.commit();
+  csvFile.commit();
   return res;
 }
 

@@ -1,6 +1,6 @@
 # Regression tests for issue 15's findings (each test is named after its finding) and the CLI
 # library directly and through the real `wmrnav` executable (CLI consistency: tests/cli).
-add_executable(test_hardening test_findings.cpp test_concurrency.cpp
+add_executable(test_hardening test_findings.cpp test_faults.cpp test_concurrency.cpp
   CliRun.cpp)
 target_link_libraries(test_hardening PRIVATE wmrnav wmrnav_testutil GTest::gtest GTest::gtest_main)
 target_compile_options(test_hardening PRIVATE ${WMRNAV_WARNINGS})

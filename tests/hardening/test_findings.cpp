@@ -95,6 +95,38 @@ TEST(SmoothingHangWith1e200Bounds, ArcLengthOfAnOverflowingSplineReturns) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
+TEST(FootprintPaddingOverflowSigsegv, PlanTrackAndBenchRefuseHugeFootprintsAndMargins) {
+  // Was SIGSEGV (signed overflow of the configuration-space padding), or an 8 TB allocation.
+  WMRNAV_REQUIRE_CLI();
+  const std::string scene = projectFile("maps/default.yaml");
+  expectOneLineError(runCli({"plan", scene, "--footprint", "1e9x1e9", "--time", "1"}),
+                     "--footprint");
+  expectOneLineError(runCli({"plan", scene, "--margin", "1e10", "--time", "1"}), "--margin");
+  expectOneLineError(runCli({"track", scene, "--footprint", "1e9x1e9", "--time", "1"}),
+                     "--footprint");
+  expectOneLineError(runCli({"track", scene, "--margin", "1e10", "--time", "1"}), "--margin");
+  const auto big = writeText("bigfp.yaml",
+                             "name: b\nbounds: [0, 0, 20, 15]\nrobot:\n  footprint: {rectangle: "
+                             "[1e9, 1e9]}\nstart: [1, 1, 0]\ngoal: [3, 3, 0]\n");
+  expectOneLineError(runCli({"plan", big.string(), "--time", "1"}), "coordinate limit");
+  expectOneLineError(runCli({"track", big.string(), "--time", "1"}), "coordinate limit");
+  const auto cfg = writeText(
+      "bigfp-bench.yaml",
+      "planner_configs:\n  A: {type: wmrnav::AStar}\nscenes:\n  - file: " + big.string() + "\n");
+  expectOneLineError(
+      runCli({"bench", cfg.string(), "--out", (scratch() / "bigfp-out").string(), "--quiet"}),
+      "coordinate limit");
+  // Large but within the limits: 1e5 m footprint on a 3e5 m map is refused by the cell ceiling
+  // (or planned), never an 8 TB allocation.
+  const auto huge = writeText("hugefp.yaml",
+                              "name: h\nbounds: [0, 0, 3e5, 3e5]\nrobot:\n  footprint: {rectangle: "
+                              "[1e5, 1e5]}\nstart: [1e5, 1e5, 0]\ngoal: [2e5, 2e5, 0]\n");
+  const auto r = runCli({"plan", huge.string(), "--time", "2"}, 60);
+  EXPECT_FALSE(r.timedOut);
+  EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << r.code << r.err;
+  EXPECT_LE(r.errLines(), 1) << r.err;
+}
+
 TEST(SimulationStepCountOverflow, RateTimesTimeoutAboveTheCeilingIsRefused) {
   RobotDescription robot;
   auto controller = makeController("pure_pursuit", robot);
@@ -130,6 +162,26 @@ TEST(FifoBlocksLoaders, InfoOnAFifoFailsAtOnce) {
   expectOneLineError(runCli({"info", fifo.string()}, 20), "not a regular file");
   EXPECT_THROW((void)loadScene(fifo.string()), ParseError);
   EXPECT_THROW((void)Gains::fromYamlFile(fifo.string()), ParseError);
+}
+
+TEST(LatticeBuildingOutsideTimeLimit, KilometreSceneHonoursTimeAndTinyCellsHitTheCeiling) {
+  // A 1 km square scene with a 1 cm robot took 173 s and 16 GB before any limit applied.
+  WMRNAV_REQUIRE_CLI();
+  const auto s = writeText("km.yaml",
+                           "name: km\nbounds: [0, 0, 1000, 1000]\nobstacles:\n"
+                           "  - {rectangle: {center: [500, 500], size: [10, 900]}}\n"
+                           "robot:\n  footprint: {rectangle: [0.01, 0.01]}\n"
+                           "start: [1, 1, 0]\ngoal: [999, 999, 0]\n");
+  const auto json = scratch() / "km.json";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = runCli({"plan", s.string(), "--time", "0.3", "--json", json.string()}, 60);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+  ASSERT_FALSE(r.timedOut);
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_LE(jsonNumber(readText(json), "time_s"), 0.3 + 0.15) << r.out;
+  expectOneLineError(
+      runCli({"plan", s.string(), "--time", "0.3", "--lattice-resolution", "0.0001"}, 60),
+      "exceed the ceiling of 2^26 cells");
 }
 
 TEST(TrackTimeMarginAttemptsTakeFullTime, AttemptsShareTheTimeLimit) {

@@ -11,4 +11,10 @@ if(TARGET wmrnav_python AND TARGET wmrnav_cli)
             ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py)
   set_tests_properties(python_api PROPERTIES LABELS python TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${WMRNAV_PYTHON_BUILD_DIR};WMRNAV_CLI=$<TARGET_FILE:wmrnav_cli>")
+  # Argument validation: TypeError / ValueError naming the argument (issue 15).
+  add_test(NAME python_args
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_args.py)
+  set_tests_properties(python_args PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${WMRNAV_PYTHON_BUILD_DIR}")
 endif()

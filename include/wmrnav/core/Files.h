@@ -28,7 +28,9 @@ void checkOutputPath(const std::string& option, const std::string& output,
                      const std::vector<std::string>& inputs);
 
 /// Writes to "<path>.tmp.<pid>" and renames onto `path` in commit(); the destructor removes the
-/// temporary when commit() was not reached (exception, write error, disk full).
+/// temporary when commit() was not reached (exception, write error, disk full). A symlink is
+/// written through (the file it names is replaced); an existing device or FIFO (/dev/stdout,
+/// /dev/full) is written in place, without a temporary, and a write error still throws.
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path, std::ios::openmode mode = std::ios::out);
@@ -44,9 +46,10 @@ class AtomicOutputFile {
   const std::string& temporaryPath() const { return tmp_; }
 
  private:
-  std::string path_, tmp_;
+  std::string path_, target_, tmp_;
   std::ofstream out_;
   bool committed_ = false;
+  bool direct_ = false;  ///< a device or FIFO, written in place
 };
 
 }  // namespace wmrnav
