@@ -26,6 +26,7 @@ for t in "${targets[@]}"; do exes+=("fuzz_$t"); done
 cmake --build "$build" -j "${WMRNAV_JOBS:-$(nproc)}" --target "${exes[@]}" >&2
 data=${WMRNAV_DATA_DIR:-$root/../shared/maps}
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
+export PATH=/usr/lib/llvm-14/bin:$PATH  # llvm-symbolizer: readable reports, function-name suppressions
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Real files per target, read in place (as in tests/fuzz/CMakeLists.txt).
 declare -A real=(

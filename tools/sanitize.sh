@@ -7,6 +7,7 @@
 # (LSan suppressions for third-party libraries only: tools/lsan.supp).
 #   WMRNAV_ASAN_BUILD_DIR  build folder (default <repo>/build-asan)
 #   WMRNAV_FUZZ_SECONDS    seconds per fuzz smoke run (default 4)
+#   WMRNAV_SANITIZE_EXCLUDE  ctest -E regex of unit tests left to the main build (default below)
 #   --tsan                 instead: ThreadSanitizer build of the concurrency test (docs/hardening.md)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -58,9 +59,15 @@ export PATH=/usr/lib/llvm-14/bin:$PATH
 export WMRNAV_FUZZ_SECONDS=${WMRNAV_FUZZ_SECONDS:-4}
 if [[ $mode == asan ]]; then
   # Unit tests of the built binaries only (NOT_BUILT: the CLI, plugin and install tests run in
-  # the main build), then the fuzz smoke runs.
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' -E 'NOT_BUILT' \
-    --timeout 900
+  # the main build), then the fuzz smoke runs. Left to the main build: the map-scale sweeps
+  # (every Bench-MR/ROS query, 10,000-pose soundness per map, reference collision sweeps of the
+  # shared maps), 10-60x slower under ASan and exercising the code the unit tests cover
+  # (docs/hardening.md lists them); WMRNAV_SANITIZE_EXCLUDE replaces the list.
+  heavy='AStarDefaultsMaps|HeadingCSpaceMaps|SmoothingMaps|CollisionFiles|CollisionReference'
+  heavy+='|SmootherWarehouse|AStarHeading.SolvesTheParkingQueries|FuzzyTracksParking1Query0WithCar'
+  heavy+='|HundredRunsOnEnv1|NeverMissesWhatDenseSamplingFinds'
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' \
+    -E "NOT_BUILT|${WMRNAV_SANITIZE_EXCLUDE:-$heavy}" --timeout 900
 else
   ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurrency' -E 'NOT_BUILT' \
     --timeout 900

@@ -3,7 +3,7 @@
 # runs): new inputs go to a scratch folder, the checked-in seeds and the real files are read only.
 # usage: smoke.sh TARGET_EXE SECONDS DICT CORPUS_DIR...
 set -euo pipefail
-exe=$1 secs=$2 dict=$3
+exe=$1 secs=${WMRNAV_FUZZ_SECONDS:-$2} dict=$3  # the environment overrides the configured seconds
 shift 3
 work=$(mktemp -d "${TMPDIR:-/tmp}/wmrnav_fuzz_corpus.XXXXXX")
 trap 'rm -rf "$work"' EXIT

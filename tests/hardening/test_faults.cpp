@@ -28,6 +28,13 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#include <sanitizer/lsan_interface.h>
+#define WMRNAV_LSAN 1
+#endif
+#endif
+
 #include "../scene/PngWriter.h"
 #include "CliRun.h"
 #include "TestData.h"
@@ -36,6 +43,7 @@
 #include "wmrnav/core/Files.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/planning/AStar.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 #ifdef WMRNAV_CLI_EXE
@@ -80,6 +88,12 @@ struct Setup {
   std::shared_ptr<ThrowingChecker> checker;
 };
 
+// wmrnav::AStar directly (the sanitizer build has no planner plugins), stock planners by name.
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "wmrnav::AStar") return std::make_shared<AStar>(si);
+  return PlannerRegistry::instance().create(name, si);
+}
+
 Setup throwingSetup(const std::string& planner, int after) {
   auto scene = std::make_shared<const Scene>(loadScene(projectMap("default.yaml").string()));
   Setup s;
@@ -87,7 +101,7 @@ Setup throwingSetup(const std::string& planner, int after) {
   const auto si = s.ss->getSpaceInformation();
   s.checker = std::make_shared<ThrowingChecker>(si, s.ss->getStateValidityChecker(), after);
   s.ss->setStateValidityChecker(s.checker);
-  s.ss->setPlanner(PlannerRegistry::instance().create(planner, si));
+  s.ss->setPlanner(makePlanner(planner, si));
   return s;
 }
 
@@ -125,6 +139,14 @@ void expectFaultSurfacesAndPlannerRecovers(const std::string& planner, int after
   auto s = throwingSetup(planner, after);
   {
     CollectErrors errors;
+#ifdef WMRNAV_LSAN
+    // OMPL 1.5.2's stock planners leak their scratch motion and state when the checker throws
+    // out of solve() (RRTConnect::solve frees them only at its end). Third-party, and OMPL has no
+    // frame pointers, so no suppression pattern can name the caller: this one throwing solve()
+    // of a stock planner is not leak-checked. wmrnav::AStar's is.
+    std::unique_ptr<__lsan::ScopedDisabler> ompl;
+    if (expectThrow) ompl = std::make_unique<__lsan::ScopedDisabler>();
+#endif
     try {
       const auto status = s.ss->solve(30.0);
       EXPECT_FALSE(expectThrow) << planner << ": returned " << status.asString();
@@ -164,6 +186,10 @@ TEST(Faults, ValidityCheckerThrowsInsideABenchmark) {
     auto s = throwingSetup("wmrnav::AStar", 0);
     ot::Benchmark bench(*s.ss, "faults");
     bench.addPlanner(s.ss->getPlanner());
+#ifdef WMRNAV_LSAN
+    // OMPL's SpaceInformation::probabilityOfValidState leaks its sample state on the throw.
+    __lsan::ScopedDisabler ompl;
+#endif
     try {
       bench.benchmark(req);
       ADD_FAILURE() << "the benchmark ran with a checker that always throws";
@@ -175,10 +201,16 @@ TEST(Faults, ValidityCheckerThrowsInsideABenchmark) {
   // is recorded unsolved, the error is reported once per run, nothing crashes or leaks.
   auto s = throwingSetup("wmrnav::AStar", INT_MAX);
   const auto si = s.ss->getSpaceInformation();
-  auto rrt = PlannerRegistry::instance().create("geometric::RRTConnect", si);
   ot::Benchmark bench(*s.ss, "faults");
   bench.addPlanner(s.ss->getPlanner());
-  bench.addPlanner(rrt);
+#ifndef WMRNAV_LSAN
+  // Not under LSan: OMPL's RRTConnect leaks its scratch state when the checker throws, in the
+  // harness's planner thread, where no scope can exempt it (see above); A* stays leak-checked.
+  bench.addPlanner(makePlanner("geometric::RRTConnect", si));
+  constexpr std::size_t kPlanners = 2;
+#else
+  constexpr std::size_t kPlanners = 1;
+#endif
   bench.setPreRunEvent([&](const ob::PlannerPtr&) { s.checker->rearm(0); });
   bench.setPostRunEvent(
       [&](const ob::PlannerPtr&, ot::Benchmark::RunProperties&) { s.checker->rearm(INT_MAX); });
@@ -186,7 +218,7 @@ TEST(Faults, ValidityCheckerThrowsInsideABenchmark) {
   bench.benchmark(req);
   const std::string err = testing::internal::GetCapturedStderr();
   const auto& exp = bench.getRecordedExperimentData();
-  ASSERT_EQ(exp.planners.size(), 2U);
+  ASSERT_EQ(exp.planners.size(), kPlanners);
   for (const auto& p : exp.planners) {
     ASSERT_EQ(p.runs.size(), 2U) << p.name;
     const bool astar = p.name.find("AStar") != std::string::npos;
@@ -204,7 +236,7 @@ TEST(Faults, ValidityCheckerThrowsInsideABenchmark) {
   for (auto at = err.find(std::string("*** ") + kFault); at != std::string::npos;
        at = err.find(std::string("*** ") + kFault, at + 1))
     ++thrown;
-  EXPECT_EQ(thrown, 2U) << err;
+  EXPECT_EQ(thrown, 2 * (kPlanners - 1)) << err;
   std::ostringstream log;
   EXPECT_TRUE(bench.saveResultsToStream(log));
   EXPECT_NE(log.str().find("2 runs"), std::string::npos);
