@@ -7,6 +7,7 @@
 # (LSan suppressions for third-party libraries only: tools/lsan.supp).
 #   WMRNAV_ASAN_BUILD_DIR  build folder (default <repo>/build-asan)
 #   WMRNAV_FUZZ_SECONDS    seconds per fuzz smoke run (default 4)
+#   WMRNAV_SANITIZE_EXCLUDE  ctest -E regex of unit tests left to the main build (default below)
 #   --tsan                 instead: ThreadSanitizer build of the concurrency test (docs/hardening.md)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -41,7 +42,7 @@ if [[ $mode == asan ]]; then
   targets+=(test_bench_config)
   for f in "$root"/tests/fuzz/fuzz_*.cpp; do targets+=("$(basename "${f%.cpp}")"); done
 else
-  targets=(test_ompl test_tuning)
+  targets=(test_hardening)  # the 8-thread identical-results test (test_concurrency.cpp)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" >&2
 [[ "${WMRNAV_SKIP_TESTS:-0}" == 1 ]] && exit 0
@@ -52,15 +53,24 @@ export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_afte
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+# Symbolized stacks: readable reports, and LSan suppressions match function names, not only
+# library names (tools/lsan.supp). llvm-14's llvm-symbolizer is found on PATH.
+export PATH=/usr/lib/llvm-14/bin:$PATH
 export WMRNAV_FUZZ_SECONDS=${WMRNAV_FUZZ_SECONDS:-4}
 if [[ $mode == asan ]]; then
   # Unit tests of the built binaries only (NOT_BUILT: the CLI, plugin and install tests run in
-  # the main build), then the fuzz smoke runs.
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' -E 'NOT_BUILT' \
-    --timeout 900
+  # the main build), then the fuzz smoke runs. Left to the main build: the map-scale sweeps
+  # (every Bench-MR/ROS query, 10,000-pose soundness per map, reference collision sweeps of the
+  # shared maps), 10-60x slower under ASan and exercising the code the unit tests cover
+  # (docs/hardening.md lists them); WMRNAV_SANITIZE_EXCLUDE replaces the list.
+  heavy='AStarDefaultsMaps|HeadingCSpaceMaps|SmoothingMaps|CollisionFiles|CollisionReference'
+  heavy+='|SmootherWarehouse|AStarHeading.SolvesTheParkingQueries|FuzzyTracksParking1Query0WithCar'
+  heavy+='|HundredRunsOnEnv1|NeverMissesWhatDenseSamplingFinds'
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' \
+    -E "NOT_BUILT|${WMRNAV_SANITIZE_EXCLUDE:-$heavy}" --timeout 900
 else
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurren|Thread|Parallel' \
-    -E 'NOT_BUILT' --timeout 900
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurrency' -E 'NOT_BUILT' \
+    --timeout 900
 fi
 t2=$(date +%s)
 echo "sanitize: $mode tests in $((t2 - t1)) s, stage total $((t2 - t0)) s" >&2
