@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """`wmrnav track` with default settings: every controller must reach the goal without collision.
 
-Issue 13's acceptance: with the shipped default gains, every controller (read from the
-`--controller` choices of `wmrnav track --help`, so a new one is checked automatically) reaches
+Issue 13's acceptance: with the shipped default gains, every controller (the short names of the
+registry, read from `wmrnav track --controller ?`, so a new one is checked automatically) reaches
 the goal without collision on every shipped scene (maps/*.yaml) and on every query of the
 benchmark configs that have start/goal queries (benchmarks/configs/*.yaml: the Bench-MR polygon
 and ROS queries; MovingAI scenario lines are point robots on grid benchmarks and not tracked).
@@ -34,11 +34,15 @@ CI_QUERIES = {"parking1 q2", "parking2 q2", "parking3 q1", "warehouse q2", "ros_
 
 
 def controllers(exe):
-    out = subprocess.run([exe, "track", "--help"], stdout=subprocess.PIPE, text=True).stdout
-    m = re.search(r"--controller TEXT:\{([^}]*)\}", out)
+    """The short names of the registry's controllers (qualified aliases and `ns::` plugin
+    controllers left out), read from the CLI's own error for an unknown name, so a new built-in
+    controller is checked automatically."""
+    out = subprocess.run([exe, "track", "-", "--controller", "?"], stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True).stdout
+    m = re.search(r"known controllers: ([^\n]*)", out)
     if not m:
-        sys.exit("FAIL: cannot read the controller list from `wmrnav track --help`")
-    return m.group(1).split(",")
+        sys.exit("FAIL: cannot read the controller list from `wmrnav track --controller ?`")
+    return [n.strip() for n in m.group(1).split(",") if n.strip() and "::" not in n]
 
 
 def queries(data):
