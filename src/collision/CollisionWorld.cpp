@@ -315,6 +315,42 @@ struct CollisionWorld::Impl {
     return best;
   }
 
+  // True when a turn in place by dTheta about a's position certainly clears the obstacles in
+  // motionInCollision's sense. Each footprint point moves on an arc that leaves its chord by at
+  // most R (1 - cos(delta / 2)) over a sub-arc of angle delta, so the piece's sweep over the
+  // sub-arc lies in hull(piece at both ends) dilated by that bulge. If every sub-arc's hull clears
+  // the obstacles by more than the bulge plus twice the advancement's grazing resolution
+  // (R |dTheta| / kMaxAdvanceSteps), every clearance the advancement would visit exceeds the
+  // latter, so it would end within kMaxAdvanceSteps / 2 steps and return free: the same verdict
+  // from 1-7 hull queries instead of one distance query per advancement step. Sub-arcs are
+  // halved twice at most. A sub-arc end in collision is a pose on the motion's interpolation in
+  // collision, which the advancement cannot pass (it would report a collision): +1. Returns
+  // -1 = free, +1 = collides, 0 = undecided (the caller runs the advancement).
+  int turnByHulls(const Pose2& a, double dTheta) const {
+    const double R = circumscribed;
+    const double graze = 2.0 * R * std::abs(dTheta) / CollisionWorld::kMaxAdvanceSteps;
+    struct Arc {
+      double t0, t1;
+      int level;
+    };
+    Arc stack[4];
+    int n = 0;
+    stack[n++] = {0.0, 1.0, 0};
+    while (n > 0) {
+      const Arc arc = stack[--n];
+      const double delta = std::abs(dTheta) * (arc.t1 - arc.t0);
+      const double need = R * (1.0 - std::cos(0.5 * delta)) + graze + 2.0 * kContactEpsilon;
+      const Pose2 p(a.x, a.y, a.yaw + dTheta * arc.t0), q(a.x, a.y, a.yaw + dTheta * arc.t1);
+      if (hullDistance(p, q, 2.0 * need) > need) continue;
+      if (arc.level >= 2) return 0;
+      const double mid = 0.5 * (arc.t0 + arc.t1);
+      if (collides(Pose2(a.x, a.y, a.yaw + dTheta * mid))) return 1;
+      stack[n++] = {mid, arc.t1, arc.level + 1};
+      stack[n++] = {arc.t0, mid, arc.level + 1};
+    }
+    return -1;
+  }
+
   // min(best, distance from the obstacles to one placed piece), pruned by the broad phase.
   double pieceDistance(const PlacedPiece& p, double best) const {
     BoxedObject& query = scratchQuery();
@@ -419,6 +455,11 @@ bool CollisionWorld::motionInCollision(const Pose2& a, const Pose2& b) const {
   // A pure translation sweeps each convex footprint piece over exactly the hull of its two
   // placements: one exact query instead of many advancement steps along a wall.
   if (dTheta == 0.0) return impl_->hullDistance(a, b, 2.0 * kContactEpsilon) <= kContactEpsilon;
+  // A turn in place: sub-arc hulls decide most turns in a few queries (turnByHulls).
+  if (a.x == b.x && a.y == b.y) {
+    const int v = impl_->turnByHulls(a, dTheta);
+    if (v != 0) return v > 0;
+  }
   // Upper bound on any footprint point's speed with respect to the motion parameter.
   const double speed = std::hypot(b.x - a.x, b.y - a.y) + impl_->circumscribed * std::abs(dTheta);
   if (!(speed > 0.0)) return false;
