@@ -99,6 +99,31 @@ std::vector<V2> hullOf(const std::vector<V2>& pts) {
   return v;
 }
 
+void smallHull(std::vector<V2>& pts, std::vector<V2>& out) {
+  std::sort(pts.begin(), pts.end(), [](const V2& a, const V2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  out.clear();
+  if (pts.size() <= 2) {
+    out = pts;
+    return;
+  }
+  auto cross = [](const V2& o, const V2& a, const V2& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  out.resize(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  out.resize(k > 1 ? k - 1 : k);
+}
+
 std::vector<V2> ccw(std::vector<V2> v) {
   if (v.size() >= 3 && Polygon(v).signedArea() < 0.0) std::reverse(v.begin(), v.end());
   return v;

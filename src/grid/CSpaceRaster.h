@@ -90,6 +90,9 @@ void rasterConvex(const std::vector<V2>& P, double d, std::vector<Run>& out);
 void rasterCentres(const std::vector<V2>& P, double e, std::vector<Run>& out);
 // Convex hull, counter-clockwise.
 std::vector<V2> hullOf(const std::vector<V2>& pts);
+// Convex hull of a few points (monotone chain, no allocation once `out` has grown); `pts` is
+// reordered.
+void smallHull(std::vector<V2>& pts, std::vector<V2>& out);
 // The polygon counter-clockwise.
 std::vector<V2> ccw(std::vector<V2> v);
 

@@ -73,6 +73,8 @@ HeadingCSpace::HeadingCSpace(const Scene& scene, std::shared_ptr<const Collision
     }
   }
   m.preparePieces(fp);
+  // Grid-only scene: Uncertain verdicts are first decided against the grid cells themselves.
+  m.gridExact = m.grid && m.obstacles.empty() && !m.exact;
   const bool autoK = !m.exact && options.rasterSubdivision == 0;
   double maxStep = 0.0;
   for (int h = 0; h < m.hs.size(); ++h) maxStep = std::max(maxStep, m.hs.length(h));
@@ -168,8 +170,15 @@ bool HeadingCSpace::poseFree(int x, int y, int h) {
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
   if (e & kPoseKnown) return (e & kPoseOk) != 0;
-  ++m.checks;
-  const bool ok = !m.world->inCollision(m.pose(x, y, h));
+  const int g = m.gridExact ? m.gridPose(x, y, h) : 0;
+  bool ok;
+  if (g != 0) {
+    ++m.gridDecided;
+    ok = g < 0;
+  } else {
+    ++m.checks;
+    ok = !m.world->inCollision(m.pose(x, y, h));
+  }
   e |= kPoseKnown | (ok ? kPoseOk : 0);
   return ok;
 }
@@ -181,9 +190,15 @@ bool HeadingCSpace::moveFree(int x, int y, int h) {
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
   if (e & kMoveKnown) return (e & kMoveOk) != 0;
-  ++m.checks;
-  const bool ok =
-      !m.world->motionInCollision(m.pose(x, y, h), m.pose(x + m.hs.dx(h), y + m.hs.dy(h), h));
+  const int g = m.gridExact ? m.gridMove(x, y, h) : 0;
+  bool ok;
+  if (g != 0) {
+    ++m.gridDecided;
+    ok = g < 0;
+  } else {
+    ++m.checks;
+    ok = !m.world->motionInCollision(m.pose(x, y, h), m.pose(x + m.hs.dx(h), y + m.hs.dy(h), h));
+  }
   e |= kMoveKnown | (ok ? kMoveOk : 0);
   return ok;
 }
@@ -195,8 +210,15 @@ bool HeadingCSpace::turnFree(int x, int y, int h) {
   if (c != Class::Uncertain) return c == Class::Free;
   std::uint16_t& e = m.entry(x, y, h);
   if (e & kTurnKnown) return (e & kTurnOk) != 0;
-  ++m.checks;
-  const bool ok = !m.world->motionInCollision(m.pose(x, y, h), m.pose(x, y, m.hs.next(h)));
+  const int g = m.gridExact ? m.gridTurn(x, y, h) : 0;
+  bool ok;
+  if (g != 0) {
+    ++m.gridDecided;
+    ok = g < 0;
+  } else {
+    ++m.checks;
+    ok = !m.world->motionInCollision(m.pose(x, y, h), m.pose(x, y, m.hs.next(h)));
+  }
   e |= kTurnKnown | (ok ? kTurnOk : 0);
   return ok;
 }
@@ -208,9 +230,12 @@ void HeadingCSpace::clearCaches() {
     m.gen = 1;
   }
   m.checks = 0;
+  m.gridDecided = 0;
 }
 
 std::uint64_t HeadingCSpace::exactChecks() const { return impl_->checks; }
+std::uint64_t HeadingCSpace::gridDecisions() const { return impl_->gridDecided; }
+bool HeadingCSpace::gridClassifier() const { return impl_->gridExact; }
 
 std::size_t HeadingCSpace::memoryBytes() const {
   const Impl& m = *impl_;

@@ -281,7 +281,7 @@ bool HeadingCSpace::Impl::step(const std::function<bool()>& terminate) {
     std::vector<Run>().swap(iRuns);
     // The scene copies served the raster only.
     std::vector<Polygon>().swap(obstacles);
-    grid.reset();
+    if (!gridExact) grid.reset();  // the exact grid classifier reads the grid's cells
     phase = 3;
   }
   return true;

@@ -158,6 +158,16 @@ struct HeadingCSpace::Impl {
   double fpRadius = 0.0;
   int maskNext = 0;  // build phase 0: next heading to rasterise
 
+  // Exact grid classifier (scenes whose only obstacles are an occupancy grid): an Uncertain
+  // layer verdict is decided against the grid's cells themselves before FCL is asked
+  // (HeadingCSpaceGrid.cpp). -1 = free, +1 = collides, 0 = undecided (FCL decides).
+  bool gridExact = false;
+  std::uint64_t gridDecided = 0;
+  bool gridMeets(const std::vector<V2>& worldPolygon, double dilation) const;
+  int gridPose(int x, int y, int h) const;
+  int gridMove(int x, int y, int h) const;
+  int gridTurn(int x, int y, int h) const;
+
   void preparePieces(const Polygon& footprint);
   void maskHeading(int h);
   void finishMasks();

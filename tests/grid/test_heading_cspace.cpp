@@ -261,6 +261,95 @@ Stats checkScene(const std::string& name, const Scene& scene, double resolution,
 
 constexpr int kPoses = 10000, kEdges = 10000;
 
+/// The exact verdicts (poseFree / moveFree / turnFree: layers, then the exact grid classifier on
+/// grid-only scenes, then FCL) against CollisionWorld on >= n random poses and n random edges,
+/// half near obstacle boundaries, every class included: they must be identical (the grid
+/// classifier decides only where the exact checker's verdict is certain), and a free verdict must
+/// also be free for the SAT reference at dense samples. Returns the grid decisions.
+std::uint64_t checkExactVerdicts(const std::string& name, const Scene& scene, double resolution,
+                                 int headings, int n, std::uint64_t seed) {
+  auto world = std::make_shared<const CollisionWorld>(scene);
+  const Lattice lat = Lattice::over(scene.bounds, resolution);
+  HeadingCSpace cs(scene, world, lat, headings);
+  EXPECT_TRUE(cs.build());
+  const HeadingSet& hs = cs.headings();
+  const Reference reference(scene);
+  std::mt19937_64 rng(seed);
+  const std::vector<Eigen::Vector2d> near = boundaryPoints(scene, rng, 4096);
+  const double reach = world->circumscribedRadius() + 2.0 * resolution;
+  std::uniform_real_distribution<double> off(-reach, reach);
+  auto pose = [&](int x, int y, int h) {
+    const Eigen::Vector2d c = lat.centre(x, y);
+    return Pose2(c.x(), c.y(), hs.yaw(h));
+  };
+  const double step = std::min(0.03, resolution / 3.0);
+  const double R = world->circumscribedRadius();
+  int failures = 0;
+  long uncertain = 0, counted = 0;
+  // 3 n samples of every class, then only samples the layers leave uncertain (those the grid
+  // classifier or FCL decide) until n / 2 of them were checked.
+  for (long i = 0; (counted < 3L * n || uncertain < n / 2) && i < 40L * n && failures < 5; ++i) {
+    int x, y;
+    if (!near.empty() && (rng() & 1)) {
+      const Eigen::Vector2d p = near[rng() % near.size()] + Eigen::Vector2d(off(rng), off(rng));
+      lat.cellOf(p.x(), p.y(), x, y);
+      x = std::clamp(x, 0, lat.width - 1);
+      y = std::clamp(y, 0, lat.height - 1);
+    } else {
+      x = static_cast<int>(rng() % lat.width);
+      y = static_cast<int>(rng() % lat.height);
+    }
+    const int h = static_cast<int>(rng() % hs.size());
+    const int kind = i % 3;  // pose, move, turn
+    const Pose2 a = pose(x, y, h);
+    Pose2 b = a;
+    if (kind == 1 && !lat.inside(x + hs.dx(h), y + hs.dy(h))) continue;
+    const Class c = kind == 0   ? cs.poseClass(x, y, h)
+                    : kind == 1 ? cs.moveClass(x, y, h)
+                                : cs.turnClass(x, y, h);
+    if (counted >= 3L * n && c != Class::Uncertain) continue;
+    ++counted;
+    uncertain += c == Class::Uncertain;
+    bool verdict, exact;
+    if (kind == 0) {
+      verdict = cs.poseFree(x, y, h);
+      exact = !world->inCollision(a);
+    } else if (kind == 1) {
+      b = pose(x + hs.dx(h), y + hs.dy(h), h);
+      verdict = cs.moveFree(x, y, h);
+      exact = !world->motionInCollision(a, b);
+    } else {
+      b = pose(x, y, hs.next(h));
+      verdict = cs.turnFree(x, y, h);
+      exact = !world->motionInCollision(a, b);
+    }
+    bool refHit = false;
+    if (verdict) {
+      const double travel =
+          std::hypot(b.x - a.x, b.y - a.y) + R * std::abs(angleDiff(b.yaw, a.yaw));
+      const int m = std::max(1, static_cast<int>(std::ceil(travel / step)));
+      for (int j = 0; j <= m && !refHit; ++j)
+        refHit = reference.collides(interpolate(a, b, double(j) / m));
+    }
+    if (verdict != exact || refHit) {
+      ++failures;
+      ADD_FAILURE() << name << ": "
+                    << (kind == 0   ? "pose"
+                        : kind == 1 ? "move"
+                                    : "turn")
+                    << " (" << x << ", " << y << ", h " << h << ") verdict free = " << verdict
+                    << ", CollisionWorld free = " << exact << ", reference hit = " << refHit;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  std::printf(
+      "[ %-14s ] exact verdicts: %ld checked, %ld uncertain for the layers: %llu decided "
+      "by the grid classifier, %llu by FCL\n",
+      name.c_str(), counted, uncertain, static_cast<unsigned long long>(cs.gridDecisions()),
+      static_cast<unsigned long long>(cs.exactChecks()));
+  return cs.gridDecisions();
+}
+
 // ---- scenes ---------------------------------------------------------------------------------
 
 struct MapCase {
@@ -311,7 +400,46 @@ std::vector<MapCase> maps() {
   };
 }
 
+class HeadingCSpaceGridMaps : public ::testing::TestWithParam<MapCase> {};
+
+TEST_P(HeadingCSpaceGridMaps, ExactVerdictsAreCollisionWorlds) {
+  const MapCase& mc = GetParam();
+  WMRNAV_REQUIRE_DATA(mc.map);
+  Scene scene = loadScene((test::dataDir() / mc.map).string());
+  scene.robot.footprint = Polygon::rectangle(0.30, 0.30);
+  EXPECT_GT(checkExactVerdicts(mc.name, scene, mc.resolution, mc.headings, kPoses, 21), 0u);
+  // A coarser lattice (the cell lattice's automatic 0.075 m) and a non-convex footprint.
+  scene.robot.footprint =
+      Polygon({{-0.3, -0.2}, {0.3, -0.2}, {0.3, 0.05}, {0.0, 0.05}, {0.0, 0.2}, {-0.3, 0.2}});
+  EXPECT_GT(checkExactVerdicts(mc.name + " L", scene, 0.075, 8, kPoses / 2, 22), 0u);
+}
+
+TEST(HeadingCSpace, GridClassifierWithUnknownCellsFreeOrOccupied) {
+  for (bool unknownOccupied : {true, false}) {
+    Scene s;
+    s.grid = OccupancyGrid(60, 45, 0.05, {-0.7, 0.3});
+    std::mt19937 rng(unknownOccupied ? 4 : 5);
+    for (int i = 0; i < 250; ++i) s.grid->set(rng() % 60, rng() % 45, CellState::Occupied);
+    for (int i = 0; i < 250; ++i) s.grid->set(rng() % 60, rng() % 45, CellState::Unknown);
+    s.grid->setUnknownIsOccupied(unknownOccupied);
+    s.bounds = s.grid->bounds();
+    s.robot.footprint = Polygon::rectangle(0.24, 0.16);
+    const std::string name = unknownOccupied ? "unknown=occ" : "unknown=free";
+    EXPECT_GT(checkExactVerdicts(name, s, 0.07, 16, 5000, 23), 0u);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Maps, HeadingCSpaceMaps, ::testing::ValuesIn(maps()),
+                         [](const ::testing::TestParamInfo<MapCase>& i) { return i.param.name; });
+
+std::vector<MapCase> gridMaps() {
+  std::vector<MapCase> out;
+  for (const MapCase& m : maps())
+    if (m.map.rfind("ros/", 0) == 0) out.push_back(m);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, HeadingCSpaceGridMaps, ::testing::ValuesIn(gridMaps()),
                          [](const ::testing::TestParamInfo<MapCase>& i) { return i.param.name; });
 
 TEST(HeadingCSpace, PointRobotOnMovingAiMapIsExact) {

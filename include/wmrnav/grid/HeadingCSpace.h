@@ -117,7 +117,8 @@ class HeadingCSpace {
   /// leaving the lattice: Blocked (as above).
   Class moveClass(int x, int y, int h);
   Class turnClass(int x, int y, int h);
-  /// Exact verdicts: layers first, CollisionWorld only where they are uncertain; cached.
+  /// Exact verdicts: layers first, then (grid-only scenes) the exact grid classifier, then
+  /// CollisionWorld only where both are undecided; cached.
   /// Cells outside the lattice are not free.
   bool poseFree(int x, int y, int h);
   bool moveFree(int x, int y, int h);
@@ -127,6 +128,12 @@ class HeadingCSpace {
   void clearCaches();
   /// Exact CollisionWorld queries run since construction or the last clearCaches().
   std::uint64_t exactChecks() const;
+  /// Uncertain verdicts decided by the exact grid classifier instead (grid-only scenes: the
+  /// shape against the grid's own cells, dilated / eroded by 1 um; no FCL), since construction or
+  /// the last clearCaches().
+  std::uint64_t gridDecisions() const;
+  /// Whether the exact grid classifier is in use (the scene's only obstacles are a grid).
+  bool gridClassifier() const;
   /// Bytes held (layers + caches).
   std::size_t memoryBytes() const;
   /// Raster cells per lattice cell and axis in use.
