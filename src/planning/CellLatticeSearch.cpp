@@ -67,7 +67,7 @@ void CellLatticeSearch::reconstruct(std::size_t end, std::vector<GridCell>& out)
 std::vector<GridCell> CellLatticeSearch::pathTo(GridCell cell) const {
   std::vector<GridCell> out;
   if (!inside(cell.x, cell.y) || blocked_.empty()) return out;
-  const SearchNode* n = ws_.find(pad(cell.x, cell.y));
+  const CellSearchNode* n = ws_.find(pad(cell.x, cell.y));
   if (!n || !ws_.isReached(*n)) return out;
   reconstruct(pad(cell.x, cell.y), out);
   return out;

@@ -18,18 +18,23 @@
 // The domain (cell lattice, heading lattice, ...) knows nothing of the search (warthog's split);
 // it supplies ids, successors, heuristic, goal test. The engine knows nothing of geometry.
 //
-// Memory (SearchWorkspace): node records (24 B) live in chunks of 2^14 ids allocated when first
-// touched and kept for later queries; a query starts by bumping a generation stamp, never by
-// clearing or allocating memory proportional to the map. Sized once per map (reserve()).
+// Memory (BasicSearchWorkspace): node records (24 B), flat up to 2^24 ids (pages mapped by the OS
+// on first touch) or in chunks of 2^14 ids allocated when first touched, kept for later queries;
+// a query starts by bumping a generation stamp, never by clearing or allocating memory
+// proportional to the map. Sized once per map (reserve()). Heap entries: 16 B on the cell
+// lattice, 24 B with the secondary key on the heading lattice.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "wmrnav/core/Angle.h"
@@ -108,7 +113,7 @@ struct SearchResult {
   bool found() const { return status == SearchStatus::Found; }
 };
 
-/// Node record of the workspace.
+/// Node record of the wide workspace (heading lattice).
 struct SearchNode {
   double g;
   std::uint32_t stamp;    // == open: open this query; == open + 1: closed
@@ -116,60 +121,166 @@ struct SearchNode {
   float secondary;        // tie-break key (e.g. total rotation)
   std::uint32_t heapPos;  // position in the heap while open
 };
+/// Node record of the narrow workspace (cell lattice: no secondary key; heap positions in their
+/// own array): 16 B, as the flat GridAStar it replaced.
+struct CellSearchNode {
+  double g;
+  std::uint32_t stamp;
+  std::uint32_t parent;
+};
 
-/// Search memory reused across queries: chunked node records reset by generation stamps and one
-/// indexed 4-ary min-heap on (quantised f, secondary, -g).
-class SearchWorkspace {
+/// Search memory reused across queries, reset by generation stamps, with one indexed 4-ary
+/// min-heap on (quantised f, secondary, -g). Records are flat for up to kFlatStates ids (one
+/// zero-filled allocation per map size: the OS maps its pages when the search first touches them,
+/// so nothing proportional to the map is written per query, and a node access is one load), in
+/// chunks of 2^14 ids allocated on first touch above that (heading lattices of huge maps).
+/// Wide = false: 16-byte heap entries {f, g, 32-bit id} for domains whose ids fit 32 bits and
+/// whose secondary key is always 0 (the cell lattice); true: 24-byte entries with the secondary
+/// key and 64-bit ids (the heading lattice).
+template <bool Wide>
+class BasicSearchWorkspace {
  public:
-  /// Sizes the chunk table for ids [0, states). Keeps the records when the size is unchanged;
-  /// otherwise drops them (a new map). Throws InvalidArgument above kMaxStates.
-  void reserve(std::size_t states);
+  using Node = std::conditional_t<Wide, SearchNode, CellSearchNode>;
+  BasicSearchWorkspace() = default;
+  BasicSearchWorkspace(const BasicSearchWorkspace&) = delete;
+  BasicSearchWorkspace& operator=(const BasicSearchWorkspace&) = delete;
+  BasicSearchWorkspace(BasicSearchWorkspace&&) noexcept = default;
+  BasicSearchWorkspace& operator=(BasicSearchWorkspace&&) noexcept = default;
+
+  /// Sizes the records for ids [0, states). Keeps them when the size is unchanged; otherwise
+  /// drops them (a new map). Throws InvalidArgument above kMaxStates (or 2^32 when !Wide).
+  void reserve(std::size_t states) {
+    if (states > kMaxStates || (!Wide && states > 0xffffffffull))
+      throw InvalidArgument("SearchWorkspace: " + std::to_string(states) +
+                            " states exceed the ceiling of " + (Wide ? "2^40" : "2^32"));
+    if (states == states_ && (flat_ || !chunks_.empty())) return;
+    states_ = states;
+    flat_.reset();
+    chunks_.clear();
+    allocated_ = 0;
+    open_ = 0;
+    if (states <= kFlatStates || !Wide) {
+      flat_.reset(static_cast<Node*>(std::calloc(states ? states : 1, sizeof(Node))));
+      if (!flat_) throw std::bad_alloc();
+      if constexpr (!Wide) {
+        pos_.reset(static_cast<std::uint32_t*>(std::malloc((states ? states : 1) * 4)));
+        if (!pos_) throw std::bad_alloc();
+      }
+    } else {
+      chunks_.resize((states >> kChunkBits) + 1);
+    }
+  }
   std::size_t capacity() const { return states_; }
   /// Starts a query: a new generation, an empty heap. O(1) (a full reset every 2^31 queries).
-  void begin();
+  void begin() {
+    if (open_ >= 0xfffffff0u) {  // two stamps per query; on wrap-around forget every record once
+      if (flat_)
+        for (std::size_t i = 0; i < states_; ++i) flat_.get()[i].stamp = 0;
+      for (auto& c : chunks_)
+        if (c)
+          for (std::size_t i = 0; i <= kChunkMask; ++i) c[i].stamp = 0;
+      open_ = 0;
+    }
+    open_ += 2;
+    heapSize_ = 0;
+  }
 
-  /// The record of id (allocated with its chunk on first touch; stamp older than this query).
-  SearchNode& node(std::size_t id) {
+  /// The record of id (stamp older than this query when not reached yet).
+  Node& node(std::size_t id) {
+    if (flat_) return flat_.get()[id];
     auto& c = chunks_[id >> kChunkBits];
     if (!c) allocate(c);
     return c[id & kChunkMask];
   }
-  const SearchNode* find(std::size_t id) const {
+  const Node* find(std::size_t id) const {
+    if (flat_) return id < states_ ? &flat_.get()[id] : nullptr;
     const auto& c = chunks_[id >> kChunkBits];
     return c ? &c[id & kChunkMask] : nullptr;
   }
+  static float secondaryOf(const Node& n) {
+    if constexpr (Wide)
+      return n.secondary;
+    else
+      return (void)n, 0.0f;
+  }
+  static void setSecondary(Node& n, float v) {
+    if constexpr (Wide)
+      n.secondary = v;
+    else
+      (void)n, (void)v;
+  }
   std::uint32_t openStamp() const { return open_; }
   std::uint32_t closedStamp() const { return open_ + 1; }
-  bool isOpen(const SearchNode& n) const { return n.stamp == open_; }
-  bool isClosed(const SearchNode& n) const { return n.stamp == open_ + 1; }
-  bool isReached(const SearchNode& n) const { return n.stamp == open_ || n.stamp == open_ + 1; }
+  bool isOpen(const Node& n) const { return n.stamp == open_; }
+  bool isClosed(const Node& n) const { return n.stamp == open_ + 1; }
+  bool isReached(const Node& n) const { return n.stamp == open_ || n.stamp == open_ + 1; }
 
   // ---- heap ----
-  struct Entry {
+  struct WideEntry {
     std::uint64_t key;  // f quantised to 2^-20 cell: exact ties, so the tie-breaks work
     float secondary;
     float g;  // tie-break only (larger g first: finish a path before widening)
     std::size_t id;
   };
+  struct NarrowEntry {
+    std::uint64_t key;
+    float g;
+    std::uint32_t id;
+  };
+  using Entry = std::conditional_t<Wide, WideEntry, NarrowEntry>;
+  static Entry makeEntry(std::uint64_t key, float secondary, float g, std::size_t id) {
+    if constexpr (Wide)
+      return {key, secondary, g, id};
+    else
+      return {key, g, static_cast<std::uint32_t>(id)};
+  }
   static std::uint64_t quantise(double f) {
     return static_cast<std::uint64_t>(f * 1048576.0 + 0.5);
   }
   bool heapEmpty() const { return heapSize_ == 0; }
   std::size_t heapSize() const { return heapSize_; }
   /// Opens or improves `id` (the caller has set its g/parent/secondary and the open stamp).
-  void pushOrDecrease(SearchNode& n, bool wasOpen, const Entry& e) {
+  void pushOrDecrease(Node& n, bool wasOpen, const Entry& e) {
+    (void)n;
     if (wasOpen)
-      siftUp(n.heapPos, e);
+      siftUp(posOf(n, e.id), e);
     else {
       if (heapSize_ == heap_.size()) heap_.resize(heap_.empty() ? 1024 : heap_.size() * 2);
       siftUp(heapSize_++, e);
     }
   }
-  Entry pop();
+  Entry pop() {
+    const Entry top = heap_[0];
+    const Entry last = heap_[--heapSize_];
+    const std::size_t n = heapSize_;
+    if (n == 0) return top;
+    Entry* h = heap_.data();
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t c = 4 * i + 1;
+      if (c >= n) break;
+      std::size_t best = c;
+      const std::size_t end = c + 4 < n ? c + 4 : n;
+      for (std::size_t k = c + 1; k < end; ++k)
+        if (before(h[k], h[best])) best = k;
+      if (!before(h[best], last)) break;
+      h[i] = h[best];
+      setPos(h[i].id, i);
+      i = best;
+    }
+    h[i] = last;
+    setPos(last.id, i);
+    return top;
+  }
 
   /// Visits every id closed by the last query (ascending).
   template <class F>
   void forEachClosed(F&& f) const {
+    if (flat_) {
+      for (std::size_t id = 0; id < states_; ++id)
+        if (flat_.get()[id].stamp == open_ + 1) f(id, flat_.get()[id]);
+      return;
+    }
     for (std::size_t c = 0; c < chunks_.size(); ++c) {
       if (!chunks_[c]) continue;
       for (std::size_t i = 0; i <= kChunkMask; ++i) {
@@ -179,32 +290,84 @@ class SearchWorkspace {
       }
     }
   }
-  /// Bytes held by records and heap.
-  std::size_t memoryBytes() const;
-  /// Chunks allocated so far (a query that touches no new region allocates none).
+  /// Bytes held by records (flat: the whole reservation, of which only touched pages are
+  /// resident) and heap.
+  std::size_t memoryBytes() const {
+    const std::size_t records =
+        flat_ ? states_ * (sizeof(Node) + (Wide ? 0 : 4))
+              : allocated_ * (kChunkMask + 1) * sizeof(Node) + chunks_.size() * sizeof(chunks_[0]);
+    return records + heap_.size() * sizeof(Entry);
+  }
+  /// Chunks allocated so far (0 in the flat layout).
   std::size_t chunksAllocated() const { return allocated_; }
+  bool flat() const { return static_cast<bool>(flat_); }
 
   static constexpr std::size_t kMaxStates = std::size_t(1) << 40;
+  /// Ids up to which the records are one flat allocation (24 B each: 384 MiB of address space
+  /// at most, resident only where touched).
+  static constexpr std::size_t kFlatStates = std::size_t(1) << 24;
 
  private:
   static constexpr std::size_t kChunkBits = 14;
   static constexpr std::size_t kChunkMask = (std::size_t(1) << kChunkBits) - 1;
+  struct Free {
+    void operator()(Node* p) const { std::free(p); }
+  };
+  struct FreeU32 {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
   static bool before(const Entry& a, const Entry& b) {
     if (a.key != b.key) return a.key < b.key;
-    if (a.secondary != b.secondary) return a.secondary < b.secondary;
+    if constexpr (Wide)
+      if (a.secondary != b.secondary) return a.secondary < b.secondary;
     return a.g > b.g;
   }
-  void allocate(std::unique_ptr<SearchNode[]>& c);
-  void siftUp(std::size_t i, const Entry& e);
-  SearchNode& at(std::size_t id) { return chunks_[id >> kChunkBits][id & kChunkMask]; }
+  void allocate(std::unique_ptr<Node[]>& c) {
+    c.reset(new Node[kChunkMask + 1]);
+    for (std::size_t i = 0; i <= kChunkMask; ++i) c[i] = Node{};
+    ++allocated_;
+  }
+  void siftUp(std::size_t i, const Entry& e) {
+    Entry* h = heap_.data();
+    while (i > 0) {
+      const std::size_t parent = (i - 1) >> 2;
+      if (!before(e, h[parent])) break;
+      h[i] = h[parent];
+      setPos(h[i].id, i);
+      i = parent;
+    }
+    h[i] = e;
+    setPos(e.id, i);
+  }
+  Node& at(std::size_t id) {
+    return flat_ ? flat_.get()[id] : chunks_[id >> kChunkBits][id & kChunkMask];
+  }
+  std::uint32_t posOf(Node& n, std::size_t id) const {
+    if constexpr (Wide)
+      return n.heapPos;
+    else
+      return (void)n, pos_.get()[id];
+  }
+  void setPos(std::size_t id, std::size_t i) {
+    if constexpr (Wide)
+      at(id).heapPos = static_cast<std::uint32_t>(i);
+    else
+      pos_.get()[id] = static_cast<std::uint32_t>(i);
+  }
 
   std::size_t states_ = 0;
-  std::vector<std::unique_ptr<SearchNode[]>> chunks_;
+  std::unique_ptr<Node, Free> flat_;
+  std::unique_ptr<std::uint32_t, FreeU32> pos_;  // narrow: heap positions (only valid when open)
+  std::vector<std::unique_ptr<Node[]>> chunks_;
   std::size_t allocated_ = 0;
   std::vector<Entry> heap_;
   std::size_t heapSize_ = 0;
   std::uint32_t open_ = 0;
 };
+
+/// The heading lattice's workspace (wide entries) and the cell lattice's (16-byte entries).
+using SearchWorkspace = BasicSearchWorkspace<true>;
+using CellSearchWorkspace = BasicSearchWorkspace<false>;
 
 /// What AStarSearch::run found; the domain turns it into a path.
 struct SearchOutcome {
@@ -228,32 +391,35 @@ constexpr double kSearchCostEps = 1e-9;
 ///   double heuristic(std::size_t id);               // unweighted, admissible, consistent
 ///   bool counts(std::size_t id) const;              // a lattice state (not a virtual node)
 ///   double closeness(std::size_t id);               // for approximate solutions
-///   bool isGoal(std::size_t id, const SearchNode& n);
-///   template <class Relax> void expand(std::size_t id, const SearchNode& n, Relax&& relax);
+///   bool isGoal(std::size_t id, const Workspace::Node& n);
+///   template <class Relax> void expand(std::size_t id, const Workspace::Node& n, Relax&& r);
 ///     relax(target, baseCost, dSecondary, parentCode, costFn): costFn() -> the real cost
 ///     (>= baseCost, +inf = invalid), called only when baseCost would improve the target.
-template <class Domain>
-SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) {
+template <class Domain, class Workspace>
+SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   SearchOutcome out;
   ws.begin();
   const double w = p.weight;
-  const std::uint32_t open = ws.openStamp();
-  auto better = [](double g, float s, const SearchNode& n) {
-    return g < n.g - kSearchCostEps || (g <= n.g + kSearchCostEps && s < n.secondary - 1e-6f);
+  // Local copies: stores to u32 record fields could alias the workspace's own counters.
+  const std::uint32_t open = ws.openStamp(), closedStamp = ws.closedStamp();
+  using Node = typename Workspace::Node;
+  auto better = [](double g, float s, const Node& n) {
+    return g < n.g - kSearchCostEps ||
+           (g <= n.g + kSearchCostEps && s < Workspace::secondaryOf(n) - 1e-6f);
   };
   // Step 1: OPEN <- sources.
   dom.seed([&](std::size_t id, double g, float sec, std::uint32_t code) {
-    SearchNode& n = ws.node(id);
+    Node& n = ws.node(id);
     const bool wasOpen = ws.isOpen(n);
     if (wasOpen && !better(g, sec, n)) return;
     n.g = g;
-    n.secondary = sec;
+    Workspace::setSecondary(n, sec);
     n.parent = code;
     n.stamp = open;
-    ws.pushOrDecrease(
-        n, wasOpen,
-        {SearchWorkspace::quantise(g + w * dom.heuristic(id)), sec, static_cast<float>(g), id});
+    ws.pushOrDecrease(n, wasOpen,
+                      Workspace::makeEntry(Workspace::quantise(g + w * dom.heuristic(id)), sec,
+                                           static_cast<float>(g), id));
   });
   if (ws.heapEmpty()) {
     out.status = SearchStatus::InvalidStart;
@@ -266,10 +432,10 @@ SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) 
   double bestG = 0.0;
   while (!ws.heapEmpty()) {  // Step 2
     // Step 3: x = argmin f; CLOSE <- x.
-    const SearchWorkspace::Entry top = ws.pop();
+    const typename Workspace::Entry top = ws.pop();
     const std::size_t id = top.id;
-    SearchNode& cur = ws.node(id);
-    cur.stamp = ws.closedStamp();
+    Node& cur = ws.node(id);
+    cur.stamp = closedStamp;
     const bool lattice = dom.counts(id);
     if (lattice) {
       ++out.expansions;
@@ -304,12 +470,15 @@ SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) 
     }
     // Steps 4-10.
     const double g = cur.g;
-    const float sec = cur.secondary;
+    const float sec = Workspace::secondaryOf(cur);
+    // relax(target, base, dSecondary, parentCode, costFn[, hFn]): hFn() = the target's
+    // heuristic when the domain can compute it cheaper than from the id (called only on push).
     dom.expand(id, cur,
-               [&](std::size_t t, double base, float dsec, std::uint32_t code, auto&& costFn) {
-                 SearchNode& n = ws.node(t);
-                 if (ws.isClosed(n)) return;  // Step 6
-                 const bool wasOpen = ws.isOpen(n);
+               [&](std::size_t t, double base, float dsec, std::uint32_t code, auto&& costFn,
+                   auto... hKnown) {
+                 Node& n = ws.node(t);
+                 if (n.stamp == closedStamp) return;  // Step 6
+                 const bool wasOpen = n.stamp == open;
                  double ng = g + base;  // Step 7
                  const float ns = sec + dsec;
                  if (wasOpen && !better(ng, ns, n)) return;  // Steps 8-9: k = false
@@ -320,12 +489,17 @@ SearchOutcome runAStar(Domain& dom, SearchWorkspace& ws, const SearchParams& p) 
                    if (wasOpen && !better(ng, ns, n)) return;
                  }
                  n.g = ng;  // Step 10
-                 n.secondary = ns;
+                 Workspace::setSecondary(n, ns);
                  n.parent = code;
                  n.stamp = open;
+                 double ht;
+                 if constexpr (sizeof...(hKnown) > 0)
+                   ht = (hKnown(), ...);
+                 else
+                   ht = dom.heuristic(t);
                  ws.pushOrDecrease(n, wasOpen,
-                                   {SearchWorkspace::quantise(ng + w * dom.heuristic(t)), ns,
-                                    static_cast<float>(ng), t});
+                                   Workspace::makeEntry(Workspace::quantise(ng + w * ht), ns,
+                                                        static_cast<float>(ng), t));
                });
     if (ws.heapSize() > maxOpen) maxOpen = ws.heapSize();
   }

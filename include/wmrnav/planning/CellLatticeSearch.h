@@ -8,8 +8,8 @@
 // State ids are indices of the bitmap padded with a blocked border, so neighbours need no
 // bounds checks; the parent code is the direction the cell was entered by.
 //
-// Memory: the bitmap is copied in setMap(); the search records live in the SearchWorkspace
-// (reset by generation stamps, never cleared per query).
+// Memory: the bitmap is copied in setMap(); the search records live in a CellSearchWorkspace
+// (flat records, 16-byte heap entries; reset by generation stamps, never cleared per query).
 #pragma once
 
 #include <cstddef>
@@ -102,9 +102,9 @@ class CellLatticeSearch {
   int height() const { return height_; }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
   bool blocked(int x, int y) const { return !inside(x, y) || blocked_[pad(x, y)] != 0; }
-  /// Bytes of search state per cell (workspace record + bitmap).
-  static constexpr std::size_t bytesPerCell() { return sizeof(SearchNode) + 1; }
-  const SearchWorkspace& workspace() const { return ws_; }
+  /// Bytes of search state per cell (workspace record + heap position + bitmap).
+  static constexpr std::size_t bytesPerCell() { return sizeof(CellSearchNode) + 4 + 1; }
+  const CellSearchWorkspace& workspace() const { return ws_; }
 
   /// Single-source, single-goal search on the bitmap. Throws InvalidArgument for bad params.
   CellSearchResult search(GridCell start, GridCell goal, const SearchParams& params = {});
@@ -149,7 +149,7 @@ class CellLatticeSearch {
   int width_ = 0, height_ = 0;
   std::uint32_t pw_ = 0, ph_ = 0;
   std::vector<std::uint8_t> blocked_;
-  SearchWorkspace ws_;
+  CellSearchWorkspace ws_;
 };
 
 // ---- implementation of the templates ----------------------------------------------------------
@@ -191,18 +191,34 @@ struct CellLatticeSearch::Domain {
       push(g.pad(s.cell.x, s.cell.y), s.g, 0.0f, kFromSource);
     }
   }
-  double heuristic(std::size_t id) const {
-    const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
+  double heuristicAt(int x, int y) const {
     double v = detail::gridHeuristic<H>(x - tx, y - ty);
     if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
     return v;
   }
+  double heuristic(std::size_t id) const {
+    return heuristicAt(static_cast<int>(id % g.pw_) - 1, static_cast<int>(id / g.pw_) - 1);
+  }
   bool counts(std::size_t) const { return true; }
-  double closeness(std::size_t id) const {
-    const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
+  // The engine asks closeness() of every popped cell just before expanding it: its coordinates
+  // are kept for expand() (one division per expansion).
+  std::size_t lastId = ~std::size_t(0);
+  int lastX = 0, lastY = 0;
+  void coords(std::size_t id, int& x, int& y) {
+    if (id != lastId) {
+      lastId = id;
+      lastX = static_cast<int>(id % g.pw_) - 1;
+      lastY = static_cast<int>(id / g.pw_) - 1;
+    }
+    x = lastX;
+    y = lastY;
+  }
+  double closeness(std::size_t id) {
+    int x, y;
+    coords(id, x, y);
     return detail::gridHeuristic<GridHeuristic::Octile>(x - tx, y - ty);
   }
-  bool isGoal(std::size_t id, const SearchNode& n) {
+  bool isGoal(std::size_t id, const CellSearchNode& n) {
     if constexpr (std::decay_t<Goal>::kActive) {
       const int x = static_cast<int>(id % g.pw_) - 1, y = static_cast<int>(id / g.pw_) - 1;
       return goal(x, y, n.parent == kFromSource ? -1 : static_cast<int>(n.parent));
@@ -211,7 +227,7 @@ struct CellLatticeSearch::Domain {
     }
   }
   template <class Relax>
-  void expand(std::size_t c, const SearchNode& n, Relax&& relax) {
+  void expand(std::size_t c, const CellSearchNode& n, Relax&& relax) {
     const std::uint8_t* blk = g.blocked_.data();
     const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
     const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
@@ -222,21 +238,24 @@ struct CellLatticeSearch::Domain {
       allowed[5] = freeW && freeS && !blk[c + off[5]];
       allowed[7] = freeS && freeE && !blk[c + off[7]];
     }
-    int cx = 0, cy = 0, dirIn = -1;
-    if constexpr (std::decay_t<Hook>::kActive) {
-      cx = static_cast<int>(c % g.pw_) - 1;
-      cy = static_cast<int>(c / g.pw_) - 1;
+    // The cell's coordinates once per expansion: the neighbours' heuristics follow from them.
+    int cx, cy;
+    coords(c, cx, cy);
+    int dirIn = -1;
+    if constexpr (std::decay_t<Hook>::kActive)
       dirIn = n.parent == kFromSource ? -1 : static_cast<int>(n.parent);
-    }
     for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
       if (!allowed[d]) continue;
       const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
       const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
+      auto ht = [&] { return heuristicAt(cx + griddir::kDx[d], cy + griddir::kDy[d]); };
       if constexpr (std::decay_t<Hook>::kActive) {
-        relax(t, base, 0.0f, static_cast<std::uint32_t>(d),
-              [&] { return hook(cx, cy, dirIn, d, base); });
+        relax(
+            t, base, 0.0f, static_cast<std::uint32_t>(d),
+            [&] { return hook(cx, cy, dirIn, d, base); }, ht);
       } else {
-        relax(t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; });
+        relax(
+            t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; }, ht);
       }
     }
   }
@@ -304,8 +323,9 @@ CellSearchResult CellLatticeSearch::search(const std::vector<GridSource>& source
 
 template <class F>
 void CellLatticeSearch::forEachExpanded(F&& f) const {
-  ws_.forEachClosed(
-      [&](std::size_t id, const SearchNode& n) { f(unpad(id), unpad(parentId(id, n.parent))); });
+  ws_.forEachClosed([&](std::size_t id, const CellSearchNode& n) {
+    f(unpad(id), unpad(parentId(id, n.parent)));
+  });
 }
 
 }  // namespace wmrnav
