@@ -20,7 +20,13 @@ double autoResolution(const AStarProblemTraits& p, bool headingLattice) {
   const double cap = headingLattice ? kAutoCells / 4.0 : kAutoCells;
   const double rExt = std::sqrt(p.width * p.height / cap);
   const bool footprint = p.footprintChecker && !p.pointRobot;
-  const double rFp = 2.0 * p.inscribedRadius / 4.0;
+  // The footprint term: a quarter of the inscribed diameter; on the cell lattice with a near-disc
+  // footprint (the automatic cell-lattice case) its inscribed radius, i.e. the robot spans two
+  // cells. That lattice turns in place for free; a corridor is found once it is wider than the
+  // robot's turning disc plus one cell, and the search needs 4x fewer cells than at a quarter
+  // (the ROS-map queries with a 0.30 m square: 0.15 m cells, 18 k instead of 72 k expansions).
+  const bool disc = p.inscribedRadius >= kDiscRatio * p.circumscribedRadius;
+  const double rFp = !headingLattice && disc ? p.inscribedRadius : 2.0 * p.inscribedRadius / 4.0;
   return std::max({rExt, p.mapCell, footprint ? rFp : p.validityResolution});
 }
 

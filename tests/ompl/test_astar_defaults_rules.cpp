@@ -44,6 +44,11 @@ TEST(AStarDefaults, ResolutionRule) {
   // Footprint: a quarter of the inscribed diameter, unless the extent term is larger.
   AStarProblemTraits p = footprint(0.4, 1.0);
   EXPECT_DOUBLE_EQ(astar_defaults::autoResolution(p, false), 0.2);
+  // A near-disc footprint (the automatic cell-lattice case, 0.30 m square): on the cell lattice
+  // its inscribed radius, on the heading lattice a quarter of the inscribed diameter.
+  const AStarProblemTraits square = footprint(0.15, 0.15 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(astar_defaults::autoResolution(square, false), 0.15);
+  EXPECT_DOUBLE_EQ(astar_defaults::autoResolution(square, true), 0.075);
   p.width = p.height = 2000.0;  // 4e6 m^2: sqrt(4e6 / 2^20) = 1.953; / 2^18: 3.906
   EXPECT_NEAR(astar_defaults::autoResolution(p, false), std::sqrt(4e6 / 1048576.0), 1e-12);
   EXPECT_NEAR(astar_defaults::autoResolution(p, true), std::sqrt(4e6 / 262144.0), 1e-12);

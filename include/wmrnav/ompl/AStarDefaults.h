@@ -12,8 +12,10 @@
 //  * resolution: a point robot on a grid map on the fast path plans on the map's own cells (the
 //    exact bitmap search). Otherwise the largest of: sqrt(area / kAutoCells) (kAutoCells / 4 on
 //    the heading lattice, whose states are cells x headings), the map's cell, and a quarter of
-//    the footprint's inscribed diameter; without a footprint the last term is the validity-
-//    checking resolution x the space's maximum extent (what si->checkMotion resolves anyway).
+//    the footprint's inscribed diameter (on the cell lattice with a near-disc footprint, inscribed
+//    >= kDiscRatio x circumscribed: its inscribed radius); without a footprint the last term is
+//    the validity-checking resolution x the space's maximum extent (what si->checkMotion resolves
+//    anyway).
 #pragma once
 
 #include <string>
