@@ -187,7 +187,7 @@ class BasicSearchWorkspace {
 
   /// The record of id (stamp older than this query when not reached yet).
   Node& node(std::size_t id) {
-    if (flat_) return flat_.get()[id];
+    if (!Wide || flat_) return flat_.get()[id];  // the narrow layout is always flat
     auto& c = chunks_[id >> kChunkBits];
     if (!c) allocate(c);
     return c[id & kChunkMask];
@@ -340,7 +340,7 @@ class BasicSearchWorkspace {
     setPos(e.id, i);
   }
   Node& at(std::size_t id) {
-    return flat_ ? flat_.get()[id] : chunks_[id >> kChunkBits][id & kChunkMask];
+    return !Wide || flat_ ? flat_.get()[id] : chunks_[id >> kChunkBits][id & kChunkMask];
   }
   std::uint32_t posOf(Node& n, std::size_t id) const {
     if constexpr (Wide)
@@ -426,6 +426,7 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
     return out;
   }
   const std::uint32_t interval = p.checkInterval ? p.checkInterval : 1024;
+  const std::uint64_t maxExpansions = p.maxExpansions;  // a local: no reload after heap stores
   std::uint32_t countdown = interval;
   const bool callbacks = static_cast<bool>(p.terminate) || static_cast<bool>(p.progress);
   std::size_t maxOpen = ws.heapSize();
@@ -455,7 +456,7 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
       break;
     }
     if (lattice) {
-      if (p.maxExpansions && out.expansions >= p.maxExpansions) {
+      if (maxExpansions && out.expansions >= maxExpansions) {
         out.status = SearchStatus::ExpansionLimit;
         break;
       }
