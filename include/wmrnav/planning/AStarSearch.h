@@ -133,7 +133,8 @@ struct CellSearchNode {
 /// min-heap on (quantised f, secondary, -g). Records are flat for up to kFlatStates ids (one
 /// zero-filled allocation per map size: the OS maps its pages when the search first touches them,
 /// so nothing proportional to the map is written per query, and a node access is one load), in
-/// chunks of 2^14 ids allocated on first touch above that (heading lattices of huge maps).
+/// chunks of 2^14 ids allocated on first touch above that (heading lattices of huge maps; the
+/// narrow layout is always flat, 20 B per id of address space, as the GridAStar it replaced).
 /// Wide = false: 16-byte heap entries {f, g, 32-bit id} for domains whose ids fit 32 bits and
 /// whose secondary key is always 0 (the cell lattice); true: 24-byte entries with the secondary
 /// key and 64-bit ids (the heading lattice).
