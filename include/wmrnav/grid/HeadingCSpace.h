@@ -43,7 +43,12 @@
 //   Blocked   a core cell is an I cell: an obstacle point strictly inside the footprint (pose),
 //             inside the swept hull of a piece (move), or inside the footprint at either end
 //             (turn).
-//   Uncertain otherwise: the exact CollisionWorld check, lazily, cached per (cell, heading).
+//   Uncertain otherwise: the exact verdict, lazily, cached per (cell, heading). When the scene's
+//             only obstacles are an occupancy grid it is first decided against the grid's own
+//             cells (the shape dilated / eroded by 1 um; src/grid/HeadingCSpaceGrid.cpp), and
+//             CollisionWorld (FCL) runs only where the grid test is undecided (a shape within 1 um
+//             of a cell edge; a turn whose sub-arc cover meets a blocked cell but none of its
+//             sampled poses collides).
 // build() rasterises the footprint per heading, then the polygons' convex pieces into row runs,
 // then sweeps the raster rows once (grid rows each converted once, OR-ed) writing 16-bit tables
 // (32 when a mask box could reach 2^16 cells);
