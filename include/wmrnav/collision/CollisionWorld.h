@@ -24,7 +24,10 @@
 //   a thin obstacle (unlike fixed-resolution sampling) and ends early once the clearance
 //   exceeds what the rest of the motion can cover. After kMaxAdvanceSteps steps (a motion
 //   grazing an obstacle within ~length / kMaxAdvanceSteps) it reports a collision,
-//   conservatively.
+//   conservatively. A pure translation is one exact swept-hull query; a turn in place is first
+//   decided from 1-7 sub-arc hulls (each dilated by the arc's bulge and twice the advancement's
+//   grazing resolution: clear -> the advancement would return free; a sub-arc end in collision
+//   -> it would return a collision), the advancement running only when those are undecided.
 // * Thread safety: the FCL objects built here are never modified after construction; queries
 //   use only stack data and one thread-local scratch query object (FCL's CollisionObject
 //   constructor writes into its geometry, so query objects are not built on shared shapes).
