@@ -43,7 +43,12 @@
 //   Blocked   a core cell is an I cell: an obstacle point strictly inside the footprint (pose),
 //             inside the swept hull of a piece (move), or inside the footprint at either end
 //             (turn).
-//   Uncertain otherwise: the exact CollisionWorld check, lazily, cached per (cell, heading).
+//   Uncertain otherwise: the exact verdict, lazily, cached per (cell, heading). When the scene's
+//             only obstacles are an occupancy grid it is first decided against the grid's own
+//             cells (the shape dilated / eroded by 1 um; src/grid/HeadingCSpaceGrid.cpp), and
+//             CollisionWorld (FCL) runs only where the grid test is undecided (a shape within 1 um
+//             of a cell edge; a turn whose sub-arc cover meets a blocked cell but none of its
+//             sampled poses collides).
 // build() rasterises the footprint per heading, then the polygons' convex pieces into row runs,
 // then sweeps the raster rows once (grid rows each converted once, OR-ed) writing 16-bit tables
 // (32 when a mask box could reach 2^16 cells);
@@ -117,7 +122,8 @@ class HeadingCSpace {
   /// leaving the lattice: Blocked (as above).
   Class moveClass(int x, int y, int h);
   Class turnClass(int x, int y, int h);
-  /// Exact verdicts: layers first, CollisionWorld only where they are uncertain; cached.
+  /// Exact verdicts: layers first, then (grid-only scenes) the exact grid classifier, then
+  /// CollisionWorld only where both are undecided; cached.
   /// Cells outside the lattice are not free.
   bool poseFree(int x, int y, int h);
   bool moveFree(int x, int y, int h);
@@ -127,6 +133,12 @@ class HeadingCSpace {
   void clearCaches();
   /// Exact CollisionWorld queries run since construction or the last clearCaches().
   std::uint64_t exactChecks() const;
+  /// Uncertain verdicts decided by the exact grid classifier instead (grid-only scenes: the
+  /// shape against the grid's own cells, dilated / eroded by 1 um; no FCL), since construction or
+  /// the last clearCaches().
+  std::uint64_t gridDecisions() const;
+  /// Whether the exact grid classifier is in use (the scene's only obstacles are a grid).
+  bool gridClassifier() const;
   /// Bytes held (layers + caches).
   std::size_t memoryBytes() const;
   /// Raster cells per lattice cell and axis in use.
