@@ -18,7 +18,7 @@ ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__)
 OMPL_ALLOWED = {"ompl", "pipeline", "bench", "cli", "python"}
 MAX_LINES = 700
 # Being split on another branch (issue 11); the entry goes when the file is under the limit.
-TEMPORARILY_LONG = {"src/grid/HeadingCSpace.cpp"}
+TEMPORARILY_LONG = set()
 # Files that sit in one module but belong to another until a branch moves them (path -> module).
 TEMPORARILY_MISPLACED = {}
 SOURCE_SUFFIXES = {".h", ".hpp", ".cpp", ".cc"}
