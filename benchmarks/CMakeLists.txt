@@ -22,3 +22,9 @@ foreach(d IN LISTS _dirs)
     target_include_directories(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/common)
   endforeach()
 endforeach()
+
+# The GA run-time benchmark (benchmarks/control/bench_ga_run.cpp) drives the tuner, which lives
+# in wmrnav_tuning, not wmrnav_control. A plain timed binary: one GA run takes tens of seconds.
+if(TARGET bench_ga_run)
+  target_link_libraries(bench_ga_run PRIVATE wmrnav_tuning)
+endif()
