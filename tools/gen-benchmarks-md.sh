@@ -4,7 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out="$root/docs/BENCHMARKS.md"
-order=(collision loaders astar smoothing smoothers control tracking_pipeline tracking ompl_control tuning planners render navigation)
+order=(collision loaders astar smoothing smoothers control tracking_pipeline tracking ompl_control tuning ga planners render navigation)
 {
   echo "# wmrnav benchmarks"
   echo

@@ -70,16 +70,15 @@ RunTimes timedRun(TuningConfig cfg, std::size_t generations) {
 }
 
 void print(const char* label, const RunTimes& t) {
-  std::printf("%-9s G=%-3zu evaluations %5zu  wall %7.1f s  CPU %7.1f s  %6.1f eval/s wall  "
-              "%6.1f ms CPU/eval  best cost %.6f\n",
-              label, t.generations, t.evaluations, t.wall, t.cpu,
-              t.wall > 0 ? static_cast<double>(t.evaluations) / t.wall : 0.0,
-              t.evaluations ? 1e3 * t.cpu / static_cast<double>(t.evaluations) : 0.0, t.bestCost);
+  std::printf(
+      "%-9s G=%-3zu evaluations %5zu  wall %7.1f s  CPU %7.1f s  %6.1f eval/s wall  "
+      "%6.1f ms CPU/eval  best cost %.6f\n",
+      label, t.generations, t.evaluations, t.wall, t.cpu,
+      t.wall > 0 ? static_cast<double>(t.evaluations) / t.wall : 0.0,
+      t.evaluations ? 1e3 * t.cpu / static_cast<double>(t.evaluations) : 0.0, t.bestCost);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const std::filesystem::path src(WMRNAV_SOURCE_DIR);
   std::string paths = (src / "out/ga/paths.yaml").string();
   std::string controller = "fuzzy_ff";
@@ -95,43 +94,55 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--controller") controller = next();
-    else if (a == "--seed") seed = std::stoull(next());
-    else if (a == "--generations") generations = std::stoul(next());
-    else if (a == "--baseline") baseline = std::stoul(next());
-    else if (a == "--threads") threads = std::stol(next());
-    else if (!a.empty() && a[0] != '-') paths = a;
+    if (a == "--controller")
+      controller = next();
+    else if (a == "--seed")
+      seed = std::stoull(next());
+    else if (a == "--generations")
+      generations = std::stoul(next());
+    else if (a == "--baseline")
+      baseline = std::stoul(next());
+    else if (a == "--threads")
+      threads = std::stol(next());
+    else if (!a.empty() && a[0] != '-')
+      paths = a;
     else {
       std::fprintf(stderr, "bench_ga_run: unknown option '%s'\n", a.c_str());
       return 2;
     }
   }
   if (!std::filesystem::exists(paths)) {
-    std::printf("SKIP: no experiment paths at %s. Make them with\n"
-                "  /usr/bin/python3 python/ga_experiment.py --paths-only --work out/ga\n"
-                "and pass the paths.yaml as the first argument.\n",
-                paths.c_str());
+    std::printf(
+        "SKIP: no experiment paths at %s. Make them with\n"
+        "  /usr/bin/python3 python/ga_experiment.py --paths-only --work out/ga\n"
+        "and pass the paths.yaml as the first argument.\n",
+        paths.c_str());
     return 0;
   }
   // As ga_experiment.py's write_config: experiment.yaml plus the cached cases (top-level keys
   // training / validation / held_out), relative names resolved against experiment.yaml.
   const std::string base = (src / "config/tuning/experiment.yaml").string();
-  TuningConfig cfg =
-      TuningConfig::fromYamlString(readFile(base) + "\n" + readFile(paths), base);
+  // experiment.yaml holds empty placeholders for the case lists: drop them, as the script does.
+  std::istringstream baseText(readFile(base));
+  std::string merged, line;
+  while (std::getline(baseText, line))
+    if (line.rfind("training:", 0) != 0 && line.rfind("validation:", 0) != 0 &&
+        line.rfind("held_out:", 0) != 0)
+      merged += line + "\n";
+  TuningConfig cfg = TuningConfig::fromYamlString(merged + readFile(paths), base);
   cfg.selectController(controller);
   cfg.ga.seed = seed;
   cfg.ga.threads = static_cast<unsigned>(threads);
-  const unsigned nThreads = cfg.ga.threads == 0
-                                ? std::max(1U, std::thread::hardware_concurrency())
-                                : cfg.ga.threads;
+  const unsigned nThreads =
+      cfg.ga.threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : cfg.ga.threads;
   double load[3] = {0, 0, 0};
   std::ifstream("/proc/loadavg") >> load[0] >> load[1] >> load[2];
-  std::printf("GA run time: controller %s, disturbances %s, %zu training paths (%s), N = %zu, "
-              "seed %llu, %u threads, cache %s\nload average before: %.2f %.2f %.2f\n",
-              controller.c_str(), cfg.disturbances.c_str(), cfg.training.size(), paths.c_str(),
-              cfg.ga.population, static_cast<unsigned long long>(seed), nThreads,
-              toString(cfg.ga.cache), load[0], load[1],
-              load[2]);
+  std::printf(
+      "GA run time: controller %s, disturbances %s, %zu training paths (%s), N = %zu, "
+      "seed %llu, %u threads, cache %s\nload average before: %.2f %.2f %.2f\n",
+      controller.c_str(), cfg.disturbances.c_str(), cfg.training.size(), paths.c_str(),
+      cfg.ga.population, static_cast<unsigned long long>(seed), nThreads, toString(cfg.ga.cache),
+      load[0], load[1], load[2]);
   std::fflush(stdout);
   const RunTimes b = timedRun(cfg, baseline);
   print("baseline", b);
@@ -145,4 +156,15 @@ int main(int argc, char** argv) {
               b.evaluations ? static_cast<double>(t.evaluations) / b.evaluations : 0.0);
   std::printf("target <= 120 s wall: %s (%.1f s)\n", t.wall <= 120.0 ? "met" : "MISSED", t.wall);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_ga_run: %s\n", e.what());
+    return 1;
+  }
 }
