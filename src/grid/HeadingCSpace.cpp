@@ -162,25 +162,38 @@ HeadingCSpace::Class HeadingCSpace::turnClass(int x, int y, int h) {
   return m.turnLayer(x, y, h);
 }
 
+namespace {
+// The one decision order for an Uncertain pose, move or turn: the per-query cache entry, then
+// the grid's own cells (grid-only scenes), then the exact FCL check; the verdict is cached.
+// gridVerdict returns <0 free, >0 blocked, 0 undecided.
+template <class GridVerdict, class ExactFree>
+bool decideUncertain(std::uint16_t& entry, std::uint16_t knownBit, std::uint16_t okBit,
+                     bool gridExact, std::uint64_t& gridDecided, std::uint64_t& checks,
+                     GridVerdict gridVerdict, ExactFree exactFree) {
+  if (entry & knownBit) return (entry & okBit) != 0;
+  const int g = gridExact ? gridVerdict() : 0;
+  bool ok;
+  if (g != 0) {
+    ++gridDecided;
+    ok = g < 0;
+  } else {
+    ++checks;
+    ok = exactFree();
+  }
+  entry |= knownBit | (ok ? okBit : 0);
+  return ok;
+}
+}  // namespace
+
 bool HeadingCSpace::poseFree(int x, int y, int h) {
   Impl& m = *impl_;
   requireBuilt(m.phase == 3);
   if (!m.lat.inside(x, y)) return false;
   const Class c = m.poseLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
-  std::uint16_t& e = m.entry(x, y, h);
-  if (e & kPoseKnown) return (e & kPoseOk) != 0;
-  const int g = m.gridExact ? m.gridPose(x, y, h) : 0;
-  bool ok;
-  if (g != 0) {
-    ++m.gridDecided;
-    ok = g < 0;
-  } else {
-    ++m.checks;
-    ok = !m.world->inCollision(m.pose(x, y, h));
-  }
-  e |= kPoseKnown | (ok ? kPoseOk : 0);
-  return ok;
+  return decideUncertain(
+      m.entry(x, y, h), kPoseKnown, kPoseOk, m.gridExact, m.gridDecided, m.checks,
+      [&] { return m.gridPose(x, y, h); }, [&] { return !m.world->inCollision(m.pose(x, y, h)); });
 }
 
 bool HeadingCSpace::moveFree(int x, int y, int h) {
@@ -188,19 +201,13 @@ bool HeadingCSpace::moveFree(int x, int y, int h) {
   requireBuilt(m.phase == 3);
   const Class c = m.moveLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
-  std::uint16_t& e = m.entry(x, y, h);
-  if (e & kMoveKnown) return (e & kMoveOk) != 0;
-  const int g = m.gridExact ? m.gridMove(x, y, h) : 0;
-  bool ok;
-  if (g != 0) {
-    ++m.gridDecided;
-    ok = g < 0;
-  } else {
-    ++m.checks;
-    ok = !m.world->motionInCollision(m.pose(x, y, h), m.pose(x + m.hs.dx(h), y + m.hs.dy(h), h));
-  }
-  e |= kMoveKnown | (ok ? kMoveOk : 0);
-  return ok;
+  return decideUncertain(
+      m.entry(x, y, h), kMoveKnown, kMoveOk, m.gridExact, m.gridDecided, m.checks,
+      [&] { return m.gridMove(x, y, h); },
+      [&] {
+        return !m.world->motionInCollision(m.pose(x, y, h),
+                                           m.pose(x + m.hs.dx(h), y + m.hs.dy(h), h));
+      });
 }
 
 bool HeadingCSpace::turnFree(int x, int y, int h) {
@@ -208,19 +215,10 @@ bool HeadingCSpace::turnFree(int x, int y, int h) {
   requireBuilt(m.phase == 3);
   const Class c = m.turnLayer(x, y, h);
   if (c != Class::Uncertain) return c == Class::Free;
-  std::uint16_t& e = m.entry(x, y, h);
-  if (e & kTurnKnown) return (e & kTurnOk) != 0;
-  const int g = m.gridExact ? m.gridTurn(x, y, h) : 0;
-  bool ok;
-  if (g != 0) {
-    ++m.gridDecided;
-    ok = g < 0;
-  } else {
-    ++m.checks;
-    ok = !m.world->motionInCollision(m.pose(x, y, h), m.pose(x, y, m.hs.next(h)));
-  }
-  e |= kTurnKnown | (ok ? kTurnOk : 0);
-  return ok;
+  return decideUncertain(
+      m.entry(x, y, h), kTurnKnown, kTurnOk, m.gridExact, m.gridDecided, m.checks,
+      [&] { return m.gridTurn(x, y, h); },
+      [&] { return !m.world->motionInCollision(m.pose(x, y, h), m.pose(x, y, m.hs.next(h))); });
 }
 
 void HeadingCSpace::clearCaches() {

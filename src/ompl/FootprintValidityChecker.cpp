@@ -9,13 +9,6 @@
 namespace ob = ompl::base;
 
 namespace wmrnav {
-namespace {
-bool isSE2(const ob::StateSpace& space) { return space.getType() == ob::STATE_SPACE_SE2; }
-bool isRealVector2(const ob::StateSpace& space) {
-  return space.getType() == ob::STATE_SPACE_REAL_VECTOR && space.getDimension() == 2;
-}
-}  // namespace
-
 FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr& si,
                                                    std::shared_ptr<const Scene> scene,
                                                    std::shared_ptr<const CollisionWorld> world)
@@ -24,7 +17,7 @@ FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr
   if (!world_) world_ = std::make_shared<const CollisionWorld>(*scene_);
   // Validate the space once here so isValid() can stay branch-light.
   const auto& space = *si->getStateSpace();
-  if (!isSE2(space) && !isRealVector2(space))
+  if (!isSE2Space(space) && !isRealVector2Space(space))
     throw InvalidArgument("FootprintValidityChecker: state space '" + space.getName() +
                           "' is neither SE2 nor 2-D RealVector");
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;

@@ -10,19 +10,17 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace wmrnav {
-namespace {
-bool isSE2(const ob::StateSpace& space) { return space.getType() == ob::STATE_SPACE_SE2; }
-bool isRealVector2(const ob::StateSpace& space) {
+bool isSE2Space(const ob::StateSpace& space) { return space.getType() == ob::STATE_SPACE_SE2; }
+bool isRealVector2Space(const ob::StateSpace& space) {
   return space.getType() == ob::STATE_SPACE_REAL_VECTOR && space.getDimension() == 2;
 }
-}  // namespace
 
 Pose2 stateToPose(const ob::StateSpace& space, const ob::State* state) {
-  if (isSE2(space)) {
+  if (isSE2Space(space)) {
     const auto* s = state->as<ob::SE2StateSpace::StateType>();
     return {s->getX(), s->getY(), s->getYaw()};
   }
-  if (isRealVector2(space)) {
+  if (isRealVector2Space(space)) {
     const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
     return {s->values[0], s->values[1], 0.0};
   }
@@ -31,7 +29,7 @@ Pose2 stateToPose(const ob::StateSpace& space, const ob::State* state) {
 }
 
 void poseToState(const ob::StateSpace& space, const Pose2& pose, ob::State* state) {
-  if (isSE2(space)) {
+  if (isSE2Space(space)) {
     auto* s = state->as<ob::SE2StateSpace::StateType>();
     s->setXY(pose.x, pose.y);
     // OMPL's SO2 range is [-pi, pi); wrapAngle gives (-pi, pi].
@@ -40,7 +38,7 @@ void poseToState(const ob::StateSpace& space, const Pose2& pose, ob::State* stat
     s->setYaw(yaw);
     return;
   }
-  if (isRealVector2(space)) {
+  if (isRealVector2Space(space)) {
     auto* s = state->as<ob::RealVectorStateSpace::StateType>();
     s->values[0] = pose.x;
     s->values[1] = pose.y;

@@ -13,6 +13,10 @@
 
 namespace wmrnav {
 
+/// The two state spaces wmrnav plans in: SE2 (x, y, yaw) and the 2-D RealVector (x, y).
+bool isSE2Space(const ompl::base::StateSpace& space);
+bool isRealVector2Space(const ompl::base::StateSpace& space);
+
 /// Reads a Pose2 from an SE2 state (x, y, yaw) or a 2-D RealVector state (x, y; yaw 0 = point
 /// robot). Throws InvalidArgument for any other state space.
 Pose2 stateToPose(const ompl::base::StateSpace& space, const ompl::base::State* state);
