@@ -142,6 +142,9 @@ class Loop {
                           kCommitAlign = 0.87;
   /// ... and no observed manoeuvre beyond this [m/s^2] (a steady approach).
   static constexpr double kCommitManoeuvre = 0.1;
+  /// Final approach: distance to the goal [m] and heading error [rad] beyond which the robot
+  /// turns towards the goal on the spot instead of following the tracker.
+  static constexpr double kTurnToGoalDistance = 1.0, kTurnToGoalAngle = 0.8;
   DStarLite::Cell startCell(const Vec& p, const std::vector<std::pair<Vec, double>>& discs);
 
   const DynamicScenario& sc_;
@@ -542,6 +545,19 @@ NavResult Loop::run() {
     WheelSpeeds cmd;
     if (path_) {
       cmd = controller_->computeCommand(pose, t);
+      // Final approach: within kTurnToGoalDistance of the goal, a robot facing more than
+      // kTurnToGoalAngle away from it turns towards it on the spot. The trackers cap their speed
+      // near the end of a plan and scale the turn rate with it, so a robot that reaches the
+      // last metre sideways (after a detour round a walker) crept at mm/s and timed out 0.24 m
+      // from the goal (crowd, fuzzy, seed 29). The command still goes through the governor and
+      // the safety layer.
+      const Vec toGoal = goal - pose.position();
+      const double dGoal = toGoal.norm();
+      if (dGoal <= kTurnToGoalDistance && dGoal > o_.goalTolerance) {
+        const double e = angleDiff(std::atan2(toGoal.y(), toGoal.x()), pose.yaw);
+        if (std::abs(e) > kTurnToGoalAngle)
+          cmd = drive_.toWheelsSaturated(Twist{0.0, std::clamp(2.0 * e, -1.0, 1.0)});
+      }
       double gap, closing;
       governor(t, pose, gap, closing);
       if (std::isfinite(gap)) scale = governor_.scale(gap, closing);
