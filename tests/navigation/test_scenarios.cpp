@@ -115,7 +115,8 @@ TEST_P(NavigationAcceptance, TwentySeedsNoCollisionGoalReached) {
 }
 
 // Held-out seeds 21..40 (not tuned on): no collision either. Goals: >= 18/20, the measured
-// worst cell (crowd, pure pursuit, 18/20: the crowd misses the 95 % on these seeds,
+// worst cell (crowd, pure pursuit, 18/20; the crowd meets the 95 % over seeds 1..40
+// and the three trackers, 114/120, but not in every cell of these 20 seeds:
 // docs/results/navigation.md), so that a regression shows.
 class NavigationHeldOut : public ::testing::TestWithParam<Case> {};
 
