@@ -193,6 +193,8 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   CellSearchResult r;
   if (v.cellBitmapExact())  // point robot on its own grid
     r = search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
+  else if (!v.fast())  // a plain validity checker: check a move only when the search uses it
+    r = search.search(seeds, target, p, lazyEdgeHook(hook), goalTest(isGoalCell));
   else
     r = search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
   m.hadSearch = true;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <queue>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
@@ -302,4 +304,76 @@ TEST(CellLatticeSearch, BadParametersThrow) {
   EXPECT_THROW(parseGridHeuristic("bogus"), InvalidArgument);
   EXPECT_EQ(parseGridHeuristic("Dijkstra"), GridHeuristic::Zero);
   EXPECT_LE(CellLatticeSearch::bytesPerCell(), 25u);
+}
+
+// Lazy edge evaluation (lazyEdgeHook) against the eager hook on random grids whose hook forbids
+// random moves: the same optimal cost, every move of the lazy path (with the entry direction the
+// hook saw) approved by the hook when it was checked, fewer hook calls. (Verdicts do not depend
+// on the entry direction here: with such verdicts a cell search is not a shortest-path problem,
+// and the two orders may legitimately differ.)
+TEST(CellLatticeSearch, LazyHookMatchesEagerHook) {
+  std::mt19937 rng(11);
+  int lazyCalls = 0, eagerCalls = 0, failedSome = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 12 + trial % 17, h = 10 + trial % 13;
+    Grid g{w, h, std::vector<std::uint8_t>(std::size_t(w) * h, 0)};
+    std::bernoulli_distribution blk(0.2);
+    for (auto& c : g.b) c = blk(rng) ? 1 : 0;
+    g.b[0] = 0;
+    g.b.back() = 0;
+    const std::uint32_t salt = rng();
+    // Deterministic pseudo-random verdict per (x, y, dirIn, dirOut): ~15 % of moves forbidden.
+    auto forbidden = [salt](int x, int y, int out) {
+      std::uint32_t k = salt ^ (std::uint32_t(x) * 73856093u) ^ (std::uint32_t(y) * 19349663u) ^
+                        (std::uint32_t(out) * 2654435761u);
+      k ^= k >> 13;
+      k *= 0x5bd1e995u;
+      k ^= k >> 15;
+      return k % 100 < 15;
+    };
+    std::set<std::tuple<int, int, int, int>> approved;
+    auto lazy = [&](int x, int y, int in, int out, double base) {
+      ++lazyCalls;
+      if (forbidden(x, y, out)) return double(INFINITY);
+      approved.insert({x, y, in, out});
+      return base;
+    };
+    auto eager = [&](int x, int y, int, int out, double base) {
+      ++eagerCalls;
+      return forbidden(x, y, out) ? double(INFINITY) : base;
+    };
+    CellLatticeSearch a(w, h, g.b), b(w, h, g.b);
+    SearchParams p;
+    p.connectivity = (trial % 3 == 0) ? 4 : 8;
+    const std::vector<GridSource> src{{{0, 0}, 0.0}};
+    const GridCell goal{w - 1, h - 1};
+    const auto rl = a.search(src, goal, p, lazyEdgeHook(lazy));
+    const auto re = b.search(src, goal, p, edgeHook(eager));
+    ASSERT_EQ(rl.found(), re.found()) << "trial " << trial;
+    if (!re.found()) continue;
+    ++failedSome;
+    EXPECT_NEAR(rl.cost, re.cost, 1e-9) << "trial " << trial;
+    ASSERT_EQ(rl.path.front(), (GridCell{0, 0}));
+    ASSERT_EQ(rl.path.back(), goal);
+    int in = -1;
+    for (std::size_t i = 1; i < rl.path.size(); ++i) {
+      int d = -1;
+      for (int k = 0; k < 8; ++k)
+        if (rl.path[i].x - rl.path[i - 1].x == griddir::kDx[k] &&
+            rl.path[i].y - rl.path[i - 1].y == griddir::kDy[k])
+          d = k;
+      ASSERT_GE(d, 0);
+      EXPECT_TRUE(approved.count({rl.path[i - 1].x, rl.path[i - 1].y, in, d}))
+          << "trial " << trial << " step " << i << " never checked";
+      in = d;
+    }
+    // The search object is reusable: a second lazy query gives the same answer.
+    const int calls = lazyCalls;
+    approved.clear();
+    const auto again = a.search(src, goal, p, lazyEdgeHook(lazy));
+    EXPECT_NEAR(again.cost, rl.cost, 1e-12);
+    lazyCalls = calls;
+  }
+  EXPECT_GT(failedSome, 20);
+  EXPECT_LT(lazyCalls, eagerCalls);
 }

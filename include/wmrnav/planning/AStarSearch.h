@@ -396,6 +396,18 @@ constexpr double kSearchCostEps = 1e-9;
 ///   template <class Relax> void expand(std::size_t id, const Workspace::Node& n, Relax&& r);
 ///     relax(target, baseCost, dSecondary, parentCode, costFn): costFn() -> the real cost
 ///     (>= baseCost, +inf = invalid), called only when baseCost would improve the target.
+/// A domain with `static constexpr bool kLazy = true` evaluates edges lazily (lazy A*,
+/// Cohen et al.'s Lazy Weighted A*): expand() pushes successors at an optimistic cost without
+/// the expensive check, and the engine asks `edgeValid(id, node, nodeOf)` of every popped node
+/// before using it. An invalid edge discards that entry; `reopen(id, closedNode, push)` then
+/// re-opens the node through its best other closed predecessor (whose relaxation the discarded
+/// entry had pruned), so a node stays reachable through every valid parent and no closed node,
+/// hence no returned path, rests on an unchecked edge.
+template <class D, class = void>
+struct IsLazyDomain : std::false_type {};
+template <class D>
+struct IsLazyDomain<D, std::void_t<decltype(D::kLazy)>> : std::bool_constant<D::kLazy> {};
+
 template <class Domain, class Workspace>
 SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -437,6 +449,27 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
     const typename Workspace::Entry top = ws.pop();
     const std::size_t id = top.id;
     Node& cur = ws.node(id);
+    if constexpr (IsLazyDomain<Domain>::value) {
+      if (!dom.edgeValid(id, cur, [&](std::size_t i) -> const Node& { return ws.node(i); })) {
+        cur.stamp = open - 1;  // not reached in this query: re-openable
+        dom.reopen(
+            id,
+            [&](std::size_t i) -> const Node* {
+              const Node& n = ws.node(i);
+              return n.stamp == closedStamp ? &n : nullptr;
+            },
+            [&](double g, float sec, std::uint32_t code) {
+              cur.g = g;
+              Workspace::setSecondary(cur, sec);
+              cur.parent = code;
+              cur.stamp = open;
+              ws.pushOrDecrease(cur, false,
+                                Workspace::makeEntry(Workspace::quantise(g + w * dom.heuristic(id)),
+                                                     sec, static_cast<float>(g), id));
+            });
+        continue;
+      }
+    }
     cur.stamp = closedStamp;
     const bool lattice = dom.counts(id);
     if (lattice) {

@@ -70,6 +70,29 @@ template <class F>
 EdgeHookFn<std::decay_t<F>> edgeHook(F&& f) {
   return {std::forward<F>(f)};
 }
+/// As EdgeHookFn, evaluated lazily (AStarSearch.h, IsLazyDomain): moves are pushed at their
+/// base cost and the hook is called for a move only when its target is popped through it. For
+/// expensive checks (a plain OMPL validity checker) most generated moves are never checked. The
+/// hook must return base or +infinity.
+template <class F>
+struct LazyEdgeHookFn {
+  static constexpr bool kActive = true;
+  static constexpr bool kLazy = true;
+  F f;
+  double operator()(int x, int y, int dirIn, int dirOut, double base) {
+    return f(x, y, dirIn, dirOut, base);
+  }
+};
+template <class F>
+LazyEdgeHookFn<std::decay_t<F>> lazyEdgeHook(F&& f) {
+  return {std::forward<F>(f)};
+}
+namespace detail {
+template <class H>
+constexpr bool hookIsLazy() {
+  return IsLazyDomain<H>::value;
+}
+}  // namespace detail
 /// Wraps any callable bool(x, y, dirIn) as an active goal test.
 template <class F>
 struct GoalTestFn {
@@ -138,6 +161,10 @@ class CellLatticeSearch {
                                      static_cast<std::ptrdiff_t>(griddir::kDy[code]) * pw_;
   }
   void reconstruct(std::size_t end, std::vector<GridCell>& out) const;
+  // Lazy hooks: per padded cell, bit d = the move into it in direction d was checked invalid
+  // (cleared after each search through lazyTouched_).
+  std::vector<std::uint8_t> lazyFailed_;
+  std::vector<std::size_t> lazyTouched_;
   static void checkParams(const SearchParams& p);
 
   template <GridHeuristic H, bool Conn8, class Hook, class Goal>
@@ -182,6 +209,10 @@ struct CellLatticeSearch::Domain {
   std::size_t goalIdx;
   double hOffset;
   std::int64_t off[8];
+  std::vector<std::uint8_t>* failed = nullptr;  // lazy hooks only
+  std::vector<std::size_t>* touched = nullptr;
+
+  static constexpr bool kLazy = detail::hookIsLazy<std::decay_t<Hook>>();
 
   std::size_t stateCount() const { return g.blocked_.size(); }
   template <class Push>
@@ -226,6 +257,50 @@ struct CellLatticeSearch::Domain {
       return id == goalIdx;
     }
   }
+  // Lazy hooks: the move that reached `id` (its parent code) is checked when `id` is popped.
+  template <class NodeOf>
+  bool edgeValid(std::size_t id, const CellSearchNode& n, NodeOf&& nodeOf) {
+    if (n.parent == kFromSource) return true;
+    const int d = static_cast<int>(n.parent);
+    const std::size_t p = static_cast<std::size_t>(static_cast<std::int64_t>(id) - off[d]);
+    const CellSearchNode& pn = nodeOf(p);
+    const int px = static_cast<int>(p % g.pw_) - 1, py = static_cast<int>(p / g.pw_) - 1;
+    const int dirIn = pn.parent == kFromSource ? -1 : static_cast<int>(pn.parent);
+    const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+    if (hook(px, py, dirIn, d, base) < std::numeric_limits<double>::infinity()) return true;
+    std::uint8_t& f = (*failed)[id];
+    if (!f) touched->push_back(id);
+    f = static_cast<std::uint8_t>(f | (1u << d));
+    return false;
+  }
+  // After an invalid move into `id`: the best remaining way in from a closed neighbour (whose
+  // relaxation the failed entry had pruned) or from a source; open neighbours relax it later.
+  template <class ClosedNode, class Push>
+  void reopen(std::size_t id, ClosedNode&& closedNode, Push&& push) {
+    const std::uint8_t* blk = g.blocked_.data();
+    const std::uint8_t bad = (*failed)[id];
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t code = 0;
+    for (const GridSource& s : sources)
+      if (!g.blocked(s.cell.x, s.cell.y) && g.pad(s.cell.x, s.cell.y) == id && s.g < best) {
+        best = s.g;
+        code = kFromSource;
+      }
+    for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
+      if (bad & (1u << d)) continue;
+      const std::size_t p = static_cast<std::size_t>(static_cast<std::int64_t>(id) - off[d]);
+      if (blk[p]) continue;
+      if ((d & 1) && (blk[p + off[d - 1]] || blk[p + off[(d + 1) & 7]])) continue;
+      const CellSearchNode* pn = closedNode(p);
+      if (!pn) continue;
+      const double c = pn->g + ((d & 1) ? griddir::kSqrt2 : 1.0);
+      if (c < best) {
+        best = c;
+        code = static_cast<std::uint32_t>(d);
+      }
+    }
+    if (best < std::numeric_limits<double>::infinity()) push(best, 0.0f, code);
+  }
   template <class Relax>
   void expand(std::size_t c, const CellSearchNode& n, Relax&& relax) {
     const std::uint8_t* blk = g.blocked_.data();
@@ -249,7 +324,10 @@ struct CellLatticeSearch::Domain {
       const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
       const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
       auto ht = [&] { return heuristicAt(cx + griddir::kDx[d], cy + griddir::kDy[d]); };
-      if constexpr (std::decay_t<Hook>::kActive) {
+      if constexpr (kLazy) {
+        relax(
+            t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; }, ht);
+      } else if constexpr (std::decay_t<Hook>::kActive) {
         relax(
             t, base, 0.0f, static_cast<std::uint32_t>(d),
             [&] { return hook(cx, cy, dirIn, d, base); }, ht);
@@ -275,7 +353,14 @@ void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell tar
       inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0),
       p.hOffset,
       {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw}};
+  if constexpr (decltype(dom)::kLazy) {
+    if (lazyFailed_.size() != blocked_.size()) lazyFailed_.assign(blocked_.size(), 0);
+    dom.failed = &lazyFailed_;
+    dom.touched = &lazyTouched_;
+  }
   const SearchOutcome o = runAStar(dom, ws_, p);
+  for (std::size_t i : lazyTouched_) lazyFailed_[i] = 0;
+  lazyTouched_.clear();
   r.status = o.status;
   r.expansions = o.expansions;
   r.maxOpenSize = o.maxOpenSize;
