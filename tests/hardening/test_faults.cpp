@@ -5,6 +5,7 @@
 // RLIMIT_FSIZE injection of test_findings.cpp otherwise). Under the sanitizer stage (ASan +
 // LSan) these tests also prove that an exception through a planner leaks nothing.
 #include <gtest/gtest.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
@@ -41,9 +42,9 @@
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Files.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 #ifdef WMRNAV_CLI_EXE
@@ -101,6 +102,10 @@ Setup throwingSetup(const std::string& planner, int after) {
   const auto si = s.ss->getSpaceInformation();
   s.checker = std::make_shared<ThrowingChecker>(si, s.ss->getStateValidityChecker(), after);
   s.ss->setStateValidityChecker(s.checker);
+  // Motions checked through the checker too (as a user's plain checker would be): with wmrnav's
+  // swept-footprint motion validator a stock planner may finish before the checker's `after`
+  // calls run out, depending on its random samples.
+  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
   s.ss->setPlanner(makePlanner(planner, si));
   return s;
 }
