@@ -102,10 +102,12 @@ Setup throwingSetup(const std::string& planner, int after) {
   const auto si = s.ss->getSpaceInformation();
   s.checker = std::make_shared<ThrowingChecker>(si, s.ss->getStateValidityChecker(), after);
   s.ss->setStateValidityChecker(s.checker);
-  // Motions checked through the checker too (as a user's plain checker would be): with wmrnav's
-  // swept-footprint motion validator a stock planner may finish before the checker's `after`
-  // calls run out, depending on its random samples.
-  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  // A stock planner's motions checked through the checker too (as a user's plain checker would
+  // be): with wmrnav's swept-footprint motion validator it may finish before the checker's
+  // `after` calls run out, depending on its random samples. Not for A*, whose throwing solve()
+  // stays leak-checked: OMPL's DiscreteMotionValidator leaks its scratch state on a throw.
+  if (planner != "wmrnav::AStar")
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
   s.ss->setPlanner(makePlanner(planner, si));
   return s;
 }
