@@ -1,73 +1,22 @@
-// wmrnav::AStar: A* on a lattice of cell centres over the state-space bounds, as an
-// ompl::base::Planner for ob::SE2StateSpace and 2-D ob::RealVectorStateSpace.
-// Sources by job: AStar.cpp (parameters, setup, clear, solve, planner data), AStarCellLattice.cpp
-// and AStarHeadingLattice.cpp (the two searches), AStarDefaults (automatic choices),
-// LatticePlanner (query, path submission), LatticeValidity (configuration-space and generic
-// validity), LatticeConnections (start / goal connections).
+// wmrnav::AStar: A* (the paper's Section 3.1) on a lattice of cell centres over the state-space
+// bounds, as an ompl::base::Planner for ob::SE2StateSpace and 2-D ob::RealVectorStateSpace.
 //
-// Defaults (issue 11): lattice, headings and resolution are automatic (setLattice / setHeadings /
-// setResolution below; docs/plugins.md): the heading lattice unless the footprint is close to a
-// disc. The search is the one engine of module planning (AStarSearch.h) over the cell or heading
-// lattice domain.
-// OMPL contract: clear() forgets everything a query produced, the validity caches and the
-// map-derived configuration space included; solve() builds that under its ptc (cold runs,
-// solve(t) returns within a few ms of t on any map). lastFailure() says why a solve failed.
-//
-// Validity:
-//  * fast path: the SpaceInformation's checker is wmrnav::FootprintValidityChecker and the space
-//    is SE2 (or 2-D RealVector with a point robot). solve() builds the per-heading configuration
-//    space (HeadingCSpace, module grid; 8 directions on the cell lattice, the lattice headings on
-//    the heading lattice): moves and turn sectors are table lookups, exact CollisionWorld checks
-//    only where a layer is uncertain, cached. For a point robot on an aligned grid map the search
-//    is the plain bitmap search (ConfigurationGrid, no per-edge calls).
-//  * generic path: any other StateValidityChecker. si->isValid at lattice nodes (per cell and
-//    heading on SE2, cached), si->checkMotion for every move and rotation (cached). At the
-//    automatic resolution on the cell lattice it solves coarse-to-fine (AStarDefaults.h) and
-//    returns the unmerged lattice path (its motions are the si->checkMotion calls of the search).
-// On SE2 the robot heads along each move and turns in place at lattice vertices (the path has a
-// rotation state there); the last state has the goal's yaw. Every state and motion of the
+// Contract: solve(ptc) returns EXACT_SOLUTION, INVALID_START / INVALID_GOAL, TIMEOUT, ABORT (no
+// path on the lattice) or APPROXIMATE_SOLUTION, with lastFailure() saying why; it never throws.
+// clear() forgets everything a query produced, the map-derived configuration space included, and
+// solve() rebuilds that under its ptc, so benchmark runs are cold. Every state and motion of the
 // returned path is re-verified with si->isValid / si->checkMotion.
 //
-// Remaining conservativeness (documented, never unsafe):
-//  * the search is over cells, not (cell, heading): a cell keeps the entry direction of its best
-//    parent, so a turn that would only be possible when arriving from another direction is not
-//    found;
-//  * diagonal moves also need both orthogonal neighbour cells not Blocked (no corner cutting);
-//  * start/goal connect only to the 3 x 3 lattice cells around them; the goal-connection cost is
-//    not part of A*'s ordering (suboptimal by at most ~1.5 cells).
-//
-// "lattice" = "heading" (SE2 only; on a 2-D RealVector space it is the same as "cell"): A* over
-// (cell, heading) states (HeadingLatticeSearch, module planning), the kinematically correct lattice
-// of a differential drive. Moves: one lattice step forward or (reverse = true) backward along the
-// heading (headings = 8: the 8 neighbours; 16: also the knight moves (2, 1), ...; 32: also
-// (4, 1), (4, 3), ...; yaw = atan2 of the step), cost = its length (x reverse_cost backward);
-// turning in place to the next heading, cost = turn_cost [m per rad] x the angle (0: A*
-// minimises the x-y length; equal-cost paths are ordered by total rotation, 1 m of backward
-// travel counting as 0.1 rad, so forward is preferred when it turns no more). The octile
-// heuristic becomes the 16- / 32-grid distance with 16 / 32 headings (the 8-grid octile
-// overestimates a knight move: 1 + sqrt2 > sqrt5); "euclidean" and "zero" as usual. 32 headings
-// (turn steps 8-14 deg) get a car out of a parallel parking spot where it can turn only
-// ~0.2 rad (Bench-MR parking3 #4), which 16 (steps 18-27 deg) cannot.
-//  * validity, fast path: a move whose cells passed through are all Free (for an 8-neighbour
-//    move: both ends) and a rotation in a Free cell need no check (Free = footprint free at
-//    any heading within half a diagonal step of the centre); Blocked cells are never entered;
-//    everything else is one CollisionWorld::motionInCollision, cached per (cell, heading, move).
-//    Generic path: si->isValid per (cell, heading) and si->checkMotion per move, cached.
-//  * start: the 3 x 3 cells around it (turn to face the cell centre and drive forward or, with
-//    reverse, face away and drive backward: both are candidates; then turn to the two lattice
-//    headings around that direction) and the cells whose centres lie within one cell of the
-//    start's heading line up to 3 m ahead and behind (forward or backward, whichever turn is
-//    smaller; the turn is only atan(lateral / distance): what a car parked in a bay can do).
-//    Goal: the same cells around the goal and its heading line, arriving forward or backward,
-//    then the final turn to the goal's yaw. Connections are checked with
-//    si->checkMotion lazily, when A* pops them, and their costs are part of A*'s ordering (the
-//    result is optimal over lattice paths plus connections with weight 1). A valid start whose
-//    connections all collide gives ABORT (or TIMEOUT), never INVALID_START.
-//  * the path: states (x, y, yaw) in order; rotations are consecutive states at the same
-//    position; a backward move is two consecutive states with the same yaw whose displacement
-//    points against the yaw (cos(yaw) dx + sin(yaw) dy < 0): that is how consumers detect
-//    reversal. Straight runs with the same yaw and direction of travel are merged.
-//  * getPlannerData: vertices = expanded (cell, heading) states + starts.
+// Lattices: "cell" (A* over cells, the robot heads along each move and turns in place at cell
+// centres) and "heading" ((cell, heading) states, forward/backward moves, turns between
+// neighbouring headings: the kinematically correct lattice of a differential drive). Defaults are
+// automatic (AStarDefaults.h). Validity: LatticeValidity (table lookups in the per-heading
+// configuration space for wmrnav's footprint checker, cached generic calls otherwise).
+// The search is module planning's one engine (AStarSearch.h).
+// Why a lattice and not sampling: the paper's planner, resolution-complete and optimal on its
+// lattice. Parameters, path conventions (rotation states, backward moves), connections and the
+// remaining conservativeness: docs/plugins.md, "wmrnav::AStar in detail". Sources by job:
+// AStar.cpp, AStarCellLattice.cpp, AStarHeadingLattice.cpp, LatticePlanner, LatticeConnections.
 #pragma once
 
 #include <atomic>
