@@ -22,39 +22,10 @@
 // place at the centre of (x, y), from yaw(h) counter-clockwise to yaw(next(h)). A point robot on an
 // occupancy grid aligned with the lattice is classified exactly (no uncertain pose).
 //
-// Design (why rasters and summed-area tables rather than a distance transform): every test is
-// "does this footprint-derived cell set meet a map-derived cell set". The map side is a raster
-// of cell size s = resolution / rasterSubdivision over the lattice padded by the footprint's
-// reach: T = cells whose closed square may touch an obstacle (polygons rasterised after a
-// 1 um dilation; for grids the cells overlapping a blocked grid cell with positive area, which
-// cover its closed square; outside the grid when unknown counts as occupied),
-// I = cells whose centre lies inside an obstacle at depth >= 1 um. The robot side is, per heading,
-// the cells met by the footprint (pose), by the convex hulls of its pieces at both ends (move:
-// the exact swept set of a translation), by hulls of consecutive rotated copies dilated by the
-// arcs' bulge and by the exact checker's conservative-advancement slack (turn), and the cells
-// whose centre the footprint contains at depth >= 1 um (core). Lattice poses sit at raster
-// offsets k (x, y), so each set is a fixed list of row runs shifted per cell, and one
-// summed-area table per layer answers "any T (I) cell in this rectangle" with 4 loads: a test is
-// one box test, one per band of 8 rows, and one per row only in bands whose box meets a T cell;
-// exact for the raster (no radius bounds, so a
-// long car is certain-free right up to the raster cell next to an obstacle, at any heading).
-//   Free      the set meets no T cell: every obstacle point lies in some T square, so the
-//             footprint (sweep) touches none (sound by construction, margin 1 um).
-//   Blocked   a core cell is an I cell: an obstacle point strictly inside the footprint (pose),
-//             inside the swept hull of a piece (move), or inside the footprint at either end
-//             (turn).
-//   Uncertain otherwise: the exact verdict, lazily, cached per (cell, heading). When the scene's
-//             only obstacles are an occupancy grid it is first decided against the grid's own
-//             cells (the shape dilated / eroded by 1 um; src/grid/HeadingCSpaceGrid.cpp), and
-//             CollisionWorld (FCL) runs only where the grid test is undecided (a shape within 1 um
-//             of a cell edge; a turn whose sub-arc cover meets a blocked cell but none of its
-//             sampled poses collides).
-// build() rasterises the footprint per heading, then the polygons' convex pieces into row runs,
-// then sweeps the raster rows once (grid rows each converted once, OR-ed) writing 16-bit tables
-// (32 when a mask box could reach 2^16 cells);
-// classes are computed on first touch and cached with the exact verdicts in 8 x 8-cell chunks
-// (2 bytes per (cell, heading)) allocated on demand; clearCaches() bumps a generation stamp and a
-// chunk forgets its exact verdicts when next touched (O(touched)).
+// Why rasters and summed-area tables rather than a distance transform: every test is "does this
+// footprint-derived cell set meet a map-derived cell set", exact for the raster (no radius
+// bounds), so a long car is certain-free right up to the raster cell next to an obstacle at any
+// heading. The layers, the classes and the caches in detail: docs/bench/cspace.md, "Design".
 #pragma once
 
 #include <cstddef>
