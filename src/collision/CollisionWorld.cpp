@@ -136,34 +136,10 @@ BoxedObject& scratchQuery() {
   return query;
 }
 
-// Convex hull of pts (Andrew's monotone chain), counter-clockwise, collinear points dropped.
+// Convex hull of pts, counter-clockwise; collinear points give the two extremes.
 void convexHull2(std::vector<Vec2>& pts, std::vector<Vec2>& hull) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& p, const Vec2& q) {
-    return p.x() != q.x() ? p.x() < q.x() : p.y() < q.y();
-  });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  hull.clear();
-  if (pts.size() <= 2) {
-    hull = pts;
-    return;
-  }
-  auto cross = [](const Vec2& o, const Vec2& p, const Vec2& q) {
-    return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x());
-  };
-  hull.resize(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  if (hull.size() < 3) {  // all collinear: the two extremes
-    hull = {pts.front(), pts.back()};
-  }
+  convexHullInto(pts, hull);
+  if (hull.size() < 3 && pts.size() >= 3) hull = {pts.front(), pts.back()};
 }
 
 // A flat fcl::Convex of kSize vertices whose coordinates are rewritten per query, so that the

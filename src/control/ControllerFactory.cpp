@@ -3,21 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
 
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/core/Yaml.h"
 
 namespace wmrnav {
 namespace {
 
 void readNumbers(const std::string& yaml, const std::string& source,
-                 const std::map<std::string, double*>& fields) {
-  readNumberMap(parseYaml(yaml, source), source, "parameters", fields,
+                 const std::vector<std::pair<std::string, double*>>& fields) {
+  readNumberMap(parseYaml(yaml, source), source, "parameters", {fields.begin(), fields.end()},
                 [](const std::string&, double v) {
                   return std::isfinite(v) && v >= 0.0 ? "" : "must be finite and >= 0";
                 });
@@ -44,29 +43,34 @@ std::unique_ptr<Controller> fuzzyFromParams(const std::string& name, const Robot
 
 }  // namespace
 
-std::string readParamsFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, "", "cannot open parameter file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string defaultParamsPath(const std::string& name) {
   return FuzzyController::configPath("gains/" + (name == "fuzzy" ? std::string("default") : name) +
                                      ".yaml");
 }
 
+std::vector<std::pair<std::string, double*>> numberFields(PurePursuitOptions& o) {
+  return {{"desired_speed", &o.desiredSpeed},
+          {"lookahead", &o.lookahead},
+          {"lookahead_time", &o.lookaheadTime},
+          {"min_lookahead", &o.minLookahead},
+          {"max_lookahead", &o.maxLookahead}};
+}
+
+std::vector<std::pair<std::string, double*>> numberFields(KanayamaOptions& o) {
+  return {{"reference_speed", &o.referenceSpeed},
+          {"k_x", &o.Kx},
+          {"k_y", &o.Ky},
+          {"k_theta", &o.Ktheta},
+          {"max_reference_yaw_rate", &o.maxReferenceYawRate},
+          {"max_lead", &o.maxLead}};
+}
+
 PurePursuitOptions purePursuitOptionsFromYaml(const std::string& yaml, const std::string& source,
                                               PurePursuitOptions o) {
   double scaled = o.velocityScaledLookahead ? 1.0 : 0.0;
-  readNumbers(yaml, source,
-              {{"desired_speed", &o.desiredSpeed},
-               {"lookahead", &o.lookahead},
-               {"velocity_scaled_lookahead", &scaled},
-               {"lookahead_time", &o.lookaheadTime},
-               {"min_lookahead", &o.minLookahead},
-               {"max_lookahead", &o.maxLookahead}});
+  auto fields = numberFields(o);
+  fields.emplace_back("velocity_scaled_lookahead", &scaled);
+  readNumbers(yaml, source, fields);
   o.velocityScaledLookahead = scaled != 0.0;
   return o;
 }
@@ -83,24 +87,16 @@ std::string toYaml(const PurePursuitOptions& o) {
 
 KanayamaOptions kanayamaOptionsFromYaml(const std::string& yaml, const std::string& source,
                                         KanayamaOptions o) {
-  readNumbers(yaml, source,
-              {{"reference_speed", &o.referenceSpeed},
-               {"k_x", &o.Kx},
-               {"k_y", &o.Ky},
-               {"k_theta", &o.Ktheta},
-               {"max_reference_yaw_rate", &o.maxReferenceYawRate},
-               {"max_lead", &o.maxLead}});
+  readNumbers(yaml, source, numberFields(o));
   return o;
 }
 
 std::string toYaml(const KanayamaOptions& o) {
-  return numbers("# Kanayama parameters (wmrnav::KanayamaOptions)\n",
-                 {{"reference_speed", o.referenceSpeed},
-                  {"k_x", o.Kx},
-                  {"k_y", o.Ky},
-                  {"k_theta", o.Ktheta},
-                  {"max_reference_yaw_rate", o.maxReferenceYawRate},
-                  {"max_lead", o.maxLead}});
+  KanayamaOptions copy = o;
+  const auto fields = numberFields(copy);
+  std::vector<std::pair<const char*, double>> kv;
+  for (const auto& [name, value] : fields) kv.emplace_back(name.c_str(), *value);
+  return numbers("# Kanayama parameters (wmrnav::KanayamaOptions)\n", kv);
 }
 
 std::vector<std::string> controllerNames() {
@@ -114,7 +110,7 @@ std::string cachedParamsText(const std::string& file) {
   static std::map<std::string, std::string> texts;
   std::lock_guard<std::mutex> lock(mutex);
   auto it = texts.find(file);
-  if (it == texts.end()) it = texts.emplace(file, readParamsFile(file)).first;
+  if (it == texts.end()) it = texts.emplace(file, readWholeFile(file)).first;
   return it->second;
 }
 

@@ -95,19 +95,9 @@ std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name,
 std::size_t ControllerRegistry::loadPlugins() {
   using Entry = void (*)(ControllerRegistry&);
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  pluginsTried_ = true;
   const std::size_t before = entries_.size() + aliases_.size();
-  auto& loader = PluginLoader::instance();
-  loader.loadAll();
-  loadingPlugins_ = true;
-  try {
-    loader.forEachEntry(this, "wmrnav_register_controllers",
-                        [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });
-  } catch (...) {
-    loadingPlugins_ = false;
-    throw;
-  }
-  loadingPlugins_ = false;
+  PluginLoader::instance().registerAll(this, "wmrnav_register_controllers", loadingPlugins_,
+                                       [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });
   return entries_.size() + aliases_.size() - before;
 }
 

@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 
 namespace wmrnav {
 
@@ -86,11 +86,7 @@ std::shared_ptr<const CompiledFuzzyEngine> FuzzyParams::apply(
 }
 
 FuzzyParams FuzzyParams::fromYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, "", "cannot open gains file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return fromYamlString(ss.str(), path);
+  return fromYamlString(readWholeFile(path), path);
 }
 
 FuzzyParams FuzzyParams::fromYamlString(const std::string& yaml, const std::string& source) {

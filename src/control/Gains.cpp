@@ -12,14 +12,23 @@
 
 namespace wmrnav {
 
+const std::pair<const char*, double Gains::*> Gains::kFields[5] = {
+    {"K_d", &Gains::Kd},
+    {"K_theta", &Gains::Ktheta},
+    {"K_vartheta", &Gains::Kvartheta},
+    {"K_v", &Gains::Kv},
+    {"K_omega", &Gains::Komega}};
+
+double* Gains::byName(const std::string& name) {
+  for (const auto& [n, member] : kFields)
+    if (name == n) return &(this->*member);
+  return nullptr;
+}
+
 std::string Gains::invalidReason() const {
-  const std::pair<const char*, double> all[] = {{"K_d", Kd},
-                                                {"K_theta", Ktheta},
-                                                {"K_vartheta", Kvartheta},
-                                                {"K_v", Kv},
-                                                {"K_omega", Komega}};
-  for (const auto& [name, v] : all)
-    if (!(v > 0.0) || !std::isfinite(v)) return std::string(name) + " must be positive and finite";
+  for (const auto& [name, member] : kFields)
+    if (!(this->*member > 0.0) || !std::isfinite(this->*member))
+      return std::string(name) + " must be positive and finite";
   return {};
 }
 
@@ -43,12 +52,7 @@ Gains Gains::fromYamlString(const std::string& yaml, const std::string& source) 
     // Read by FuzzyParams (the same file may carry the tuned look-ahead, membership functions
     // and rule consequents).
     if (key == "lookahead" || key == "membership" || key == "rules") continue;
-    double* dst = key == "K_d"          ? &g.Kd
-                  : key == "K_theta"    ? &g.Ktheta
-                  : key == "K_vartheta" ? &g.Kvartheta
-                  : key == "K_v"        ? &g.Kv
-                  : key == "K_omega"    ? &g.Komega
-                                        : nullptr;
+    double* dst = g.byName(key);
     const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
     if (!dst)
       throw ParseError(

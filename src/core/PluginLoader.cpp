@@ -136,4 +136,17 @@ void PluginLoader::forEachEntry(const void* consumer, const std::string& symbol,
   }
 }
 
+void PluginLoader::registerAll(const void* consumer, const std::string& symbol, bool& registering,
+                               const std::function<void(void* fn)>& call) {
+  loadAll();
+  registering = true;
+  try {
+    forEachEntry(consumer, symbol, call);
+  } catch (...) {
+    registering = false;
+    throw;
+  }
+  registering = false;
+}
+
 }  // namespace wmrnav

@@ -7,17 +7,10 @@
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/SceneLoader.h"
+#include "wmrnav/scene/YamlSceneLoader.h"
 
 namespace wmrnav {
 namespace {
-
-Polygon checked(const YamlFile& f, const YAML::Node& at, std::vector<Eigen::Vector2d> v,
-                const std::string& what) {
-  Polygon p(std::move(v));
-  if (const std::string why = p.invalidReason(); !why.empty()) f.fail(at, what + ": " + why);
-  p.normalise();
-  return p;
-}
 
 Polygon discPolygon(double r) {
   // Regular 24-gon circumscribing the disc: its edges touch the circle, so it contains it.
@@ -34,17 +27,9 @@ Polygon discPolygon(double r) {
 Polygon staticObstacle(const YamlFile& f, const YAML::Node& n, const std::string& what) {
   f.requireMap(n, what, {"polygon", "rectangle"});
   if (n.size() != 1) f.fail(n, what + ": give exactly one of polygon or rectangle");
-  if (const YAML::Node p = n["polygon"]) return checked(f, p, f.points(p, what + ".polygon"), what);
-  const YAML::Node r = n["rectangle"];
-  f.requireMap(r, what + ".rectangle", {"center", "size", "yaw"});
-  const auto c = f.numbers(f.required(r, "center", what + ".rectangle.center"),
-                           what + ".rectangle.center", 2, 2);
-  const YAML::Node sn = f.required(r, "size", what + ".rectangle.size");
-  const auto s = f.numbers(sn, what + ".rectangle.size", 2, 2);
-  if (!(s[0] > 0.0 && s[1] > 0.0)) f.fail(sn, what + ".rectangle.size: must be > 0");
-  const double yaw = r["yaw"] ? f.number(r["yaw"], what + ".rectangle.yaw") : 0.0;
-  return checked(f, r, Polygon::rectangle(s[0], s[1]).transformed({c[0], c[1], yaw}).vertices(),
-                 what);
+  if (const YAML::Node p = n["polygon"])
+    return checkedPolygon(f, p, f.points(p, what + ".polygon"), what);
+  return rectangleFromYaml(f, n["rectangle"], what + ".rectangle");
 }
 
 Eigen::Vector2d point(const YamlFile& f, const YAML::Node& n, const std::string& what) {
@@ -67,7 +52,7 @@ MovingObstacleSpec movingObstacle(const YamlFile& f, const YAML::Node& n, const 
     s.local = discPolygon(s.radius);
   } else if (const YAML::Node p = n["polygon"]) {
     s.shape = MovingObstacleSpec::Shape::kPolygon;
-    s.local = checked(f, p, f.points(p, what + ".polygon"), what + ".polygon");
+    s.local = checkedPolygon(f, p, f.points(p, what + ".polygon"), what + ".polygon");
     s.radius = s.local.circumscribedRadius();
   } else {
     const YAML::Node r = n["rectangle"];

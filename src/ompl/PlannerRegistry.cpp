@@ -39,8 +39,8 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/PluginLoader.h"
-#include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -253,19 +253,9 @@ void PlannerRegistry::setParams(ob::Planner& planner, const PlannerParams& param
 std::size_t PlannerRegistry::loadPlugins() {
   using Entry = void (*)(PlannerRegistry&);
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  pluginsTried_ = true;
   const std::size_t before = planners_.size() + wrappers_.size();
-  auto& loader = PluginLoader::instance();
-  loader.loadAll();
-  loadingPlugins_ = true;
-  try {
-    loader.forEachEntry(this, "wmrnav_register_planners",
-                        [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });
-  } catch (...) {
-    loadingPlugins_ = false;
-    throw;
-  }
-  loadingPlugins_ = false;
+  PluginLoader::instance().registerAll(this, "wmrnav_register_planners", loadingPlugins_,
+                                       [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });
   return planners_.size() + wrappers_.size() - before;
 }
 

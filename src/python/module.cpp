@@ -11,6 +11,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -34,6 +35,7 @@
 #include "wmrnav/tuning/TuningConfig.h"
 
 namespace py = pybind11;
+using namespace pybind11::literals;  // "key"_a = value: a dict entry
 using namespace wmrnav;
 
 namespace {
@@ -99,42 +101,24 @@ py::object poseOrNone(const std::optional<Pose2>& p) {
 }
 
 py::dict metricsDict(const PathMetrics& m) {
-  py::dict d;
-  d["states"] = m.states;
-  d["length"] = m.length;
-  d["max_curvature"] = m.maxCurvature;
-  d["normalized_curvature"] = m.normalizedCurvature;
-  d["aol"] = m.aol;
-  d["cusps"] = m.cusps;
-  d["smoothness"] = m.smoothness;
-  d["min_clearance"] = m.minClearance;
-  d["mean_clearance"] = m.meanClearance;
-  d["median_clearance"] = m.medianClearance;
-  d["max_clearance"] = m.maxClearance;
-  d["collides"] = m.collides;
-  return d;
+  return py::dict("states"_a = m.states, "length"_a = m.length, "max_curvature"_a = m.maxCurvature,
+                  "normalized_curvature"_a = m.normalizedCurvature, "aol"_a = m.aol,
+                  "cusps"_a = m.cusps, "smoothness"_a = m.smoothness,
+                  "min_clearance"_a = m.minClearance, "mean_clearance"_a = m.meanClearance,
+                  "median_clearance"_a = m.medianClearance, "max_clearance"_a = m.maxClearance,
+                  "collides"_a = m.collides);
 }
 
 py::dict trackingMetricsDict(const TrackingMetrics& m) {
-  py::dict d;
-  d["success"] = m.success;
-  d["goal_reached"] = m.goalReached;
-  d["collided"] = m.collided;
-  d["left_bounds"] = m.leftBounds;
-  d["timed_out"] = m.timedOut;
-  d["time_to_goal"] = m.timeToGoal;
-  d["collision_time"] = m.collisionTime;
-  d["rms_cross_track"] = m.rmsCrossTrack;
-  d["max_cross_track"] = m.maxCrossTrack;
-  d["rms_heading_error"] = m.rmsHeadingError;
-  d["rms_wheel_speed_error"] = m.rmsWheelSpeedError;
-  d["control_effort"] = m.controlEffort;
-  d["rms_jerk"] = m.rmsJerk;
-  d["path_length"] = m.pathLength;
-  d["final_position_error"] = m.finalPositionError;
-  d["final_yaw_error"] = m.finalYawError;
-  d["steps"] = m.steps;
-  return d;
+  return py::dict("success"_a = m.success, "goal_reached"_a = m.goalReached,
+                  "collided"_a = m.collided, "left_bounds"_a = m.leftBounds,
+                  "timed_out"_a = m.timedOut, "time_to_goal"_a = m.timeToGoal,
+                  "collision_time"_a = m.collisionTime, "rms_cross_track"_a = m.rmsCrossTrack,
+                  "max_cross_track"_a = m.maxCrossTrack, "rms_heading_error"_a = m.rmsHeadingError,
+                  "rms_wheel_speed_error"_a = m.rmsWheelSpeedError,
+                  "control_effort"_a = m.controlEffort, "rms_jerk"_a = m.rmsJerk,
+                  "path_length"_a = m.pathLength, "final_position_error"_a = m.finalPositionError,
+                  "final_yaw_error"_a = m.finalYawError, "steps"_a = m.steps);
 }
 
 // A dict of named values onto setters (aliases share one); an unknown key is an InvalidArgument
@@ -166,23 +150,24 @@ Gains gainsFrom(const py::handle& obj) {
   if (!py::isinstance<py::dict>(obj))
     throw InvalidArgument("gains: expected a dict {K_d: .., K_theta: ..} or a YAML file path");
   Gains g;
-  applyNamed(py::cast<py::dict>(obj), "gains",
-             {{{"K_d", "Kd"}, setDouble(g.Kd)},
-              {{"K_theta", "Ktheta"}, setDouble(g.Ktheta)},
-              {{"K_vartheta", "Kvartheta"}, setDouble(g.Kvartheta)},
-              {{"K_v", "Kv"}, setDouble(g.Kv)},
-              {{"K_omega", "Komega"}, setDouble(g.Komega)}});
+  // Each gain by its file name (K_d) or the same without the underscore (Kd).
+  std::vector<std::string> aliases;
+  for (const auto& field : Gains::kFields) {
+    aliases.push_back(field.first);
+    aliases.back().erase(1, 1);
+  }
+  std::vector<NamedSetter> setters;
+  for (std::size_t i = 0; i < std::size(Gains::kFields); ++i)
+    setters.push_back(
+        {{Gains::kFields[i].first, aliases[i].c_str()}, setDouble(g.*Gains::kFields[i].second)});
+  applyNamed(py::cast<py::dict>(obj), "gains", setters);
   if (std::string r = g.invalidReason(); !r.empty()) throw InvalidArgument("gains: " + r);
   return g;
 }
 
 py::dict gainsDict(const Gains& g) {
   py::dict d;
-  d["K_d"] = g.Kd;
-  d["K_theta"] = g.Ktheta;
-  d["K_vartheta"] = g.Kvartheta;
-  d["K_v"] = g.Kv;
-  d["K_omega"] = g.Komega;
+  for (const auto& [name, member] : Gains::kFields) d[name] = g.*member;
   return d;
 }
 
@@ -239,6 +224,18 @@ std::shared_ptr<Scene> loadSceneWith(const std::string& path, const py::kwargs& 
   return std::make_shared<Scene>(std::move(s));
 }
 
+// plan(smooth=...): "bspline" smooths; None, False or "none" does not.
+bool smoothArg(const py::object& smooth) {
+  if (smooth.is_none() || (py::isinstance<py::bool_>(smooth) && !py::cast<bool>(smooth)))
+    return false;
+  if (py::isinstance<py::str>(smooth)) {
+    const std::string name = py::cast<std::string>(smooth);
+    if (name == "bspline" || name == "none") return name == "bspline";
+  }
+  throw InvalidArgument("smooth: expected \"bspline\" or None, got " +
+                        std::string(py::repr(smooth)));
+}
+
 py::dict planImpl(const std::shared_ptr<Scene>& sceneIn, const std::string& planner,
                   const py::object& smooth, double time, const py::object& start,
                   const py::object& goal, const py::dict& params, double margin, int order,
@@ -251,17 +248,9 @@ py::dict planImpl(const std::shared_ptr<Scene>& sceneIn, const std::string& plan
   o.planningTime = time;
   o.safetyMargin = margin;
   o.track = false;
-  o.recordExpanded = recordExpanded;
+  o.smooth = smoothArg(smooth);
   o.smoother.order = order;
-  if (smooth.is_none() || (py::isinstance<py::bool_>(smooth) && !py::cast<bool>(smooth)))
-    o.smooth = false;
-  else if (py::isinstance<py::str>(smooth) && py::cast<std::string>(smooth) == "bspline")
-    o.smooth = true;
-  else if (py::isinstance<py::str>(smooth) && py::cast<std::string>(smooth) == "none")
-    o.smooth = false;
-  else
-    throw InvalidArgument("smooth: expected \"bspline\" or None, got " +
-                          std::string(py::repr(smooth)));
+  o.recordExpanded = recordExpanded;
   for (auto [k, v] : params) o.plannerParams[py::cast<std::string>(k)] = paramValue(v);
   PipelineResult r;
   {
@@ -377,16 +366,10 @@ py::dict trackImpl(const std::shared_ptr<Scene>& scene, const py::object& pathOb
 }
 
 py::dict generationDict(const GenerationStats& g) {
-  py::dict d;
-  d["generation"] = g.generation;
-  d["best_fitness"] = g.bestFitness;
-  d["average_fitness"] = g.averageFitness;
-  d["worst_fitness"] = g.worstFitness;
-  d["best_cost"] = g.bestCost;
-  d["best_ever_fitness"] = g.bestEverFitness;
-  d["best_genes"] = g.bestGenes;
-  d["evaluations"] = g.evaluations;
-  return d;
+  return py::dict("generation"_a = g.generation, "best_fitness"_a = g.bestFitness,
+                  "average_fitness"_a = g.averageFitness, "worst_fitness"_a = g.worstFitness,
+                  "best_cost"_a = g.bestCost, "best_ever_fitness"_a = g.bestEverFitness,
+                  "best_genes"_a = g.bestGenes, "evaluations"_a = g.evaluations);
 }
 
 py::dict tuneImpl(const py::object& configPath, const py::object& generations,

@@ -146,25 +146,33 @@ void Polygon::normalise() {
 }
 
 Polygon Polygon::convexHull() const {
-  // Andrew's monotone chain: short and exact for our sizes.
-  std::vector<Point> pts = v_;
+  std::vector<Point> pts = v_, hull;
+  convexHullInto(pts, hull);
+  return Polygon(hull);
+}
+
+void convexHullInto(std::vector<Polygon::Point>& pts, std::vector<Polygon::Point>& hull) {
+  using Point = Polygon::Point;
   std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return Polygon(pts);
-  std::vector<Point> h(2 * pts.size());
+  hull.clear();
+  if (pts.size() < 3) {
+    hull = pts;
+    return;
+  }
+  hull.resize(2 * pts.size());
   std::size_t k = 0;
   for (const auto& p : pts) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p) <= 0.0) --k;
-    h[k++] = p;
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
   }
   for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0.0) --k;
-    h[k++] = pts[i];
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
   }
-  h.resize(k - 1);
-  return Polygon(h);
+  hull.resize(k - 1);
 }
 
 Polygon Polygon::transformed(const Pose2& pose) const {

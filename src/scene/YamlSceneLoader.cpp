@@ -11,26 +11,6 @@
 namespace wmrnav {
 namespace {
 
-/// Validates and orients a polygon read from `at`; errors carry the node's position.
-Polygon checkedPolygon(const YamlFile& f, const YAML::Node& at, std::vector<Eigen::Vector2d> v,
-                       const std::string& what) {
-  Polygon p(std::move(v));
-  if (const std::string why = p.invalidReason(); !why.empty()) f.fail(at, what + ": " + why);
-  p.normalise();
-  return p;
-}
-
-Polygon rectangleObstacle(const YamlFile& f, const YAML::Node& r, const std::string& what) {
-  f.requireMap(r, what, {"center", "size", "yaw"});
-  const auto c = f.numbers(f.required(r, "center", what + ".center"), what + ".center", 2, 2);
-  const YAML::Node sizeNode = f.required(r, "size", what + ".size");
-  const auto s = f.numbers(sizeNode, what + ".size", 2, 2);
-  if (!(s[0] > 0.0 && s[1] > 0.0)) f.fail(sizeNode, what + ".size: length and width must be > 0");
-  const double yaw = r["yaw"] ? f.number(r["yaw"], what + ".yaw") : 0.0;
-  return checkedPolygon(
-      f, r, Polygon::rectangle(s[0], s[1]).transformed({c[0], c[1], yaw}).vertices(), what);
-}
-
 Polygon footprintSpec(const YamlFile& f, const YAML::Node& n, const std::string& what,
                       bool allowFile) {
   if (allowFile && n.IsScalar()) {
@@ -92,6 +72,25 @@ bool isRosMapYaml(const std::string& path) {
   return f.root().IsMap() && f.root()["image"] && f.root()["resolution"];
 }
 
+Polygon checkedPolygon(const YamlFile& f, const YAML::Node& at, std::vector<Eigen::Vector2d> v,
+                       const std::string& what) {
+  Polygon p(std::move(v));
+  if (const std::string why = p.invalidReason(); !why.empty()) f.fail(at, what + ": " + why);
+  p.normalise();
+  return p;
+}
+
+Polygon rectangleFromYaml(const YamlFile& f, const YAML::Node& r, const std::string& what) {
+  f.requireMap(r, what, {"center", "size", "yaw"});
+  const auto c = f.numbers(f.required(r, "center", what + ".center"), what + ".center", 2, 2);
+  const YAML::Node sizeNode = f.required(r, "size", what + ".size");
+  const auto s = f.numbers(sizeNode, what + ".size", 2, 2);
+  if (!(s[0] > 0.0 && s[1] > 0.0)) f.fail(sizeNode, what + ".size: length and width must be > 0");
+  const double yaw = r["yaw"] ? f.number(r["yaw"], what + ".yaw") : 0.0;
+  return checkedPolygon(
+      f, r, Polygon::rectangle(s[0], s[1]).transformed({c[0], c[1], yaw}).vertices(), what);
+}
+
 Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
   const YamlFile f(path);
   const YAML::Node& root = f.root();
@@ -146,7 +145,7 @@ Scene loadYamlScene(const std::string& path, const LoadOptions& options) {
         scene.obstacles.push_back(checkedPolygon(f, o, f.points(o, what), what));
       } else if (o.IsMap()) {
         f.requireMap(o, what, {"rectangle"});
-        scene.obstacles.push_back(rectangleObstacle(
+        scene.obstacles.push_back(rectangleFromYaml(
             f, f.required(o, "rectangle", what + ".rectangle"), what + ".rectangle"));
       } else {
         f.fail(o, what + ": expected a vertex list or {rectangle: {...}}");

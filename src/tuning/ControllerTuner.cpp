@@ -200,20 +200,28 @@ FuzzyParams ControllerSpace::fuzzyParams(const std::vector<double>& x) const {
 }
 
 namespace {
-// The decoded parameter genes of pure pursuit and Kanayama (names as in config/gains files).
+// The decoded parameter genes of pure pursuit or Kanayama onto `o` (names as in config/gains
+// files, numberFields).
+template <class Options>
+Options optionsFromGenes(Options o, const std::vector<GeneSpec>& genes,
+                         const std::vector<std::size_t>& paramGenes, const std::vector<double>& x) {
+  const auto fields = numberFields(o);
+  for (std::size_t i : paramGenes) {
+    auto it = std::find_if(fields.begin(), fields.end(),
+                           [&](const auto& f) { return f.first == genes[i].name; });
+    if (it == fields.end())
+      throw InvalidArgument("ControllerSpace: no parameter '" + genes[i].name + "'");
+    *it->second = x[i];
+  }
+  return o;
+}
+
 PurePursuitOptions purePursuitFromGenes(const std::vector<GeneSpec>& genes,
                                         const std::vector<std::size_t>& paramGenes,
                                         double referenceSpeed, const std::vector<double>& x) {
   PurePursuitOptions o;
   o.desiredSpeed = referenceSpeed;
-  for (std::size_t i : paramGenes) {
-    const std::string& n = genes[i].name;
-    (n == "desired_speed"    ? o.desiredSpeed
-     : n == "lookahead_time" ? o.lookaheadTime
-     : n == "min_lookahead"  ? o.minLookahead
-                             : o.maxLookahead) = x[i];
-  }
-  return o;
+  return optionsFromGenes(o, genes, paramGenes, x);
 }
 
 KanayamaOptions kanayamaFromGenes(const std::vector<GeneSpec>& genes,
@@ -221,14 +229,7 @@ KanayamaOptions kanayamaFromGenes(const std::vector<GeneSpec>& genes,
                                   const std::vector<double>& x) {
   KanayamaOptions o;
   o.referenceSpeed = referenceSpeed;
-  for (std::size_t i : paramGenes) {
-    const std::string& n = genes[i].name;
-    (n == "k_x"                      ? o.Kx
-     : n == "k_y"                    ? o.Ky
-     : n == "max_reference_yaw_rate" ? o.maxReferenceYawRate
-                                     : o.Ktheta) = x[i];
-  }
-  return o;
+  return optionsFromGenes(o, genes, paramGenes, x);
 }
 }  // namespace
 

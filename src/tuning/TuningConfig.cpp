@@ -2,24 +2,18 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/core/Yaml.h"
 #include "wmrnav/scene/SceneLoader.h"
 #include "wmrnav/tuning/GaConfig.h"
 
 namespace wmrnav {
 namespace fs = std::filesystem;
-
-const std::vector<std::string>& tunableGainNames() {
-  static const std::vector<std::string> names = {"K_d", "K_theta", "K_vartheta", "K_v", "K_omega"};
-  return names;
-}
 
 const std::vector<std::string>& tunableParameterNames(const std::string& controller) {
   static const std::vector<std::string> fuzzy = {"K_d", "K_theta", "K_vartheta",
@@ -48,12 +42,7 @@ Gains applyGenes(const Gains& base, const std::vector<GeneSpec>& genes,
   Gains g = base;
   for (std::size_t i = 0; i < genes.size(); ++i) {
     const std::string& n = genes[i].name;
-    double* dst = n == "K_d"          ? &g.Kd
-                  : n == "K_theta"    ? &g.Ktheta
-                  : n == "K_vartheta" ? &g.Kvartheta
-                  : n == "K_v"        ? &g.Kv
-                  : n == "K_omega"    ? &g.Komega
-                                      : nullptr;
+    double* dst = g.byName(n);
     if (!dst) throw InvalidArgument("applyGenes: unknown gain '" + n + "'");
     *dst = values[i];
   }
@@ -132,11 +121,7 @@ std::string TuningConfig::defaultPath() {
 }
 
 TuningConfig TuningConfig::fromYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, "", "cannot open tuning config");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return fromYamlString(ss.str(), path);
+  return fromYamlString(readWholeFile(path), path);
 }
 
 TuningConfig TuningConfig::fromYamlString(const std::string& yaml, const std::string& file) {

@@ -16,11 +16,12 @@
 
 #include "TestData.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -45,20 +46,9 @@ std::vector<MapQuery> allQueries() {
     out.push_back({map + "_" + std::to_string(q.index), "polygon/" + map + ".svg",
                    benchmr::footprintFor(map), q.start, q.goal});
   }
-  // benchmarks/configs/exp3_ros.yaml, scenes and queries in its order.
-  const struct {
-    const char* map;
-    Pose2 start, goal;
-  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
-  int k = 0;
-  for (const auto& r : ros)
-    out.push_back({"ros_" + std::string(r.map) + "_" + std::to_string(k++ % 2),
-                   "ros/" + std::string(r.map) + ".yaml", "", r.start, r.goal});
+  for (const auto& q : rosmaps::rosQueries())
+    out.push_back({"ros_" + std::string(q.map) + "_" + std::to_string(q.index),
+                   "ros/" + std::string(q.map) + ".yaml", "", q.start, q.goal});
   return out;
 }
 
@@ -72,7 +62,7 @@ TEST_P(AStarDefaultsMaps, SolvesAndRawPathPassesExactSweptCheck) {
 
   auto scene = std::make_shared<Scene>(loadScene((test::dataDir() / q.relpath).string()));
   scene->robot.footprint =
-      q.footprint.empty() ? Polygon::rectangle(0.30, 0.30)
+      q.footprint.empty() ? Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide)
                           : loadFootprint((test::dataDir() / "polygon" / q.footprint).string());
   scene->start = q.start;
   scene->goal = q.goal;

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wmrnav/control/Controller.h"
@@ -25,13 +26,17 @@ namespace wmrnav {
 /// The shipped parameter file of a controller (config/gains/...).
 std::string defaultParamsPath(const std::string& name);
 
+/// The numbers of a parameter file by name (as listed above), pointing into `o`: the one name
+/// table for the file reader and the GA's parameter genes (pure pursuit's 0/1
+/// velocity_scaled_lookahead is a switch, not one of them).
+std::vector<std::pair<std::string, double*>> numberFields(PurePursuitOptions& o);
+std::vector<std::pair<std::string, double*>> numberFields(KanayamaOptions& o);
+
 PurePursuitOptions purePursuitOptionsFromYaml(const std::string& yaml, const std::string& source,
                                               PurePursuitOptions base = PurePursuitOptions());
 std::string toYaml(const PurePursuitOptions& o);
 KanayamaOptions kanayamaOptionsFromYaml(const std::string& yaml, const std::string& source,
                                         KanayamaOptions base = KanayamaOptions());
 std::string toYaml(const KanayamaOptions& o);
-/// Reads a whole text file; ParseError when it cannot be opened.
-std::string readParamsFile(const std::string& path);
 
 }  // namespace wmrnav

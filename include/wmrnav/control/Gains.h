@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 namespace wmrnav {
 
@@ -13,6 +14,12 @@ struct Gains {
   double Kvartheta = 1.5;  ///< [1/rad] vartheta_e -> [-1, 1]
   double Kv = 0.7;         ///< [m/s]   ds1 (calibrated, [0, 1])  -> linear velocity
   double Komega = 2.0;     ///< [rad/s] ds2 (calibrated, [-1, 1]) -> angular velocity
+
+  /// Each gain's name in gains files and tuning configs (K_d, K_theta, K_vartheta, K_v, K_omega),
+  /// in declaration order, with its member: the one name table for YAML, genes and Python.
+  static const std::pair<const char*, double Gains::*> kFields[5];
+  /// The gain called `name` (as in kFields), or nullptr when there is none.
+  double* byName(const std::string& name);
 
   /// Empty when all gains are positive and finite, else the reason.
   std::string invalidReason() const;

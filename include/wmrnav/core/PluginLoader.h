@@ -40,6 +40,11 @@ class PluginLoader {
   /// registry runs each plugin's entry point once.
   void forEachEntry(const void* consumer, const std::string& symbol,
                     const std::function<void(void* fn)>& call);
+  /// What a registry's loadPlugins() does: loadAll(), then forEachEntry() with `registering`
+  /// true while the entry points run (so the registry can skip names that a later copy of a
+  /// plugin registers again) and false again afterwards, also when an entry point throws.
+  void registerAll(const void* consumer, const std::string& symbol, bool& registering,
+                   const std::function<void(void* fn)>& call);
 
  private:
   PluginLoader();

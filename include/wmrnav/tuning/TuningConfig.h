@@ -87,8 +87,6 @@ struct TuningConfig {
   static std::string defaultPath();
 };
 
-/// Gene names a tuning config may use (the fields of Gains).
-const std::vector<std::string>& tunableGainNames();
 /// Parameter gene names per controller (fuzzy, fuzzy_ff: the gains plus lookahead).
 const std::vector<std::string>& tunableParameterNames(const std::string& controller);
 /// Base gains with the named genes replaced. Throws InvalidArgument for an unknown name.
