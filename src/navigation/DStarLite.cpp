@@ -71,7 +71,7 @@ void DStarLite::reset(Cell start, Cell goal) {
   start_ = start;
   goal_ = goal;
   km_ = 0.0;
-  totalExpansions_ = lastExpansions_ = 0;
+  lastExpansions_ = 0;
   const int gi = idx(goal.x, goal.y);
   rhs_[gi] = 0.0;
   heapInsert(gi, key(gi));
@@ -166,7 +166,6 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
       }
     }
   }
-  totalExpansions_ += lastExpansions_;
   return g_[si] < kInf;
 }
 

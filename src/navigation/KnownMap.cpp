@@ -133,9 +133,4 @@ bool KnownMap::segmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) c
   return true;
 }
 
-bool KnownMap::staticBlockedAt(const Eigen::Vector2d& p) const {
-  const DStarLite::Cell c = cellOf(p);
-  return static_[static_cast<std::size_t>(c.y) * w_ + c.x] != 0;
-}
-
 }  // namespace wmrnav

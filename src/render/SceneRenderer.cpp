@@ -421,21 +421,6 @@ void SceneRenderer::drawPath(const std::vector<Eigen::Vector2d>& points, const C
   m.endPlot();
 }
 
-void SceneRenderer::drawPoints(const std::vector<Eigen::Vector2d>& points, const Colour& colour,
-                               double radiusPx) {
-  Impl& m = *impl_;
-  m.beginPlot();
-  for (const auto& q : points) {
-    if (!q.allFinite()) continue;
-    const auto p = m.px(q);
-    cairo_new_sub_path(m.cr);
-    cairo_arc(m.cr, p.x(), p.y(), radiusPx, 0.0, 2.0 * M_PI);
-  }
-  m.setColour(colour);
-  cairo_fill(m.cr);
-  m.endPlot();
-}
-
 void SceneRenderer::drawCells(const std::vector<Eigen::Vector2d>& centres, double size,
                               const Colour& colour, double alpha) {
   Impl& m = *impl_;
@@ -513,22 +498,6 @@ void SceneRenderer::drawArrow(const Pose2& pose, const Colour& colour, double le
   cairo_line_to(m.cr, r.x(), r.y());
   cairo_close_path(m.cr);
   cairo_fill(m.cr);
-  m.endPlot();
-}
-
-void SceneRenderer::drawPolygon(const Polygon& world, const Colour& colour, double fillAlpha,
-                                double widthPx) {
-  Impl& m = *impl_;
-  if (world.size() < 2) return;
-  m.beginPlot();
-  m.polygonPath(world);
-  if (fillAlpha > 0.0) {
-    m.setColour(colour, fillAlpha * colour.a);
-    cairo_fill_preserve(m.cr);
-  }
-  m.setColour(colour);
-  cairo_set_line_width(m.cr, widthPx);
-  cairo_stroke(m.cr);
   m.endPlot();
 }
 

@@ -1,5 +1,6 @@
 #include "wmrnav/scene/RosMapLoader.h"
 
+#include <Eigen/Core>
 #include <cmath>
 #include <filesystem>
 
@@ -9,6 +10,17 @@
 
 namespace wmrnav {
 namespace {
+
+/// The YAML side of a ROS map, as read (image already resolved against the YAML's folder).
+struct RosMapInfo {
+  std::string image;        ///< absolute or YAML-relative path resolved to a usable path
+  double resolution = 0.0;  ///< metres per pixel
+  Eigen::Vector3d origin{0.0, 0.0, 0.0};  ///< x, y, yaw of the lower-left pixel
+  bool negate = false;
+  double occupiedThresh = 0.65;
+  double freeThresh = 0.196;
+  enum class Mode { Trinary, Scale, Raw } mode = Mode::Trinary;
+};
 
 RosMapInfo readInfo(const YamlFile& f) {
   const YAML::Node& root = f.root();
@@ -53,8 +65,6 @@ RosMapInfo readInfo(const YamlFile& f) {
 }
 
 }  // namespace
-
-RosMapInfo loadRosMapInfo(const std::string& yamlPath) { return readInfo(YamlFile(yamlPath)); }
 
 OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied) {
   const YamlFile f(yamlPath);

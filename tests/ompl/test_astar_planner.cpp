@@ -8,16 +8,14 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
 
 #include "Se2Problems.h"
 #include "TestData.h"
 #include "wmrnav/core/Angle.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/SceneLoader.h"
 
@@ -178,7 +176,10 @@ TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
   EXPECT_NEAR(generic->lastPathLength(), fastLen, 1e-6);
 }
 
-TEST(AStarPlanner, TimeoutWithinFiveMilliseconds) {
+TEST(AStarPlanner, StopsWhenTheTerminationConditionFires) {
+  // Deterministic (no clock): a termination condition that turns true at its n-th poll. The
+  // planner must return TIMEOUT soon after, having done no more work than its polling interval
+  // allows; how long that takes in seconds is measured by bench_astar_ompl (docs/bench/astar.md).
   auto scene = std::make_shared<Scene>();
   scene->grid = OccupancyGrid(2048, 2048, 0.05);
   scene->bounds = scene->grid->bounds();
@@ -187,30 +188,22 @@ TEST(AStarPlanner, TimeoutWithinFiveMilliseconds) {
   scene->goal = Pose2(101.0, 101.0, 0.0);
   auto ss = makeSimpleSetup(std::shared_ptr<const Scene>(scene));
   auto astar = addAStar(*ss);
-  astar->params().setParam("heuristic", "zero");  // Dijkstra: far more work than 1 ms
+  astar->params().setParam("heuristic", "zero");  // Dijkstra: far more work than the polls allow
   ss->setup();
-  // Wall clock on a shared CI machine includes preemption (several ms under load), so take the
-  // best of a few attempts; the thread's own CPU time must stay within the bound every time.
-  double bestWall = 1e9;
-  for (int attempt = 0; attempt < 5; ++attempt) {
+  for (const long fireAt : {1L, 40L, 2000L}) {
     ss->clear();
-    timespec c0{}, c1{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto status = ss->solve(0.001);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-    const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
-    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    // The configuration grid is built inside solve(), under the ptc (issue 11): the limit stops
-    // the build. Generous bounds here (shared machine); the precise overrun is measured by
-    // bench_astar_ompl (docs/bench/astar.md).
-    EXPECT_LT(cpu, 0.05);
+    long polls = 0;
+    const ob::PlannerTerminationCondition ptc([&polls, fireAt] { return ++polls >= fireAt; });
+    const auto status = ss->solve(ptc);
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT) << "fire at poll " << fireAt;
+    // The configuration grid is built inside solve(), under the ptc (issue 11): the first poll
+    // that says stop ends the build or the search; only the unwinding may poll again.
+    EXPECT_LE(polls, fireAt + 4) << "fire at poll " << fireAt;
+    // The search polls at least every 128 expansions (SearchParams::checkInterval).
+    EXPECT_LE(astar->expansions(), 128u * static_cast<std::uint64_t>(polls))
+        << "fire at poll " << fireAt;
     EXPECT_NE(astar->lastFailure().find("time limit"), std::string::npos) << astar->lastFailure();
-    bestWall = std::min(bestWall, wall);
   }
-  EXPECT_LT(bestWall, 0.05);
 }
 
 TEST(AStarPlanner, ClearThenResolveGivesSamePath) {

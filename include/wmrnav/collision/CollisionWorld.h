@@ -1,36 +1,11 @@
-// FCL-backed collision queries for the robot's real footprint against a scene's obstacles.
+// FCL-backed collision queries for the robot's real footprint against a scene's obstacles:
+// poses, straight swept motions (SE(2) interpolation) and clearances, with one contact rule
+// (distance <= kContactEpsilon: touching counts, as in Bench-MR's separating-axis test).
 //
-// How it works (FCL 0.7, double precision):
-// * Geometry lives in the z = 0 plane as zero-thickness FCL shapes, so FCL's GJK solves the
-//   planar problem directly (extruded prisms give the same answer with twice the support work).
-//   Convex obstacles become fcl::Convex (fcl::Box when they are rectangles); non-convex ones are
-//   split into convex pieces (ear clipping + Hertel–Mehlhorn, ConvexDecomposition.h). Grid
-//   maps' blocked cells are merged into rectangles (fcl::Box). All pieces sit in one
-//   fcl::DynamicAABBTreeCollisionManager with exact world AABBs.
-// * The footprint (robot frame) is split into convex pieces the same way; a point robot (empty
-//   footprint) is a zero-size fcl::Box, i.e. a point for GJK.
-// * Narrow phase: fcl::distance with the GST_INDEP GJK solver and tolerance kGjkTolerance. The
-//   intersection test uses the distance too (fcl::collide would run EPA on every overlapping
-//   pair although no contact is needed). Two shapes collide when their distance is
-//   <= kContactEpsilon, so touching counts, as in Bench-MR's separating-axis test.
-// * Beyond a grid's edges: when the grid's unknownIsOccupied() is true (the default) everything
-//   outside the grid is blocked. This is tested exactly and directly (footprint vertices
-//   against the open grid rectangle) instead of with frame boxes, so poses arbitrarily far
-//   outside are caught too; the distance to that region enters clearance().
-// * Swept motion: conservative advancement. Between a and b every footprint point moves at most
-//   |Δp| + R·|Δθ| per unit of the interpolation parameter (R = circumscribed radius), so from
-//   parameter t with clearance c the motion is safe up to t + c / (|Δp| + R|Δθ|). The motion
-//   collides when the clearance at some visited t is <= kContactEpsilon. This cannot step over
-//   a thin obstacle (unlike fixed-resolution sampling) and ends early once the clearance
-//   exceeds what the rest of the motion can cover. After kMaxAdvanceSteps steps (a motion
-//   grazing an obstacle within ~length / kMaxAdvanceSteps) it reports a collision,
-//   conservatively. A pure translation is one exact swept-hull query; a turn in place is first
-//   decided from 1-7 sub-arc hulls (each dilated by the arc's bulge and twice the advancement's
-//   grazing resolution: clear -> the advancement would return free; a sub-arc end in collision
-//   -> it would return a collision), the advancement running only when those are undecided.
-// * Thread safety: the FCL objects built here are never modified after construction; queries
-//   use only stack data and one thread-local scratch query object (FCL's CollisionObject
-//   constructor writes into its geometry, so query objects are not built on shared shapes).
+// Why FCL and not sampling: the narrow phase is exact GJK distance on planar convex pieces and
+// swept motions use conservative advancement, so a motion can never step over a thin obstacle.
+// How the shapes, the broad phase, the grid's outside and the swept checks are built:
+// docs/collision.md.
 #pragma once
 
 #include <cstddef>

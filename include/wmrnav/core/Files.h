@@ -43,7 +43,6 @@ class AtomicOutputFile {
   /// full, and removes the temporary) and renames the temporary onto the target.
   void commit();
   const std::string& path() const { return path_; }
-  const std::string& temporaryPath() const { return tmp_; }
 
  private:
   std::string path_, target_, tmp_;

@@ -55,9 +55,8 @@ class DStarLite {
 
   Cell start() const { return start_; }
   Cell goal() const { return goal_; }
-  /// Vertex expansions of the last computeShortestPath() and in total since reset().
+  /// Vertex expansions of the last computeShortestPath().
   std::uint64_t lastExpansions() const { return lastExpansions_; }
-  std::uint64_t totalExpansions() const { return totalExpansions_; }
 
  private:
   struct Key {
@@ -85,7 +84,7 @@ class DStarLite {
   std::vector<std::pair<Key, int>> heap_;
   Cell start_, goal_;
   double km_ = 0.0;
-  std::uint64_t lastExpansions_ = 0, totalExpansions_ = 0;
+  std::uint64_t lastExpansions_ = 0;
 };
 
 }  // namespace wmrnav

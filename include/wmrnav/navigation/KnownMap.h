@@ -41,8 +41,6 @@ class KnownMap {
 
   /// The straight segment a-b stays in free cells (sampled at res / 4).
   bool segmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
-  /// Static layer only (ignores the temporary discs).
-  bool staticBlockedAt(const Eigen::Vector2d& p) const;
 
  private:
   void rasterisePolygon(const Polygon& p, std::vector<DStarLite::Cell>* changed);

@@ -1,46 +1,13 @@
-// The closed navigation loop a mobile robot runs (Nav2's planner / controller split, in small):
+// The closed navigation loop among moving obstacles (Nav2's planner / controller split, in
+// small): sense and track the obstacles, replan with D* Lite around their predicted positions,
+// track the plan with an unchanged controller, slow down with a fuzzy speed governor and filter
+// every command through a safety layer, so that the robot can always stop before static contact
+// and keeps its disc clear of every track's predicted region.
 //
-//   every control step (rate Hz)     move the true obstacles; scan at the sensor rate
-//                                    (RangeSensorModel) and fuse it (ObstacleTracker); reveal
-//                                    unknown static obstacles the scan sees (KnownMap, permanent)
-//   on a map change, every           D* Lite (DStarLite) repairs the known-map plan from the
-//   replanPeriod s, or when the      robot's cell; the space-time check walks the plan at the
-//   governor stops the robot         nominal speed and, where a predicted obstacle (mean +
-//                                    sigmaScale * sigma(t), plus its radius) will be when the
-//                                    robot gets there, draws that predicted disc into the
-//                                    temporary layer and repairs again (<= maxSpaceTimeIterations);
-//                                    a track passed head-on keeps the side the plan passed it
-//                                    on (a wall of discs across the other side, unless clearly
-//                                    longer): no flipping between equal ways round it;
-//                                    the plan is string-pulled on the bitmap and handed to the
-//                                    tracker (fuzzy, pure_pursuit or kanayama, unchanged)
-//   every control step               SpeedGovernor: fuzzy (gap, closing speed) -> wheel-speed
-//                                    scale; slows, stops and resumes the tracker
-//   every control step               safety layer (SafetyLayer.h), a minimal-intervention
-//                                    filter on the command: (a) static: the command for one step
-//                                    followed by full braking must stay clear of every known
-//                                    obstacle (exact swept footprint, CollisionWorld of the known
-//                                    map), so the robot can always stop before static contact; (b)
-//                                    moving: the command held for safetyHorizon s (wheel
-//                                    acceleration limits) must keep the robot's disc clear of
-//                                    every track's predicted region: the disc of radius +
-//                                    sigmaScale sigma(t) + the track's manoeuvre term
-//                                    0.5 a_obs t^2 (ObstacleTracker) around the predicted
-//                                    mean, intersected with the reachable disc (speed + 2 sigma
-//                                    of it) x t around where it is now, plus safetyClearance.
-//                                    If the
-//                                    tracker's command fails, the passing candidate (v, omega)
-//                                    closest to it is driven (slow, stop, swerve or back off);
-//                                    if none passes, the statically safe one with the largest
-//                                    predicted clearance (a fall-back, counted in the notes)
-//
-// Without prediction (usePrediction = false, the baseline of docs/results/navigation.md) the
-// plan avoids discs at the tracks' current positions only and the governor sees the current gap
-// with closing speed 0: plain replanning on the current sensor picture.
-//
-// The truth (collision, minimum distance) is the robot footprint against the true obstacles:
-// static ones with CollisionWorld (the known map plus the unknown obstacles), moving ones as
-// polygons, at every control step.
+// Why prediction: replanning on the current sensor picture alone (usePrediction = false, the
+// baseline of docs/results/navigation.md) walks into obstacles that cross the plan later. The
+// loop step by step, with the options that drive each part: docs/navigation.md. The truth
+// (collision, minimum distance) is the footprint against the true obstacles at every step.
 #pragma once
 
 #include <Eigen/Core>

@@ -115,8 +115,6 @@ class ObstacleTracker {
   double reachRadius(const Track& track, double tau) const {
     return 2.0 * track.updateSigma + track.speedBound * (t_ - track.lastUpdate + tau);
   }
-  /// Number of tracks ever started (diagnostics).
-  int tracksStarted() const { return nextId_; }
 
  private:
   void propagate(Track& tr, double dt) const;

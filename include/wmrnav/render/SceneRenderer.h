@@ -106,9 +106,6 @@ class SceneRenderer {
                 bool dashed = false);
   void drawPath(const std::vector<Eigen::Vector2d>& points, const Colour& colour,
                 double widthPx = 2.0, bool dashed = false);
-  /// Filled discs of radiusPx at each point.
-  void drawPoints(const std::vector<Eigen::Vector2d>& points, const Colour& colour,
-                  double radiusPx = 3.0);
   /// Axis-aligned squares of side `size` metres centred on each point, filled as one shape with
   /// uniform alpha (overlaps do not darken), e.g. A*'s expanded cells.
   void drawCells(const std::vector<Eigen::Vector2d>& centres, double size, const Colour& colour,
@@ -120,9 +117,6 @@ class SceneRenderer {
   /// Heading arrow from pose.position() along pose.yaw; lengthM <= 0 picks 4 % of the view.
   void drawArrow(const Pose2& pose, const Colour& colour, double lengthM = 0.0,
                  double widthPx = 2.0);
-  /// A world-frame polygon (e.g. an obstacle highlighted in a test failure).
-  void drawPolygon(const Polygon& world, const Colour& colour, double fillAlpha = 0.0,
-                   double widthPx = 1.5);
   /// Text with its baseline starting at a world point.
   void drawText(const Eigen::Vector2d& world, const std::string& text, const Colour& colour,
                 double sizePx = 14.0);

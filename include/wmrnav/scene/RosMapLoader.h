@@ -8,26 +8,11 @@
 // ignore it). Details, including modes scale and raw: docs/scene-format.md.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 
 #include "wmrnav/scene/OccupancyGrid.h"
 
 namespace wmrnav {
-
-/// The YAML side of a ROS map, as read (image already resolved against the YAML's folder).
-struct RosMapInfo {
-  std::string image;        ///< absolute or YAML-relative path resolved to a usable path
-  double resolution = 0.0;  ///< metres per pixel
-  Eigen::Vector3d origin{0.0, 0.0, 0.0};  ///< x, y, yaw of the lower-left pixel
-  bool negate = false;
-  double occupiedThresh = 0.65;
-  double freeThresh = 0.196;
-  enum class Mode { Trinary, Scale, Raw } mode = Mode::Trinary;
-};
-
-/// Reads and validates the YAML part only. Throws ParseError (file, line:column).
-RosMapInfo loadRosMapInfo(const std::string& yamlPath);
 
 /// Loads the map; `unknownIsOccupied` is copied into the grid.
 OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied = true);

@@ -20,7 +20,6 @@ class FuzzyTuner {
   const TuningConfig& config() const { return config_; }
   const BinaryEncoding& encoding() const { return encoding_; }
   const TrackingCost& training() const { return *training_; }
-  const Gains& baseGains() const { return base_; }
   std::shared_ptr<const CompiledFuzzyEngine> engine() const { return engine_; }
 
   Gains gainsOf(const std::vector<double>& genes) const;

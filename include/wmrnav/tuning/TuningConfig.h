@@ -1,29 +1,8 @@
-// Tuning configuration (config/tuning/default.yaml): what the GA tunes, how, and on which paths.
-//
-//   fuzzy: ../fuzzy/path_tracker.fll     # optional; default FuzzyController::defaultEngine()
-//   base_gains: ../gains/default.yaml    # optional; genes not listed keep these values
-//   lookahead: 0.5                       # [m] FuzzyControllerOptions::lookahead
-//   genes:  [{name: K_d, bits: 8, min: 0.2, max: 5.0}, ...]   # names: K_d K_theta K_vartheta K_v
-//   K_omega ga:     {population: 30, generations: 100, ...}           # see GaConfig.h simulation:
-//   {rate, reference_speed, timeout_factor, timeout_slack, goal_tolerance, yaw_tolerance} cost:
-//   {wheel_speed, cross_track, max_cross_track, time, collision, timeout, not_reached,
-//            remaining}
-//   training: [{name, scene, waypoints: [[x, y], ...], order}]  # B-spline control points
-//             or [{name, scene, poses: [[x, y, yaw], ...]}]    # a dense path (e.g. A* + B-spline)
-//             optional footprint: "LxW" or a polygon file (maps without a robot, e.g. ROS maps)
-//   validation: [...]                 # same form: selects the reported gains (ControllerTuner)
-//   held_out: [...]                   # same form, for evaluation only
-// Extensions of the whole-controller tuning (docs/control.md, "Chromosome layout"):
-//   controller: fuzzy | fuzzy_ff | pure_pursuit | kanayama      # default fuzzy
-//   genes: a list (for `controller`) or a map controller -> list; names: K_* and lookahead
-//          (fuzzy, fuzzy_ff), desired_speed lookahead_time min_lookahead max_lookahead
-//          (pure_pursuit), k_x k_y k_theta (kanayama)
-//   groups: {scaling: true, membership: false, rules: false}    # fuzzy gene groups
-//   membership: {bits: 6, min: 0.1, max: 1.0, variables: [d_e, vartheta_e, ds1, ds2]}
-//   rules: {symmetric: true}
-//   simulation: {..., disturbances: ideal | realistic | FILE}
-//   cost: {..., objective: composite | wheel_speed}
-// Relative file names resolve against the config file's folder. Errors: ParseError.
+// Tuning configuration (config/tuning/*.yaml): what the GA tunes (the genes of one controller,
+// for the fuzzy ones also membership functions and rules), how (GaConfig), on which paths
+// (training, validation, held-out cases) and with which simulation and cost. Every key:
+// docs/control.md, "Tuning configuration". Relative file names resolve against the
+// config file's folder. Errors: ParseError with file and line.
 #pragma once
 
 #include <Eigen/Core>
