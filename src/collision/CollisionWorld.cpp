@@ -10,6 +10,7 @@
 
 #include "wmrnav/collision/ConvexDecomposition.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/scene/ConvexHull.h"
 
 namespace wmrnav {
 namespace {

@@ -67,10 +67,4 @@ class Polygon {
   std::vector<Point> v_;
 };
 
-/// Convex hull of `pts` into `hull` (Andrew's monotone chain): counter-clockwise, collinear
-/// points dropped; fewer than 3 vertices when `pts` are collinear or fewer than 3 distinct.
-/// Sorts and de-duplicates `pts` in place and reuses `hull`'s storage, so a hot loop with
-/// thread_local buffers allocates nothing (the swept-footprint checks).
-void convexHullInto(std::vector<Polygon::Point>& pts, std::vector<Polygon::Point>& hull);
-
 }  // namespace wmrnav
