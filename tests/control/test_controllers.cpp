@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "SyntheticPaths.h"
 #include "wmrnav/control/ControllerFactory.h"
@@ -166,3 +167,34 @@ TEST(Controller, CommandsRespectWheelLimits) {
 
 }  // namespace
 }  // namespace wmrnav
+
+namespace {
+// Writes each of `fields` with a distinct value as a parameter file, reads it back through
+// `read` and checks that every value landed in the field of its name.
+template <class Options, class Read>
+void expectNumberFieldsRoundTrip(Read read) {
+  Options o;
+  std::string yaml;
+  double v = 0.5;
+  for (const auto& [name, field] : numberFields(o))
+    yaml += name + ": " + std::to_string(v += 0.125) + "\n";
+  Options back = read(yaml);
+  v = 0.5;
+  for (const auto& [name, field] : numberFields(back)) EXPECT_DOUBLE_EQ(*field, v += 0.125) << name;
+}
+}  // namespace
+
+TEST(ControllerFactory, NumberFieldsAreTheParameterFileKeys) {
+  expectNumberFieldsRoundTrip<PurePursuitOptions>(
+      [](const std::string& y) { return purePursuitOptionsFromYaml(y, "pp.yaml"); });
+  expectNumberFieldsRoundTrip<KanayamaOptions>(
+      [](const std::string& y) { return kanayamaOptionsFromYaml(y, "kanayama.yaml"); });
+  // The written file reads back to the same options (toYaml uses the same names).
+  KanayamaOptions k;
+  k.Kx = 0.123;
+  k.maxLead = 1.5;
+  const KanayamaOptions r = kanayamaOptionsFromYaml(toYaml(k), "k.yaml");
+  EXPECT_EQ(r.Kx, k.Kx);
+  EXPECT_EQ(r.maxLead, k.maxLead);
+  EXPECT_THROW(purePursuitOptionsFromYaml("k_x: 1\n", "pp.yaml"), ParseError);
+}

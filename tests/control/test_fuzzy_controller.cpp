@@ -170,3 +170,23 @@ RuleBlock: r
 
 }  // namespace
 }  // namespace wmrnav
+
+TEST(Gains, ByNameReachesEachGainOfTheFileFormat) {
+  // kFields is the one name table (YAML reader, GA genes, Python): each name reaches its own
+  // member, and the YAML writer and reader agree with it.
+  Gains g;
+  double v = 1.0;
+  for (const auto& [name, member] : Gains::kFields) {
+    double* p = g.byName(name);
+    ASSERT_NE(p, nullptr) << name;
+    EXPECT_EQ(p, &(g.*member)) << name;
+    *p = (v += 0.25);
+  }
+  EXPECT_EQ(g.Kd, 1.25);
+  EXPECT_EQ(g.Komega, 2.25);
+  EXPECT_EQ(g.byName("K_x"), nullptr);
+  EXPECT_EQ(g.byName("Kd"), nullptr);
+  EXPECT_EQ(Gains::fromYamlString(g.toYaml()), g);
+  g.Kvartheta = 0.0;
+  EXPECT_NE(g.invalidReason().find("K_vartheta"), std::string::npos) << g.invalidReason();
+}

@@ -132,6 +132,10 @@ def test_track_gains_disturbances_and_controllers(scene, planned):
     normal = wmrnav.track(scene, path)
     assert slow.metrics["success"] and normal.metrics["success"]
     assert slow.metrics["time_to_goal"] > 1.15 * normal.metrics["time_to_goal"]
+    alias = wmrnav.track(scene, path, gains={"Kv": 0.5})  # each gain also without the "_"
+    assert np.array_equal(alias.x, slow.x)
+    with pytest.raises(wmrnav.InvalidArgument, match=r"unknown name 'K_x' \(known: K_d, K_theta"):
+        wmrnav.track(scene, path, gains={"K_x": 1.0})
     coarse = wmrnav.track(scene, path, rate=25.0)
     assert coarse.t[1] == pytest.approx(1 / 25)
     from_file = wmrnav.track(scene, path, gains=str(ROOT / "config" / "gains" / "default.yaml"))

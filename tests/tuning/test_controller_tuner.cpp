@@ -10,6 +10,7 @@
 #include "wmrnav/tuning/ControllerTuner.h"
 #include "wmrnav/tuning/FuzzyTuner.h"
 #include "wmrnav/tuning/Rng.h"
+#include "wmrnav/tuning/TuningConfig.h"
 
 using namespace wmrnav;
 
@@ -196,4 +197,21 @@ training:
   EXPECT_EQ(p.desiredSpeed, 0.4);
   EXPECT_EQ(p.lookaheadTime, 2.0);
   EXPECT_THROW(k.selectController("fuzzy_ff"), InvalidArgument);
+}
+
+TEST(ControllerSpace, ParameterGenesAreParameterFileFields) {
+  // The tuner decodes parameter genes through numberFields: every tunable name must be one.
+  const auto names = [](auto&& fields) {
+    std::set<std::string> out;
+    for (const auto& f : fields) out.insert(f.first);
+    return out;
+  };
+  PurePursuitOptions pp;
+  KanayamaOptions kan;
+  const auto ppNames = names(numberFields(pp)), kanNames = names(numberFields(kan));
+  for (const auto& n : tunableParameterNames("pure_pursuit")) EXPECT_TRUE(ppNames.count(n)) << n;
+  for (const auto& n : tunableParameterNames("kanayama")) EXPECT_TRUE(kanNames.count(n)) << n;
+  Gains g;
+  for (const auto& n : tunableParameterNames("fuzzy"))
+    EXPECT_TRUE(n == "lookahead" || g.byName(n) != nullptr) << n;
 }
