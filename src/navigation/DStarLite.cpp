@@ -83,6 +83,18 @@ void DStarLite::moveStart(Cell start) {
   start_ = start;
 }
 
+void DStarLite::requeue(int s) {
+  const bool queued = pos_[s] >= 0;
+  if (g_[s] != rhs_[s]) {
+    if (queued)
+      heapUpdate(s, key(s));
+    else
+      heapInsert(s, key(s));
+  } else if (queued) {
+    heapRemove(s);
+  }
+}
+
 void DStarLite::updateVertex(int s) {
   if (s != idx(goal_.x, goal_.y)) {
     double best = kInf;
@@ -94,15 +106,7 @@ void DStarLite::updateVertex(int s) {
     }
     rhs_[s] = best;
   }
-  const bool queued = pos_[s] >= 0;
-  if (g_[s] != rhs_[s]) {
-    if (queued)
-      heapUpdate(s, key(s));
-    else
-      heapInsert(s, key(s));
-  } else if (queued) {
-    heapRemove(s);
-  }
+  requeue(s);
 }
 
 void DStarLite::setBlocked(int x, int y, bool b) {
@@ -144,15 +148,7 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
         if (c == kInf) continue;
         const int n = u + off_[d];
         if (n != idx(goal_.x, goal_.y)) rhs_[n] = std::min(rhs_[n], c + g_[u]);
-        const bool queued = pos_[n] >= 0;
-        if (g_[n] != rhs_[n]) {
-          if (queued)
-            heapUpdate(n, key(n));
-          else
-            heapInsert(n, key(n));
-        } else if (queued) {
-          heapRemove(n);
-        }
+        requeue(n);
       }
     } else {
       const double gold = g_[u];

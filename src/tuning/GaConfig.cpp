@@ -1,6 +1,9 @@
 #include "wmrnav/tuning/GaConfig.h"
 
+#include <initializer_list>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "wmrnav/core/Yaml.h"
 
@@ -37,6 +40,25 @@ std::vector<GeneSpec> GaConfig::parseGenes(const YAML::Node& genes, const std::s
   return out;
 }
 
+namespace {
+// The value named by the string at `n` ("<what>: expected a, b or c, got 'v'" otherwise).
+template <class T>
+T choice(const YamlFile& f, const YAML::Node& n, const std::string& what,
+         std::initializer_list<std::pair<const char*, T>> options) {
+  const std::string v = f.string(n, what);
+  std::string names;
+  std::size_t i = 0;
+  for (const auto& [name, value] : options) {
+    if (v == name) return value;
+    if (i > 0) names += i + 1 == options.size() ? " or " : ", ";
+    names += name;
+    ++i;
+  }
+  f.fail(n, what + ": expected " + names + ", got '" + v + "'");
+  return options.begin()->second;  // not reached: fail() throws
+}
+}  // namespace
+
 GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
   const YamlFile f(file, ga);
   f.requireMap(ga, "ga",
@@ -44,13 +66,8 @@ GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
                 "elitism", "seed", "threads", "cache"});
   GaParams p;
   if (ga["preset"]) {
-    const std::string v = f.string(ga["preset"], "ga.preset");
-    if (v == "paper")
-      p = GaParams::paper();
-    else if (v == "elitist")
-      p = GaParams::elitist();
-    else
-      f.fail(ga["preset"], "ga.preset: expected paper or elitist, got '" + v + "'");
+    p = choice<GaParams (*)()>(f, ga["preset"], "ga.preset",
+                               {{"paper", &GaParams::paper}, {"elitist", &GaParams::elitist}})();
   }
   constexpr long long kBig = 1000000;
   if (ga["population"])
@@ -65,16 +82,10 @@ GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
   };
   if (ga["crossover"]) p.crossoverProbability = prob("crossover");
   if (ga["mutation"]) p.mutationProbability = prob("mutation");
-  if (ga["mutation_mode"]) {
-    const std::string v = f.string(ga["mutation_mode"], "ga.mutation_mode");
-    if (v == "per_chromosome")
-      p.mutationMode = MutationMode::PerChromosome;
-    else if (v == "per_bit")
-      p.mutationMode = MutationMode::PerBit;
-    else
-      f.fail(ga["mutation_mode"],
-             "ga.mutation_mode: expected per_chromosome or per_bit, got '" + v + "'");
-  }
+  if (ga["mutation_mode"])
+    p.mutationMode = choice(
+        f, ga["mutation_mode"], "ga.mutation_mode",
+        {{"per_chromosome", MutationMode::PerChromosome}, {"per_bit", MutationMode::PerBit}});
   if (ga["elitism"])
     p.elitism = static_cast<std::size_t>(f.integer(ga["elitism"], "ga.elitism", 0, kBig));
   if (ga["seed"])
@@ -82,17 +93,11 @@ GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
         f.integer(ga["seed"], "ga.seed", 0, std::numeric_limits<long long>::max()));
   if (ga["threads"])
     p.threads = static_cast<unsigned>(f.integer(ga["threads"], "ga.threads", 0, 1024));
-  if (ga["cache"]) {
-    const std::string v = f.string(ga["cache"], "ga.cache");
-    if (v == "none")
-      p.cache = FitnessCache::None;
-    else if (v == "generation")
-      p.cache = FitnessCache::Generation;
-    else if (v == "run")
-      p.cache = FitnessCache::Run;
-    else
-      f.fail(ga["cache"], "ga.cache: expected none, generation or run, got '" + v + "'");
-  }
+  if (ga["cache"])
+    p.cache = choice(f, ga["cache"], "ga.cache",
+                     {{"none", FitnessCache::None},
+                      {"generation", FitnessCache::Generation},
+                      {"run", FitnessCache::Run}});
   if (p.elitism >= p.population) f.fail(ga, "ga.elitism must be < ga.population");
   return p;
 }

@@ -59,8 +59,9 @@ ga:
 }
 
 TEST(GaConfig, ErrorsNameFileAndPosition) {
-  EXPECT_EQ(parseError("genes:\n  - {name: a, bits: 0, min: 0, max: 1}\n", true).rfind("t.yaml:2:", 0),
-            0U);
+  EXPECT_EQ(
+      parseError("genes:\n  - {name: a, bits: 0, min: 0, max: 1}\n", true).rfind("t.yaml:2:", 0),
+      0U);
   EXPECT_NE(parseError("genes:\n  - {name: a, bits: 4, min: 2, max: 1}\n", true).find("min < max"),
             std::string::npos);
   EXPECT_NE(parseError("genes:\n  - {name: a, bits: 4, min: 0}\n", true).find("missing 'max'"),
@@ -75,7 +76,15 @@ TEST(GaConfig, ErrorsNameFileAndPosition) {
   EXPECT_EQ(e.rfind("t.yaml:3:", 0), 0U) << e;
   EXPECT_NE(parseError("ga:\n  mutaton: 0.1\n", false).find("unknown key 'mutaton'"),
             std::string::npos);
-  EXPECT_NE(parseError("ga:\n  mutation_mode: sometimes\n", false), "");
+  EXPECT_NE(parseError("ga:\n  mutation_mode: sometimes\n", false)
+                .find("ga.mutation_mode: expected per_chromosome or per_bit, got 'sometimes'"),
+            std::string::npos);
+  EXPECT_NE(parseError("ga:\n  cache: always\n", false)
+                .find("ga.cache: expected none, generation or run, got 'always'"),
+            std::string::npos);
+  EXPECT_NE(parseError("ga:\n  preset: fast\n", false)
+                .find("ga.preset: expected paper or elitist, got 'fast'"),
+            std::string::npos);
   EXPECT_NE(parseError("ga:\n  population: 4\n  elitism: 4\n", false), "");
   EXPECT_NE(parseError("ga:\n  generations: ten\n", false).find("integer"), std::string::npos);
 }
@@ -85,8 +94,8 @@ TEST(GaCsvLog, HeaderAndRows) {
   GaParams p;
   p.population = 6;
   p.generations = 4;
-  const GaResult r = BinaryGA(enc, p).minimize(
-      [](const std::vector<double>& x) { return x[0] + x[1]; });
+  const GaResult r =
+      BinaryGA(enc, p).minimize([](const std::vector<double>& x) { return x[0] + x[1]; });
   std::ostringstream out;
   writeGaCsv(out, enc, r);
   std::istringstream in(out.str());

@@ -67,6 +67,8 @@ class DStarLite {
   double h(int a, int b) const;
   Key key(int s) const;
   void updateVertex(int s);
+  /// Keeps s queued exactly while it is locally inconsistent (g != rhs), keyed by key(s).
+  void requeue(int s);
   double cost(int from, int dir) const;  // move from `from` in direction dir; inf if not allowed
   // indexed binary heap
   void heapInsert(int s, Key k);
