@@ -14,6 +14,7 @@
 
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/ControllerRegistry.h"
+#include "wmrnav/core/Files.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 
 namespace ob = ompl::base;
@@ -57,7 +58,7 @@ extern "C" BOOST_SYMBOL_EXPORT void wmrnav_register_controllers(
       [](const wmrnav::RobotDescription& robot, const std::string& paramsFile) {
         wmrnav::PurePursuitOptions o;
         if (!paramsFile.empty())
-          o = wmrnav::purePursuitOptionsFromYaml(wmrnav::readParamsFile(paramsFile), paramsFile);
+          o = wmrnav::purePursuitOptionsFromYaml(wmrnav::readWholeFile(paramsFile), paramsFile);
         o.desiredSpeed *= 0.5;
         return std::make_unique<wmrnav::PurePursuit>(robot, o);
       },

@@ -39,8 +39,8 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/PluginLoader.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
+#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
