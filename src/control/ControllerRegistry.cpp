@@ -95,6 +95,7 @@ std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name,
 std::size_t ControllerRegistry::loadPlugins() {
   using Entry = void (*)(ControllerRegistry&);
   std::lock_guard<std::recursive_mutex> lock(mutex_);
+  pluginsTried_ = true;
   const std::size_t before = entries_.size() + aliases_.size();
   PluginLoader::instance().registerAll(this, "wmrnav_register_controllers", loadingPlugins_,
                                        [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });

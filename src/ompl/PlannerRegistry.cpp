@@ -253,6 +253,7 @@ void PlannerRegistry::setParams(ob::Planner& planner, const PlannerParams& param
 std::size_t PlannerRegistry::loadPlugins() {
   using Entry = void (*)(PlannerRegistry&);
   std::lock_guard<std::recursive_mutex> lock(mutex_);
+  pluginsTried_ = true;
   const std::size_t before = planners_.size() + wrappers_.size();
   PluginLoader::instance().registerAll(this, "wmrnav_register_planners", loadingPlugins_,
                                        [this](void* fn) { reinterpret_cast<Entry>(fn)(*this); });

@@ -58,6 +58,7 @@ class ControllerRegistry {
   std::string resolve(const std::string& name) const;
   std::map<std::string, Entry> entries_;
   std::map<std::string, std::string> aliases_;
+  bool pluginsTried_ = false;
   bool loadingPlugins_ = false;
   mutable std::recursive_mutex mutex_;
 };

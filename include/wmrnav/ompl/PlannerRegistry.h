@@ -80,6 +80,7 @@ class PlannerRegistry {
 
   std::map<std::string, Entry> planners_;
   std::map<std::string, WrapperEntry> wrappers_;
+  bool pluginsTried_ = false;
   bool loadingPlugins_ = false;  // duplicates from later plugin copies are skipped, not errors
   mutable std::recursive_mutex mutex_;
 };
