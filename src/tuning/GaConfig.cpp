@@ -55,7 +55,6 @@ T choice(const YamlFile& f, const YAML::Node& n, const std::string& what,
     ++i;
   }
   f.fail(n, what + ": expected " + names + ", got '" + v + "'");
-  return options.begin()->second;  // not reached: fail() throws
 }
 }  // namespace
 
@@ -83,7 +82,7 @@ GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
   if (ga["crossover"]) p.crossoverProbability = prob("crossover");
   if (ga["mutation"]) p.mutationProbability = prob("mutation");
   if (ga["mutation_mode"])
-    p.mutationMode = choice(
+    p.mutationMode = choice<MutationMode>(
         f, ga["mutation_mode"], "ga.mutation_mode",
         {{"per_chromosome", MutationMode::PerChromosome}, {"per_bit", MutationMode::PerBit}});
   if (ga["elitism"])
@@ -94,10 +93,10 @@ GaParams GaConfig::parseParams(const YAML::Node& ga, const std::string& file) {
   if (ga["threads"])
     p.threads = static_cast<unsigned>(f.integer(ga["threads"], "ga.threads", 0, 1024));
   if (ga["cache"])
-    p.cache = choice(f, ga["cache"], "ga.cache",
-                     {{"none", FitnessCache::None},
-                      {"generation", FitnessCache::Generation},
-                      {"run", FitnessCache::Run}});
+    p.cache = choice<FitnessCache>(f, ga["cache"], "ga.cache",
+                                   {{"none", FitnessCache::None},
+                                    {"generation", FitnessCache::Generation},
+                                    {"run", FitnessCache::Run}});
   if (p.elitism >= p.population) f.fail(ga, "ga.elitism must be < ga.population");
   return p;
 }
