@@ -166,7 +166,6 @@ TEST(Controller, CommandsRespectWheelLimits) {
 }
 
 }  // namespace
-}  // namespace wmrnav
 
 namespace {
 // Writes each of `fields` with a distinct value as a parameter file, reads it back through
@@ -198,3 +197,5 @@ TEST(ControllerFactory, NumberFieldsAreTheParameterFileKeys) {
   EXPECT_EQ(r.maxLead, k.maxLead);
   EXPECT_THROW(purePursuitOptionsFromYaml("k_x: 1\n", "pp.yaml"), ParseError);
 }
+
+}  // namespace wmrnav

@@ -168,9 +168,6 @@ RuleBlock: r
   EXPECT_THROW(FuzzyController(RobotDescription(), other), InvalidArgument);
 }
 
-}  // namespace
-}  // namespace wmrnav
-
 TEST(Gains, ByNameReachesEachGainOfTheFileFormat) {
   // kFields is the one name table (YAML reader, GA genes, Python): each name reaches its own
   // member, and the YAML writer and reader agree with it.
@@ -190,3 +187,6 @@ TEST(Gains, ByNameReachesEachGainOfTheFileFormat) {
   g.Kvartheta = 0.0;
   EXPECT_NE(g.invalidReason().find("K_vartheta"), std::string::npos) << g.invalidReason();
 }
+
+}  // namespace
+}  // namespace wmrnav
