@@ -290,6 +290,9 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
       const auto pdef = p->getProblemDefinition();
       const auto* smoothed = dynamic_cast<const SmoothedPlanner*>(p.get());
       run["smoothing time REAL"] = num(smoothed ? smoothed->lastPostProcessTime() : 0.0);
+      // The clearance the B-spline kept (BSplineSmootherOptions::keepClearance), 0 without.
+      run["smoothing clearance margin REAL"] = num(
+          smoothed && smoothed->lastPostProcessApplied() ? smoothed->lastClearanceMargin() : 0.0);
       if (!pdef || !pdef->hasSolution()) return;
       const auto* geo = dynamic_cast<const og::PathGeometric*>(pdef->getSolutionPath().get());
       if (!geo || geo->getStateCount() == 0) return;
@@ -311,6 +314,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkConfig& config, const BenchmarkRu
       run["cusps INTEGER"] = std::to_string(m.cusps);
       run["min clearance REAL"] = num(m.minClearance);
       run["mean clearance REAL"] = num(m.meanClearance);
+      run["median clearance REAL"] = num(m.medianClearance);
       run["footprint collision BOOLEAN"] = collides ? "1" : "0";
       run["path states INTEGER"] = std::to_string(geo->getStateCount());
       const bool exact = pdef->hasExactSolution();

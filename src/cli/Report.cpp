@@ -36,6 +36,7 @@ void writePathMetrics(JsonWriter& w, const PathMetrics& m) {
       .field("smoothness", m.smoothness)
       .field("min_clearance", m.minClearance)
       .field("mean_clearance", m.meanClearance)
+      .field("median_clearance", m.medianClearance)
       .field("collides", m.collides)
       .endObject();
 }
@@ -150,6 +151,11 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
         .field("max_curvature", s.maxCurvature)
         .field("curvature_limit", r.curvatureLimit)
         .field("curvature_limit_exceeded", s.curvatureLimitExceeded)
+        // Verified with the footprint grown by safety_margin; within that world the curve kept
+        // clearance_kept (keep_clearance x input_clearance, capped) from every obstacle.
+        .field("safety_margin", r.smoothingMargin)
+        .field("input_clearance", s.inputClearance)
+        .field("clearance_kept", s.clearanceMargin)
         .field("time_s", s.timeSeconds)
         .endObject();
   }
@@ -253,10 +259,12 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
     const auto& s = *r.smoothing;
     std::printf(
         "smoothed    %s: length %.3f m, max curvature %.3f 1/m (analytic; %.3f sampled), "
-        "min clearance %.3f m, %d repairs, %d fallbacks, %.2f ms\n",
+        "min clearance %.3f m (median %.3f m; kept %.3f m beyond the %.3f m margin), %d repairs, "
+        "%d fallbacks, %.2f ms\n",
         s.valid ? "verified collision-free" : "NOT verified (raw path kept)",
         r.smoothedMetrics.length, s.maxCurvature, r.smoothedMetrics.maxCurvature,
-        r.smoothedMetrics.minClearance, s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
+        r.smoothedMetrics.minClearance, r.smoothedMetrics.medianClearance, s.clearanceMargin,
+        r.smoothingMargin, s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
     if (std::isfinite(r.curvatureLimit))
       std::printf(
           "curvature   spline max %.3f 1/m (analytic) against the robot's limit %.3f 1/m: %s\n",

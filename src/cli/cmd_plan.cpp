@@ -24,6 +24,7 @@ struct PlanOptions {
   std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 0;
+  double keepClearance = BSplineSmootherOptions{}.keepClearance;
   std::optional<std::uint32_t> seed;
   std::vector<std::string> params;
   // The A*-only options, to warn when they were given with another planner.
@@ -77,6 +78,7 @@ int runPlan(const PlanOptions& o) {
   po.safetyMargin = o.margin;
   po.smooth = o.smooth == "bspline";
   po.smoother.order = o.order;
+  po.smoother.keepClearance = o.keepClearance;
   po.track = false;
   po.recordExpanded = !o.png.empty();
   const PipelineResult r = runPipeline(scene, po, world);
@@ -117,6 +119,11 @@ std::function<int()> setupPlan(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--order", o->order, "B-spline order k (3: the paper; 4: C2)")
       ->check(CLI::Range(3, 8))
+      ->capture_default_str();
+  sub.add_option("--keep-clearance", o->keepClearance,
+                 "with --smooth bspline: keep this fraction of the raw path's clearance "
+                 "(capped at 0.3 m); 0 = off (the curve may graze obstacles)")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   sub.add_option("--margin", o->margin,
                  "plan with the footprint grown by this safety margin [m]; when no "

@@ -29,6 +29,7 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string disturbances = "ideal";
     double rate = 50.0, timeout = 300.0;
     double margin = PipelineOptions{}.safetyMargin;
+    double keepClearance = BSplineSmootherOptions{}.keepClearance;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
@@ -47,6 +48,11 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
+  app.add_option("--keep-clearance", o->keepClearance,
+                 "the B-spline keeps this fraction of the raw path's clearance (capped at "
+                 "0.3 m); 0 = off (it may graze obstacles)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
       ->check(wmrnav::cli::controllerName())
       ->capture_default_str();
@@ -87,6 +93,7 @@ std::function<int()> setupTrack(CLI::App& app) {
     po.planningTime = o->time;
     po.smooth = !o->noSmooth;
     po.smoother.order = o->order;
+    po.smoother.keepClearance = o->keepClearance;
     po.controller = o->controller;
     if (!o->gains.empty()) po.gains = Gains::fromYamlFile(o->gains);
     po.controllerParams = o->params;

@@ -43,8 +43,24 @@ double originToHull(const std::vector<Point>& pts) {
 
 }  // namespace
 
-CurveCertifier::CurveCertifier(const CollisionWorld& world, double sampleStep, double flip)
-    : world_(world), sampleStep_(sampleStep), flip_(flip), R_(world.circumscribedRadius()) {}
+CurveCertifier::CurveCertifier(const CollisionWorld& world, double sampleStep, double flip,
+                               double margin)
+    : world_(world),
+      sampleStep_(sampleStep),
+      flip_(flip),
+      margin_(margin > 0.0 ? margin : 0.0),
+      R_(world.circumscribedRadius()) {}
+
+// The footprint buffered by margin_ (Minkowski sum with a disc) is exactly margin_ closer to
+// every obstacle, and a disc does not turn, so its points move no farther than the footprint's:
+// every bound below holds for it unchanged with these two queries.
+double CurveCertifier::clearance(const Pose2& p, double maxDistance) const {
+  return world_.clearance(p, maxDistance + margin_) - margin_;
+}
+
+double CurveCertifier::hullClearance(const Pose2& a, const Pose2& b, double maxDistance) const {
+  return world_.sweptHullClearance(a, b, maxDistance + margin_) - margin_;
+}
 
 CurveCertifier::Certificate CurveCertifier::certifySpan(const BSpline& s, int mu) const {
   Certificate r;
@@ -136,8 +152,7 @@ CurveCertifier::Certificate CurveCertifier::certifySpan(const BSpline& s, int mu
       const double need = bSpan * left + 0.5 * amax * left * left;
       // (Bounded below: near the span end `need` gets tiny, and a capped answer must not
       // read as grazing.)
-      const double c =
-          world_.clearance(pose, std::max(need * (1.0 + 1e-9) + 1e-9, 2.0 * kGrazeClearance));
+      const double c = clearance(pose, std::max(need * (1.0 + 1e-9) + 1e-9, 2.0 * kGrazeClearance));
       ++r.queries;
       if (c <= kGrazeClearance) {
         r.samples.clear();
@@ -185,7 +200,7 @@ CurveCertifier::Certificate CurveCertifier::certifySpan(const BSpline& s, int mu
           const Point pe = s.evaluate(te);
           const Pose2 end(pe.x(), pe.y(), wrapAngle(headingOf(s.derivative(te, 1)) + flip_));
           ++r.queries;
-          if (world_.sweptHullClearance(pose, end, dev * (1.0 + 1e-6) + 2.0 * eps) > dev + eps) {
+          if (hullClearance(pose, end, dev * (1.0 + 1e-6) + 2.0 * eps) > dev + eps) {
             certified = te;
             omegaNow = omegaLocal(v, a, H);
             hullOk = true;
@@ -200,7 +215,7 @@ CurveCertifier::Certificate CurveCertifier::certifySpan(const BSpline& s, int mu
         const Point pp = s.evaluate(tp);
         ++r.queries;
         const Pose2 probe(pp.x(), pp.y(), wrapAngle(headingOf(s.derivative(tp, 1)) + flip_));
-        if (world_.clearance(probe, 2.0 * kGrazeClearance) <= kGrazeClearance) {
+        if (clearance(probe, 2.0 * kGrazeClearance) <= kGrazeClearance) {
           r.samples.clear();
           return r;
         }

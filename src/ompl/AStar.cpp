@@ -38,6 +38,7 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
   declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
+  declareParam<double>("margin", this, &AStar::setMargin, &AStar::getMargin, "0.:0.05:1.");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -106,6 +107,13 @@ void AStar::setTurnCost(double c) {
   if (!(c >= 0.0) || !std::isfinite(c))
     throw std::invalid_argument("wmrnav::AStar: turn_cost must be finite and >= 0");
   turnCost_ = c;
+}
+
+void AStar::setMargin(double m) {
+  if (!(m >= 0.0 && m <= 1000.0))
+    throw std::invalid_argument("wmrnav::AStar: margin must be in [0, 1000] m");
+  if (m != margin_) resetCaches();  // the configuration space is built for the grown footprint
+  margin_ = m;
 }
 
 bool AStar::usesFastPath() const { return impl_->fast; }
@@ -195,7 +203,7 @@ bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   if (m.mapReady) return true;
   const bool heading = m.se2 && headingLattice_;
   if (!m.validity)
-    m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0);
+    m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0, margin_);
   const bool built = m.validity->prepare([&ptc] { return ptc(); });
   m.buildSeconds = m.validity->buildSeconds();
   if (!built) return false;
@@ -229,6 +237,10 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     m.links.clear();
     m.reachedLink.reset();
     if (!readQuery(m.starts, m.goals, region, status)) return status;
+    if (margin_ > 0.0 && !m.fast)
+      return fail(ob::PlannerStatus::ABORT,
+                  "margin > 0 needs wmrnav's footprint checker (the configuration-space path); "
+                  "this space's checker cannot grow the footprint");
     if (!prepareMap(ptc)) {
       return fail(ob::PlannerStatus::TIMEOUT,
                   "time limit reached while building the configuration space (" +

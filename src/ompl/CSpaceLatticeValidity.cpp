@@ -1,6 +1,8 @@
 // LatticeValidity on wmrnav's footprint checker (LatticeValidity.h): the per-heading
 // configuration space (footprint robot) or the ConfigurationGrid (point robot).
+#include <cmath>
 #include <ctime>
+#include <memory>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
@@ -17,20 +19,21 @@ namespace {
 class CSpaceLatticeValidity final : public LatticeValidity {
  public:
   CSpaceLatticeValidity(const ob::SpaceInformationPtr& si, const FootprintValidityChecker& fc,
-                        const Lattice& lattice, bool se2, int headings)
-      : LatticeValidity(si, lattice, se2, headings), fc_(fc) {}
+                        const Lattice& lattice, bool se2, int headings, double margin)
+      : LatticeValidity(si, lattice, se2, headings), fc_(fc), margin_(margin) {}
 
   bool fast() const override { return true; }
 
   bool prepare(const std::function<bool()>& stop) override {
     if (ready_) return true;
-    const bool footprint = se2_ && !fc_.scene().robot.isPoint();
+    if (!scene_) grow();
+    const bool footprint = se2_ && !scene_->robot.isPoint();
     if (headings_ > 0 || footprint) {
       // The per-heading configuration space, built (resumably) under `stop`: the lattice headings
       // on the heading lattice; the 8 directions on the cell lattice (a cell move heads along
       // its direction; rotations are 45 deg sectors).
       if (!cspace_)
-        cspace_ = std::make_unique<HeadingCSpace>(fc_.scene(), fc_.worldPtr(), lattice_,
+        cspace_ = std::make_unique<HeadingCSpace>(*scene_, world_, lattice_,
                                                   headings_ > 0 ? headings_ : 8);
       const bool built = cspace_->build(stop);
       buildSeconds_ = cspace_->buildSeconds();
@@ -39,7 +42,7 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     }
     const auto t0 = std::clock();
     try {
-      cgrid_ = std::make_unique<ConfigurationGrid>(fc_.scene(), fc_.worldPtr(), lattice_, stop);
+      cgrid_ = std::make_unique<ConfigurationGrid>(*scene_, world_, lattice_, stop);
     } catch (const ConfigurationGrid::Cancelled&) {
       cgrid_.reset();
       buildSeconds_ = double(std::clock() - t0) / CLOCKS_PER_SEC;
@@ -127,6 +130,26 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   }
 
  private:
+  /// The scene and world the configuration space is built on: the checker's own, or (margin)
+  /// the footprint grown by the margin; a point robot becomes a 16-gon around a disc of it.
+  void grow() {
+    scene_ = fc_.scenePtr();
+    world_ = fc_.worldPtr();
+    if (!(margin_ > 0.0)) return;
+    auto grown = std::make_shared<Scene>(fc_.scene());
+    if (grown->robot.isPoint()) {
+      std::vector<Eigen::Vector2d> disc;
+      const double r = margin_ / std::cos(kPi / 16);  // the polygon contains the disc
+      for (int i = 0; i < 16; ++i)
+        disc.emplace_back(r * std::cos(2 * kPi * i / 16), r * std::sin(2 * kPi * i / 16));
+      grown->robot.footprint = Polygon(std::move(disc));
+    } else {
+      grown->robot.footprint = grown->robot.footprint.buffered(margin_);
+    }
+    world_ = std::make_shared<const CollisionWorld>(*grown);
+    scene_ = grown;
+  }
+
   bool free(int x, int y) const {
     return cgrid_->cellClass(x, y) == ConfigurationGrid::CellClass::Free;
   }
@@ -158,6 +181,9 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   }
 
   const FootprintValidityChecker& fc_;
+  double margin_;
+  std::shared_ptr<const Scene> scene_;
+  std::shared_ptr<const CollisionWorld> world_;
   std::unique_ptr<HeadingCSpace> cspace_;
   std::unique_ptr<ConfigurationGrid> cgrid_;
   bool ready_ = false;
@@ -168,8 +194,8 @@ class CSpaceLatticeValidity final : public LatticeValidity {
 std::unique_ptr<LatticeValidity> makeCSpaceLatticeValidity(const ob::SpaceInformationPtr& si,
                                                            const FootprintValidityChecker& fc,
                                                            const Lattice& lattice, bool se2,
-                                                           int headings) {
-  return std::make_unique<CSpaceLatticeValidity>(si, fc, lattice, se2, headings);
+                                                           int headings, double margin) {
+  return std::make_unique<CSpaceLatticeValidity>(si, fc, lattice, se2, headings, margin);
 }
 
 }  // namespace wmrnav

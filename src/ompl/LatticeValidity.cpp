@@ -15,7 +15,7 @@ namespace wmrnav {
 std::unique_ptr<LatticeValidity> makeCSpaceLatticeValidity(const ob::SpaceInformationPtr& si,
                                                            const FootprintValidityChecker& fc,
                                                            const Lattice& lattice, bool se2,
-                                                           int headings);
+                                                           int headings, double margin);
 std::unique_ptr<LatticeValidity> makeGenericLatticeValidity(const ob::SpaceInformationPtr& si,
                                                             const Lattice& lattice, bool se2,
                                                             int headings);
@@ -32,10 +32,10 @@ LatticeValidity::~LatticeValidity() {
 
 std::unique_ptr<LatticeValidity> LatticeValidity::make(const ob::SpaceInformationPtr& si,
                                                        const Lattice& lattice, bool se2,
-                                                       int headings) {
+                                                       int headings, double margin) {
   const FootprintValidityChecker* fc = footprintChecker(*si);
   if (fc && (se2 || fc->scene().robot.isPoint()))
-    return makeCSpaceLatticeValidity(si, *fc, lattice, se2, headings);
+    return makeCSpaceLatticeValidity(si, *fc, lattice, se2, headings, margin);
   return makeGenericLatticeValidity(si, lattice, se2, headings);
 }
 

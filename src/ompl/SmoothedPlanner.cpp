@@ -4,6 +4,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 
 #include <chrono>
+#include <stdexcept>
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -41,6 +42,18 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
       "bspline_heading_distance", [this](double d) { smoother_.headingDistance = d; },
       [this] { return smoother_.headingDistance; });
   params_["bspline_heading_distance"].setRangeSuggestion("0.:0.1:5.");
+  // Keep clearance (issue 12): the fraction of the inner path's clearance the curve keeps, and
+  // its cap [m]; validated by the smoother (a bad value makes setParam fail).
+  params_.declareParam<double>(
+      "bspline_keep_clearance",
+      [this](double k) { setSmootherOption(&BSplineSmootherOptions::keepClearance, k); },
+      [this] { return smoother_.keepClearance; });
+  params_["bspline_keep_clearance"].setRangeSuggestion("0.:0.1:1.");
+  params_.declareParam<double>(
+      "bspline_keep_clearance_cap",
+      [this](double c) { setSmootherOption(&BSplineSmootherOptions::keepClearanceCap, c); },
+      [this] { return smoother_.keepClearanceCap; });
+  params_["bspline_keep_clearance_cap"].setRangeSuggestion("0.:0.05:1.");
   // The inner planner's parameters, unprefixed, so configs read like the inner planner's.
   params_.include(inner_->params());
   plannerProgressProperties_ = inner_->getPlannerProgressProperties();
@@ -69,6 +82,19 @@ void SmoothedPlanner::clear() {
   inner_->clear();
   lastPostTime_ = 0.0;
   lastApplied_ = false;
+  lastMargin_ = 0.0;
+}
+
+void SmoothedPlanner::setSmootherOption(double BSplineSmootherOptions::*field, double v) {
+  BSplineSmootherOptions o = smoother_;
+  o.*field = v;
+  try {
+    BSplineSmoother check(o);  // validates
+  } catch (const Error& e) {
+    // std::invalid_argument: OMPL's ParamSet turns it into setParam() == false.
+    throw std::invalid_argument(std::string("wmrnav::SmoothedPlanner: ") + e.what());
+  }
+  smoother_ = o;
 }
 
 void SmoothedPlanner::getPlannerData(ob::PlannerData& data) const { inner_->getPlannerData(data); }
@@ -77,7 +103,7 @@ namespace {
 // B-spline smoothing against the footprint checker's CollisionWorld. False (path untouched) when
 // the space has no wmrnav checker or the smoother could not prove its result collision-free.
 bool bsplineSmooth(const ob::SpaceInformationPtr& si, const BSplineSmootherOptions& options,
-                   og::PathGeometric& path, int& fallbacks) {
+                   og::PathGeometric& path, int& fallbacks, double& margin) {
   const FootprintValidityChecker* checker = footprintChecker(*si);
   if (!checker || path.getStateCount() < 2) return false;
   const std::vector<Pose2> raw = pathToPoses(path);
@@ -89,6 +115,7 @@ bool bsplineSmooth(const ob::SpaceInformationPtr& si, const BSplineSmootherOptio
   }
   if (!r.valid || r.path.size() < 2) return false;
   fallbacks = r.fallbackStretches;
+  margin = r.clearanceMargin;
   // The ends are the input's own states (bit-exact), so OMPL's goal test sees the same goal.
   r.path.front() = raw.front();
   r.path.back() = raw.back();
@@ -100,6 +127,7 @@ bool bsplineSmooth(const ob::SpaceInformationPtr& si, const BSplineSmootherOptio
 ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
   lastPostTime_ = 0.0;
   lastApplied_ = false;
+  lastMargin_ = 0.0;
   if (!isSetup()) setup();
   const ob::PlannerStatus status = inner_->solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
@@ -118,7 +146,8 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
     changed = true;
   }
   int fallbacks = 0;  // input stretches spliced in unsmoothed (not reported)
-  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, fallbacks) || changed;
+  double margin = 0.0;
+  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, fallbacks, margin) || changed;
   // Keep the post-processed path only if every motion is still valid and it still ends in the
   // goal region as well as the original did.
   bool ok = changed && path.check();
@@ -132,6 +161,7 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
   lastPostTime_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ok) return status;
   lastApplied_ = true;
+  lastMargin_ = margin;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
   pdef_->clearSolutionPaths();
   ob::PlannerSolution sol(std::make_shared<og::PathGeometric>(path));

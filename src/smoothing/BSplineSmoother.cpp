@@ -12,6 +12,7 @@
 
 #include "PieceFitter.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/collision/PathClearance.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/smoothing/GearSplitter.h"
@@ -36,6 +37,9 @@ void validateOptions(const BSplineSmootherOptions& o) {
   if (!(o.endTurnThreshold >= 0.0)) bad("endTurnThreshold must be >= 0 (infinity = never)");
   if (!(o.repairShrink > 0.0 && o.repairShrink < 1.0)) bad("repairShrink must be in (0, 1)");
   if (!(o.curvatureLimit > 0.0)) bad("curvatureLimit must be > 0 (infinity = none)");
+  if (!(o.keepClearance >= 0.0 && o.keepClearance <= 1.0)) bad("keepClearance must be in [0, 1]");
+  if (!(o.keepClearanceCap >= 0.0) || !std::isfinite(o.keepClearanceCap))
+    bad("keepClearanceCap must be finite and >= 0");
 }
 
 /// Fallback stretch of vertex indices [lo, hi]: lo == hi is a turn on the spot at that vertex,
@@ -75,9 +79,10 @@ BSplineSmoother::BSplineSmoother(BSplineSmootherOptions options) : options_(opti
 namespace {
 
 /// One stretch driven in a single direction (flip = pi: backwards): vertices, shortcut, pieces
-/// with repair, fallbacks, assembly. Sets everything but length, time and curvature.
+/// with repair, fallbacks, assembly. Sets everything but length, time and curvature. Shortcuts,
+/// pieces and seam turns keep `margin` [m] (the input's own motion is spliced in as it is).
 SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::vector<Pose2>& raw,
-                              const CollisionWorld& world, double flip) {
+                              const CollisionWorld& world, double flip, double margin) {
   SmoothingResult out;
   std::vector<std::size_t> verts = removeCollinear(raw, options.collinearTolerance);
   if (verts.size() < 2) {
@@ -89,10 +94,10 @@ SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::
     return out;
   }
   if (options.shortcut && verts.size() > 2)
-    verts = shortcutVertices(raw, verts, world, flip, kShortcutClearance);
+    verts = shortcutVertices(raw, verts, world, flip, margin + kShortcutClearance);
   out.vertices = verts.size();
 
-  PieceFitter eng(options, world, raw, verts, flip);
+  PieceFitter eng(options, world, raw, verts, flip, margin);
   const int m = eng.lastVertex();
   std::vector<Interval> intervals;
   std::map<std::pair<int, int>, PieceResult> pieces;  // solved pieces by vertex range
@@ -231,9 +236,16 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   // backwards ones with the robot's yaw = tangent + pi, and they meet at the cusp, where the
   // robot stops (and turns on the spot if the input does; that turn is the input's own).
   const std::vector<GearStretch> stretches = splitAtCusps(raw, options_.endTurnThreshold);
+  // The clearance to keep: a fraction of the input's own, capped (queries capped accordingly).
+  double inputClearance = std::numeric_limits<double>::quiet_NaN(), margin = 0.0;
+  if (options_.keepClearance > 0.0) {
+    const double cap = options_.keepClearanceCap;
+    inputClearance = pathClearance(raw, world, cap / options_.keepClearance);
+    margin = std::min(options_.keepClearance * inputClearance, cap);
+  }
   SmoothingResult out;
   if (stretches.size() == 1) {
-    out = smoothStretch(options_, raw, world, stretches[0].gear < 0 ? kPi : 0.0);
+    out = smoothStretch(options_, raw, world, stretches[0].gear < 0 ? kPi : 0.0, margin);
     out.pieceDirections.assign(out.pieces.size(), stretches[0].gear);
     out.gearStretches = out.valid ? 1 : 0;
     out.reverseStretches = stretches[0].gear < 0 ? 1 : 0;
@@ -249,7 +261,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
         for (std::size_t i = 0; r.valid && i + 1 < sub.size(); ++i)
           r.valid = !world.motionInCollision(sub[i], sub[i + 1]);
       } else {
-        r = smoothStretch(options_, sub, world, st.gear < 0 ? kPi : 0.0);
+        r = smoothStretch(options_, sub, world, st.gear < 0 ? kPi : 0.0, margin);
         ++out.gearStretches;
         if (st.gear < 0) ++out.reverseStretches;
       }
@@ -258,6 +270,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
         out.path = raw;
         out.vertices = removeCollinear(raw, options_.collinearTolerance).size();
         out.length = pathLen(out.path);
+        out.inputClearance = inputClearance;
         out.timeSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
         return out;
@@ -287,6 +300,8 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
   }
   out.curvatureLimitExceeded = out.maxCurvature > options_.curvatureLimit;
   out.length = pathLen(out.path);
+  out.inputClearance = inputClearance;
+  out.clearanceMargin = out.valid ? margin : 0.0;
   out.timeSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
   return out;

@@ -70,9 +70,17 @@ struct PieceResult {
 class PieceFitter {
  public:
   /// flip = pi for a stretch driven backwards: the robot's yaw is the curve's tangent + flip.
+  /// margin [m]: curve pieces and seam turns are certified with the footprint buffered by it.
   PieceFitter(const BSplineSmootherOptions& o, const CollisionWorld& w,
-              const std::vector<Pose2>& raw, const std::vector<std::size_t>& verts, double flip)
-      : o_(o), world_(w), raw_(raw), W_(verts), flip_(flip), cert_(w, o.sampleStep, flip) {
+              const std::vector<Pose2>& raw, const std::vector<std::size_t>& verts, double flip,
+              double margin)
+      : o_(o),
+        world_(w),
+        raw_(raw),
+        W_(verts),
+        flip_(flip),
+        margin_(margin),
+        cert_(w, o.sampleStep, flip, margin) {
     for (std::size_t i : verts) X_.push_back(raw[i].position());
   }
 
@@ -163,10 +171,23 @@ class PieceFitter {
     return rawFree_[i] == 1;
   }
 
-  /// A turn on the spot at position p from yaw h0 to h1 is free.
+  /// A turn on the spot at position p from yaw h0 to h1 is free (keeps the margin).
   bool spotTurnFree(const P& p, double h0, double h1) const {
     if (h0 == h1) return true;
-    return !world_.motionInCollision(Pose2(p.x(), p.y(), h0), Pose2(p.x(), p.y(), h1));
+    const Pose2 a(p.x(), p.y(), h0), b(p.x(), p.y(), h1);
+    if (margin_ <= 0.0) return !world_.motionInCollision(a, b);
+    // Conservative advancement for the buffered footprint (its points move at most R per
+    // radian, as the footprint's): clearance c beyond the margin certifies c / R further.
+    const double R = world_.circumscribedRadius(), turn = std::abs(angleDiff(h1, h0));
+    const double graze = CurveCertifier::kGrazeClearance;
+    double t = 0.0;
+    for (int steps = 0; steps < CollisionWorld::kMaxAdvanceSteps; ++steps) {
+      const double c = world_.clearance(interpolate(a, b, t), margin_ + R * turn + graze) - margin_;
+      if (c <= graze) return false;
+      if (R * turn * (1.0 - t) < c) return true;
+      t += c / (R * turn);
+    }
+    return false;
   }
 
   const std::vector<Pose2>& raw() const { return raw_; }
@@ -236,6 +257,7 @@ class PieceFitter {
   std::vector<std::size_t> W_;
   std::vector<P> X_;
   double flip_;
+  double margin_;
   CurveCertifier cert_;
   std::vector<signed char> rawFree_;
 };

@@ -52,7 +52,12 @@ class CurveCertifier {
 
   /// sampleStep [m]: the largest distance any footprint point moves between output samples.
   /// flip = pi for a curve driven backwards (the robot's yaw is the tangent + flip).
-  CurveCertifier(const CollisionWorld& world, double sampleStep, double flip = 0.0);
+  /// margin [m] >= 0: certify the footprint buffered by it (the curve keeps more than margin +
+  /// kGrazeClearance from every obstacle); 0 = the footprint itself.
+  CurveCertifier(const CollisionWorld& world, double sampleStep, double flip = 0.0,
+                 double margin = 0.0);
+
+  double margin() const { return margin_; }
 
   /// Certifies knot span mu (order - 1 <= mu < number of control points) of s.
   Certificate certifySpan(const BSpline& s, int mu) const;
@@ -60,9 +65,14 @@ class CurveCertifier {
   Certificate certify(const BSpline& s) const;
 
  private:
+  /// The buffered footprint's clearance / swept-hull clearance (world's minus margin_).
+  double clearance(const Pose2& p, double maxDistance) const;
+  double hullClearance(const Pose2& a, const Pose2& b, double maxDistance) const;
+
   const CollisionWorld& world_;
   double sampleStep_;
   double flip_;
+  double margin_;
   double R_;
 };
 

@@ -139,6 +139,13 @@ class AStar : public LatticePlanner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
+  /// Safety margin [m] >= 0 (default 0): lattice moves and turns keep the footprint grown by it
+  /// (Polygon::buffered; a point robot becomes a disc of that radius) clear of obstacles, so the
+  /// path keeps room for tracking error. The start / goal connections are checked with the real
+  /// footprint (a start parked near a wall stays usable). Fast path only: with another checker
+  /// solve() fails (ABORT, lastFailure says why) rather than ignore it.
+  void setMargin(double m);
+  double getMargin() const { return margin_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -187,6 +194,7 @@ class AStar : public LatticePlanner {
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
+  double margin_ = 0.0;
 };
 
 }  // namespace wmrnav

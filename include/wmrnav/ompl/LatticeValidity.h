@@ -41,9 +41,12 @@ class LatticeValidity {
   LatticeValidity& operator=(const LatticeValidity&) = delete;
 
   /// The implementation for the SpaceInformation's checker (footprint checker: the
-  /// configuration space; otherwise generic).
+  /// configuration space; otherwise generic). margin [m] > 0: the configuration space is built
+  /// for the footprint grown by it (lattice moves and turns keep it; connections checked with
+  /// si, i.e. the real footprint); the generic implementation ignores it (AStar refuses).
   static std::unique_ptr<LatticeValidity> make(const ompl::base::SpaceInformationPtr& si,
-                                               const Lattice& lattice, bool se2, int headings);
+                                               const Lattice& lattice, bool se2, int headings,
+                                               double margin = 0.0);
 
   /// Builds map-derived data under `stop`; false when stopped (call again to resume).
   virtual bool prepare(const std::function<bool()>& stop) = 0;

@@ -51,14 +51,22 @@ class SmoothedPlanner : public ompl::base::Planner {
   /// Whether the last solve's post-processing kept the result (false = the inner planner's path
   /// was returned unchanged because smoothing failed or made it invalid).
   bool lastPostProcessApplied() const { return lastApplied_; }
+  /// The clearance margin [m] the last B-spline smoothing kept (SmoothingResult::
+  /// clearanceMargin; 0 when it did not run or keep_clearance is 0).
+  double lastClearanceMargin() const { return lastMargin_; }
 
  private:
+  /// Sets one smoother option, validated (std::invalid_argument for a bad value).
+  void setSmootherOption(double BSplineSmootherOptions::*field, double v);
+
   ompl::base::PlannerPtr inner_;
   Options options_;
-  /// Parameters bspline_order, bspline_shortcut, bspline_heading_distance.
+  /// Parameters bspline_order, bspline_shortcut, bspline_heading_distance,
+  /// bspline_keep_clearance, bspline_keep_clearance_cap.
   BSplineSmootherOptions smoother_;
   double lastPostTime_ = 0.0;
   bool lastApplied_ = false;
+  double lastMargin_ = 0.0;
 };
 
 }  // namespace wmrnav

@@ -34,8 +34,20 @@ struct BSplineSmootherOptions {
   /// A vertex is dropped when it lies within this distance [m] of the chord spanning its run.
   double collinearTolerance = 1e-6;
   /// Greedy shortcutting of the vertices before smoothing (each shortcut a straight translation
-  /// along its own heading that keeps >= 2 cm clearance, one exact swept-hull query each).
+  /// along its own heading that keeps >= 2 cm more than the kept clearance below, one exact
+  /// swept-hull query each).
   bool shortcut = false;
+  /// Keep clearance (issue 12): a path planned away from the walls must not be pulled back to
+  /// grazing them. Shortcuts, the fitted curve and its seams keep the footprint more than
+  /// min(keepClearance x c, keepClearanceCap) from every obstacle, c = the input's own minimum
+  /// footprint clearance along its whole motion (pathClearance, collision/PathClearance.h);
+  /// certified with the footprint buffered by that margin. Where nothing smooth keeps it, the
+  /// input's own motion is spliced in (it has c). In [0, 1]; 0 = off (the curve only keeps
+  /// CurveCertifier::kGrazeClearance, as before issue 12). SmoothingResult::clearanceMargin
+  /// reports the margin used.
+  double keepClearance = 0.9;
+  /// Cap [m] of the kept clearance (>= 0): beyond it the curve may cut corners freely.
+  double keepClearanceCap = 0.3;
   /// Leave the start along start.yaw / arrive along goal.yaw (extra control points).
   bool honourStartYaw = true;
   bool honourGoalYaw = true;
@@ -104,6 +116,13 @@ struct SmoothingResult {
   std::size_t clearanceQueries = 0;
   /// Arc length of the returned path [m].
   double length = 0.0;
+  /// The input's minimum footprint clearance [m] (pathClearance, capped at keepClearanceCap /
+  /// keepClearance); NaN when keepClearance = 0 (not computed).
+  double inputClearance = std::numeric_limits<double>::quiet_NaN();
+  /// The clearance margin [m] the smoothing kept (min(keepClearance x inputClearance, cap); 0
+  /// when off): every shortcut, curve piece and seam turn was certified with the footprint
+  /// buffered by it.
+  double clearanceMargin = 0.0;
 };
 
 class BSplineSmoother {
