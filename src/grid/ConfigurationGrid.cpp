@@ -9,6 +9,7 @@
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/grid/DistanceField.h"
 
 namespace wmrnav {
 namespace {
@@ -19,32 +20,9 @@ constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
 
 double headingOf(int d) { return wrapAngle(d * (kPi / 4.0)); }
 
-// Felzenszwalb-Huttenlocher 1-D squared distance transform of f (n values) into d. "No seed"
-// is a large finite value, which keeps the lower-envelope arithmetic finite.
+// "No seed" is a large finite value, which keeps the lower-envelope arithmetic finite
+// (squaredDistanceTransform1D, DistanceField.h).
 constexpr double kFar = 1e18;
-void edt1d(const double* f, int n, double* d, std::vector<int>& v, std::vector<double>& z) {
-  int k = 0;
-  v[0] = 0;
-  z[0] = -kInf;
-  z[1] = kInf;
-  for (int q = 1; q < n; ++q) {
-    double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
-    while (s <= z[k]) {
-      --k;
-      s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
-    }
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = kInf;
-  }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[k + 1] < q) ++k;
-    const double t = q - v[k];
-    d[q] = t * t + f[v[k]];
-  }
-}
 
 // Euclidean distance (cells) from every cell to the nearest seed cell, row-major w x h.
 template <class T>
@@ -63,10 +41,10 @@ struct NoInitAllocator : std::allocator<T> {
     ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
   }
 };
-using DistanceField = std::vector<double, NoInitAllocator<double>>;
+using DistanceRaster = std::vector<double, NoInitAllocator<double>>;
 
-DistanceField distanceTransform(const std::vector<std::uint8_t>& seed, int w, int h,
-                                const std::function<void()>& poll) {
+DistanceRaster distanceTransform(const std::vector<std::uint8_t>& seed, int w, int h,
+                                 const std::function<void()>& poll) {
   // Uninitialised, then filled row by row under the poll: a zero-initialised vector would touch
   // 8 bytes per cell before the first poll (tens of ms on a 2048^2 map).
   std::vector<double, NoInitAllocator<double>> g(seed.size());
@@ -80,14 +58,14 @@ DistanceField distanceTransform(const std::vector<std::uint8_t>& seed, int w, in
   for (int x = 0; x < w; ++x) {  // columns
     poll();
     for (int y = 0; y < h; ++y) f[y] = g[std::size_t(y) * w + x];
-    edt1d(f.data(), h, d.data(), v, z);
+    squaredDistanceTransform1D(f.data(), h, d.data(), v.data(), z.data());
     for (int y = 0; y < h; ++y) g[std::size_t(y) * w + x] = d[y];
   }
   for (int y = 0; y < h; ++y) {  // rows
     poll();
     double* row = &g[std::size_t(y) * w];
     std::copy(row, row + w, f.begin());
-    edt1d(f.data(), w, d.data(), v, z);
+    squaredDistanceTransform1D(f.data(), w, d.data(), v.data(), z.data());
     for (int x = 0; x < w; ++x) row[x] = d[x] >= kFar * 0.5 ? kInf : std::sqrt(d[x]);
   }
   return g;
@@ -197,8 +175,8 @@ ConfigurationGrid::ConfigurationGrid(const Scene& scene,
         }
       }
     }
-    const DistanceField dT = distanceTransform(touched, pw, ph, poll);
-    const DistanceField dI = distanceTransform(inside, pw, ph, poll);
+    const DistanceRaster dT = distanceTransform(touched, pw, ph, poll);
+    const DistanceRaster dI = distanceTransform(inside, pw, ph, poll);
     for (int y = 0; y < lattice_.height; ++y)
       for (int x = 0; x < lattice_.width; ++x) {
         const std::size_t pi = std::size_t(y + m) * pw + (x + m);

@@ -1,0 +1,56 @@
+// Conservative Euclidean distance [m] from each lattice cell centre to the nearest obstacle point,
+// computed by an exact Euclidean distance transform (Felzenszwalb-Huttenlocher) on a blocked
+// raster. No OMPL inside.
+//
+// Why a lower bound: a blocked cell only says "may contain an obstacle somewhere in its square",
+// so the distance from a centre p to the obstacles is at least the distance to the nearest blocked
+// cell's square, which is at least |p - c_B| - cell * sqrt2 / 2 (c_B its centre). at() returns
+// that bound (>= 0), so callers may prove a footprint free from it (line-of-sight shortcuts, the
+// clearance cost's floor) and never claim more clearance than there is.
+//
+// Cells outside the raster count as blocked when `outsideBlocked` (a virtual ring of blocked cells
+// around it), which keeps the bound valid when obstacles beyond the raster are unknown.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace wmrnav {
+
+class DistanceField {
+ public:
+  DistanceField() = default;
+  /// blocked: row-major width x height, nonzero = may contain an obstacle; cell = size [m].
+  /// Throws InvalidArgument for a non-positive size or cell, or a null raster.
+  void build(int width, int height, const std::uint8_t* blocked, double cell,
+             bool outsideBlocked = true);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double cell() const { return cell_; }
+  bool empty() const { return dist_.empty(); }
+  /// Metres (lower bound); 0 for blocked cells and outside the raster (nothing is known there);
+  /// +infinity everywhere when nothing is blocked (and the outside is not).
+  float at(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
+    return dist_[static_cast<std::size_t>(y) * width_ + x];
+  }
+  /// The row-major values (width x height).
+  const float* data() const { return dist_.data(); }
+  /// Lower bound [m] of the distance to the obstacles at any point of the segment (x0, y0) -
+  /// (x1, y1) in cell coordinates (cell (x, y) centred at (x, y)). Sampled every <= 0.5 cell,
+  /// each sample's bound lowered by its offset from the nearest centre and half the step (the
+  /// distance is 1-Lipschitz), so it is sound between the samples too.
+  float minAlong(double x0, double y0, double x1, double y1) const;
+
+ private:
+  int width_ = 0, height_ = 0;
+  double cell_ = 0.0;
+  std::vector<float> dist_;
+};
+
+/// Felzenszwalb-Huttenlocher 1-D squared distance transform of f (n values, "no seed" = a large
+/// finite value such as 1e18) into d; v (n) and z (n + 1) are scratch. Shared with
+/// ConfigurationGrid.
+void squaredDistanceTransform1D(const double* f, int n, double* d, int* v, double* z);
+
+}  // namespace wmrnav

@@ -1,0 +1,108 @@
+#include "wmrnav/grid/DistanceField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kFar = 1e18;
+constexpr double kHalfDiagonal = 0.70710678118654752440;  // sqrt2 / 2
+}  // namespace
+
+void squaredDistanceTransform1D(const double* f, int n, double* d, int* v, double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
+    while (s <= z[k]) {
+      --k;
+      s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double t = q - v[k];
+    d[q] = t * t + f[v[k]];
+  }
+}
+
+void DistanceField::build(int width, int height, const std::uint8_t* blocked, double cell,
+                          bool outsideBlocked) {
+  if (width <= 0 || height <= 0 || !blocked || !(cell > 0.0) || !std::isfinite(cell))
+    throw InvalidArgument("DistanceField::build: need a positive size and cell and a raster, got " +
+                          std::to_string(width) + " x " + std::to_string(height) + " at " +
+                          std::to_string(cell) + " m");
+  width_ = width;
+  height_ = height;
+  cell_ = cell;
+  // With a blocked outside, a ring of blocked cells around the raster (transform on w+2 x h+2).
+  const int r = outsideBlocked ? 1 : 0;
+  const int W = width + 2 * r, H = height + 2 * r;
+  std::vector<double> g(static_cast<std::size_t>(W) * H, outsideBlocked ? 0.0 : kFar);
+  bool any = outsideBlocked;
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = blocked + static_cast<std::size_t>(y) * width;
+    double* dst = &g[static_cast<std::size_t>(y + r) * W + r];
+    for (int x = 0; x < width; ++x) {
+      dst[x] = row[x] ? 0.0 : kFar;
+      any = any || row[x];
+    }
+  }
+  dist_.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::infinity());
+  if (!any) return;
+  const int n = std::max(W, H);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  for (int x = 0; x < W; ++x) {  // columns
+    for (int y = 0; y < H; ++y) f[y] = g[static_cast<std::size_t>(y) * W + x];
+    squaredDistanceTransform1D(f.data(), H, d.data(), v.data(), z.data());
+    for (int y = 0; y < H; ++y) g[static_cast<std::size_t>(y) * W + x] = d[y];
+  }
+  const double half = cell * kHalfDiagonal;
+  for (int y = 0; y < height; ++y) {  // rows (only the raster's own)
+    const double* row = &g[static_cast<std::size_t>(y + r) * W];
+    std::copy(row, row + W, f.begin());
+    squaredDistanceTransform1D(f.data(), W, d.data(), v.data(), z.data());
+    float* out = &dist_[static_cast<std::size_t>(y) * width];
+    for (int x = 0; x < width; ++x) {
+      const double q = d[x + r];
+      // Blocked cells: 0; otherwise the centre distance minus half a cell diagonal (header).
+      const double b = q <= 0.0 ? 0.0 : std::max(0.0, std::sqrt(q) * cell - half);
+      float fb = static_cast<float>(b);
+      if (static_cast<double>(fb) > b) fb = std::nextafter(fb, 0.0f);  // rounding must not raise it
+      out[x] = fb;
+    }
+  }
+}
+
+float DistanceField::minAlong(double x0, double y0, double x1, double y1) const {
+  if (dist_.empty()) return 0.0f;
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.5)));
+  const double step = len / steps;  // <= 0.5 cell
+  double best = kInf;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const double qx = x0 + t * (x1 - x0), qy = y0 + t * (y1 - y0);
+    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const double off = std::hypot(qx - cx, qy - cy) + 0.5 * step;
+    const double v = static_cast<double>(at(cx, cy)) - off * cell_;
+    if (v < best) best = v;
+    if (best <= 0.0) return 0.0f;
+  }
+  return static_cast<float>(best);
+}
+
+}  // namespace wmrnav
