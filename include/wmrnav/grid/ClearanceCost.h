@@ -1,0 +1,74 @@
+// Clearance-aware travel cost of a lattice (issue 12, docs/clearance.md): an extra cost per unit
+// length of each cell from the DistanceField, like Nav2's inflation layer entering Smac's travel
+// cost. No OMPL inside.
+//
+// With c = d - inscribed the clearance estimate of the footprint at the cell centre (d: the
+// field's lower bound of the distance from the reference point to the obstacles; c is then a
+// lower bound of the footprint's clearance at its best heading, exact for a disc):
+//   extra = +infinity                              where c < floor (the floor forbids the cell)
+//   extra = weight * exp(-decay * max(c, 0))       where c < range
+//   extra = 0                                      elsewhere (open space costs nothing extra).
+// A move of length L (cells) costs L * (1 + mean of the extra along it), so the cost is >= the
+// length and every length heuristic (octile, 16-grid, euclidean) stays admissible and
+// consistent. weight = 0 and floor = 0: the layer is inactive (plain shortest paths).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "wmrnav/grid/DistanceField.h"
+
+namespace wmrnav {
+
+class ClearanceCost {
+ public:
+  struct Params {
+    double weight = 0.0;     ///< extra cost at contact (dimensionless, >= 0)
+    double decay = 0.0;      ///< [1/m], >= 0
+    double range = 0.0;      ///< [m] clearance beyond which the extra cost is 0
+    double inscribed = 0.0;  ///< [m] the footprint's inscribed radius (0: point robot)
+    double floor = 0.0;      ///< [m] cells with a smaller clearance estimate are forbidden
+  };
+
+  /// Throws InvalidArgument for negative or non-finite parameters or an empty field.
+  void build(const DistanceField& d, const Params& p);
+  /// Lifts the floor within `radius` cells of cell (x, y) (start / goal: a tight start must stay
+  /// reachable); the exponential cost stays.
+  void exempt(int x, int y, double radius);
+  /// weight > 0 or floor > 0.
+  bool active() const { return active_; }
+  const Params& params() const { return p_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// width * height, row-major; nullptr when !active().
+  const float* layer() const { return active_ ? layer_.data() : nullptr; }
+  /// The extra cost of cell (x, y) (0 outside or when inactive).
+  float at(int x, int y) const {
+    if (!active_ || x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
+    return layer_[static_cast<std::size_t>(y) * width_ + x];
+  }
+  /// Cells the floor forbids (after exemptions).
+  std::size_t forbiddenCells() const;
+  /// The extra cost of a clearance estimate c [m] (before the floor).
+  double extraAt(double c) const;
+
+  /// Cost [cells] of the straight segment between cell centres (x0, y0) - (x1, y1): its length x
+  /// (1 + the mean of the extra cost), the mean by the trapezoidal rule over samples every
+  /// <= 0.5 cell, each sample bilinear between the centres around it (so a 4-neighbour move costs
+  /// exactly length x (1 + mean of its two ends), as the lattice moves); +infinity when a sample
+  /// touches a forbidden cell with positive weight. Just the length when inactive.
+  double segmentCost(int x0, int y0, int x1, int y1) const;
+
+ private:
+  double sample(double x, double y) const;
+  Params p_;
+  bool active_ = false;
+  int width_ = 0, height_ = 0;
+  std::vector<float> layer_;
+  std::vector<float> unfloored_;  // the layer before the floor (exempt() restores from it)
+};
+
+/// Validates ClearanceCost::Params (throws InvalidArgument naming `who`).
+void checkClearanceParams(const ClearanceCost::Params& p, const char* who);
+
+}  // namespace wmrnav

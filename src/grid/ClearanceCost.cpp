@@ -1,0 +1,103 @@
+#include "wmrnav/grid/ClearanceCost.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "wmrnav/core/Error.h"
+
+namespace wmrnav {
+namespace {
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+}  // namespace
+
+void checkClearanceParams(const ClearanceCost::Params& p, const char* who) {
+  auto ok = [](double v) { return v >= 0.0 && std::isfinite(v); };
+  if (!ok(p.weight) || !ok(p.decay) || !ok(p.range) || !ok(p.inscribed) || !ok(p.floor))
+    throw InvalidArgument(std::string(who) +
+                          ": clearance weight, decay, range, inscribed radius and floor must be "
+                          "finite and >= 0 (weight " +
+                          std::to_string(p.weight) + ", decay " + std::to_string(p.decay) +
+                          ", range " + std::to_string(p.range) + ", floor " +
+                          std::to_string(p.floor) + ")");
+}
+
+double ClearanceCost::extraAt(double c) const {
+  if (!(p_.weight > 0.0) || !(c < p_.range)) return 0.0;
+  return p_.weight * std::exp(-p_.decay * std::max(c, 0.0));
+}
+
+void ClearanceCost::build(const DistanceField& d, const Params& p) {
+  checkClearanceParams(p, "ClearanceCost");
+  if (d.empty())
+    throw InvalidArgument("ClearanceCost: the distance field is empty (build it first)");
+  p_ = p;
+  width_ = d.width();
+  height_ = d.height();
+  active_ = p.weight > 0.0 || p.floor > 0.0;
+  layer_.clear();
+  unfloored_.clear();
+  if (!active_) return;
+  const std::size_t n = static_cast<std::size_t>(width_) * height_;
+  layer_.resize(n);
+  if (p.floor > 0.0) unfloored_.resize(n);
+  const float* dist = d.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = static_cast<double>(dist[i]) - p.inscribed;
+    const float e = static_cast<float>(extraAt(c));
+    if (p.floor > 0.0) {
+      unfloored_[i] = e;
+      layer_[i] = c < p.floor ? kInfF : e;
+    } else {
+      layer_[i] = e;
+    }
+  }
+}
+
+void ClearanceCost::exempt(int x, int y, double radius) {
+  if (!active_ || unfloored_.empty()) return;
+  const int r = static_cast<int>(std::ceil(radius));
+  for (int v = std::max(0, y - r); v <= std::min(height_ - 1, y + r); ++v)
+    for (int u = std::max(0, x - r); u <= std::min(width_ - 1, x + r); ++u)
+      if (double(u - x) * (u - x) + double(v - y) * (v - y) <= radius * radius) {
+        const std::size_t i = static_cast<std::size_t>(v) * width_ + u;
+        layer_[i] = unfloored_[i];
+      }
+}
+
+std::size_t ClearanceCost::forbiddenCells() const {
+  return static_cast<std::size_t>(std::count(layer_.begin(), layer_.end(), kInfF));
+}
+
+double ClearanceCost::sample(double x, double y) const {
+  // Bilinear between the four centres around (x, y); corners of zero weight are skipped (so an
+  // exact centre or an edge midpoint reads only its own cells, and inf * 0 never occurs).
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  double v = 0.0;
+  const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy};
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double w = wx[i] * wy[j];
+      if (w <= 0.0) continue;
+      v += w * static_cast<double>(at(x0 + i, y0 + j));
+    }
+  return v;
+}
+
+double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
+  const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+  if (!active_ || len == 0.0) return len;
+  const int n = std::max(1, static_cast<int>(std::ceil(len / 0.5 - 1e-9)));
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    const double v = sample(x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+    if (!(v < std::numeric_limits<double>::infinity())) return v;
+    sum += (k == 0 || k == n) ? 0.5 * v : v;
+  }
+  return len * (1.0 + sum / n);
+}
+
+}  // namespace wmrnav

@@ -1,0 +1,123 @@
+// ClearanceCost: the layer follows its formula from the distance field, the floor forbids and
+// exempt() lifts it, and segmentCost agrees with the lattice moves and integrates the layer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "wmrnav/core/Error.h"
+#include "wmrnav/grid/ClearanceCost.h"
+
+using namespace wmrnav;
+
+namespace {
+// A 30 x 12 corridor: walls in rows 0 and 11.
+DistanceField corridor(double cell) {
+  std::vector<std::uint8_t> b(30 * 12, 0);
+  for (int x = 0; x < 30; ++x) b[x] = b[11 * 30 + x] = 1;
+  DistanceField f;
+  f.build(30, 12, b.data(), cell, false);
+  return f;
+}
+}  // namespace
+
+TEST(ClearanceCost, LayerFollowsTheFormula) {
+  const DistanceField f = corridor(0.1);
+  ClearanceCost::Params p;
+  p.weight = 3.0;
+  p.decay = 8.0;
+  p.range = 0.3;
+  p.inscribed = 0.12;
+  ClearanceCost c;
+  c.build(f, p);
+  ASSERT_TRUE(c.active());
+  ASSERT_NE(c.layer(), nullptr);
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 30; ++x) {
+      const double cl = f.at(x, y) - p.inscribed;
+      const double expect = cl < p.range ? p.weight * std::exp(-p.decay * std::max(0.0, cl)) : 0.0;
+      EXPECT_NEAR(c.at(x, y), expect, 1e-5) << x << "," << y;
+    }
+  // Centre rows cost less than rows by the walls; the far middle costs nothing.
+  EXPECT_LT(c.at(10, 5), c.at(10, 2));
+  EXPECT_EQ(c.forbiddenCells(), 0u);
+}
+
+TEST(ClearanceCost, InactiveWithZeroWeightAndFloor) {
+  const DistanceField f = corridor(0.1);
+  ClearanceCost c;
+  c.build(f, ClearanceCost::Params{});
+  EXPECT_FALSE(c.active());
+  EXPECT_EQ(c.layer(), nullptr);
+  EXPECT_DOUBLE_EQ(c.segmentCost(0, 0, 3, 4), 5.0);
+}
+
+TEST(ClearanceCost, FloorForbidsAndExemptLifts) {
+  const DistanceField f = corridor(0.1);
+  ClearanceCost::Params p;
+  p.floor = 0.2;  // clearance d - 0 < 0.2 m: rows within ~2.7 cells of a wall
+  ClearanceCost c;
+  c.build(f, p);
+  ASSERT_TRUE(c.active());
+  std::size_t expect = 0;
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 30; ++x) {
+      const bool forbidden = f.at(x, y) < 0.2;
+      expect += forbidden;
+      EXPECT_EQ(std::isinf(c.at(x, y)), forbidden) << x << "," << y;
+      if (!forbidden) {
+        EXPECT_EQ(c.at(x, y), 0.0f);
+      }
+    }
+  EXPECT_EQ(c.forbiddenCells(), expect);
+  EXPECT_TRUE(std::isinf(c.segmentCost(5, 2, 5, 6)));  // crosses the band by the wall
+  EXPECT_DOUBLE_EQ(c.segmentCost(2, 5, 20, 6), std::hypot(18.0, 1.0));
+  c.exempt(5, 1, 2.0);
+  EXPECT_FALSE(std::isinf(c.at(5, 1)));
+  EXPECT_FALSE(std::isinf(c.at(5, 3)));
+  EXPECT_TRUE(std::isinf(c.at(5 + 3, 1)));
+  EXPECT_LT(c.forbiddenCells(), expect);
+}
+
+TEST(ClearanceCost, SegmentCostMatchesMovesAndIntegratesTheLayer) {
+  const DistanceField f = corridor(0.05);
+  ClearanceCost::Params p;
+  p.weight = 2.0;
+  p.decay = 10.0;
+  p.range = 0.5;
+  p.inscribed = 0.05;
+  ClearanceCost c;
+  c.build(f, p);
+  // 4-neighbour move: length x (1 + mean of both ends), as the lattice moves.
+  for (int y = 1; y < 11; ++y) {
+    EXPECT_NEAR(c.segmentCost(3, y, 4, y), 1.0 + 0.5 * (c.at(3, y) + c.at(4, y)), 1e-6);
+    if (y < 10) {
+      EXPECT_NEAR(c.segmentCost(3, y, 3, y + 1), 1.0 + 0.5 * (c.at(3, y) + c.at(3, y + 1)), 1e-6);
+    }
+  }
+  // A long straight run along one row: length x (1 + that row's cost).
+  EXPECT_NEAR(c.segmentCost(2, 3, 25, 3), 23.0 * (1.0 + c.at(10, 3)), 1e-4);
+  // Always >= the length; symmetric; nearer the wall costs more.
+  std::mt19937 rng(3);
+  for (int k = 0; k < 200; ++k) {
+    const int x0 = rng() % 30, y0 = 1 + rng() % 10, x1 = rng() % 30, y1 = 1 + rng() % 10;
+    const double s = c.segmentCost(x0, y0, x1, y1);
+    EXPECT_GE(s, std::hypot(x1 - x0, y1 - y0) - 1e-12);
+    EXPECT_NEAR(s, c.segmentCost(x1, y1, x0, y0), 1e-9 * (1 + s));
+  }
+  EXPECT_GT(c.segmentCost(0, 2, 20, 2), c.segmentCost(0, 5, 20, 5));
+}
+
+TEST(ClearanceCost, RejectsBadParams) {
+  const DistanceField f = corridor(0.1);
+  ClearanceCost c;
+  ClearanceCost::Params p;
+  p.weight = -1.0;
+  EXPECT_THROW(c.build(f, p), InvalidArgument);
+  p.weight = 1.0;
+  p.decay = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(c.build(f, p), InvalidArgument);
+  EXPECT_THROW(c.build(DistanceField{}, ClearanceCost::Params{}), InvalidArgument);
+}
