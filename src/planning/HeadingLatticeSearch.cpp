@@ -113,6 +113,34 @@ struct HeadingLatticeSearch::Domain {
   std::size_t accepted = 0;
   int lx0, ly0, lx1, ly1;  // bounding box of the link cells: skips the lookup
   std::unordered_map<std::size_t, std::vector<std::uint32_t>> linksAt;
+  // The cost layer (SearchParams::cellCost): per heading, the layer offsets of the samples of a
+  // forward move from its start cell (sampleOff[sampleAt[h] .. sampleAt[h + 1])).
+  const float* layer = nullptr;
+  std::vector<std::int64_t> sampleOff;
+  std::vector<std::size_t> sampleAt;
+
+  void prepareCost() {
+    layer = p.cellCost;
+    if (!layer) return;
+    const HeadingSet& hs = L.set_;
+    sampleAt.assign(1, 0);
+    for (int h = 0; h < nh; ++h) {
+      const int dx = hs.dx(h), dy = hs.dy(h);
+      const int n = std::max(1, static_cast<int>(std::lround(hs.length(h))));
+      for (int k = 0; k <= n; ++k) {
+        const long ox = std::lround(double(k) * dx / n), oy = std::lround(double(k) * dy / n);
+        sampleOff.push_back(std::int64_t(oy) * L.width_ + ox);
+      }
+      sampleAt.push_back(sampleOff.size());
+    }
+  }
+  // 1 + the mean of the layer over the samples of heading h's forward move from cell (x, y).
+  double costFactor(int x, int y, int h) const {
+    const float* c = layer + (std::int64_t(y) * L.width_ + x);
+    double sum = 0.0;
+    for (std::size_t k = sampleAt[h]; k < sampleAt[h + 1]; ++k) sum += double(c[sampleOff[k]]);
+    return 1.0 + sum / double(sampleAt[h + 1] - sampleAt[h]);
+  }
 
   std::size_t stateCount() const { return linkBase + links.size() * nh; }
   template <class Push>
@@ -185,14 +213,17 @@ struct HeadingLatticeSearch::Domain {
       float dturn = 0.0f;
       if (m == HeadingMove::Forward) {
         cost = hs.length(s.h);
+        if (layer) cost *= costFactor(s.x, s.y, s.h);
       } else if (m == HeadingMove::Backward) {
         cost = hs.length(s.h) * p.reverseCost;
+        if (layer) cost *= costFactor(t.x, t.y, s.h);  // the forward move from t, reversed
         dturn = float(hs.length(s.h) * p.reverseTieBreak);
       } else {
         const double a = m == HeadingMove::TurnLeft ? hs.turnAngle(s.h) : hs.turnAngle(t.h);
         cost = p.turnCost * a;
         dturn = float(a);
       }
+      if (!(cost < std::numeric_limits<double>::infinity())) continue;  // a forbidden cell
       relax(L.index(t), cost, dturn, std::uint32_t(mv), [&, cost] {
         return cb.moveValid(s, m) ? cost : std::numeric_limits<double>::infinity();
       });
@@ -237,6 +268,9 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
            height_,
            -1,
            -1,
+           {},
+           nullptr,
+           {},
            {}};
   // Heuristic: max(0, N(centre - goal) - offset) (header comment).
   if (d.hk != GridHeuristic::Zero) {
@@ -256,6 +290,7 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
       d.lx1 = std::max(d.lx1, links[k].x);
       d.ly1 = std::max(d.ly1, links[k].y);
     }
+  d.prepareCost();
   SearchParams q = p;
   if (!q.checkInterval) q.checkInterval = 128;
   const SearchOutcome o = runAStar(d, ws_, q);

@@ -30,7 +30,10 @@ Grid randomGrid(int w, int h, double density, unsigned seed) {
 }
 
 // Reference: plain Dijkstra with std::priority_queue, written independently of CellLatticeSearch.
-double referenceCost(const Grid& g, GridCell s, GridCell t, int conn) {
+// With a cost layer (SearchParams::cellCost) a move costs length x (1 + mean of both ends'
+// values) and cells of value +infinity are never entered.
+double referenceCost(const Grid& g, GridCell s, GridCell t, int conn,
+                     const std::vector<float>* layer = nullptr) {
   if (g.blocked(s.x, s.y) || g.blocked(t.x, t.y)) return -1.0;
   std::vector<double> dist(g.b.size(), INFINITY);
   using QE = std::pair<double, int>;
@@ -51,7 +54,10 @@ double referenceCost(const Grid& g, GridCell s, GridCell t, int conn) {
         if (g.blocked(x + dx, y + dy)) continue;
         if (diag && (g.blocked(x + dx, y) || g.blocked(x, y + dy))) continue;
         const int j = (y + dy) * g.w + x + dx;
-        const double nd = d + (diag ? std::sqrt(2.0) : 1.0);
+        double step = diag ? std::sqrt(2.0) : 1.0;
+        if (layer) step *= 1.0 + 0.5 * (double((*layer)[i]) + double((*layer)[j]));
+        if (!std::isfinite(step)) continue;
+        const double nd = d + step;
         if (nd < dist[j]) {
           dist[j] = nd;
           q.push({nd, j});
@@ -122,6 +128,79 @@ TEST(CellLatticeSearch, MatchesReferenceDijkstraOnRandomGrids) {
         }
       }
     }
+  }
+}
+
+// SearchParams::cellCost: A* still finds the optimum of its (layered) cost, with the bitmap alone,
+// with an eager edge hook and with a lazy one; the cost of the returned path recomputed.
+TEST(CellLatticeSearch, CostLayerOptimalAgainstReferenceDijkstra) {
+  int solved = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Grid g = randomGrid(30 + int(seed) * 5, 25, 0.05 * seed, seed + 100);
+    std::mt19937 rng(seed * 31);
+    std::vector<float> layer(g.b.size());
+    std::uniform_real_distribution<float> u(0.0f, 4.0f);
+    for (auto& v : layer) v = u(rng) < 0.3f ? INFINITY : (u(rng) < 2.0f ? 0.0f : u(rng));
+    CellLatticeSearch astar(g.w, g.h, g.b.data());
+    for (int q = 0; q < 25; ++q) {
+      const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
+      layer[s.y * g.w + s.x] = 0.5f;  // sources and targets must be usable
+      layer[t.y * g.w + t.x] = 0.0f;
+      for (int conn : {4, 8}) {
+        const double ref = referenceCost(g, s, t, conn, &layer);
+        for (int mode = 0; mode < 3; ++mode) {
+          SearchParams p;
+          p.connectivity = conn;
+          p.heuristic = mode == 2 ? GridHeuristic::Euclidean : GridHeuristic::Octile;
+          p.cellCost = layer.data();
+          const std::vector<GridSource> src{{s, 0.0}};
+          auto pass = [](int, int, int, int, double base) { return base; };
+          CellSearchResult r;
+          if (mode == 0)
+            r = astar.search(s, t, p);
+          else if (mode == 1)
+            r = astar.search(src, t, p, edgeHook(pass));
+          else
+            r = astar.search(src, t, p, lazyEdgeHook(pass));
+          if (std::isinf(ref)) {
+            EXPECT_EQ(r.status, SearchStatus::NoPath);
+            continue;
+          }
+          ASSERT_EQ(r.status, SearchStatus::Found) << "seed " << seed << " q " << q;
+          EXPECT_NEAR(r.cost, ref, 1e-9 * (1.0 + ref)) << "seed " << seed << " q " << q;
+          double c = 0.0;
+          for (std::size_t i = 1; i < r.path.size(); ++i) {
+            const GridCell a = r.path[i - 1], b = r.path[i];
+            const bool diag = a.x != b.x && a.y != b.y;
+            c += (diag ? std::sqrt(2.0) : 1.0) *
+                 (1.0 + 0.5 * (double(layer[a.y * g.w + a.x]) + double(layer[b.y * g.w + b.x])));
+          }
+          EXPECT_NEAR(c, ref, 1e-9 * (1.0 + ref));
+          EXPECT_GE(c, checkedLength(g, r.path, conn) - 1e-9);
+          ++solved;
+        }
+      }
+    }
+  }
+  EXPECT_GT(solved, 60);
+}
+
+// An all-zero layer changes nothing: the same cost and the same path as without a layer.
+TEST(CellLatticeSearch, ZeroCostLayerGivesTheSamePath) {
+  const Grid g = randomGrid(50, 40, 0.2, 9);
+  const std::vector<float> zero(g.b.size(), 0.0f);
+  CellLatticeSearch a(g.w, g.h, g.b.data()), b(g.w, g.h, g.b.data());
+  std::mt19937 rng(4);
+  for (int q = 0; q < 30; ++q) {
+    const GridCell s = randomFree(g, rng), t = randomFree(g, rng);
+    SearchParams p;
+    const CellSearchResult r0 = a.search(s, t, p);
+    p.cellCost = zero.data();
+    const CellSearchResult r1 = b.search(s, t, p);
+    ASSERT_EQ(r0.status, r1.status);
+    EXPECT_EQ(r0.cost, r1.cost);
+    EXPECT_EQ(r0.path, r1.path);
+    EXPECT_EQ(r0.expansions, r1.expansions);
   }
 }
 

@@ -77,10 +77,13 @@ TEST(HeadingLatticeSearch, HeuristicNorms) {
 
 namespace {
 
-// Textbook Dijkstra over (x, y, h) with the same move rules, as the reference.
+// Textbook Dijkstra over (x, y, h) with the same move rules, as the reference. With a cost layer
+// (SearchParams::cellCost) a move of length L from cell a costs L x (1 + the mean of the layer at
+// the cells a + round(k (dx, dy) / n), k = 0..n, n = max(1, round(L))); a backward move is the
+// forward move from its target, reversed.
 double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, const HeadingSet& hs,
                      HeadingState start, int gx, int gy, double goalYaw, bool reverse, double rc,
-                     double tc) {
+                     double tc, const std::vector<float>* layer = nullptr) {
   const int n = hs.size();
   auto free = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < hgt && !blocked[y * w + x];
@@ -112,7 +115,20 @@ double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, c
       const int ax = sgn > 0 ? x : x - hs.dx(h), ay = sgn > 0 ? y : y - hs.dy(h);
       bool ok = true;
       for (const auto& [ox, oy] : hs.passedCells(h)) ok = ok && free(ax + ox, ay + oy);
-      if (ok) relax(x + sgn * hs.dx(h), y + sgn * hs.dy(h), h, hs.length(h) * (sgn > 0 ? 1.0 : rc));
+      double f = 1.0;
+      if (ok && layer) {
+        const int steps = std::max(1, int(std::lround(hs.length(h))));
+        double sum = 0.0;
+        for (int k = 0; k <= steps; ++k) {
+          const int sx = ax + int(std::lround(double(k) * hs.dx(h) / steps));
+          const int sy = ay + int(std::lround(double(k) * hs.dy(h) / steps));
+          sum += (*layer)[std::size_t(sy) * w + sx];
+        }
+        f = 1.0 + sum / (steps + 1);
+        ok = std::isfinite(f);
+      }
+      if (ok)
+        relax(x + sgn * hs.dx(h), y + sgn * hs.dy(h), h, hs.length(h) * f * (sgn > 0 ? 1.0 : rc));
     }
     relax(x, y, hs.next(h), tc * hs.turnAngle(h));
     relax(x, y, hs.prev(h), tc * hs.turnAngle(hs.prev(h)));
@@ -218,4 +234,68 @@ TEST(HeadingLatticeSearch, LazySourcesAndLinks) {
   // Bad parameters.
   p.reverseCost = 0.5;
   EXPECT_THROW(a.search(sources, links, p, cb), InvalidArgument);
+}
+
+// SearchParams::cellCost on the heading lattice: A* finds the optimum of the layered cost.
+TEST(HeadingLatticeSearch, CostLayerOptimalAgainstDijkstra) {
+  std::mt19937 rng(21);
+  const int w = 22, hgt = 18;
+  int solved = 0;
+  for (int n : {8, 16, 32}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      std::vector<std::uint8_t> blocked(std::size_t(w) * hgt);
+      for (auto& b : blocked) b = std::uniform_real_distribution<>(0, 1)(rng) < 0.12;
+      std::vector<float> layer(blocked.size());
+      for (auto& v : layer) {
+        const double u = std::uniform_real_distribution<>(0, 1)(rng);
+        v = u < 0.08 ? INFINITY : u < 0.5 ? 0.0f : float(3.0 * u);
+      }
+      const HeadingState start{1, 1, int(rng() % n)};
+      const int gx = w - 2, gy = hgt - 3;
+      blocked[start.y * w + start.x] = 0;
+      blocked[gy * w + gx] = 0;
+      layer[start.y * w + start.x] = 0.0f;
+      layer[gy * w + gx] = 0.0f;
+      const bool reverse = trial % 3 != 0;
+      const double rc = trial % 2 ? 1.0 : 1.5, tc = trial % 4 < 2 ? 0.0 : 0.5;
+      HeadingLatticeSearch a;
+      a.setSize(w, hgt, n);
+      const HeadingSet& hs = a.headings();
+      SearchParams p;
+      p.headings = n;
+      p.reverse = reverse;
+      p.reverseCost = rc;
+      p.turnCost = tc;
+      p.hasGoalPoint = true;
+      p.goalX = gx;
+      p.goalY = gy;
+      p.cellCost = layer.data();
+      HeadingSearchCallbacks cb;
+      auto free = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < w && y < hgt && !blocked[y * w + x];
+      };
+      cb.moveValid = [&](const HeadingState& s, HeadingMove m) {
+        if (m == HeadingMove::TurnLeft || m == HeadingMove::TurnRight) return true;
+        const HeadingState from = m == HeadingMove::Forward ? s : a.apply(s, m);
+        for (const auto& [ox, oy] : hs.passedCells(s.h))
+          if (!free(from.x + ox, from.y + oy)) return false;
+        return true;
+      };
+      const std::vector<HeadingGoalLink> links = {{gx, gy, 0.0, 0.0, 0.0}};
+      const double ref =
+          referenceCost(w, hgt, blocked, hs, start, gx, gy, 0.0, reverse, rc, tc, &layer);
+      for (GridHeuristic hk : {GridHeuristic::Octile, GridHeuristic::Zero}) {
+        p.heuristic = hk;
+        const HeadingSearchResult r = a.search({{start, 0.0, 0.0}}, links, p, cb);
+        if (!std::isfinite(ref)) {
+          EXPECT_EQ(r.status, SearchStatus::NoPath);
+          continue;
+        }
+        ASSERT_TRUE(r.found()) << n << " " << trial;
+        EXPECT_NEAR(r.cost, ref, 1e-6 * (1.0 + ref)) << "headings " << n << " trial " << trial;
+        ++solved;
+      }
+    }
+  }
+  EXPECT_GT(solved, 20);
 }

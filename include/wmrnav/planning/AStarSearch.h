@@ -74,6 +74,14 @@ struct SearchParams {
   /// Called at the same interval with (expansions so far, OPEN size).
   std::function<void(std::uint64_t, std::size_t)> progress;
 
+  /// Extra travel cost per unit length of each lattice cell (row-major, lattice width x height,
+  /// >= 0; +infinity: the cell is never entered), e.g. ClearanceCost::layer(); nullptr = lengths
+  /// only (the default, bit for bit). A move of length L costs L x (1 + mean of the layer at its
+  /// cells: both ends on the cell lattice; on the heading lattice the cells nearest to the points
+  /// k/n of the move, k = 0..n, n = max(1, round(L))): never below its length, so every length
+  /// heuristic stays admissible and consistent. Turns and connections are unchanged.
+  const float* cellCost = nullptr;
+
   // ---- cell lattice ----
   int connectivity = 8;  ///< 4 or 8
   /// The heuristic is max(0, h - hOffset): admissible when any cell within hOffset (cells) of the

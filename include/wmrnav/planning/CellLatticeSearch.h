@@ -12,6 +12,7 @@
 // (flat records, 16-byte heap entries; reset by generation stamps, never cleared per query).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -211,6 +212,20 @@ struct CellLatticeSearch::Domain {
   std::int64_t off[8];
   std::vector<std::uint8_t>* failed = nullptr;  // lazy hooks only
   std::vector<std::size_t>* touched = nullptr;
+  const float* cost = nullptr;  // SearchParams::cellCost (unpadded, row-major)
+  std::int64_t costOff[8] = {};
+
+  // The cost layer's index of a padded id.
+  std::size_t costIndex(std::size_t id) const {
+    return (id / g.pw_ - 1) * static_cast<std::size_t>(g.width_) + (id % g.pw_ - 1);
+  }
+  // Move of direction d into `to` from `from` (padded ids): length x (1 + mean of both ends).
+  double moveCost(std::size_t from, int d) const {
+    const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+    if (!cost) return base;
+    const std::size_t i = costIndex(from);
+    return base * (1.0 + 0.5 * (double(cost[i]) + double(cost[i + costOff[d]])));
+  }
 
   static constexpr bool kLazy = detail::hookIsLazy<std::decay_t<Hook>>();
 
@@ -293,7 +308,7 @@ struct CellLatticeSearch::Domain {
       if ((d & 1) && (blk[p + off[d - 1]] || blk[p + off[(d + 1) & 7]])) continue;
       const CellSearchNode* pn = closedNode(p);
       if (!pn) continue;
-      const double c = pn->g + ((d & 1) ? griddir::kSqrt2 : 1.0);
+      const double c = pn->g + moveCost(p, d);
       if (c < best) {
         best = c;
         code = static_cast<std::uint32_t>(d);
@@ -319,9 +334,22 @@ struct CellLatticeSearch::Domain {
     int dirIn = -1;
     if constexpr (std::decay_t<Hook>::kActive)
       dirIn = n.parent == kFromSource ? -1 : static_cast<int>(n.parent);
+    // The cost layer (SearchParams::cellCost): length x (1 + mean of both ends).
+    std::size_t ci = 0;
+    double half = 0.0;
+    if (cost) {
+      ci = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.width_) +
+           static_cast<std::size_t>(cx);
+      half = 0.5 * double(cost[ci]);
+      if (!(half < std::numeric_limits<double>::infinity())) return;  // a forbidden cell
+    }
     for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
       if (!allowed[d]) continue;
-      const double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+      double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+      if (cost) {
+        base *= 1.0 + half + 0.5 * double(cost[ci + costOff[d]]);
+        if (!(base < std::numeric_limits<double>::infinity())) continue;
+      }
       const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
       auto ht = [&] { return heuristicAt(cx + griddir::kDx[d], cy + griddir::kDy[d]); };
       if constexpr (kLazy) {
@@ -353,6 +381,12 @@ void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell tar
       inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0),
       p.hOffset,
       {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw}};
+  if (p.cellCost) {
+    const std::int64_t w = width_;
+    dom.cost = p.cellCost;
+    const std::int64_t co[8] = {1, 1 + w, w, w - 1, -1, -1 - w, -w, 1 - w};
+    std::copy(co, co + 8, dom.costOff);
+  }
   if constexpr (decltype(dom)::kLazy) {
     if (lazyFailed_.size() != blocked_.size()) lazyFailed_.assign(blocked_.size(), 0);
     dom.failed = &lazyFailed_;
