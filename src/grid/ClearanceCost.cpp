@@ -70,6 +70,64 @@ std::size_t ClearanceCost::forbiddenCells() const {
   return static_cast<std::size_t>(std::count(layer_.begin(), layer_.end(), kInfF));
 }
 
+double ClearanceCost::bottleneck(const DistanceField& d, double inscribed, double cap, int ax,
+                                 int ay, int bx, int by, double exemptRadius) {
+  const int w = d.width(), h = d.height();
+  auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
+  if (d.empty() || !(cap > 0.0) || !inside(ax, ay) || !inside(bx, by)) return 0.0;
+  constexpr int kLevels = 256;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  // Level of each cell (kLevels = at least cap), then a counting sort, highest level first.
+  std::vector<std::uint16_t> level(n);
+  std::vector<std::uint32_t> count(kLevels + 2, 0);
+  const float* dist = d.data();
+  const double r2 = exemptRadius * exemptRadius;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const double c = static_cast<double>(dist[i]) - inscribed;
+      int l = c >= cap ? kLevels : c <= 0.0 ? 0 : static_cast<int>(c / cap * kLevels);
+      if (double(x - ax) * (x - ax) + double(y - ay) * (y - ay) <= r2 ||
+          double(x - bx) * (x - bx) + double(y - by) * (y - by) <= r2)
+        l = kLevels;
+      level[i] = static_cast<std::uint16_t>(l);
+      ++count[kLevels - l + 1];
+    }
+  for (int k = 1; k <= kLevels + 1; ++k) count[k] += count[k - 1];
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[count[kLevels - level[i]]++] = std::uint32_t(i);
+  // Union-find (path halving, union by index); parent = n: not yet activated.
+  std::vector<std::uint32_t> parent(n, std::uint32_t(n));
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
+  const std::uint32_t a = std::uint32_t(std::size_t(ay) * w + ax);
+  const std::uint32_t b = std::uint32_t(std::size_t(by) * w + bx);
+  std::size_t k = 0;
+  for (int l = kLevels; l >= 0; --l) {
+    for (; k < n && level[order[k]] == l; ++k) {
+      const std::uint32_t i = order[k];
+      parent[i] = i;
+      const int x = int(i % std::uint32_t(w)), y = int(i / std::uint32_t(w));
+      const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+      for (int q = 0; q < 4; ++q) {
+        if (!inside(nx[q], ny[q])) continue;
+        const std::uint32_t j = std::uint32_t(std::size_t(ny[q]) * w + nx[q]);
+        if (parent[j] == n) continue;
+        const std::uint32_t ri = find(i), rj = find(j);
+        if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+      }
+    }
+    if (parent[a] != n && parent[b] != n && find(a) == find(b))
+      return std::min(cap, cap * l / kLevels);
+  }
+  return 0.0;
+}
+
 double ClearanceCost::sample(double x, double y) const {
   // Bilinear between the four centres around (x, y); corners of zero weight are skipped (so an
   // exact centre or an edge midpoint reads only its own cells, and inf * 0 never occurs).

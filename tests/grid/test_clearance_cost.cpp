@@ -121,3 +121,54 @@ TEST(ClearanceCost, RejectsBadParams) {
   EXPECT_THROW(c.build(f, p), InvalidArgument);
   EXPECT_THROW(c.build(DistanceField{}, ClearanceCost::Params{}), InvalidArgument);
 }
+
+// The bottleneck against brute force: the largest threshold whose cells connect a and b (BFS).
+TEST(ClearanceCost, BottleneckMatchesThresholdSearch) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int w = 10 + int(rng() % 25), h = 8 + int(rng() % 20);
+    std::vector<std::uint8_t> b(std::size_t(w) * h, 0);
+    std::bernoulli_distribution on(0.05 + 0.01 * (trial % 10));
+    for (auto& c : b) c = on(rng) ? 1 : 0;
+    DistanceField f;
+    f.build(w, h, b.data(), 0.1, trial % 2 == 0);
+    const int ax = int(rng() % w), ay = int(rng() % h), bx = int(rng() % w), by = int(rng() % h);
+    const double cap = 0.3, inscribed = 0.05, exempt = trial % 3 == 0 ? 0.0 : 1.5;
+    const double got = ClearanceCost::bottleneck(f, inscribed, cap, ax, ay, bx, by, exempt);
+    auto value = [&](int x, int y) {
+      if (std::hypot(x - ax, y - ay) <= exempt || std::hypot(x - bx, y - by) <= exempt) return cap;
+      return std::min(cap, std::max(0.0, double(f.at(x, y)) - inscribed));
+    };
+    auto connects = [&](double t) {
+      std::vector<std::uint8_t> seen(b.size(), 0);
+      std::vector<std::pair<int, int>> stack;
+      if (value(ax, ay) < t) return false;
+      stack.push_back({ax, ay});
+      seen[std::size_t(ay) * w + ax] = 1;
+      while (!stack.empty()) {
+        auto [x, y] = stack.back();
+        stack.pop_back();
+        if (x == bx && y == by) return true;
+        const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+        for (int q = 0; q < 4; ++q) {
+          if (nx[q] < 0 || ny[q] < 0 || nx[q] >= w || ny[q] >= h) continue;
+          auto& s = seen[std::size_t(ny[q]) * w + nx[q]];
+          if (s || value(nx[q], ny[q]) < t) continue;
+          s = 1;
+          stack.push_back({nx[q], ny[q]});
+        }
+      }
+      return false;
+    };
+    // Exact maximin over the distinct values, then the 1/256 rounding down.
+    double best = 0.0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (value(x, y) > best && connects(value(x, y))) best = value(x, y);
+    EXPECT_LE(got, best + 1e-12) << trial;
+    EXPECT_GE(got, best - cap / 256.0 - 1e-9) << trial;
+    if (got > 0.0) {
+      EXPECT_TRUE(connects(got)) << trial;
+    }
+  }
+}

@@ -52,6 +52,15 @@ class ClearanceCost {
   /// The extra cost of a clearance estimate c [m] (before the floor).
   double extraAt(double c) const;
 
+  /// The bottleneck (maximin) clearance estimate [m] of the widest 4-connected cell path from
+  /// cell `a` to cell `b`, capped at `cap`: the largest t such that the cells with
+  /// min(d - inscribed, cap) >= t (cells within `exemptRadius` cells of a or b counting as
+  /// `cap`) connect a and b; rounded down to cap / 256. 0 when a or b is outside or they never
+  /// connect. Union-find over the cells in decreasing order, stopped once a and b connect, so
+  /// only cells at least that clear are visited.
+  static double bottleneck(const DistanceField& d, double inscribed, double cap, int ax, int ay,
+                           int bx, int by, double exemptRadius);
+
   /// Cost [cells] of the straight segment between cell centres (x0, y0) - (x1, y1): its length x
   /// (1 + the mean of the extra cost), the mean by the trapezoidal rule over samples every
   /// <= 0.5 cell, each sample bilinear between the centres around it (so a 4-neighbour move costs
