@@ -38,6 +38,14 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
   declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
+  declareParam<double>("clearance_weight", this, &AStar::setClearanceWeight,
+                       &AStar::getClearanceWeight, "0.:0.1:10.");
+  declareParam<double>("clearance_decay", this, &AStar::setClearanceDecay,
+                       &AStar::getClearanceDecay, "0.:1.:100.");
+  declareParam<double>("clearance_range", this, &AStar::setClearanceRange,
+                       &AStar::getClearanceRange, "0.:0.05:5.");
+  declareParam<std::string>("clearance_floor", this, &AStar::setClearanceFloor,
+                            &AStar::getClearanceFloor);
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -150,7 +158,19 @@ void AStar::setup() {
   headingLattice_ = choice.headingLattice;
   headings_ = choice.headings;
   const double res = choice.resolution;
-  autoNote_ = choice.note;
+  setupNote_ = choice.note;
+  const bool clearanceWanted = clearanceWeight_ > 0.0 || clearanceFloor_ != 0.0;
+  if (clearanceWanted && !m.fast) {
+    // Never silent: the generic path has no map to build a distance field from.
+    setupNote_ +=
+        ", clearance cost off (generic validity path: needs wmrnav::FootprintValidityChecker)";
+    OMPL_WARN(
+        "%s: clearance_weight / clearance_floor ignored: the validity checker is not a "
+        "wmrnav::FootprintValidityChecker (no distance field)",
+        getName().c_str());
+  }
+  autoNote_ = setupNote_;
+  clearanceNote_.clear();
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
     m.lattice = Lattice::over(bounds, res);
@@ -235,26 +255,53 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
                       std::to_string(m.buildSeconds) + " s)");
     }
     m.validity->begin(ptc);
-    if (m.se2 && headingLattice_) return solveHeading(ptc, region);
-    bool finer = false;
-    for (Impl::CellLevel& l : m.coarse) {
-      if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
-      if (!l.ready) {
-        l.validity->prepare([&ptc] { return ptc(); });  // generic: nothing to build
-        l.search.setMap(l.lattice.width, l.lattice.height, l.validity->cellBitmap());
-        l.ready = true;
-      }
-      l.validity->begin(ptc);
-      const ob::PlannerStatus st =
-          solveCell(ptc, region, l.lattice, *l.validity, l.search, false, finer);
-      if (!finer) return st;
+    if (!prepareClearance(ptc, true))
+      return fail(ob::PlannerStatus::TIMEOUT,
+                  "time limit reached while building the clearance cost");
+    const bool floored = m.clearance.params().floor > 0.0;
+    ob::PlannerStatus st = solveLattices(ptc, region);
+    if (floored && m.exhausted && !ptc()) {
+      // The floor is a clearance estimate, the lattice's moves are exact: when it left no path,
+      // search again without it (never makes a solvable query unsolvable), and say so.
+      const std::string note = clearanceNote_;
+      if (!prepareClearance(ptc, false))
+        return fail(ob::PlannerStatus::TIMEOUT,
+                    "time limit reached while building the clearance cost");
+      clearanceNote_ = note + "; no path above the floor: searched again without it";
+      autoNote_ = setupNote_ + ", " + clearanceNote_;
+      OMPL_INFORM("%s: %s", getName().c_str(), clearanceNote_.c_str());
       m.links.clear();
       m.reachedLink.reset();
+      lastFailure_.clear();
+      st = solveLattices(ptc, region);
     }
-    return solveCell(ptc, region, m.lattice, *m.validity, m.search, true, finer);
+    return st;
   } catch (const std::exception& e) {
     return fail(ob::PlannerStatus::CRASH, std::string("internal error: ") + e.what());
   }
+}
+
+ob::PlannerStatus AStar::solveLattices(const ob::PlannerTerminationCondition& ptc,
+                                       const ob::GoalRegion* region) {
+  Impl& m = *impl_;
+  m.exhausted = false;
+  if (m.se2 && headingLattice_) return solveHeading(ptc, region);
+  bool finer = false;
+  for (Impl::CellLevel& l : m.coarse) {
+    if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
+    if (!l.ready) {
+      l.validity->prepare([&ptc] { return ptc(); });  // generic: nothing to build
+      l.search.setMap(l.lattice.width, l.lattice.height, l.validity->cellBitmap());
+      l.ready = true;
+    }
+    l.validity->begin(ptc);
+    const ob::PlannerStatus st =
+        solveCell(ptc, region, l.lattice, *l.validity, l.search, false, finer);
+    if (!finer) return st;
+    m.links.clear();
+    m.reachedLink.reset();
+  }
+  return solveCell(ptc, region, m.lattice, *m.validity, m.search, true, finer);
 }
 
 void AStar::getPlannerData(ob::PlannerData& data) const {

@@ -165,17 +165,10 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   };
 
   // ---- search ----------------------------------------------------------------------------
-  SearchParams p;
+  SearchParams p = searchParams(v, ptc);
   p.connectivity = connectivity_;
-  p.heuristic = static_cast<GridHeuristic>(heuristic_);
-  p.weight = weight_;
-  p.maxExpansions = maxExpansions_;
-  p.checkInterval = 128;
-  p.terminate = [&] { return v.timedOut() || ptc(); };
-  p.progress = [&](std::uint64_t e, std::size_t open) {
-    expansions_ = e;
-    openSize_ = open;
-  };
+  // The clearance cost lives on the fine lattice (the coarse levels are the generic path's).
+  if (&lat == &m.lattice) p.cellCost = m.clearance.layer();
   GridCell target{0, 0};
   if (m.goals.size() == 1) {
     lat.cellOf(m.goals[0].x, m.goals[0].y, target.x, target.y);
@@ -206,6 +199,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
 
   const bool timedOut = v.timedOut() || r.status == SearchStatus::Terminated;
   const bool found = r.found() && !v.timedOut();
+  m.exhausted = r.status == SearchStatus::NoPath && !timedOut;
   const ob::PlannerStatus failStatus =
       timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
   if (!found && !timedOut && !last) {

@@ -132,21 +132,13 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
   };
 
   // ---- search ----------------------------------------------------------------------------
-  SearchParams p;
+  SearchParams p = searchParams(v, ptc);
   p.headings = headings_;
   p.reverse = reverse_;
   p.reverseCost = reverseCost_;
   p.turnCost = tc;
   p.reverseTieBreak = reverseTie;
-  p.heuristic = static_cast<GridHeuristic>(heuristic_);
-  p.weight = weight_;
-  p.maxExpansions = maxExpansions_;
-  p.checkInterval = 128;
-  p.terminate = [&] { return v.timedOut() || ptc(); };
-  p.progress = [&](std::uint64_t e, std::size_t open) {
-    expansions_ = e;
-    openSize_ = open;
-  };
+  p.cellCost = m.clearance.layer();
   if (m.goals.size() == 1) {
     p.hasGoalPoint = true;
     p.goalX = (m.goals[0].x - lat.origin.x()) / res - 0.5;
@@ -166,6 +158,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
 
   const bool found = r.found() && !v.timedOut();
   const bool timeout = v.timedOut() || r.status == SearchStatus::Terminated;
+  m.exhausted = r.status == SearchStatus::NoPath && !timeout;
   ob::PlannerStatus failStatus = timeout ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
   if (!found) {
     const std::string n = std::to_string(r.expansions);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "wmrnav/grid/ClearanceCost.h"
 #include "wmrnav/grid/Lattice.h"
 #include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/LatticeValidity.h"
@@ -37,6 +38,10 @@ struct AStar::Impl {
   bool mapReady = false;          // validity prepared and the search map set for this setup
   double buildSeconds = 0.0;      // CPU time of the last map build (inside solve)
   std::vector<CellLevel> coarse;  // coarsest first; empty: the lattice alone
+  // The clearance cost of this query on `lattice` (inactive when off), and whether the last
+  // search ended with OPEN exhausted (the floor's fallback).
+  ClearanceCost clearance;
+  bool exhausted = false;
   // The lattice and search of the last cell-lattice solve (planner data).
   const Lattice* solvedLattice = nullptr;
   const CellLatticeSearch* solvedSearch = nullptr;
@@ -83,6 +88,8 @@ struct AStar::Impl {
 
   void clearQuery() {
     hadSearch = false;
+    clearance = ClearanceCost{};
+    exhausted = false;
     solvedLattice = nullptr;
     solvedSearch = nullptr;
     solvedResolution = 0.0;

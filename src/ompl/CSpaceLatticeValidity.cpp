@@ -50,6 +50,16 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     return true;
   }
 
+  const DistanceField* distanceField() override {
+    if (!ready_) return nullptr;
+    if (field_.empty()) {
+      const std::vector<std::uint8_t> blocked =
+          cspace_ ? cspace_->obstacleBitmap() : cgrid_->blockedBitmap();
+      field_.build(lattice_.width, lattice_.height, blocked.data(), lattice_.resolution, true);
+    }
+    return &field_;
+  }
+
   std::uint64_t exactChecks() const override {
     if (cspace_) return cspace_->exactChecks();
     if (cgrid_) return cgrid_->collisionChecks();
@@ -160,6 +170,7 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   const FootprintValidityChecker& fc_;
   std::unique_ptr<HeadingCSpace> cspace_;
   std::unique_ptr<ConfigurationGrid> cgrid_;
+  DistanceField field_;
   bool ready_ = false;
 };
 

@@ -76,6 +76,7 @@
 #include <vector>
 
 #include "wmrnav/grid/Lattice.h"
+#include "wmrnav/ompl/AStarDefaults.h"
 #include "wmrnav/ompl/LatticePlanner.h"
 #include "wmrnav/ompl/LatticeValidity.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
@@ -131,7 +132,8 @@ class AStar : public LatticePlanner {
   void setHeadings(int n);
   int getHeadings() const { return headingsSetting_; }
   int effectiveHeadings() const { return headings_; }
-  /// One line: the lattice, headings and resolution setup() chose, and which were automatic.
+  /// One line: the lattice, headings and resolution setup() chose, and which were automatic;
+  /// after a solve also its clearance settings (clearanceNote()).
   const std::string& automaticChoices() const { return autoNote_; }
   void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
   bool getReverse() const { return reverse_; }
@@ -139,6 +141,28 @@ class AStar : public LatticePlanner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
+
+  // ---- clearance-aware cost (docs/clearance.md; both lattices, fast path only) ----
+  // A move of length L costs L x (1 + mean extra cost of its cells), the extra cost of a cell
+  // weight x exp(-decay x c) where the footprint's clearance estimate c = d - inscribed radius
+  // (d: distance field at the cell centre) is below range, else 0; the heuristic stays admissible.
+  // On the generic validity path there is no distance field: the cost is off and
+  // automaticChoices() says so.
+  /// >= 0 (default 1; 0 with clearance_floor = 0: today's shortest paths).
+  void setClearanceWeight(double w);
+  double getClearanceWeight() const { return clearanceWeight_; }
+  void setClearanceDecay(double k);  ///< >= 0 [1/m] (default 10)
+  double getClearanceDecay() const { return clearanceDecay_; }
+  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.4)
+  double getClearanceRange() const { return clearanceRange_; }
+  /// "auto" (default: 0.6) or a fraction f in [0, 1] (0 = no floor): cells whose clearance
+  /// estimate is below f x min(bottleneck, 0.3 m), the bottleneck being that of the widest
+  /// corridor between start and goal, are not entered (except near start and goal). When the
+  /// search then finds no path it runs again without the floor (recorded in clearanceNote()).
+  void setClearanceFloor(const std::string& f);
+  std::string getClearanceFloor() const;
+  /// One line: the clearance settings the last solve used (floor, bottleneck, fallbacks).
+  const std::string& clearanceNote() const { return clearanceNote_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -165,8 +189,16 @@ class AStar : public LatticePlanner {
                                       LatticeValidity& v, CellLatticeSearch& search, bool last,
                                       bool& finer);
 
+  /// The search on the lattice in use (coarse-to-fine levels first on the cell lattice).
+  ompl::base::PlannerStatus solveLattices(const ompl::base::PlannerTerminationCondition& ptc,
+                                          const ompl::base::GoalRegion* region);
   ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc,
                                          const ompl::base::GoalRegion* region);
+  /// The clearance cost layer of this query (Impl::clearance) under ptc, with or without the
+  /// floor; false when ptc stopped it.
+  bool prepareClearance(const ompl::base::PlannerTerminationCondition& ptc, bool withFloor);
+  /// The search options both lattices share (heuristic, weight, limits, ptc polling, progress).
+  SearchParams searchParams(LatticeValidity& v, const ompl::base::PlannerTerminationCondition& ptc);
   void cellPlannerData(ompl::base::PlannerData& data) const;
   void headingPlannerData(ompl::base::PlannerData& data) const;
 
@@ -187,6 +219,11 @@ class AStar : public LatticePlanner {
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
+  double clearanceWeight_ = astar_defaults::kClearanceWeight;
+  double clearanceDecay_ = astar_defaults::kClearanceDecay;
+  double clearanceRange_ = astar_defaults::kClearanceRange;
+  double clearanceFloor_ = -1.0;  // < 0: auto
+  std::string setupNote_, clearanceNote_;
 };
 
 }  // namespace wmrnav

@@ -88,5 +88,16 @@ std::vector<int> coarseFactors(const AStarProblemTraits& p, const AStarSettings&
 /// Applies the rules to the settings that are automatic.
 AStarChoices choose(const AStarProblemTraits& p, const AStarSettings& s);
 
+/// Clearance-aware cost defaults (AStar::setClearanceWeight etc., docs/clearance.md): the extra
+/// travel cost per unit length is kClearanceWeight x exp(-kClearanceDecay x c) where the
+/// footprint's clearance estimate c [m] is below kClearanceRange; cells below the floor,
+/// kClearanceFloorFraction x the bottleneck clearance of the widest corridor between start and
+/// goal capped at kClearanceCap, are not entered (away from start and goal).
+constexpr double kClearanceWeight = 1.0;
+constexpr double kClearanceDecay = 10.0;  // 1/m
+constexpr double kClearanceRange = 0.4;   // m
+constexpr double kClearanceFloorFraction = 0.6;
+constexpr double kClearanceCap = 0.3;  // m
+
 }  // namespace astar_defaults
 }  // namespace wmrnav

@@ -23,6 +23,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "wmrnav/grid/DistanceField.h"
 #include "wmrnav/grid/Lattice.h"
 #include "wmrnav/planning/HeadingLatticeSearch.h"
 #include "wmrnav/scene/Pose2.h"
@@ -53,6 +54,13 @@ class LatticeValidity {
   virtual std::uint64_t exactChecks() const { return 0; }
   /// Whether this is the configuration-space (fast) path.
   virtual bool fast() const = 0;
+  /// The distance field of the lattice (DistanceField.h; the clearance cost, any-angle line of
+  /// sight), built on first use after prepare() and kept as long as this object; nullptr on the
+  /// generic path (no map to rasterise). Footprint robots: from the configuration space's
+  /// obstacle raster, a lower bound of the distance to the obstacles; point robots: from the
+  /// grid's blocked cells (exact for a grid map aligned with the lattice). The lattice's outside
+  /// counts as blocked.
+  virtual const DistanceField* distanceField() { return nullptr; }
 
   /// Starts a query: expensive checks poll ptc (every 16) and set timedOut().
   void begin(const ompl::base::PlannerTerminationCondition& ptc);
