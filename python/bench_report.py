@@ -108,7 +108,8 @@ def load_runs(db):
     query_expr = "e.query" if "query" in ecols else "e.name"
     qidx_expr = "e.query_index" if "query_index" in ecols else "0"
     want = ["time", "solved", "approximate_solution", "footprint_collision", "path_length",
-            "max_curvature", "min_clearance", "aol", "smoothing_time", "status"]
+            "max_curvature", "min_clearance", "median_clearance", "aol", "smoothing_time",
+            "status"]
     sel = ", ".join("r.%s" % c if c in rcols else "NULL" for c in want)
     rows = cur.execute(
         "SELECT e.id, e.name, %s, %s, %s, e.timelimit, p.name, %s FROM runs r "

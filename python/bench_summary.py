@@ -6,8 +6,11 @@
 Per time limit: success % (exact, no footprint collision), median planning time over all runs,
 median path length relative to the reference planner on the same query (per-query medians, so
 scenes of different size do not mix), median path length and median max curvature over
-successful runs, and the number of queries where the planner's median length beats the
-reference's, and the failures by reason (python/bench_report.py defines them).
+successful runs, the median over successful runs of each path's minimum and of its median
+footprint clearance (the runner's "min clearance" / "median clearance": CollisionWorld::clearance
+of the real footprint at the 500 interpolated states; "–" for databases without the median
+column), the number of queries where the planner's median length beats the reference's, and the
+failures by reason (python/bench_report.py defines them).
 Exit status: 0, or 2 for a missing or empty database.
 """
 import argparse
@@ -55,9 +58,9 @@ def main():
                 ref[e] = med(v)
         print("\n**%g s per run** (%d queries)\n" % (tl, len(exps)))
         print("| planner | success %% | median time [s] | length / %s | median length [m] | "
-              "median max curvature [1/m] | shorter than %s | failures |"
-              % (a.reference, a.reference))
-        print("|---|---:|---:|---:|---:|---:|---:|---|")
+              "median max curvature [1/m] | min clearance [m] | median clearance [m] | "
+              "shorter than %s | failures |" % (a.reference, a.reference))
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         for p in planners:
             pr = [r for r in rr if r["planner"] == p]
             if not pr:
@@ -70,10 +73,12 @@ def main():
                     ratios.append(med(v) / ref[e])
                     both += 1
                     wins += med(v) < ref[e] - 1e-9
-            print("| %s | %.0f | %s | %s | %s | %s | %s | %s |" % (
+            print("| %s | %.0f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 p, 100.0 * len(ok) / len(pr), f(med([r["time"] for r in pr if r["time"] is not None])),
                 f(med(ratios)), f(med([r["path_length"] for r in ok])),
                 f(med([r["max_curvature"] for r in ok if r["max_curvature"] is not None])),
+                f(med([r["min_clearance"] for r in ok if r["min_clearance"] is not None])),
+                f(med([r["median_clearance"] for r in ok if r["median_clearance"] is not None])),
                 "%d / %d" % (wins, both) if p != a.reference else "–", reasons_text(pr)))
     return 0
 

@@ -244,7 +244,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  // LOG_NONE: infeasible margins make A* log "invalid start" errors, which are expected here.
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   const double tStart = threadCpu();
   std::printf(
       "best = certified bottleneck clearance (bisection to %.2f m, cap %.2f m); smoothed = "
@@ -252,10 +253,10 @@ int main(int argc, char** argv) {
       "cold, median of %d\n\n",
       kResolution, kCap, runs);
   std::printf(
-      "| query | best [m] | raw A* min [m] | smoothed min [m] | smoothed exact min [m] | "
-      "smoothed median [m] | min / best | pass | A* ms (defaults) | A* ms (clearance_weight 0) "
-      "| ratio |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|\n");
+      "| query | best [m] | infeasible at [m] | raw A* min [m] | smoothed min [m] | smoothed "
+      "exact min [m] | smoothed median [m] | min / best | pass | smoothed min, keep_clearance 0 "
+      "[m] | A* ms (defaults) | A* ms (clearance_weight 0) | ratio |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|\n");
   int n = 0, pass = 0;
   std::vector<double> ratios, sumD, sumZ;
   double totalD = 0.0, totalZ = 0.0;
@@ -280,6 +281,16 @@ int main(int argc, char** argv) {
       if (rs->solve(kTimeLimit) == ob::PlannerStatus::EXACT_SOLUTION)
         rawMin = computePathMetrics(solutionPoses(*rs), &real).minClearance;
     }
+    // The smoother without keep_clearance (as before issue 12) on the same A* path.
+    double offMin = NAN;
+    {
+      auto os = makeSimpleSetup(q.scene);
+      os->setPlanner(PlannerRegistry::instance().create("wmrnav::Smoothed(wmrnav::AStar)",
+                                                        os->getSpaceInformation(),
+                                                        {{"bspline_keep_clearance", "0"}}));
+      if (os->solve(kTimeLimit) == ob::PlannerStatus::EXACT_SOLUTION)
+        offMin = computePathMetrics(solutionPoses(*os), &real).minClearance;
+    }
     std::vector<double> td, tz;
     for (int i = 0; i < runs; ++i) {
       td.push_back(timeAStar(q, false).ms);
@@ -292,10 +303,13 @@ int main(int argc, char** argv) {
     const bool passed = ok && sm.minClearance >= 0.5 * best.value;
     ++n;
     pass += passed;
-    std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %s | %.1f | %.1f | %.2f |\n",
-                q.label.c_str(), best.value, rawMin, sm.minClearance, exact, sm.medianClearance,
-                best.value > 0 ? sm.minClearance / best.value : NAN, passed ? "yes" : "NO", md, mz,
-                md / mz);
+    char infeasible[32] = "–";
+    if (best.value < kCap) std::snprintf(infeasible, sizeof infeasible, "%.3f", best.infeasible);
+    std::printf(
+        "| %s | %.3f | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %s | %.3f | %.1f | %.1f | %.2f |\n",
+        q.label.c_str(), best.value, infeasible, rawMin, sm.minClearance, exact, sm.medianClearance,
+        best.value > 0 ? sm.minClearance / best.value : NAN, passed ? "yes" : "NO", offMin, md, mz,
+        md / mz);
     std::fflush(stdout);
   }
   std::printf("\nqueries %d, pass (smoothed min >= 0.5 x best): %d/%d\n", n, pass, n);

@@ -116,6 +116,23 @@ def test_per_query_tables_with_quartiles_and_failure_reasons(sweep):
     assert summary.returncode == 0 and "approximate ×2" in summary.stdout, summary.stdout
 
 
+def test_summary_has_min_and_median_clearance_columns(sweep):
+    work, _ = sweep
+    summary = run(["/usr/bin/python3", PY / "bench_summary.py", work / "report" / "benchmark.db"])
+    assert summary.returncode == 0, summary.stderr
+    header = next(l for l in summary.stdout.splitlines() if l.startswith("| planner |"))
+    names = [c.strip() for c in header.strip("|").split("|")]
+    i, j = names.index("min clearance [m]"), names.index("median clearance [m]")
+    for planner in ("AStar", "AStarBSpline"):
+        cells = [c.strip() for c in row(summary.stdout, planner).strip("|").split("|")]
+        # The solvable scene's paths (real footprint, 500 states): a median never below the min.
+        lo, mid = float(cells[i]), float(cells[j])
+        assert 0.0 <= lo <= mid < 10.0, cells
+    con = sqlite3.connect(work / "report" / "benchmark.db")
+    cols = {r[1] for r in con.execute("PRAGMA table_info(runs)")}
+    assert {"min_clearance", "median_clearance", "smoothing_clearance_margin"} <= cols, cols
+
+
 def test_failure_reasons_from_ompl_status():
     base = {"success": False, "solved": 0, "approximate_solution": 0, "footprint_collision": 0,
             "time": 1.0, "timelimit": 1.0}
