@@ -70,4 +70,17 @@ inline long firstCollision(const std::vector<Pose2>& path, const Polygon& footpr
   return -1;
 }
 
+/// Axis-aligned box obstacle.
+inline Polygon box(double x0, double y0, double x1, double y1) {
+  return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+}
+
+/// Sum of the (x, y) segment lengths.
+inline double polyLength(const std::vector<Pose2>& p) {
+  double L = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    L += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return L;
+}
+
 }  // namespace wmrnav::test

@@ -15,18 +15,10 @@
 namespace wmrnav {
 namespace {
 
+using test::box;
+using test::polyLength;
+
 constexpr double kCheckStep = 1e-3;  // independent check resolution [m of footprint travel]
-
-double polyLength(const std::vector<Pose2>& p) {
-  double L = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    L += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-  return L;
-}
-
-Polygon box(double x0, double y0, double x1, double y1) {
-  return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
-}
 
 /// L-shaped corridor, 1.2 m wide: east along y = 0 from x = 0, then north along x = 9.4. The
 /// inner corner (8.8, 0.6) is what a naive spline through the three vertices cuts.

@@ -16,9 +16,8 @@
 namespace wmrnav {
 namespace {
 
-Polygon box(double x0, double y0, double x1, double y1) {
-  return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
-}
+using test::box;
+using test::polyLength;
 
 /// Z-shaped corridor 1.6 m wide: east along y = 0, north along x = 6, east along y = 6. A
 /// shortest-path spline hugs the two inner corners (4.2 ... , 0.8) and (6.8, 5.2).
@@ -49,13 +48,6 @@ std::vector<Pose2> staircase() {
   p.push_back({6, 6, 0});
   for (double x = 6.5; x < 11.5 + 1e-9; x += 0.5) p.push_back({x, 6, 0});
   return p;
-}
-
-double polyLength(const std::vector<Pose2>& p) {
-  double L = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    L += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-  return L;
 }
 
 /// Minimum FCL clearance over the path sampled every millimetre of travel (linear x, y, yaw).
