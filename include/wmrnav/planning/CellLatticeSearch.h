@@ -141,6 +141,13 @@ class CellLatticeSearch {
   CellSearchResult search(const std::vector<GridSource>& sources, GridCell target,
                           const SearchParams& params, Hook&& hook = Hook{}, Goal&& isGoal = Goal{});
 
+  /// Any-angle form (Lazy Theta*; AnyAngleCellSearch.h, include it to call this): paths are cell
+  /// centres joined by straight segments of any direction; `hooks` gives their cost, line of
+  /// sight and the goal test. The path holds the segments' end cells only.
+  template <class Hooks>
+  CellSearchResult searchAnyAngle(const std::vector<GridSource>& sources, GridCell target,
+                                  const SearchParams& params, Hooks&& hooks);
+
   /// Visits every cell expanded by the last search: f(cell, parent); parent == cell at sources.
   template <class F>
   void forEachExpanded(F&& f) const;
@@ -156,9 +163,10 @@ class CellLatticeSearch {
     return {static_cast<int>(p % pw_) - 1, static_cast<int>(p / pw_) - 1};
   }
   std::size_t parentId(std::size_t id, std::uint32_t code) const {
-    return code == kFromSource ? id
-                               : id - static_cast<std::ptrdiff_t>(griddir::kDx[code]) -
-                                     static_cast<std::ptrdiff_t>(griddir::kDy[code]) * pw_;
+    if (code == kFromSource) return id;
+    if (anyAngle_) return code;  // any-angle: the parent's cell id
+    return id - static_cast<std::ptrdiff_t>(griddir::kDx[code]) -
+           static_cast<std::ptrdiff_t>(griddir::kDy[code]) * pw_;
   }
   void reconstruct(std::size_t end, std::vector<GridCell>& out) const;
   // Lazy hooks: per padded cell, bit d = the move into it in direction d was checked invalid
@@ -169,6 +177,9 @@ class CellLatticeSearch {
 
   template <GridHeuristic H, bool Conn8, class Hook, class Goal>
   struct Domain;
+  template <GridHeuristic H, class Hooks>
+  struct AnyAngleDomain;
+  bool anyAngle_ = false;  // the last search was any-angle (parent codes are cell ids)
   template <GridHeuristic H, bool Conn8, class Hook, class Goal>
   void run(const std::vector<GridSource>& sources, GridCell target, const SearchParams& p,
            Hook& hook, Goal& isGoal, CellSearchResult& r);
@@ -359,6 +370,7 @@ void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell tar
     dom.touched = &lazyTouched_;
   }
   const SearchOutcome o = runAStar(dom, ws_, p);
+  anyAngle_ = false;
   for (std::size_t i : lazyTouched_) lazyFailed_[i] = 0;
   lazyTouched_.clear();
   r.status = o.status;

@@ -1,0 +1,266 @@
+// Any-angle search on the cell lattice: Lazy Theta* (Nash, Koenig, Tovey 2010) as a domain of the
+// one engine (AStarSearch.h), no OMPL inside. Include this header to call
+// CellLatticeSearch::searchAnyAngle.
+//
+// The lattice and its neighbour moves are CellLatticeSearch's (same bitmap, same no-corner-cutting
+// rule for the 8 neighbour steps); a path is a sequence of cell centres joined by straight
+// segments of any direction. The parent code of a state is its parent's padded cell id.
+//  * Expanding s with parent p (p = s at a source), each neighbour t is offered with parent p
+//    (Theta*'s "path 2") at g(p) + cost(p, t), assuming line of sight; cost() runs only when that
+//    would improve t (the engine's lazy cost call), the line of sight is not checked yet.
+//  * When t is popped, the engine asks edgeValid: the line of sight p -> t (hooks.los). When it
+//    fails, reopen() gives t the best closed neighbour n as parent at g(n) + cost(n, t) ("path 1",
+//    checked in turn when t is popped again; a failed neighbour step is remembered per
+//    direction), so every closed state rests on checked segments only: one line-of-sight check
+//    per expansion in the common case.
+// Heuristic: "octile" (the default, the shortest distance on an empty lattice with its moves)
+// becomes the Euclidean distance, the shortest any-angle distance; it is consistent for any cost
+// >= the Euclidean length, as are "euclidean" and "zero". "manhattan" is not admissible.
+//
+// Hooks (template, no std::function in the loop):
+//   double cost(int x0, int y0, int x1, int y1);  // cost [cells] of the segment between centres,
+//                                                 // >= its length; +inf forbids it
+//   bool los(int px, int py, int x0, int y0, int x1, int y1);  // the segment (x0,y0)->(x1,y1)
+//        // is drivable, (x0,y0) having been entered from (px,py) ((px,py) == (x0,y0): a source);
+//        // a domain with turns in place checks the turn at (x0,y0) here
+//   bool goal(int px, int py, int x, int y);      // the goal test ((px,py) as above); used when
+//   static constexpr bool kGoalActive = true;     // kGoalActive, otherwise cell == target
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "wmrnav/planning/CellLatticeSearch.h"
+
+namespace wmrnav {
+
+/// Hooks for a plain bitmap (point robot, no cost layer): Euclidean cost, and a line of sight
+/// that no blocked cell's closed square touches the segment (exact: the segment is tested
+/// against each cell square it may meet).
+struct BitmapLineOfSight {
+  static constexpr bool kGoalActive = false;
+  const CellLatticeSearch* grid = nullptr;
+  double cost(int x0, int y0, int x1, int y1) const {
+    return std::hypot(double(x1 - x0), double(y1 - y0));
+  }
+  bool los(int, int, int x0, int y0, int x1, int y1) const;
+  bool goal(int, int, int, int) const { return false; }
+};
+
+namespace detail {
+/// Whether the closed segment a-b (cell coordinates, cell (x, y) = [x - .5, x + .5] x ...) meets
+/// the closed unit square of cell (cx, cy). Liang-Barsky clipping.
+inline bool segmentMeetsCell(double ax, double ay, double bx, double by, int cx, int cy) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = bx - ax, dy = by - ay;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {ax - (cx - 0.5), (cx + 0.5) - ax, ay - (cy - 0.5), (cy + 0.5) - ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+    } else {
+      const double r = q[i] / p[i];
+      if (p[i] < 0.0) {
+        if (r > t1) return false;
+        if (r > t0) t0 = r;
+      } else {
+        if (r < t0) return false;
+        if (r < t1) t1 = r;
+      }
+    }
+  }
+  return t0 <= t1;
+}
+}  // namespace detail
+
+inline bool BitmapLineOfSight::los(int, int, int x0, int y0, int x1, int y1) const {
+  const int xl = x0 < x1 ? x0 : x1, xh = x0 < x1 ? x1 : x0;
+  const int yl = y0 < y1 ? y0 : y1, yh = y0 < y1 ? y1 : y0;
+  // Cells whose closed squares can meet the segment lie in its bounding box grown by one cell.
+  for (int y = yl - 1; y <= yh + 1; ++y)
+    for (int x = xl - 1; x <= xh + 1; ++x)
+      if (grid->blocked(x, y) && detail::segmentMeetsCell(x0, y0, x1, y1, x, y)) return false;
+  return true;
+}
+
+template <GridHeuristic H, class Hooks>
+struct CellLatticeSearch::AnyAngleDomain {
+  const CellLatticeSearch& g;
+  const std::vector<GridSource>& sources;
+  Hooks& hooks;
+  int tx, ty;
+  std::size_t goalIdx;
+  double hOffset;
+  std::int64_t off[8];
+  std::vector<std::uint8_t>& failed;  // per padded cell: bit d = the step in direction d failed
+  std::vector<std::size_t>& touched;
+
+  static constexpr bool kLazy = true;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  std::size_t stateCount() const { return g.blocked_.size(); }
+  int cx(std::size_t id) const { return static_cast<int>(id % g.pw_) - 1; }
+  int cy(std::size_t id) const { return static_cast<int>(id / g.pw_) - 1; }
+  const CellSearchNode& rec(std::size_t id) const { return *g.ws_.find(id); }
+  std::size_t parentOf(std::size_t id, const CellSearchNode& n) const {
+    return n.parent == kFromSource ? id : n.parent;
+  }
+
+  template <class Push>
+  void seed(Push&& push) {
+    for (const GridSource& s : sources) {
+      if (g.blocked(s.cell.x, s.cell.y)) continue;
+      push(g.pad(s.cell.x, s.cell.y), s.g, 0.0f, kFromSource);
+    }
+  }
+  double heuristicAt(int x, int y) const {
+    double v = detail::gridHeuristic<H>(x - tx, y - ty);
+    if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
+    return v;
+  }
+  double heuristic(std::size_t id) const { return heuristicAt(cx(id), cy(id)); }
+  bool counts(std::size_t) const { return true; }
+  double closeness(std::size_t id) const {
+    return detail::gridHeuristic<GridHeuristic::Octile>(cx(id) - tx, cy(id) - ty);
+  }
+  bool isGoal(std::size_t id, const CellSearchNode& n) {
+    if constexpr (Hooks::kGoalActive) {
+      const std::size_t p = parentOf(id, n);
+      return hooks.goal(cx(p), cy(p), cx(id), cy(id));
+    } else {
+      return id == goalIdx;
+    }
+  }
+  // The neighbour direction from a to b, or -1 when they are not neighbours.
+  int stepDir(std::size_t a, std::size_t b) const {
+    for (int d = 0; d < 8; ++d)
+      if (static_cast<std::int64_t>(b) - static_cast<std::int64_t>(a) == off[d]) return d;
+    return -1;
+  }
+  template <class NodeOf>
+  bool edgeValid(std::size_t id, const CellSearchNode& n, NodeOf&& nodeOf) {
+    if (n.parent == kFromSource) return true;
+    const std::size_t p = n.parent;
+    const std::size_t gp = parentOf(p, nodeOf(p));
+    if (hooks.los(cx(gp), cy(gp), cx(p), cy(p), cx(id), cy(id))) return true;
+    const int d = stepDir(p, id);
+    if (d >= 0) {
+      std::uint8_t& f = failed[id];
+      if (!f) touched.push_back(id);
+      f = static_cast<std::uint8_t>(f | (1u << d));
+    }
+    return false;
+  }
+  // After a failed line of sight into `id`: the best closed neighbour (Lazy Theta*'s path 1) or
+  // a source; open neighbours relax it later.
+  template <class ClosedNode, class Push>
+  void reopen(std::size_t id, ClosedNode&& closedNode, Push&& push) {
+    const std::uint8_t* blk = g.blocked_.data();
+    const std::uint8_t bad = failed[id];
+    double best = kInf;
+    std::uint32_t code = 0;
+    for (const GridSource& s : sources)
+      if (!g.blocked(s.cell.x, s.cell.y) && g.pad(s.cell.x, s.cell.y) == id && s.g < best) {
+        best = s.g;
+        code = kFromSource;
+      }
+    const int x = cx(id), y = cy(id);
+    for (int d = 0; d < 8; ++d) {
+      if (bad & (1u << d)) continue;
+      const std::size_t p = static_cast<std::size_t>(static_cast<std::int64_t>(id) - off[d]);
+      if (blk[p]) continue;
+      if ((d & 1) && (blk[p + off[d - 1]] || blk[p + off[(d + 1) & 7]])) continue;
+      const CellSearchNode* pn = closedNode(p);
+      if (!pn) continue;
+      if (pn->g + griddir::baseCost(d) >= best) continue;  // cost() >= the length
+      const double c = pn->g + hooks.cost(x - griddir::kDx[d], y - griddir::kDy[d], x, y);
+      if (c < best) {
+        best = c;
+        code = static_cast<std::uint32_t>(p);
+      }
+    }
+    if (best < kInf) push(best, 0.0f, code);
+  }
+  template <class Relax>
+  void expand(std::size_t c, const CellSearchNode& n, Relax&& relax) {
+    const std::uint8_t* blk = g.blocked_.data();
+    const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
+    const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
+    const bool allowed[8] = {
+        freeE, freeE && freeN && !blk[c + off[1]], freeN, freeN && freeW && !blk[c + off[3]],
+        freeW, freeW && freeS && !blk[c + off[5]], freeS, freeS && freeE && !blk[c + off[7]]};
+    const int x = cx(c), y = cy(c);
+    const std::size_t p = parentOf(c, n);
+    const int px = cx(p), py = cy(p);
+    const double gp = p == c ? n.g : rec(p).g;
+    const double gc = n.g;
+    for (int d = 0; d < 8; ++d) {
+      if (!allowed[d]) continue;
+      const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
+      const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
+      // Lower bound of the cost through p: the segment's length (cost() >= it).
+      const double base = gp + std::hypot(double(nx - px), double(ny - py)) - gc;
+      relax(
+          t, base, 0.0f, static_cast<std::uint32_t>(p),
+          [&] {
+            const double k = hooks.cost(px, py, nx, ny);
+            return k < kInf ? gp + k - gc : kInf;
+          },
+          [&] { return heuristicAt(nx, ny); });
+    }
+  }
+};
+
+template <class Hooks>
+CellSearchResult CellLatticeSearch::searchAnyAngle(const std::vector<GridSource>& sources,
+                                                   GridCell target, const SearchParams& p,
+                                                   Hooks&& hooks) {
+  checkParams(p);
+  if (blocked_.empty()) throw InvalidArgument("CellLatticeSearch: search before setMap()");
+  CellSearchResult r;
+  const std::int64_t pw = static_cast<std::int64_t>(pw_);
+  if (lazyFailed_.size() != blocked_.size()) lazyFailed_.assign(blocked_.size(), 0);
+  const std::size_t goalIdx =
+      inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0);
+  SearchOutcome o;
+  auto runWith = [&](auto tag) {
+    constexpr GridHeuristic HH = decltype(tag)::value;
+    AnyAngleDomain<HH, std::remove_reference_t<Hooks>> dom{
+        *this,       sources,     hooks,     target.x,
+        target.y,    goalIdx,     p.hOffset, {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw},
+        lazyFailed_, lazyTouched_};
+    o = runAStar(dom, ws_, p);
+  };
+  switch (p.heuristic) {
+    case GridHeuristic::Octile:  // the shortest any-angle distance: Euclidean
+    case GridHeuristic::Euclidean:
+      runWith(std::integral_constant<GridHeuristic, GridHeuristic::Euclidean>{});
+      break;
+    case GridHeuristic::Manhattan:
+      runWith(std::integral_constant<GridHeuristic, GridHeuristic::Manhattan>{});
+      break;
+    case GridHeuristic::Zero:
+      runWith(std::integral_constant<GridHeuristic, GridHeuristic::Zero>{});
+      break;
+  }
+  for (std::size_t i : lazyTouched_) lazyFailed_[i] = 0;
+  lazyTouched_.clear();
+  anyAngle_ = true;
+  r.status = o.status;
+  r.expansions = o.expansions;
+  r.maxOpenSize = o.maxOpenSize;
+  if (o.haveClosest) {
+    r.closest = unpad(o.closest);
+    r.closestDistance = o.closestDistance;
+  }
+  const std::size_t end = o.found ? o.end : o.closest;
+  if (o.found || o.haveClosest) {
+    r.cost = ws_.find(end)->g;
+    reconstruct(end, r.path);
+  }
+  return r;
+}
+
+}  // namespace wmrnav
