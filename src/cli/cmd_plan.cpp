@@ -21,7 +21,8 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto",
+              anyAngle = "on";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 0;
   std::optional<std::uint32_t> seed;
@@ -61,7 +62,8 @@ int runPlan(const PlanOptions& o) {
                         {"heuristic", o.heuristic},
                         {"weight", exact(o.weight)},
                         {"lattice", o.lattice},
-                        {"headings", std::to_string(o.headings)}};
+                        {"headings", std::to_string(o.headings)},
+                        {"any_angle", o.anyAngle == "on" ? "1" : "0"}};
   } else {
     for (const CLI::Option* opt : o.astarOnly)
       if (opt->count() > 0)
@@ -158,7 +160,12 @@ std::function<int()> setupPlan(CLI::App& sub) {
                             "footprints, else 16)")
                  ->check(CLI::IsMember({0, 8, 16, 32}))
                  ->capture_default_str();
-  o->astarOnly = {res, conn, heur, weight, lat, hd};
+  auto* any = sub.add_option("--any-angle", o->anyAngle,
+                             "any-angle shortcuts on the cell lattice (Lazy Theta*, exact "
+                             "footprint line of sight); ignored on the heading lattice")
+                  ->check(CLI::IsMember({"on", "off"}))
+                  ->capture_default_str();
+  o->astarOnly = {res, conn, heur, weight, lat, hd, any};
   return [o] { return runPlan(*o); };
 }
 

@@ -1,6 +1,7 @@
 // wmrnav track SCENE: plan (A*), smooth (B-spline, footprint-verified), track (fuzzy / pure
 // pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
 #include <cstdio>
+#include <iostream>
 
 #include "Command.h"
 #include "Report.h"
@@ -29,6 +30,8 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string disturbances = "ideal";
     double rate = 50.0, timeout = 300.0;
     double margin = PipelineOptions{}.safetyMargin;
+    std::string anyAngle = "on";
+    CLI::Option* anyAngleOpt = nullptr;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
@@ -66,6 +69,11 @@ std::function<int()> setupTrack(CLI::App& app) {
   app.add_option("--timeout", o->timeout, "simulated time limit [s] (rate x timeout <= 1e7 steps)")
       ->check(cli::numberIn(1e-3, 1e6, "s"))
       ->capture_default_str();
+  o->anyAngleOpt = app.add_option("--any-angle", o->anyAngle,
+                                  "A*: any-angle shortcuts on the cell lattice (Lazy Theta*, "
+                                  "exact footprint line of sight); ignored on the heading lattice")
+                       ->check(CLI::IsMember({"on", "off"}))
+                       ->capture_default_str();
   app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
   app.add_option("--png", o->png, "write a picture here");
   return [o]() {
@@ -95,9 +103,15 @@ std::function<int()> setupTrack(CLI::App& app) {
     po.sim.rate = o->rate;
     po.sim.timeout = o->timeout;
     po.safetyMargin = o->margin;
+    if (o->planner == "astar" || o->planner == "wmrnav::AStar")
+      po.plannerParams["any_angle"] = o->anyAngle == "on" ? "1" : "0";
+    else if (o->anyAngleOpt->count() > 0)
+      std::cerr << "wmrnav: warning: --any-angle applies to wmrnav::AStar only; ignored with "
+                << o->planner << "\n";
     po.recordExpanded = !o->png.empty();
     const PipelineResult r = runPipeline(scene, po, world);
     cli::printPipelineSummary(*scene, r);
+    if (!r.plannerChoices.empty()) std::printf("lattice     %s\n", r.plannerChoices.c_str());
     if (!o->json.empty()) cli::writePipelineJson(o->json, *scene, r);
     if (!o->png.empty()) cli::renderPipeline(o->png, *scene, r);
     if (!r.solved()) return 1;

@@ -156,6 +156,9 @@ struct Sat {
   bool any(const Mask& m, int bx, int by) const {
     return wide ? full.any(m, bx, by) : narrow.any(m, bx, by);
   }
+  bool anyRect(int u0, int u1, int v0, int v1) const {  // inclusive, inside the raster
+    return wide ? full.rect(u0, u1, v0, v1) != 0 : narrow.rect(u0, u1, v0, v1) != 0;
+  }
   void allocate(int w, int h) { wide ? full.allocate(w, h) : narrow.allocate(w, h); }
   void addRow(int v, const std::uint8_t* row) {
     wide ? full.addRow(v, row) : narrow.addRow(v, row);

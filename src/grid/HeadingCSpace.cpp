@@ -135,6 +135,18 @@ const Lattice& HeadingCSpace::lattice() const { return impl_->lat; }
 const HeadingSet& HeadingCSpace::headings() const { return impl_->hs; }
 const CollisionWorld& HeadingCSpace::world() const { return *impl_->world; }
 int HeadingCSpace::rasterSubdivision() const { return impl_->k; }
+
+std::vector<std::uint8_t> HeadingCSpace::obstacleBitmap() const {
+  const Impl& m = *impl_;
+  if (m.phase != 3) throw InvalidArgument("HeadingCSpace::obstacleBitmap: build() first");
+  std::vector<std::uint8_t> out(m.lat.cellCount(), 0);
+  // Lattice cell (x, y) covers raster cells k x + pad .. k x + pad + k - 1 (and the same in y).
+  for (int y = 0; y < m.lat.height; ++y)
+    for (int x = 0; x < m.lat.width; ++x)
+      out[m.lat.index(x, y)] =
+          m.satT.anyRect(m.bx(x), m.bx(x) + m.k - 1, m.by(y), m.by(y) + m.k - 1) ? 1 : 0;
+  return out;
+}
 bool HeadingCSpace::exact() const { return impl_->exact; }
 
 namespace {

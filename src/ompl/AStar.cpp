@@ -38,6 +38,7 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
   declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
+  declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -60,6 +61,18 @@ double AStar::getResolution() const {
 void AStar::setConnectivity(int c) {
   if (c != 4 && c != 8) throw std::invalid_argument("wmrnav::AStar: connectivity must be 4 or 8");
   connectivity_ = c;
+  if (!autoBase_.empty()) autoNote_ = autoBase_ + anyAngleNote();
+}
+
+void AStar::setAnyAngle(bool b) {
+  anyAngle_ = b;
+  if (!autoBase_.empty()) autoNote_ = autoBase_ + anyAngleNote();
+}
+
+std::string AStar::anyAngleNote() const {
+  if (headingLattice_) return anyAngle_ ? "; any_angle ignored (heading lattice)" : "";
+  if (anyAngle_ && connectivity_ != 8) return "; any_angle off (connectivity 4)";
+  return anyAngle_ ? "; any_angle on" : "; any_angle off";
 }
 
 void AStar::setHeuristic(const std::string& h) {
@@ -150,7 +163,8 @@ void AStar::setup() {
   headingLattice_ = choice.headingLattice;
   headings_ = choice.headings;
   const double res = choice.resolution;
-  autoNote_ = choice.note;
+  autoBase_ = choice.note;
+  autoNote_ = autoBase_ + anyAngleNote();
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
     m.lattice = Lattice::over(bounds, res);
@@ -222,6 +236,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     return fail(ob::PlannerStatus::ABORT, e.what());
   }
   lastFailure_.clear();
+  if (!autoBase_.empty()) autoNote_ = autoBase_ + anyAngleNote();  // drop a fallback's note
   Impl& m = *impl_;
   try {
     const ob::GoalRegion* region = nullptr;

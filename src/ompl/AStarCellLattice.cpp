@@ -1,5 +1,6 @@
-// wmrnav::AStar on the cell lattice: A* over cells (8 directions); the robot heads along each
-// move and turns in place at cell centres (AStar.h). Validity: LatticeValidity.
+// wmrnav::AStar on the cell lattice: A* over cells (8 directions) or, any_angle, Lazy Theta*
+// over them (AnyAngleCellSearch.h); the robot heads along each move and turns in place at cell
+// centres (AStar.h). Validity: LatticeValidity.
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
@@ -15,6 +16,7 @@
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/ompl/LatticeConnections.h"
 #include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/planning/AnyAngleCellSearch.h"
 
 namespace ob = ompl::base;
 
@@ -22,10 +24,10 @@ namespace wmrnav {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Direction of the step from a to b (neighbours), or -1.
-int stepDir(const GridCell& a, const GridCell& b) {
+/// The lattice direction whose heading is exactly yaw, or -1.
+int latticeDirOfYaw(double yaw) {
   for (int d = 0; d < 8; ++d)
-    if (b.x - a.x == griddir::kDx[d] && b.y - a.y == griddir::kDy[d]) return d;
+    if (griddir::heading(d) == yaw) return d;
   return -1;
 }
 }  // namespace
@@ -112,6 +114,37 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
     if (!v.cellMove(x, y, dirOut)) return kInf;
     return base;
   };
+  // Any-angle (Lazy Theta*) hooks: a cell entered from its parent cell (px, py) (== itself at a
+  // source: the start connection's yaw) turns in place to the next segment's heading.
+  auto entryYaw = [&](int px, int py, int x, int y, double& yaw) -> bool {
+    if (px != x || py != y) {
+      yaw = LatticeValidity::segmentYaw(px, py, x, y);
+      return true;
+    }
+    const Impl::Source* s = sourceOf(x, y);
+    if (!s) return false;
+    yaw = s->entryYaw;
+    return true;
+  };
+  auto turnYawOk = [&](int x, int y, double yawIn, double yawOut) -> bool {
+    if (!m.se2) return true;
+    const int dIn = latticeDirOfYaw(yawIn), dOut = latticeDirOfYaw(yawOut);
+    if (dIn >= 0 && dOut >= 0) return v.cellTurn(x, y, dIn, dOut);  // tables, cached
+    return v.cellTurnYaw(x, y, yawIn, yawOut);
+  };
+  auto lineOfSight = [&](int px, int py, int x0, int y0, int x1, int y1) -> bool {
+    if (v.timedOut()) return false;
+    double yawIn;
+    if (!entryYaw(px, py, x0, y0, yawIn)) return false;
+    if (!turnYawOk(x0, y0, yawIn, LatticeValidity::segmentYaw(x0, y0, x1, y1))) return false;
+    return v.cellSegment(x0, y0, x1, y1);
+  };
+  auto bitmapLineOfSight = [&](int, int, int x0, int y0, int x1, int y1) -> bool {
+    return !v.timedOut() && BitmapLineOfSight{&search}.los(0, 0, x0, y0, x1, y1);
+  };
+  auto segmentCost = [](int x0, int y0, int x1, int y1) {
+    return std::hypot(double(x1 - x0), double(y1 - y0));
+  };
   // A GoalState / GoalStates region is satisfied only within threshold / w of one of its
   // states (w: the x-y weight of the space's distance; on SE2 and 2-D RealVector distanceGoal
   // >= w x the x-y distance): farther cells skip the virtual isSatisfied call.
@@ -141,6 +174,24 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
       if (dx * dx + dy * dy <= nearSq) return true;
     }
     return false;
+  };
+  auto isGoalAnyAngle = [&](int px, int py, int x, int y) -> bool {
+    if (v.timedOut()) return false;
+    double yawIn;
+    if (!entryYaw(px, py, x, y, yawIn)) return false;
+    for (const auto& l : m.links) {
+      if (l.cell.x != x || l.cell.y != y) continue;
+      const Eigen::Vector2d c = lat.centre(x, y);
+      const Pose2& g = m.goals[l.goal];
+      const bool zero = std::hypot(g.x - c.x(), g.y - c.y()) < 1e-9 * res;
+      if (turnYawOk(x, y, yawIn, zero ? g.yaw : l.yaw)) {
+        m.reachedLink = l;
+        return true;
+      }
+    }
+    if (!mayBeInRegion(x, y)) return false;
+    poseToState(space, centre(x, y, yawIn), scratch(1));
+    return region->isSatisfied(scratch(1));
   };
   auto isGoalCell = [&](int x, int y, int dirIn) -> bool {
     if (v.timedOut()) return false;
@@ -191,12 +242,32 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   expansions_ = 0;
   openSize_ = 0;
   CellSearchResult r;
-  if (v.cellBitmapExact())  // point robot on its own grid
-    r = search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
-  else if (!v.fast())  // a plain validity checker: check a move only when the search uses it
-    r = search.search(seeds, target, p, lazyEdgeHook(hook), goalTest(isGoalCell));
-  else
-    r = search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
+  const bool anyAngle = anyAngle_ && connectivity_ == 8;
+  if (anyAngle && v.cellBitmapExact())  // point robot on its own grid: the bitmap is exact
+    r = search.searchAnyAngle(seeds, target, p,
+                              anyAngleHooks(segmentCost, bitmapLineOfSight, isGoalAnyAngle));
+  else if (anyAngle)
+    r = search.searchAnyAngle(seeds, target, p,
+                              anyAngleHooks(segmentCost, lineOfSight, isGoalAnyAngle));
+  // A cell keeps one entry heading: with shortcuts it is any yaw, from which a turn in place in
+  // a tight spot can collide where the 8 lattice headings need none, so the any-angle search
+  // may exhaust where the 8-connected one has a path. Then the 8-connected search runs (its
+  // validity caches are shared) and the note says so (printed, JSON planner_choices).
+  std::uint64_t anyAngleExpansions = 0;
+  if (anyAngle && m.se2 && r.status == SearchStatus::NoPath && !v.timedOut()) {
+    anyAngleExpansions = r.expansions;
+    autoNote_ = autoBase_ + anyAngleNote() + " (no any-angle path: 8-connected used)";
+    OMPL_INFORM("%s: the any-angle search found no path; searching 8-connected", getName().c_str());
+  }
+  if (!anyAngle || anyAngleExpansions > 0) {
+    if (v.cellBitmapExact())  // point robot on its own grid
+      r = search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
+    else if (!v.fast())  // a plain validity checker: check a move only when the search uses it
+      r = search.search(seeds, target, p, lazyEdgeHook(hook), goalTest(isGoalCell));
+    else
+      r = search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
+    r.expansions += anyAngleExpansions;
+  }
   m.hadSearch = true;
   m.solvedLattice = &lat;
   m.solvedSearch = &search;
@@ -252,10 +323,17 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   push(Pose2(start.x, start.y, m.se2 ? yaw : 0.0));
   push(centre(cells.front().x, cells.front().y, yaw));
   for (std::size_t i = 1; i < cells.size(); ++i) {
-    const int d = stepDir(cells[i - 1], cells[i]);
-    yaw = griddir::heading(d);
-    push(centre(cells[i - 1].x, cells[i - 1].y, yaw));
-    push(centre(cells[i].x, cells[i].y, yaw));
+    const GridCell& a = cells[i - 1];
+    const GridCell& b = cells[i];
+    yaw = LatticeValidity::segmentYaw(a.x, a.y, b.x, b.y);
+    push(centre(a.x, a.y, yaw));
+    // An any-angle segment along a lattice direction: its unit moves (what the generic path
+    // checked; the fast path merges them again).
+    int steps = 0;
+    const int d = LatticeValidity::latticeDirection(b.x - a.x, b.y - a.y, steps);
+    for (int k = 1; d >= 0 && k < steps; ++k)
+      push(centre(a.x + k * griddir::kDx[d], a.y + k * griddir::kDy[d], yaw));
+    push(centre(b.x, b.y, yaw));
   }
   bool exact = false;
   const double difference = r.closestDistance * res;
@@ -291,10 +369,10 @@ void AStar::cellPlannerData(ob::PlannerData& data) const {
   // Start vertices first.
   const std::vector<unsigned> startIdx = addStartVertices(data, m.starts, owned);
   for (const auto& [c, parent] : expanded) {
-    const int d = c == parent ? -1 : stepDir(parent, c);
+    const double yaw =
+        c == parent ? 0.0 : LatticeValidity::segmentYaw(parent.x, parent.y, c.x, c.y);
     const Eigen::Vector2d p = lat.centre(c.x, c.y);
-    vertexOf[lat.index(c.x, c.y)] =
-        addVertex(data, Pose2(p.x(), p.y(), d >= 0 ? griddir::heading(d) : 0.0), owned);
+    vertexOf[lat.index(c.x, c.y)] = addVertex(data, Pose2(p.x(), p.y(), yaw), owned);
   }
   for (const auto& [c, parent] : expanded) {
     const unsigned v = vertexOf.at(lat.index(c.x, c.y));

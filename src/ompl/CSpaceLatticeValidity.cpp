@@ -1,9 +1,11 @@
 // LatticeValidity on wmrnav's footprint checker (LatticeValidity.h): the per-heading
 // configuration space (footprint robot) or the ConfigurationGrid (point robot).
+#include <cmath>
 #include <ctime>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
+#include "wmrnav/grid/DistanceField.h"
 #include "wmrnav/grid/HeadingCSpace.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/LatticeValidity.h"
@@ -50,12 +52,6 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     return true;
   }
 
-  std::uint64_t exactChecks() const override {
-    if (cspace_) return cspace_->exactChecks();
-    if (cgrid_) return cgrid_->collisionChecks();
-    return 0;
-  }
-
   // ---- cell lattice ----
   bool cellUsable(int x, int y) override {
     return lattice_.inside(x, y) &&
@@ -98,9 +94,45 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   bool cellTurnYaw(int x, int y, double from, double to) override {
     if (!se2_ || std::abs(angleDiff(to, from)) < 1e-12) return true;
     if (cgrid_ && free(x, y)) return true;
+    if (cspace_ && sectorsFree(x, y, from, to)) return true;
     expensive();
     return motion(centre(x, y, from), centre(x, y, to));
   }
+  bool cellSegment(int x0, int y0, int x1, int y1) override {
+    if (x0 == x1 && y0 == y1) return true;
+    int steps = 0;
+    const int d = latticeDirection(x1 - x0, y1 - y0, steps);
+    if (d >= 0) {  // the chain of lattice moves: the same swept set, table lookups
+      for (int k = 0; k < steps; ++k)
+        if (!cellMove(x0 + k * griddir::kDx[d], y0 + k * griddir::kDy[d], d)) return false;
+      return true;
+    }
+    const std::uint64_t key = segmentKey(x0, y0, x1, y1);
+    auto it = segments_.find(key);
+    if (it != segments_.end()) return it->second;
+    bool ok = false;
+    if (distanceReady()) {
+      // Every obstacle point is at least minAlong from every point of the reference point's
+      // segment, and the footprint reaches at most R from it: certain-free beyond R (+1 um).
+      const double reach = fc_.world().circumscribedRadius() + 1e-6;
+      ok = df_.minAlong(x0, y0, x1, y1) >= reach;
+      if (ok) ++segmentsCertain_;
+    }
+    if (!ok) {
+      expensive();
+      const double yaw = segmentYaw(x0, y0, x1, y1);
+      ok = !fc_.world().motionInCollision(centre(x0, y0, yaw), centre(x1, y1, yaw));
+      ++segmentsExact_;
+    }
+    segments_.emplace(key, ok);
+    return ok;
+  }
+  std::uint64_t exactChecks() const override {
+    return segmentsExact_ + (cspace_  ? cspace_->exactChecks()
+                             : cgrid_ ? cgrid_->collisionChecks()
+                                      : 0);
+  }
+  const DistanceField* distanceField() { return distanceReady() ? &df_ : nullptr; }
 
   // ---- heading lattice ----
   bool headingCellUsable(int x, int y) override {
@@ -157,6 +189,42 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     return true;
   }
 
+  // The arc from `from` to `to` (the shorter way, as SE2 interpolation) lies in 45 deg turn
+  // sectors of the 8-direction configuration space that are free (exact verdicts, cached).
+  bool sectorsFree(int x, int y, double from, double to) {
+    const double delta = angleDiff(to, from);
+    if (std::abs(delta) >= kPi - 1e-9) return false;  // direction ambiguous: the exact check
+    const double step = kPi / 4.0;
+    double lo = delta > 0.0 ? from : to;
+    const double span = std::abs(delta);
+    lo = std::fmod(lo, 2.0 * kPi);
+    if (lo < 0.0) lo += 2.0 * kPi;
+    int h = static_cast<int>(std::floor(lo / step)) & 7;
+    // Sector h covers [h step, (h + 1) step]; walk CCW until the arc's end is covered.
+    double covered = (std::floor(lo / step) + 1.0) * step - lo;
+    for (;;) {
+      const bool ok = cspace_->turnFree(x, y, h);
+      pollExact();
+      if (!ok) return false;
+      if (covered >= span - 1e-12) return true;
+      h = (h + 1) & 7;
+      covered += step;
+    }
+  }
+  bool distanceReady() {
+    if (dfTried_) return !df_.empty();
+    dfTried_ = true;
+    if (!cspace_ || !cspace_->built()) return false;
+    const auto t0 = std::clock();
+    const std::vector<std::uint8_t> bm = cspace_->obstacleBitmap();
+    df_.build(lattice_.width, lattice_.height, bm.data(), lattice_.resolution, true);
+    buildSeconds_ += double(std::clock() - t0) / CLOCKS_PER_SEC;
+    return !df_.empty();
+  }
+
+  DistanceField df_;
+  bool dfTried_ = false;
+  std::uint64_t segmentsExact_ = 0, segmentsCertain_ = 0;
   const FootprintValidityChecker& fc_;
   std::unique_ptr<HeadingCSpace> cspace_;
   std::unique_ptr<ConfigurationGrid> cgrid_;

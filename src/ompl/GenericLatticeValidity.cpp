@@ -98,6 +98,30 @@ class GenericLatticeValidity final : public LatticeValidity {
     return ok;
   }
 
+  bool cellSegment(int x0, int y0, int x1, int y1) override {
+    int steps = 0;
+    const int d = latticeDirection(x1 - x0, y1 - y0, steps);
+    if (d >= 0) {  // the chain of lattice moves (cached per move)
+      for (int k = 0; k < steps; ++k)
+        if (!cellMove(x0 + k * griddir::kDx[d], y0 + k * griddir::kDy[d], d)) return false;
+      return true;
+    }
+    if (d < 0 && !steps && x0 == x1 && y0 == y1) return true;
+    const std::uint64_t key = segmentKey(x0, y0, x1, y1);
+    auto it = segments_.find(key);
+    if (it != segments_.end()) return it->second;
+    const double yaw = segmentYaw(x0, y0, x1, y1);
+    expensive();
+    poseToState(*si_->getStateSpace(), centre(x1, y1, yaw), st(0));
+    bool ok = si_->isValid(st(0));
+    if (ok) {
+      expensive();
+      ok = motion(centre(x0, y0, yaw), centre(x1, y1, yaw));
+    }
+    segments_.emplace(key, ok);
+    return ok;
+  }
+
   // ---- heading lattice ----
   bool headingCellUsable(int x, int y) override { return lattice_.inside(x, y); }
   bool headingForward(const HeadingState& a) override {

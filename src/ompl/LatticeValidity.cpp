@@ -6,6 +6,7 @@
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/planning/CellLatticeSearch.h"
 
 namespace ob = ompl::base;
 
@@ -94,6 +95,24 @@ bool LatticeValidity::headingTurnYaw(int x, int y, double from, double to) {
   if (std::abs(angleDiff(to, from)) < 1e-12) return true;
   expensive();
   return motion(centre(x, y, from), centre(x, y, to));
+}
+
+int LatticeValidity::latticeDirection(int dx, int dy, int& steps) {
+  if (!dx && !dy) return -1;
+  const int ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+  if (ax && ay && ax != ay) return -1;
+  steps = ax > ay ? ax : ay;
+  const int ux = dx / steps, uy = dy / steps;
+  for (int d = 0; d < 8; ++d)
+    if (griddir::kDx[d] == ux && griddir::kDy[d] == uy) return d;
+  return -1;
+}
+
+double LatticeValidity::segmentYaw(int x0, int y0, int x1, int y1) {
+  int steps = 0;
+  const int d = latticeDirection(x1 - x0, y1 - y0, steps);
+  if (d >= 0) return griddir::heading(d);
+  return std::atan2(double(y1 - y0), double(x1 - x0));
 }
 
 }  // namespace wmrnav

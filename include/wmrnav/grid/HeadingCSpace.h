@@ -61,6 +61,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/grid/HeadingSet.h"
@@ -128,6 +129,12 @@ class HeadingCSpace {
   bool poseFree(int x, int y, int h);
   bool moveFree(int x, int y, int h);
   bool turnFree(int x, int y, int h);
+
+  /// Row-major lattice bitmap (width x height): 1 where the cell's closed square may touch an
+  /// obstacle (it holds a T raster cell), so every obstacle point inside the lattice lies in a
+  /// marked cell's square: the raster for a conservative DistanceField (any-angle line of
+  /// sight). O(cells), one summed-area lookup each. Requires built().
+  std::vector<std::uint8_t> obstacleBitmap() const;
 
   /// Forgets the cached exact verdicts (not the layers).
   void clearCaches();

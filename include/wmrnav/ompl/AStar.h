@@ -28,6 +28,11 @@
 // rotation state there); the last state has the goal's yaw. Every state and motion of the
 // returned path is re-verified with si->isValid / si->checkMotion.
 //
+// any_angle (cell lattice, default on): the search is Lazy Theta* over the same cells: a cell's
+// parent may be any earlier cell in line of sight; the robot turns in place there and drives
+// straight to it (the exact swept footprint, LatticeValidity::cellSegment), so the path's vertices
+// are the shortcut ends. With any_angle off: the 8-connected moves (the list below applies).
+//
 // Remaining conservativeness (documented, never unsafe):
 //  * the search is over cells, not (cell, heading): a cell keeps the entry direction of its best
 //    parent, so a turn that would only be possible when arriving from another direction is not
@@ -139,6 +144,13 @@ class AStar : public LatticePlanner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
+  /// Any-angle search on the cell lattice (default true): Lazy Theta* parent shortcuts
+  /// (AnyAngleCellSearch.h), each a straight drive between cell centres whose swept footprint
+  /// is checked exactly (LatticeValidity::cellSegment) with the turns in place at its ends.
+  /// Ignored on the heading lattice (said in automaticChoices()).
+  /// Ignored (said so) with connectivity 4.
+  void setAnyAngle(bool b);
+  bool getAnyAngle() const { return anyAngle_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -168,6 +180,7 @@ class AStar : public LatticePlanner {
   ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc,
                                          const ompl::base::GoalRegion* region);
   void cellPlannerData(ompl::base::PlannerData& data) const;
+  std::string anyAngleNote() const;
   void headingPlannerData(ompl::base::PlannerData& data) const;
 
   struct Impl;
@@ -180,13 +193,14 @@ class AStar : public LatticePlanner {
   bool approximate_ = false;
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::size_t> maxOpen_{0}, openSize_{0};
-  std::string latticeSetting_ = "auto", autoNote_;
+  std::string latticeSetting_ = "auto", autoNote_, autoBase_;
   bool headingLattice_ = false;
   int headingsSetting_ = 0;
   int headings_ = 16;
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
+  bool anyAngle_ = true;
 };
 
 }  // namespace wmrnav

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -69,8 +70,21 @@ class LatticeValidity {
   virtual bool cellMove(int x, int y, int d) = 0;
   /// Turning in place at (x, y) between the lattice directions dirIn and dirOut.
   virtual bool cellTurn(int x, int y, int dirIn, int dirOut) = 0;
-  /// Turning in place at (x, y) between two arbitrary yaws (connections).
+  /// Turning in place at (x, y) between two arbitrary yaws (connections, any-angle vertices).
   virtual bool cellTurnYaw(int x, int y, double from, double to);
+  /// The straight move from the centre of (x0, y0) to the centre of (x1, y1), heading along it
+  /// (segmentYaw) all the way: the any-angle line of sight, never accepted where si->checkMotion
+  /// of that motion rejects it. Along a lattice direction it is the chain of cellMove steps (the
+  /// same swept set); otherwise the configuration-space path proves it free when the
+  /// DistanceField's bound along it exceeds the footprint's circumscribed radius + 1 um, else
+  /// runs the exact CollisionWorld::motionInCollision; the generic path si->checkMotion. Cached.
+  virtual bool cellSegment(int x0, int y0, int x1, int y1) = 0;
+  /// The heading of the segment from cell (x0, y0) to (x1, y1): griddir::heading(d) along a
+  /// lattice direction d (bit-identical to the lattice moves), else atan2.
+  static double segmentYaw(int x0, int y0, int x1, int y1);
+  /// The lattice direction of (dx, dy) (a positive multiple of a griddir step) and the number of
+  /// steps, or -1.
+  static int latticeDirection(int dx, int dy, int& steps);
 
   // ---- heading lattice (HeadingLatticeSearch states) ----
   /// The search whose state indexing and moves the heading-lattice queries use.
@@ -122,6 +136,13 @@ class LatticeValidity {
     std::size_t operator()(const std::array<double, 6>& k) const;
   };
   std::unordered_set<std::array<double, 6>, MotionHash> accepted_;
+
+ protected:
+  /// Cached segment verdicts of this query: key = index(a) * cells + index(b).
+  std::unordered_map<std::uint64_t, bool> segments_;
+  std::uint64_t segmentKey(int x0, int y0, int x1, int y1) const {
+    return std::uint64_t(lattice_.index(x0, y0)) * lattice_.cellCount() + lattice_.index(x1, y1);
+  }
 };
 
 }  // namespace wmrnav

@@ -30,6 +30,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "wmrnav/planning/CellLatticeSearch.h"
@@ -48,6 +50,24 @@ struct BitmapLineOfSight {
   bool los(int, int, int x0, int y0, int x1, int y1) const;
   bool goal(int, int, int, int) const { return false; }
 };
+
+/// Hooks from three callables (cost, los, goal as above), kGoalActive = true.
+template <class Cost, class Los, class Goal>
+struct AnyAngleHooks {
+  static constexpr bool kGoalActive = true;
+  Cost costFn;
+  Los losFn;
+  Goal goalFn;
+  double cost(int x0, int y0, int x1, int y1) { return costFn(x0, y0, x1, y1); }
+  bool los(int px, int py, int x0, int y0, int x1, int y1) { return losFn(px, py, x0, y0, x1, y1); }
+  bool goal(int px, int py, int x, int y) { return goalFn(px, py, x, y); }
+};
+template <class Cost, class Los, class Goal>
+AnyAngleHooks<std::decay_t<Cost>, std::decay_t<Los>, std::decay_t<Goal>> anyAngleHooks(Cost&& c,
+                                                                                       Los&& l,
+                                                                                       Goal&& g) {
+  return {std::forward<Cost>(c), std::forward<Los>(l), std::forward<Goal>(g)};
+}
 
 namespace detail {
 /// Whether the closed segment a-b (cell coordinates, cell (x, y) = [x - .5, x + .5] x ...) meets
