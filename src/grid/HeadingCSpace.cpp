@@ -136,6 +136,30 @@ const HeadingSet& HeadingCSpace::headings() const { return impl_->hs; }
 const CollisionWorld& HeadingCSpace::world() const { return *impl_->world; }
 int HeadingCSpace::rasterSubdivision() const { return impl_->k; }
 
+bool HeadingCSpace::translationLayersFree(const Pose2& a, const Pose2& b) const {
+  const Impl& m = *impl_;
+  if (m.phase != 3) throw InvalidArgument("HeadingCSpace::translationLayersFree: build() first");
+  const double cs = std::cos(a.yaw), sn = std::sin(a.yaw);
+  const V2 pa = (V2(a.x, a.y) - m.rorigin) / m.s, pb = (V2(b.x, b.y) - m.rorigin) / m.s;
+  std::vector<V2> sweep;
+  std::vector<Run> runs;
+  for (const auto& piece : m.pieces) {
+    sweep.clear();
+    for (const V2& p : piece) {
+      const V2 r = V2(cs * p.x() - sn * p.y(), sn * p.x() + cs * p.y()) / m.s;
+      sweep.push_back(pa + r);
+      sweep.push_back(pb + r);
+    }
+    runs.clear();
+    rasterConvex(hullOf(sweep), kMargin / m.s, runs);
+    for (const Run& r : runs) {
+      if (r.y < 0 || r.y >= m.rh || r.x0 < 0 || r.x1 >= m.rw) return false;
+      if (m.satT.anyRect(r.x0, r.x1, r.y, r.y)) return false;
+    }
+  }
+  return true;
+}
+
 std::vector<std::uint8_t> HeadingCSpace::obstacleBitmap() const {
   const Impl& m = *impl_;
   if (m.phase != 3) throw InvalidArgument("HeadingCSpace::obstacleBitmap: build() first");

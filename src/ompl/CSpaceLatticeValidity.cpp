@@ -1,5 +1,6 @@
 // LatticeValidity on wmrnav's footprint checker (LatticeValidity.h): the per-heading
 // configuration space (footprint robot) or the ConfigurationGrid (point robot).
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -110,19 +111,36 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     const std::uint64_t key = segmentKey(x0, y0, x1, y1);
     auto it = segments_.find(key);
     if (it != segments_.end()) return it->second;
-    bool ok = false;
-    if (distanceReady()) {
-      // Every obstacle point is at least minAlong from every point of the reference point's
-      // segment, and the footprint reaches at most R from it: certain-free beyond R (+1 um).
-      const double reach = fc_.world().circumscribedRadius() + 1e-6;
-      ok = df_.minAlong(x0, y0, x1, y1) >= reach;
-      if (ok) ++segmentsCertain_;
-    }
-    if (!ok) {
+    // The swept set of a translation is the union of its pieces' swept sets: pieces of <= 4
+    // cells, each proven free by the distance field (every obstacle point is at least minAlong
+    // from the piece and the footprint reaches at most R from it: free beyond R + 1 um), or by
+    // the configuration space's obstacle raster, or else by the exact check, which stays cheap
+    // on a short piece (a long hull meets many grid boxes).
+    const double yaw = segmentYaw(x0, y0, x1, y1);
+    const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / 4.0)));
+    const bool df = distanceReady();
+    const double reach = fc_.world().circumscribedRadius() + 1e-6;
+    const Eigen::Vector2d a = lattice_.centre(x0, y0), b = lattice_.centre(x1, y1);
+    bool ok = true;
+    for (int i = 0; i < pieces && ok; ++i) {
+      const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
+      if (df && df_.minAlong(x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0),
+                             y0 + t1 * (y1 - y0)) >= reach) {
+        ++segmentsCertain_;
+        continue;
+      }
+      const Eigen::Vector2d p = i == 0 ? a : a + t0 * (b - a);
+      const Eigen::Vector2d q = i + 1 == pieces ? b : a + t1 * (b - a);
+      const Pose2 pp(p.x(), p.y(), yaw), pq(q.x(), q.y(), yaw);
+      // The configuration space's obstacle raster: the piece's swept hulls meet no T cell.
+      if (cspace_ && cspace_->translationLayersFree(pp, pq)) {
+        ++segmentsCertain_;
+        continue;
+      }
       expensive();
-      const double yaw = segmentYaw(x0, y0, x1, y1);
-      ok = !fc_.world().motionInCollision(centre(x0, y0, yaw), centre(x1, y1, yaw));
       ++segmentsExact_;
+      ok = !fc_.world().motionInCollision(pp, pq);
     }
     segments_.emplace(key, ok);
     return ok;
@@ -216,13 +234,15 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     dfTried_ = true;
     if (!cspace_ || !cspace_->built()) return false;
     const auto t0 = std::clock();
+    // At the lattice's resolution (O(cells), cheap): it certifies open space; pieces near
+    // obstacles go to the raster test.
     const std::vector<std::uint8_t> bm = cspace_->obstacleBitmap();
     df_.build(lattice_.width, lattice_.height, bm.data(), lattice_.resolution, true);
     buildSeconds_ += double(std::clock() - t0) / CLOCKS_PER_SEC;
     return !df_.empty();
   }
 
-  DistanceField df_;
+  DistanceField df_;  // lattice resolution, from the configuration space's obstacle raster
   bool dfTried_ = false;
   std::uint64_t segmentsExact_ = 0, segmentsCertain_ = 0;
   const FootprintValidityChecker& fc_;

@@ -130,6 +130,10 @@ class HeadingCSpace {
   bool moveFree(int x, int y, int h);
   bool turnFree(int x, int y, int h);
 
+  /// The footprint translated from a to b at a.yaw (a.yaw == b.yaw) meets no T raster cell:
+  /// certainly free (as moveClass's Free, margin 1 um). False = undecided (or leaving the
+  /// raster). No exact check; O(rows of the swept hulls). Requires built().
+  bool translationLayersFree(const Pose2& a, const Pose2& b) const;
   /// Row-major lattice bitmap (width x height): 1 where the cell's closed square may touch an
   /// obstacle (it holds a T raster cell), so every obstacle point inside the lattice lies in a
   /// marked cell's square: the raster for a conservative DistanceField (any-angle line of

@@ -1,0 +1,163 @@
+// Issue 12 (any-angle): the planning-time cost of wmrnav::AStar's any_angle on the cell lattice,
+// against any_angle off, cold (a fresh SimpleSetup and planner per run: map-derived data rebuilt
+// inside solve), thread CPU time of setup() + solve(), both settings alternating in one process.
+// Queries: the shipped scenes (their robots, lattice forced to "cell") and the 6 ROS queries of
+// benchmarks/configs/exp3_ros.yaml (0.30 m x 0.30 m: the automatic lattice is "cell").
+// Every raw path is checked with the exact swept check (CollisionWorld).
+//
+//   bench_astar_any_angle [--runs N] [--time T] [--only SUBSTR]
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "BenchData.h"
+#include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/SimpleSetupFactory.h"
+#include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/scene/SceneLoader.h"
+
+namespace ob = ompl::base;
+using namespace wmrnav;
+
+namespace {
+
+struct Query {
+  std::string label;
+  std::shared_ptr<const Scene> scene;
+};
+
+double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+struct Run {
+  bool solved = false, swept = false;
+  double ms = 0.0, length = 0.0;
+  std::uint64_t expansions = 0, exactChecks = 0;
+};
+
+Run runOnce(const Query& q, bool anyAngle, double timeLimit) {
+  auto ss = makeSimpleSetup(q.scene);
+  auto p = std::make_shared<AStar>(ss->getSpaceInformation());
+  p->setLattice("cell");
+  p->setAnyAngle(anyAngle);
+  ss->setPlanner(p);
+  Run r;
+  const double t0 = threadCpu();
+  ss->setup();
+  const auto st = ss->solve(timeLimit);
+  r.ms = 1e3 * (threadCpu() - t0);
+  r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+  r.expansions = p->expansions();
+  r.exactChecks = p->exactChecks();
+  if (!r.solved) return r;
+  const CollisionWorld world(*q.scene);
+  const auto& path = ss->getSolutionPath();
+  r.swept = true;
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const Pose2 a = stateToPose(*ss->getStateSpace(), path.getState(i - 1));
+    const Pose2 b = stateToPose(*ss->getStateSpace(), path.getState(i));
+    r.swept = r.swept && !world.motionInCollision(a, b);
+    r.length += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3;
+  double timeLimit = 30.0;
+  std::string only;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--runs")
+      runs = std::max(1, std::atoi(v.c_str()));
+    else if (k == "--time")
+      timeLimit = std::atof(v.c_str());
+    else if (k == "--only")
+      only = v;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  std::vector<Query> queries;
+  for (const char* m : {"default", "office", "narrow_passage"})
+    queries.push_back({m, std::make_shared<Scene>(loadScene(
+                              bench::projectMap((std::string(m) + ".yaml").c_str()).string()))});
+  const auto data = bench::dataDir();
+  const struct {
+    const char* file;
+    Pose2 start, goal;
+  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
+             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
+             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
+             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
+             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
+             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
+  if (std::filesystem::exists(data / "ros" / "warehouse.yaml")) {
+    int k = 0;
+    for (const auto& r : ros) {
+      auto s = std::make_shared<Scene>(
+          loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string()));
+      s->robot.footprint = Polygon::rectangle(0.30, 0.30);
+      s->start = r.start;
+      s->goal = r.goal;
+      queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2), s});
+    }
+  } else {
+    std::fprintf(stderr, "shared data not found under %s: ROS queries skipped\n",
+                 data.string().c_str());
+  }
+  std::printf(
+      "runs %d per setting and query (cold, alternating), time limit %g s, thread CPU of "
+      "setup+solve, lattice cell\n",
+      runs, timeLimit);
+  std::printf(
+      "| query | off median ms | on median ms | on / off | off expansions | on expansions | on "
+      "exact checks | off length m | on length m | solved (off, on) | swept ok (on) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::vector<double> ratios;
+  for (const Query& q : queries) {
+    if (!only.empty() && q.label.find(only) == std::string::npos) continue;
+    std::vector<double> toff, ton;
+    Run off, on;
+    int soff = 0, son = 0, sw = 0;
+    for (int i = 0; i < runs; ++i) {
+      off = runOnce(q, false, timeLimit);
+      on = runOnce(q, true, timeLimit);
+      toff.push_back(off.ms);
+      ton.push_back(on.ms);
+      soff += off.solved;
+      son += on.solved;
+      sw += on.swept;
+    }
+    const double mo = median(toff), mn = median(ton);
+    ratios.push_back(mn / mo);
+    std::printf(
+        "| %s | %.1f | %.1f | %.2f | %llu | %llu | %llu | %.3f | %.3f | %d/%d, %d/%d | %d/%d |\n",
+        q.label.c_str(), mo, mn, mn / mo, (unsigned long long)off.expansions,
+        (unsigned long long)on.expansions, (unsigned long long)on.exactChecks, off.length,
+        on.length, soff, runs, son, runs, sw, runs);
+    std::fflush(stdout);
+  }
+  std::printf("median on / off over queries: %.2f\n", median(ratios));
+  return 0;
+}
