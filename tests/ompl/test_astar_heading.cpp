@@ -249,6 +249,7 @@ TEST(AStarHeading, OpenSceneAgreesWithCellLattice) {
     astar->setResolution(0.1);
     astar->setLattice(lattice);
     astar->setHeadings(headings);
+    astar->setAnyAngle(false);  // the 8-connected cell lattice against 8 headings
     ss->setPlanner(astar);
     EXPECT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     len = astar->lastPathLength();

@@ -236,6 +236,9 @@ TEST(AStarPlanner, DijkstraSameLengthMoreExpansionsWeightedWithinBound) {
     astar->setResolution(0.1);
     astar->setHeuristic(heuristic);
     astar->setWeight(weight);
+    // Optimality on the 8-connected lattice (any-angle Lazy Theta* is not optimal: its paths
+    // depend on the expansion order, so Dijkstra's may differ from A*'s).
+    astar->setAnyAngle(false);
     EXPECT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
     len = astar->lastPathLength();
     return astar->expansions();
