@@ -34,12 +34,6 @@ struct Query {
   std::shared_ptr<const Scene> scene;
 };
 
-double threadCpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 struct Run {
   bool solved = false, swept = false;
   double ms = 0.0, length = 0.0;
@@ -53,10 +47,10 @@ Run runOnce(const Query& q, bool anyAngle, double timeLimit) {
   p->setAnyAngle(anyAngle);
   ss->setPlanner(p);
   Run r;
-  const double t0 = threadCpu();
+  const double t0 = bench::threadCpu();
   ss->setup();
   const auto st = ss->solve(timeLimit);
-  r.ms = 1e3 * (threadCpu() - t0);
+  r.ms = 1e3 * (bench::threadCpu() - t0);
   r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
   r.expansions = p->expansions();
   r.exactChecks = p->exactChecks();
@@ -71,11 +65,6 @@ Run runOnce(const Query& q, bool anyAngle, double timeLimit) {
     r.length += std::hypot(b.x - a.x, b.y - a.y);
   }
   return r;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace
@@ -103,15 +92,7 @@ int main(int argc, char** argv) {
     queries.push_back({m, std::make_shared<Scene>(loadScene(
                               bench::projectMap((std::string(m) + ".yaml").c_str()).string()))});
   const auto data = bench::dataDir();
-  const struct {
-    const char* file;
-    Pose2 start, goal;
-  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
+  const std::vector<bench::RosQuery> ros = bench::rosQueries();
   if (std::filesystem::exists(data / "ros" / "warehouse.yaml")) {
     int k = 0;
     for (const auto& r : ros) {
@@ -149,7 +130,7 @@ int main(int argc, char** argv) {
       son += on.solved;
       sw += on.swept;
     }
-    const double mo = median(toff), mn = median(ton);
+    const double mo = bench::median(toff), mn = bench::median(ton);
     ratios.push_back(mn / mo);
     std::printf(
         "| %s | %.1f | %.1f | %.2f | %llu | %llu | %llu | %.3f | %.3f | %d/%d, %d/%d | %d/%d |\n",
@@ -158,6 +139,6 @@ int main(int argc, char** argv) {
         on.length, soff, runs, son, runs, sw, runs);
     std::fflush(stdout);
   }
-  std::printf("median on / off over queries: %.2f\n", median(ratios));
+  std::printf("median on / off over queries: %.2f\n", bench::median(ratios));
   return 0;
 }

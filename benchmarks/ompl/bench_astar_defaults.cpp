@@ -19,10 +19,10 @@
 
 #include "BenchData.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
@@ -37,12 +37,6 @@ struct Query {
   std::shared_ptr<const Scene> scene;
 };
 
-double threadCpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 struct Run {
   bool solved = false, swept = false;
   double ms = 0.0, length = 0.0, buildMs = 0.0;
@@ -56,10 +50,10 @@ Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
                                               planner, ss->getSpaceInformation(), {});
   ss->setPlanner(p);
   Run r;
-  const double t0 = threadCpu();
+  const double t0 = bench::threadCpu();
   ss->setup();
   const auto st = ss->solve(timeLimit);
-  r.ms = 1e3 * (threadCpu() - t0);
+  r.ms = 1e3 * (bench::threadCpu() - t0);
   r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
   if (auto* a = dynamic_cast<AStar*>(p.get())) {
     r.buildMs = 1e3 * a->lastMapBuildSeconds();
@@ -81,11 +75,6 @@ Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
     r.length += std::hypot(b.x - a.x, b.y - a.y);
   }
   return r;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace
@@ -124,15 +113,7 @@ int main(int argc, char** argv) {
     queries.push_back({map + "#" + std::to_string(q.index),
                        map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
   }
-  const struct {
-    const char* file;
-    Pose2 start, goal;
-  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
+  const std::vector<bench::RosQuery> ros = bench::rosQueries();
   int k = 0;
   for (const auto& r : ros) {
     auto s = std::make_shared<Scene>(
@@ -187,10 +168,11 @@ int main(int argc, char** argv) {
     std::printf(
         "| %s | %s | %.1f | %.1f | %.1f | %llu | %llu | %d/%d | %d/%d | %.1f | %d/%d | %.2f | %.2f "
         "|\n",
-        q.label.c_str(), choices.c_str(), median(ta), *std::max_element(ta.begin(), ta.end()),
-        last.buildMs, static_cast<unsigned long long>(last.expansions),
-        static_cast<unsigned long long>(last.exactChecks), sa, runs, sw, runs, median(tr), sr, runs,
-        median(la), median(lr));
+        q.label.c_str(), choices.c_str(), bench::median(ta),
+        *std::max_element(ta.begin(), ta.end()), last.buildMs,
+        static_cast<unsigned long long>(last.expansions),
+        static_cast<unsigned long long>(last.exactChecks), sa, runs, sw, runs, bench::median(tr),
+        sr, runs, bench::median(la), bench::median(lr));
     std::fflush(stdout);
   }
   std::printf("\nqueries %d, A* solved in every run: %d, every raw path swept-checked: %d\n", n,

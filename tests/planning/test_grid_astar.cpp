@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "RandomGrid.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
 
@@ -15,19 +16,9 @@ using namespace wmrnav;
 
 namespace {
 
-struct Grid {
-  int w, h;
-  std::vector<std::uint8_t> b;
-  bool blocked(int x, int y) const { return x < 0 || y < 0 || x >= w || y >= h || b[y * w + x]; }
-};
-
-Grid randomGrid(int w, int h, double density, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution bd(density);
-  Grid g{w, h, std::vector<std::uint8_t>(std::size_t(w) * h)};
-  for (auto& c : g.b) c = bd(rng) ? 1 : 0;
-  return g;
-}
+using test::Grid;
+using test::randomFree;
+using test::randomGrid;
 
 // Reference: plain Dijkstra with std::priority_queue, written independently of CellLatticeSearch.
 double referenceCost(const Grid& g, GridCell s, GridCell t, int conn) {
@@ -81,14 +72,6 @@ double checkedLength(const Grid& g, const std::vector<GridCell>& path, int conn)
     }
   }
   return len;
-}
-
-GridCell randomFree(const Grid& g, std::mt19937& rng) {
-  std::uniform_int_distribution<int> ux(0, g.w - 1), uy(0, g.h - 1);
-  for (;;) {
-    GridCell c{ux(rng), uy(rng)};
-    if (!g.blocked(c.x, c.y)) return c;
-  }
 }
 
 }  // namespace
