@@ -25,6 +25,7 @@ struct PlanOptions {
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 0;
   std::optional<std::uint32_t> seed;
+  std::optional<double> clearanceWeight;
   std::vector<std::string> params;
   // The A*-only options, to warn when they were given with another planner.
   std::vector<CLI::Option*> astarOnly;
@@ -62,6 +63,7 @@ int runPlan(const PlanOptions& o) {
                         {"weight", exact(o.weight)},
                         {"lattice", o.lattice},
                         {"headings", std::to_string(o.headings)}};
+    if (o.clearanceWeight) po.plannerParams["clearance_weight"] = exact(*o.clearanceWeight);
   } else {
     for (const CLI::Option* opt : o.astarOnly)
       if (opt->count() > 0)
@@ -158,7 +160,11 @@ std::function<int()> setupPlan(CLI::App& sub) {
                             "footprints, else 16)")
                  ->check(CLI::IsMember({0, 8, 16, 32}))
                  ->capture_default_str();
-  o->astarOnly = {res, conn, heur, weight, lat, hd};
+  auto* cw = sub.add_option("--clearance-weight", o->clearanceWeight,
+                            "A* clearance cost: extra travel cost near obstacles (0 = shortest "
+                            "paths; default: the planner's clearance_weight, docs/clearance.md)")
+                 ->check(numberIn(0.0, 100.0));
+  o->astarOnly = {res, conn, heur, weight, lat, hd, cw};
   return [o] { return runPlan(*o); };
 }
 

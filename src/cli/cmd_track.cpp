@@ -1,6 +1,7 @@
 // wmrnav track SCENE: plan (A*), smooth (B-spline, footprint-verified), track (fuzzy / pure
 // pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
 #include <cstdio>
+#include <optional>
 
 #include "Command.h"
 #include "Report.h"
@@ -29,6 +30,7 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string disturbances = "ideal";
     double rate = 50.0, timeout = 300.0;
     double margin = PipelineOptions{}.safetyMargin;
+    std::optional<double> clearanceWeight;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
@@ -47,6 +49,10 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
+  auto* cw = app.add_option("--clearance-weight", o->clearanceWeight,
+                            "A* clearance cost: extra travel cost near obstacles (0 = shortest "
+                            "paths; default: the planner's clearance_weight, docs/clearance.md)")
+                 ->check(cli::numberIn(0.0, 100.0));
   app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
       ->check(wmrnav::cli::controllerName())
       ->capture_default_str();
@@ -68,7 +74,7 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
   app.add_option("--png", o->png, "write a picture here");
-  return [o]() {
+  return [o, cw]() {
     auto inputs = o->scene.inputFiles();
     if (!o->gains.empty()) inputs.push_back(o->gains);
     checkOutputPath("--json", o->json, inputs);
@@ -85,6 +91,16 @@ std::function<int()> setupTrack(CLI::App& app) {
     PipelineOptions po;
     po.planner = o->planner;
     po.planningTime = o->time;
+    if (o->clearanceWeight) {
+      if (o->planner == "astar" || o->planner == "wmrnav::AStar") {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", *o->clearanceWeight);
+        po.plannerParams["clearance_weight"] = buf;
+      } else {
+        std::fprintf(stderr, "wmrnav: warning: %s applies to wmrnav::AStar only; ignored with %s\n",
+                     cw->get_name().c_str(), o->planner.c_str());
+      }
+    }
     po.smooth = !o->noSmooth;
     po.smoother.order = o->order;
     po.controller = o->controller;

@@ -87,6 +87,18 @@ void DistanceField::build(int width, int height, const std::uint8_t* blocked, do
   }
 }
 
+void DistanceField::assign(int width, int height, double cell, std::vector<float> values) {
+  if (width <= 0 || height <= 0 || !(cell > 0.0) ||
+      values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    throw InvalidArgument("DistanceField::assign: " + std::to_string(values.size()) +
+                          " values for " + std::to_string(width) + " x " + std::to_string(height) +
+                          " cells");
+  width_ = width;
+  height_ = height;
+  cell_ = cell;
+  dist_ = std::move(values);
+}
+
 float DistanceField::minAlong(double x0, double y0, double x1, double y1) const {
   if (dist_.empty()) return 0.0f;
   const double len = std::hypot(x1 - x0, y1 - y0);

@@ -319,11 +319,16 @@ TEST(AStarHeading, Parameters) {
 
 // A turn cost makes rotations expensive: the path may get longer but never turns more.
 TEST(AStarHeading, TurnCostTradesLengthForRotation) {
+  // Length against rotation alone: without the clearance cost (it trades length for clearance).
   auto ss0 = makeSimpleSetup(deadEndScene());
   auto a0 = headingAStar(*ss0, 0.1);
+  a0->setClearanceWeight(0.0);
+  a0->setClearanceFloor("0");
   ASSERT_EQ(ss0->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
   auto ss1 = makeSimpleSetup(deadEndScene());
   auto a1 = headingAStar(*ss1, 0.1);
+  a1->setClearanceWeight(0.0);
+  a1->setClearanceFloor("0");
   a1->setTurnCost(2.0);
   ASSERT_EQ(ss1->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
   auto rotation = [](og::SimpleSetup& ss) {

@@ -24,6 +24,9 @@ class DistanceField {
   /// Throws InvalidArgument for a non-positive size or cell, or a null raster.
   void build(int width, int height, const std::uint8_t* blocked, double cell,
              bool outsideBlocked = true);
+  /// A field from given values [m] (row-major width x height, >= 0; e.g. exact distances computed
+  /// elsewhere), for the queries below. Throws InvalidArgument for a size mismatch.
+  void assign(int width, int height, double cell, std::vector<float> values);
   int width() const { return width_; }
   int height() const { return height_; }
   double cell() const { return cell_; }
