@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -81,12 +82,13 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
     autoNote_ = setupNote_;  // the setup note already says why
     return true;
   }
+  const std::clock_t t0 = std::clock();
   const DistanceField* field = m.validity->distanceField();
+  const std::clock_t t1 = std::clock();
   if (ptc() || !field) return false;
   const FootprintValidityChecker* fc = footprintChecker(*si_);
   const bool point = !fc || fc->scene().robot.isPoint();
   const double inscribed = point ? 0.0 : fc->world().inscribedRadius();
-  const double circumscribed = point ? 0.0 : fc->world().circumscribedRadius();
   const Lattice& lat = m.lattice;
   const double res = lat.resolution;
   ClearanceCost::Params cp;
@@ -94,9 +96,10 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
   cp.decay = clearanceDecay_;
   cp.range = clearanceRange_;
   cp.inscribed = inscribed;
-  // Near start and goal the floor is lifted (a tight start must stay reachable): the cells the
-  // footprint can reach from there, plus the connections' 3 x 3 cells.
-  const double exempt = circumscribed / res + 1.5;
+  // Around start and goal the floor is lifted on the connections' 3 x 3 cells only: the
+  // bottleneck includes the start and goal cells themselves, so a tight start lowers the floor
+  // (floor <= fraction x its clearance) instead of hiding a graze near it.
+  const double exempt = 1.5;
   std::string floorNote = "no floor";
   if (withFloor && fraction > 0.0 && !m.starts.empty() && !m.goals.empty()) {
     int sx, sy, gx, gy;
@@ -124,8 +127,11 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
       m.clearance.exempt(x, y, exempt);
     }
   }
+  const double ms = 1e3 * double(std::clock() - t0) / CLOCKS_PER_SEC;
+  const double fieldMs = 1e3 * double(t1 - t0) / CLOCKS_PER_SEC;
   clearanceNote_ = "clearance weight " + fmt(cp.weight) + ", decay " + fmt(cp.decay) +
-                   " /m, range " + fmt(cp.range) + " m, " + floorNote;
+                   " /m, range " + fmt(cp.range) + " m, " + floorNote + "; layer " + fmt(ms) +
+                   " ms CPU (distance field " + fmt(fieldMs) + " ms)";
   autoNote_ = setupNote_ + ", " + clearanceNote_;
   OMPL_DEBUG("%s: %s", getName().c_str(), clearanceNote_.c_str());
   return true;

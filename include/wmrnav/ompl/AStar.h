@@ -148,12 +148,12 @@ class AStar : public LatticePlanner {
   // (d: distance field at the cell centre) is below range, else 0; the heuristic stays admissible.
   // On the generic validity path there is no distance field: the cost is off and
   // automaticChoices() says so.
-  /// >= 0 (default 1; 0 with clearance_floor = 0: today's shortest paths).
+  /// >= 0 (default 0.5; 0 with clearance_floor = 0: today's shortest paths).
   void setClearanceWeight(double w);
   double getClearanceWeight() const { return clearanceWeight_; }
   void setClearanceDecay(double k);  ///< >= 0 [1/m] (default 10)
   double getClearanceDecay() const { return clearanceDecay_; }
-  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.4)
+  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.3)
   double getClearanceRange() const { return clearanceRange_; }
   /// "auto" (default: 0.6) or a fraction f in [0, 1] (0 = no floor): cells whose clearance
   /// estimate is below f x min(bottleneck, 0.3 m), the bottleneck being that of the widest

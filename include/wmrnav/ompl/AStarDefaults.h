@@ -93,9 +93,9 @@ AStarChoices choose(const AStarProblemTraits& p, const AStarSettings& s);
 /// footprint's clearance estimate c [m] is below kClearanceRange; cells below the floor,
 /// kClearanceFloorFraction x the bottleneck clearance of the widest corridor between start and
 /// goal capped at kClearanceCap, are not entered (away from start and goal).
-constexpr double kClearanceWeight = 1.0;
+constexpr double kClearanceWeight = 0.5;
 constexpr double kClearanceDecay = 10.0;  // 1/m
-constexpr double kClearanceRange = 0.4;   // m
+constexpr double kClearanceRange = 0.3;   // m
 constexpr double kClearanceFloorFraction = 0.6;
 constexpr double kClearanceCap = 0.3;  // m
 
