@@ -2,6 +2,7 @@
 // pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "Command.h"
 #include "Report.h"
@@ -32,6 +33,7 @@ std::function<int()> setupTrack(CLI::App& app) {
     double margin = PipelineOptions{}.safetyMargin;
     std::string anyAngle = "on";
     CLI::Option* anyAngleOpt = nullptr;
+    std::optional<double> clearanceWeight;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
@@ -50,6 +52,10 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
+  auto* cw = app.add_option("--clearance-weight", o->clearanceWeight,
+                            "A* clearance cost: extra travel cost near obstacles (0 = shortest "
+                            "paths; default: the planner's clearance_weight, docs/clearance.md)")
+                 ->check(cli::numberIn(0.0, 100.0));
   app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
       ->check(wmrnav::cli::controllerName())
       ->capture_default_str();
@@ -76,7 +82,7 @@ std::function<int()> setupTrack(CLI::App& app) {
                        ->capture_default_str();
   app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
   app.add_option("--png", o->png, "write a picture here");
-  return [o]() {
+  return [o, cw]() {
     auto inputs = o->scene.inputFiles();
     if (!o->gains.empty()) inputs.push_back(o->gains);
     checkOutputPath("--json", o->json, inputs);
@@ -93,6 +99,16 @@ std::function<int()> setupTrack(CLI::App& app) {
     PipelineOptions po;
     po.planner = o->planner;
     po.planningTime = o->time;
+    if (o->clearanceWeight) {
+      if (o->planner == "astar" || o->planner == "wmrnav::AStar") {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", *o->clearanceWeight);
+        po.plannerParams["clearance_weight"] = buf;
+      } else {
+        std::fprintf(stderr, "wmrnav: warning: %s applies to wmrnav::AStar only; ignored with %s\n",
+                     cw->get_name().c_str(), o->planner.c_str());
+      }
+    }
     po.smooth = !o->noSmooth;
     po.smoother.order = o->order;
     po.controller = o->controller;

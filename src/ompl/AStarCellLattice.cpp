@@ -142,8 +142,14 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   auto bitmapLineOfSight = [&](int, int, int x0, int y0, int x1, int y1) -> bool {
     return !v.timedOut() && BitmapLineOfSight{&search}.los(0, 0, x0, y0, x1, y1);
   };
-  auto segmentCost = [](int x0, int y0, int x1, int y1) {
-    return std::hypot(double(x1 - x0), double(y1 - y0));
+  // A shortcut's cost: its length, or with the clearance cost (fine lattice only) the extra cost
+  // integrated along it (ClearanceCost::segmentCost, >= the length: the heuristic stays
+  // admissible).
+  const ClearanceCost* clearance =
+      &lat == &m.lattice && m.clearance.active() ? &m.clearance : nullptr;
+  auto segmentCost = [clearance](int x0, int y0, int x1, int y1) {
+    return clearance ? clearance->segmentCost(x0, y0, x1, y1)
+                     : std::hypot(double(x1 - x0), double(y1 - y0));
   };
   // A GoalState / GoalStates region is satisfied only within threshold / w of one of its
   // states (w: the x-y weight of the space's distance; on SE2 and 2-D RealVector distanceGoal
@@ -216,17 +222,10 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   };
 
   // ---- search ----------------------------------------------------------------------------
-  SearchParams p;
+  SearchParams p = searchParams(v, ptc);
   p.connectivity = connectivity_;
-  p.heuristic = static_cast<GridHeuristic>(heuristic_);
-  p.weight = weight_;
-  p.maxExpansions = maxExpansions_;
-  p.checkInterval = 128;
-  p.terminate = [&] { return v.timedOut() || ptc(); };
-  p.progress = [&](std::uint64_t e, std::size_t open) {
-    expansions_ = e;
-    openSize_ = open;
-  };
+  // The clearance cost lives on the fine lattice (the coarse levels are the generic path's).
+  if (&lat == &m.lattice) p.cellCost = m.clearance.layer();
   GridCell target{0, 0};
   if (m.goals.size() == 1) {
     lat.cellOf(m.goals[0].x, m.goals[0].y, target.x, target.y);
@@ -256,7 +255,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   std::uint64_t anyAngleExpansions = 0;
   if (anyAngle && m.se2 && r.status == SearchStatus::NoPath && !v.timedOut()) {
     anyAngleExpansions = r.expansions;
-    autoNote_ = autoBase_ + anyAngleNote() + " (no any-angle path: 8-connected used)";
+    autoNote_ += " (no any-angle path: 8-connected used)";
     OMPL_INFORM("%s: the any-angle search found no path; searching 8-connected", getName().c_str());
   }
   if (!anyAngle || anyAngleExpansions > 0) {
@@ -277,6 +276,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
 
   const bool timedOut = v.timedOut() || r.status == SearchStatus::Terminated;
   const bool found = r.found() && !v.timedOut();
+  m.exhausted = r.status == SearchStatus::NoPath && !timedOut;
   const ob::PlannerStatus failStatus =
       timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
   if (!found && !timedOut && !last) {

@@ -53,6 +53,22 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     return true;
   }
 
+  const DistanceField* distanceField() override {
+    if (!ready_) return nullptr;
+    if (field_.empty()) {
+      const std::vector<std::uint8_t> blocked =
+          cspace_ ? cspace_->obstacleBitmap() : cgrid_->blockedBitmap();
+      field_.build(lattice_.width, lattice_.height, blocked.data(), lattice_.resolution, true);
+    }
+    return &field_;
+  }
+
+  std::uint64_t exactChecks() const override {
+    return segmentsExact_ + (cspace_  ? cspace_->exactChecks()
+                             : cgrid_ ? cgrid_->collisionChecks()
+                                      : 0);
+  }
+
   // ---- cell lattice ----
   bool cellUsable(int x, int y) override {
     return lattice_.inside(x, y) &&
@@ -125,8 +141,8 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     bool ok = true;
     for (int i = 0; i < pieces && ok; ++i) {
       const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
-      if (df && df_.minAlong(x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0),
-                             y0 + t1 * (y1 - y0)) >= reach) {
+      if (df && field_.minAlong(x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0),
+                                y0 + t1 * (y1 - y0)) >= reach) {
         ++segmentsCertain_;
         continue;
       }
@@ -145,12 +161,6 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     segments_.emplace(key, ok);
     return ok;
   }
-  std::uint64_t exactChecks() const override {
-    return segmentsExact_ + (cspace_  ? cspace_->exactChecks()
-                             : cgrid_ ? cgrid_->collisionChecks()
-                                      : 0);
-  }
-  const DistanceField* distanceField() { return distanceReady() ? &df_ : nullptr; }
 
   // ---- heading lattice ----
   bool headingCellUsable(int x, int y) override {
@@ -229,25 +239,18 @@ class CSpaceLatticeValidity final : public LatticeValidity {
       covered += step;
     }
   }
+  // The distance field (shared with the clearance cost) is a sound lower bound only from the
+  // configuration space's obstacle raster (ConfigurationGrid's bitmap holds Blocked cells only).
   bool distanceReady() {
-    if (dfTried_) return !df_.empty();
-    dfTried_ = true;
     if (!cspace_ || !cspace_->built()) return false;
-    const auto t0 = std::clock();
-    // At the lattice's resolution (O(cells), cheap): it certifies open space; pieces near
-    // obstacles go to the raster test.
-    const std::vector<std::uint8_t> bm = cspace_->obstacleBitmap();
-    df_.build(lattice_.width, lattice_.height, bm.data(), lattice_.resolution, true);
-    buildSeconds_ += double(std::clock() - t0) / CLOCKS_PER_SEC;
-    return !df_.empty();
+    return distanceField() != nullptr && !field_.empty();
   }
 
-  DistanceField df_;  // lattice resolution, from the configuration space's obstacle raster
-  bool dfTried_ = false;
   std::uint64_t segmentsExact_ = 0, segmentsCertain_ = 0;
   const FootprintValidityChecker& fc_;
   std::unique_ptr<HeadingCSpace> cspace_;
   std::unique_ptr<ConfigurationGrid> cgrid_;
+  DistanceField field_;
   bool ready_ = false;
 };
 
