@@ -1,5 +1,5 @@
 # Issue 12 (any-angle): exp2_benchmr_polygon reduced to A* + B-spline (automatic lattice, and the cell lattice
-# with any_angle on) against InformedRRT* (5 s), clearance_weight 0 (the A* default before issue 12).
+# with any_angle on) against InformedRRT* (5 s), clearance_weight 0, clearance_floor 0 (no clearance cost).
 # docs/bench/astar.md "Issue 12: any-angle".
 name: issue12_anyangle_exp2
 time_limit: [5.0]
@@ -9,10 +9,14 @@ seed: 1
 planner_configs:
   AStarBSpline:
     type: wmrnav::Smoothed(wmrnav::AStar)
+    clearance_weight: 0
+    clearance_floor: "0"
   AStarBSplineCell:
     type: wmrnav::Smoothed(wmrnav::AStar)
     lattice: cell
     any_angle: 1
+    clearance_weight: 0
+    clearance_floor: "0"
   InformedRRTstar:
     type: geometric::InformedRRTstar
 scenes:

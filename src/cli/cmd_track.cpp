@@ -1,7 +1,6 @@
 // wmrnav track SCENE: plan (A*), smooth (B-spline, footprint-verified), track (fuzzy / pure
 // pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
 #include <cstdio>
-#include <iostream>
 #include <optional>
 
 #include "Command.h"
@@ -122,8 +121,10 @@ std::function<int()> setupTrack(CLI::App& app) {
     if (o->planner == "astar" || o->planner == "wmrnav::AStar")
       po.plannerParams["any_angle"] = o->anyAngle == "on" ? "1" : "0";
     else if (o->anyAngleOpt->count() > 0)
-      std::cerr << "wmrnav: warning: --any-angle applies to wmrnav::AStar only; ignored with "
-                << o->planner << "\n";
+      std::fprintf(stderr,
+                   "wmrnav: warning: --any-angle applies to wmrnav::AStar only; ignored "
+                   "with %s\n",
+                   o->planner.c_str());
     po.recordExpanded = !o->png.empty();
     const PipelineResult r = runPipeline(scene, po, world);
     cli::printPipelineSummary(*scene, r);
