@@ -3,7 +3,7 @@
 // inside solve), thread CPU time of setup() + solve(), both settings alternating in one process.
 // Queries: the shipped scenes (their robots, lattice forced to "cell") and the 6 ROS queries of
 // benchmarks/configs/exp3_ros.yaml (0.30 m x 0.30 m: the automatic lattice is "cell").
-// Every raw path is checked with the exact swept check (CollisionWorld).
+// Every raw path is checked with the exact swept check (CollisionWorld). No clearance cost.
 //
 //   bench_astar_any_angle [--runs N] [--time T] [--only SUBSTR]
 #include <ompl/geometric/PathGeometric.h>
@@ -45,6 +45,10 @@ Run runOnce(const Query& q, bool anyAngle, double timeLimit) {
   auto p = std::make_shared<AStar>(ss->getSpaceInformation());
   p->setLattice("cell");
   p->setAnyAngle(anyAngle);
+  // The line of sight's cost alone: no clearance cost (issue 12's length criterion is at
+  // clearance_weight 0; its time with the cost: bench_astar_clearance).
+  p->setClearanceWeight(0.0);
+  p->setClearanceFloor("0");
   ss->setPlanner(p);
   Run r;
   const double t0 = bench::threadCpu();
