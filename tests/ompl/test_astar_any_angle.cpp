@@ -135,10 +135,11 @@ struct Query {
   Pose2 start, goal;
 };
 
-// Plans with wmrnav::AStar on the cell lattice (any_angle as given) and checks every motion of
-// the returned path with the exact swept check. Returns the path length, -1 when not solved.
+// Plans with wmrnav::AStar on the cell lattice (any_angle as given; clearance cost off unless
+// asked) and checks every motion of the returned path with the exact swept check. Returns the path
+// length, -1 when not solved.
 double planAndCheck(const std::shared_ptr<const Scene>& scene, const Query& q, bool anyAngle,
-                    const std::string& what, double resolution = 0.0) {
+                    const std::string& what, double resolution = 0.0, bool clearanceCost = false) {
   auto world = std::make_shared<const CollisionWorld>(*scene);
   SimpleSetupOptions so;
   so.setStartAndGoal = false;
@@ -152,6 +153,10 @@ double planAndCheck(const std::shared_ptr<const Scene>& scene, const Query& q, b
   planner->setLattice("cell");
   planner->setAnyAngle(anyAngle);
   if (resolution > 0.0) planner->setResolution(resolution);
+  if (!clearanceCost) {  // shortest paths: clearance_weight 0, no floor
+    planner->setClearanceWeight(0.0);
+    planner->setClearanceFloor("0");
+  }
   ss->setPlanner(planner);
   const ob::PlannerStatus st = ss->solve(10.0);
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
@@ -215,6 +220,8 @@ TEST(AStarAnyAngle, PathsPassTheExactSweptCheckOnShippedScenesAndRosQueries) {
       const std::string what = c.name + " #" + std::to_string(i);
       const double on = planAndCheck(sp, qs[i], true, what);
       const double off = planAndCheck(sp, qs[i], false, what + " (8-connected)");
+      // With the default clearance cost too: shortcuts then cost their integrated extra cost.
+      EXPECT_GT(planAndCheck(sp, qs[i], true, what + " (clearance cost)", 0.0, true), 0.0);
       if (on < 0 || off < 0) continue;
       ++planned;
       EXPECT_LE(on, off * 1.0001) << what << ": any-angle longer than 8-connected";
