@@ -60,12 +60,6 @@ struct Query {
   std::shared_ptr<const Scene> scene;
 };
 
-double threadCpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 /// The footprint grown by m with round joins (chords inside the arcs: an inner approximation of
 /// the Minkowski sum with the disc, so feasibility is not understated). A point becomes a disc.
 Polygon roundBuffer(const Polygon& fp, double m) {
@@ -170,10 +164,10 @@ Timed timeAStar(const Query& q, bool zeroCost) {
   }
   ss->setPlanner(a);
   Timed t;
-  const double t0 = threadCpu();
+  const double t0 = bench::threadCpu();
   ss->setup();
   t.solved = ss->solve(kTimeLimit) == ob::PlannerStatus::EXACT_SOLUTION;
-  t.ms = 1e3 * (threadCpu() - t0);
+  t.ms = 1e3 * (bench::threadCpu() - t0);
   t.expansions = a->expansions();
   return t;
 }
@@ -207,7 +201,7 @@ std::vector<Query> loadQueries() {
     queries.push_back({map + "#" + std::to_string(q.index), s});
   }
   // benchmarks/configs/exp3_ros.yaml
-  const std::vector<bench::RosQuery> ros = bench::exp3RosQueries();
+  const std::vector<bench::RosQuery> ros = bench::rosQueries();
   int k = 0;
   for (const auto& r : ros) {
     auto s = std::make_shared<Scene>(
@@ -238,7 +232,7 @@ int main(int argc, char** argv) {
   }
   // LOG_NONE: infeasible margins make A* log "invalid start" errors, which are expected here.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  const double tStart = threadCpu();
+  const double tStart = bench::threadCpu();
   std::printf(
       "best = certified bottleneck clearance (bisection to %.2f m, cap %.2f m); smoothed = "
       "wmrnav::Smoothed(wmrnav::AStar), defaults; time: wmrnav::AStar setup+solve thread CPU, "
@@ -310,6 +304,6 @@ int main(int argc, char** argv) {
       "%.1f / %.1f ms = %.2f (target <= 1.3)\n",
       median(ratios), ratios.empty() ? NAN : *std::max_element(ratios.begin(), ratios.end()),
       totalD, totalZ, totalZ > 0 ? totalD / totalZ : NAN);
-  std::printf("benchmark thread CPU %.1f s\n", threadCpu() - tStart);
+  std::printf("benchmark thread CPU %.1f s\n", bench::threadCpu() - tStart);
   return 0;
 }

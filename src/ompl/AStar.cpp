@@ -39,6 +39,7 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
                        "1.:0.1:10.");
   declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
   declareParam<double>("margin", this, &AStar::setMargin, &AStar::getMargin, "0.:0.05:1.");
+  declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
   declareParam<double>("clearance_weight", this, &AStar::setClearanceWeight,
                        &AStar::getClearanceWeight, "0.:0.1:10.");
   declareParam<double>("clearance_decay", this, &AStar::setClearanceDecay,
@@ -69,6 +70,18 @@ double AStar::getResolution() const {
 void AStar::setConnectivity(int c) {
   if (c != 4 && c != 8) throw std::invalid_argument("wmrnav::AStar: connectivity must be 4 or 8");
   connectivity_ = c;
+  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+}
+
+void AStar::setAnyAngle(bool b) {
+  anyAngle_ = b;
+  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+}
+
+std::string AStar::anyAngleNote() const {
+  if (headingLattice_) return anyAngle_ ? "; any_angle ignored (heading lattice)" : "";
+  if (anyAngle_ && connectivity_ != 8) return "; any_angle off (connectivity 4)";
+  return anyAngle_ ? "; any_angle on" : "; any_angle off";
 }
 
 void AStar::setHeuristic(const std::string& h) {
@@ -177,7 +190,7 @@ void AStar::setup() {
         "wmrnav::FootprintValidityChecker (no distance field)",
         getName().c_str());
   }
-  autoNote_ = setupNote_;
+  autoNote_ = setupNote_ + anyAngleNote();
   clearanceNote_.clear();
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
@@ -280,7 +293,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         return fail(ob::PlannerStatus::TIMEOUT,
                     "time limit reached while building the clearance cost");
       clearanceNote_ = note + "; no path above the floor: searched again without it";
-      autoNote_ = setupNote_ + ", " + clearanceNote_;
+      autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
       OMPL_INFORM("%s: %s", getName().c_str(), clearanceNote_.c_str());
       m.links.clear();
       m.reachedLink.reset();

@@ -1,11 +1,13 @@
 // LatticeValidity on wmrnav's footprint checker (LatticeValidity.h): the per-heading
 // configuration space (footprint robot) or the ConfigurationGrid (point robot).
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <memory>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/grid/ConfigurationGrid.h"
+#include "wmrnav/grid/DistanceField.h"
 #include "wmrnav/grid/HeadingCSpace.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/LatticeValidity.h"
@@ -64,9 +66,9 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   }
 
   std::uint64_t exactChecks() const override {
-    if (cspace_) return cspace_->exactChecks();
-    if (cgrid_) return cgrid_->collisionChecks();
-    return 0;
+    return segmentsExact_ + (cspace_  ? cspace_->exactChecks()
+                             : cgrid_ ? cgrid_->collisionChecks()
+                                      : 0);
   }
 
   // ---- cell lattice ----
@@ -111,8 +113,55 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   bool cellTurnYaw(int x, int y, double from, double to) override {
     if (!se2_ || std::abs(angleDiff(to, from)) < 1e-12) return true;
     if (cgrid_ && free(x, y)) return true;
+    if (cspace_ && sectorsFree(x, y, from, to)) return true;
     expensive();
     return motion(centre(x, y, from), centre(x, y, to));
+  }
+  bool cellSegment(int x0, int y0, int x1, int y1) override {
+    if (x0 == x1 && y0 == y1) return true;
+    int steps = 0;
+    const int d = latticeDirection(x1 - x0, y1 - y0, steps);
+    if (d >= 0) {  // the chain of lattice moves: the same swept set, table lookups
+      for (int k = 0; k < steps; ++k)
+        if (!cellMove(x0 + k * griddir::kDx[d], y0 + k * griddir::kDy[d], d)) return false;
+      return true;
+    }
+    const std::uint64_t key = segmentKey(x0, y0, x1, y1);
+    auto it = segments_.find(key);
+    if (it != segments_.end()) return it->second;
+    // The swept set of a translation is the union of its pieces' swept sets: pieces of <= 4
+    // cells, each proven free by the distance field (every obstacle point is at least minAlong
+    // from the piece and the footprint reaches at most R from it: free beyond R + 1 um), or by
+    // the configuration space's obstacle raster, or else by the exact check, which stays cheap
+    // on a short piece (a long hull meets many grid boxes).
+    const double yaw = segmentYaw(x0, y0, x1, y1);
+    const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / 4.0)));
+    const bool df = distanceReady();
+    const double reach = fc_.world().circumscribedRadius() + 1e-6;
+    const Eigen::Vector2d a = lattice_.centre(x0, y0), b = lattice_.centre(x1, y1);
+    bool ok = true;
+    for (int i = 0; i < pieces && ok; ++i) {
+      const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
+      if (df && field_.minAlong(x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0),
+                                y0 + t1 * (y1 - y0)) >= reach) {
+        ++segmentsCertain_;
+        continue;
+      }
+      const Eigen::Vector2d p = i == 0 ? a : a + t0 * (b - a);
+      const Eigen::Vector2d q = i + 1 == pieces ? b : a + t1 * (b - a);
+      const Pose2 pp(p.x(), p.y(), yaw), pq(q.x(), q.y(), yaw);
+      // The configuration space's obstacle raster: the piece's swept hulls meet no T cell.
+      if (cspace_ && cspace_->translationLayersFree(pp, pq)) {
+        ++segmentsCertain_;
+        continue;
+      }
+      expensive();
+      ++segmentsExact_;
+      ok = !fc_.world().motionInCollision(pp, pq);
+    }
+    segments_.emplace(key, ok);
+    return ok;
   }
 
   // ---- heading lattice ----
@@ -190,6 +239,36 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     return true;
   }
 
+  // The arc from `from` to `to` (the shorter way, as SE2 interpolation) lies in 45 deg turn
+  // sectors of the 8-direction configuration space that are free (exact verdicts, cached).
+  bool sectorsFree(int x, int y, double from, double to) {
+    const double delta = angleDiff(to, from);
+    if (std::abs(delta) >= kPi - 1e-9) return false;  // direction ambiguous: the exact check
+    const double step = kPi / 4.0;
+    double lo = delta > 0.0 ? from : to;
+    const double span = std::abs(delta);
+    lo = std::fmod(lo, 2.0 * kPi);
+    if (lo < 0.0) lo += 2.0 * kPi;
+    int h = static_cast<int>(std::floor(lo / step)) & 7;
+    // Sector h covers [h step, (h + 1) step]; walk CCW until the arc's end is covered.
+    double covered = (std::floor(lo / step) + 1.0) * step - lo;
+    for (;;) {
+      const bool ok = cspace_->turnFree(x, y, h);
+      pollExact();
+      if (!ok) return false;
+      if (covered >= span - 1e-12) return true;
+      h = (h + 1) & 7;
+      covered += step;
+    }
+  }
+  // The distance field (shared with the clearance cost) is a sound lower bound only from the
+  // configuration space's obstacle raster (ConfigurationGrid's bitmap holds Blocked cells only).
+  bool distanceReady() {
+    if (!cspace_ || !cspace_->built()) return false;
+    return distanceField() != nullptr && !field_.empty();
+  }
+
+  std::uint64_t segmentsExact_ = 0, segmentsCertain_ = 0;
   const FootprintValidityChecker& fc_;
   double margin_;
   std::shared_ptr<const Scene> scene_;

@@ -12,7 +12,9 @@
 // neighbouring headings: the kinematically correct lattice of a differential drive). Defaults are
 // automatic (AStarDefaults.h). Validity: LatticeValidity (table lookups in the per-heading
 // configuration space for wmrnav's footprint checker, cached generic calls otherwise).
-// The search is module planning's one engine (AStarSearch.h).
+// The search is module planning's one engine (AStarSearch.h); with any_angle (cell lattice,
+// default on) Lazy Theta* over the same cells (AnyAngleCellSearch.h), a shortcut being a straight
+// drive whose swept footprint is checked exactly (LatticeValidity::cellSegment).
 // Why a lattice and not sampling: the paper's planner, resolution-complete and optimal on its
 // lattice. Parameters, path conventions (rotation states, backward moves), connections and the
 // remaining conservativeness: docs/plugins.md, "wmrnav::AStar in detail". Sources by job:
@@ -97,6 +99,13 @@ class AStar : public LatticePlanner {
   /// solve() fails (ABORT, lastFailure says why) rather than ignore it.
   void setMargin(double m);
   double getMargin() const { return margin_; }
+  /// Any-angle search on the cell lattice (default true): Lazy Theta* parent shortcuts
+  /// (AnyAngleCellSearch.h), each a straight drive between cell centres whose swept footprint
+  /// is checked exactly (LatticeValidity::cellSegment) with the turns in place at its ends.
+  /// Ignored on the heading lattice (said in automaticChoices()).
+  /// Ignored (said so) with connectivity 4.
+  void setAnyAngle(bool b);
+  bool getAnyAngle() const { return anyAngle_; }
 
   // ---- clearance-aware cost (docs/clearance.md; both lattices, fast path only) ----
   // A move of length L costs L x (1 + mean extra cost of its cells), the extra cost of a cell
@@ -104,12 +113,12 @@ class AStar : public LatticePlanner {
   // (d: distance field at the cell centre) is below range, else 0; the heuristic stays admissible.
   // On the generic validity path there is no distance field: the cost is off and
   // automaticChoices() says so.
-  /// >= 0 (default 1; 0 with clearance_floor = 0: today's shortest paths).
+  /// >= 0 (default 0.5; 0 with clearance_floor = 0: today's shortest paths).
   void setClearanceWeight(double w);
   double getClearanceWeight() const { return clearanceWeight_; }
   void setClearanceDecay(double k);  ///< >= 0 [1/m] (default 10)
   double getClearanceDecay() const { return clearanceDecay_; }
-  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.4)
+  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.3)
   double getClearanceRange() const { return clearanceRange_; }
   /// "auto" (default: 0.6) or a fraction f in [0, 1] (0 = no floor): cells whose clearance
   /// estimate is below f x min(bottleneck, 0.3 m), the bottleneck being that of the widest
@@ -156,6 +165,7 @@ class AStar : public LatticePlanner {
   /// The search options both lattices share (heuristic, weight, limits, ptc polling, progress).
   SearchParams searchParams(LatticeValidity& v, const ompl::base::PlannerTerminationCondition& ptc);
   void cellPlannerData(ompl::base::PlannerData& data) const;
+  std::string anyAngleNote() const;
   void headingPlannerData(ompl::base::PlannerData& data) const;
 
   struct Impl;
@@ -176,6 +186,7 @@ class AStar : public LatticePlanner {
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
   double margin_ = 0.0;
+  bool anyAngle_ = true;
   double clearanceWeight_ = astar_defaults::kClearanceWeight;
   double clearanceDecay_ = astar_defaults::kClearanceDecay;
   double clearanceRange_ = astar_defaults::kClearanceRange;
