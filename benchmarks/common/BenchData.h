@@ -1,7 +1,19 @@
-// Benchmark helpers: locating the shared maps (same rule as the tests).
+// Benchmark helpers: locating the shared maps (same rule as the tests), thread CPU time, median,
+// the scenes of the ROS queries of benchmarks/configs/exp3_ros.yaml (scene/RosMapQueries.h).
 #pragma once
+#include <algorithm>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wmrnav/scene/Polygon.h"
+#include "wmrnav/scene/Pose2.h"
+#include "wmrnav/scene/RosMapQueries.h"
+#include "wmrnav/scene/Scene.h"
+#include "wmrnav/scene/SceneLoader.h"
 
 namespace wmrnav::bench {
 inline std::filesystem::path dataDir() {
@@ -10,5 +22,30 @@ inline std::filesystem::path dataDir() {
 }
 inline std::filesystem::path projectMap(const char* name) {
   return std::filesystem::path(WMRNAV_SOURCE_DIR) / "maps" / name;
+}
+/// This thread's CPU time [s].
+inline double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+/// The upper median (v[n / 2] sorted), 0 when empty.
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+/// The scene of one exp3 ROS query: its map under data/ros, the 0.30 m square robot, start, goal.
+inline std::shared_ptr<Scene> rosQueryScene(const std::filesystem::path& data,
+                                            const rosmaps::Query& r) {
+  auto s = std::make_shared<Scene>(
+      loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+  s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
+  s->start = r.start;
+  s->goal = r.goal;
+  return s;
+}
+/// "ros_<map>#<index>", the label every benchmark prints.
+inline std::string rosQueryLabel(const rosmaps::Query& r) {
+  return "ros_" + std::string(r.map) + "#" + std::to_string(r.index);
 }
 }  // namespace wmrnav::bench
