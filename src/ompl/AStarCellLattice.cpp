@@ -147,9 +147,19 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   // admissible).
   const ClearanceCost* clearance =
       &lat == &m.lattice && m.clearance.active() ? &m.clearance : nullptr;
-  auto segmentCost = [clearance](int x0, int y0, int x1, int y1) {
-    return clearance ? clearance->segmentCost(x0, y0, x1, y1)
-                     : std::hypot(double(x1 - x0), double(y1 - y0));
+  // A neighbour step costs what the 8-connected lattice charges (length x (1 + mean of both
+  // ends)): ClearanceCost::segmentCost samples between centres, so a diagonal step beside a
+  // forbidden cell would be forbidden although the lattice allows it.
+  const int latW = lat.width;
+  auto segmentCost = [clearance, latW](int x0, int y0, int x1, int y1) {
+    const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+    if (!clearance) return len;
+    if (std::abs(x1 - x0) <= 1 && std::abs(y1 - y0) <= 1) {
+      const float* layer = clearance->layer();
+      const double a = layer[std::size_t(y0) * latW + x0], b = layer[std::size_t(y1) * latW + x1];
+      return len * (1.0 + 0.5 * (a + b));  // +inf when either end is forbidden
+    }
+    return clearance->segmentCost(x0, y0, x1, y1);
   };
   // A GoalState / GoalStates region is satisfied only within threshold / w of one of its
   // states (w: the x-y weight of the space's distance; on SE2 and 2-D RealVector distanceGoal
