@@ -10,7 +10,6 @@
 #include <string>
 
 #include "AStarImpl.h"
-#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 
@@ -22,8 +21,6 @@ void checkNonNegative(double v, const char* name) {
   if (!(v >= 0.0) || !std::isfinite(v))
     throw std::invalid_argument(std::string("wmrnav::AStar: ") + name + " must be finite and >= 0");
 }
-// Half a cell diagonal [m] above which the cost layer uses exact centre distances.
-constexpr double kRefineAbove = 0.1;
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
@@ -94,29 +91,6 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
   const double inscribed = point ? 0.0 : fc->world().inscribedRadius();
   const Lattice& lat = m.lattice;
   const double res = lat.resolution;
-  // The field is a lower bound off by up to half a cell diagonal: on coarse lattices (big robots,
-  // e.g. 0.8 m cells on the Bench-MR warehouse) that swamps the 0.3 m the floor works with, so
-  // there the cells near obstacles get the exact distance of their centre (a point CollisionWorld;
-  // few cells, since the lattice is coarse). The cost layer only: the field stays a lower bound.
-  DistanceField refined;
-  if (res * 0.7071 > kRefineAbove && fc) {
-    Scene pointScene = fc->scene();
-    pointScene.robot.footprint = Polygon();
-    const CollisionWorld pointWorld(pointScene);
-    const double far = astar_defaults::kClearanceCap + inscribed + clearanceRange_ + res;
-    std::vector<float> v(field->data(), field->data() + lat.cellCount());
-    for (int y = 0; y < lat.height; ++y) {
-      if (ptc()) return false;
-      for (int x = 0; x < lat.width; ++x) {
-        float& d = v[lat.index(x, y)];
-        if (!(d < far)) continue;
-        const Eigen::Vector2d c = lat.centre(x, y);
-        d = static_cast<float>(pointWorld.clearance(Pose2(c.x(), c.y(), 0.0), far));
-      }
-    }
-    refined.assign(lat.width, lat.height, res, std::move(v));
-    field = &refined;
-  }
   ClearanceCost::Params cp;
   cp.weight = clearanceWeight_;
   cp.decay = clearanceDecay_;
