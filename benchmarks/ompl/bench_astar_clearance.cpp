@@ -39,6 +39,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/RosQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -190,21 +191,11 @@ int main(int argc, char** argv) {
                          map.rfind("parking", 0) == 0 ? "parking" : "warehouse", map,
                          withQuery(std::move(s), q.start, q.goal)});
     }
-    const struct {
-      const char* file;
-      Pose2 start, goal;
-    } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-               {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-               {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-               {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-               {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-               {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
-    int k = 0;
-    for (const auto& r : ros) {
-      Scene s = loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string());
-      s.robot.footprint = Polygon::rectangle(0.30, 0.30);
-      queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2), "ros",
-                         std::string("ros_") + r.file, withQuery(std::move(s), r.start, r.goal)});
+    for (const auto& r : ros::exp3Queries()) {
+      Scene s = loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string());
+      s.robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
+      queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index), "ros",
+                         std::string("ros_") + r.map, withQuery(std::move(s), r.start, r.goal)});
     }
   }
   std::printf(

@@ -19,12 +19,13 @@
 
 #include "BenchData.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/RosQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -124,24 +125,14 @@ int main(int argc, char** argv) {
     queries.push_back({map + "#" + std::to_string(q.index),
                        map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
   }
-  const struct {
-    const char* file;
-    Pose2 start, goal;
-  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
-  int k = 0;
-  for (const auto& r : ros) {
+  for (const auto& r : ros::exp3Queries()) {
     auto s = std::make_shared<Scene>(
-        loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string()));
-    s->robot.footprint = Polygon::rectangle(0.30, 0.30);
+        loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+    s->robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
     s->start = r.start;
     s->goal = r.goal;
-    queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2),
-                       std::string("ros_") + r.file, s});
+    queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index),
+                       std::string("ros_") + r.map, s});
   }
   const std::string rrt = "wmrnav::Simplified(geometric::RRTConnect)";
   std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",

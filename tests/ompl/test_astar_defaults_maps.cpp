@@ -16,11 +16,12 @@
 
 #include "TestData.h"
 #include "wmrnav/collision/CollisionWorld.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/RosQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -46,18 +47,8 @@ std::vector<MapQuery> allQueries() {
                    benchmr::footprintFor(map), q.start, q.goal});
   }
   // benchmarks/configs/exp3_ros.yaml, scenes and queries in its order.
-  const struct {
-    const char* map;
-    Pose2 start, goal;
-  } ros[] = {{"warehouse", {-12.0, -20.0, 1.5708}, {12.0, 15.0, 0.0}},
-             {"warehouse", {-5.5, -10.0, 1.5708}, {2.0, -10.0, -1.5708}},
-             {"depot", {2.0, 2.0, 0.0}, {28.0, 13.0, 0.0}},
-             {"depot", {17.0, 3.2, 1.5708}, {5.0, 12.0, 3.14159}},
-             {"tb3_sandbox", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}},
-             {"tb3_sandbox", {-0.55, -2.0, 1.5708}, {0.55, 2.0, 1.5708}}};
-  int k = 0;
-  for (const auto& r : ros)
-    out.push_back({"ros_" + std::string(r.map) + "_" + std::to_string(k++ % 2),
+  for (const auto& r : ros::exp3Queries())
+    out.push_back({"ros_" + std::string(r.map) + "_" + std::to_string(r.index),
                    "ros/" + std::string(r.map) + ".yaml", "", r.start, r.goal});
   return out;
 }
