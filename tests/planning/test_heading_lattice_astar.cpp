@@ -136,6 +136,35 @@ double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, c
   return best;
 }
 
+// The options of the random-grid tests: goal point (gx, gy), the given reverse and turn costs.
+SearchParams gridParams(int n, bool reverse, double rc, double tc, int gx, int gy) {
+  SearchParams p;
+  p.headings = n;
+  p.reverse = reverse;
+  p.reverseCost = rc;
+  p.turnCost = tc;
+  p.hasGoalPoint = true;
+  p.goalX = gx;
+  p.goalY = gy;
+  return p;
+}
+
+// Moves valid when every passed cell of the bitmap is free (turns always).
+HeadingSearchCallbacks bitmapMoves(const HeadingLatticeSearch& a, int w, int hgt,
+                                   const std::vector<std::uint8_t>& blocked) {
+  HeadingSearchCallbacks cb;
+  cb.moveValid = [&a, w, hgt, &blocked](const HeadingState& s, HeadingMove m) {
+    if (m == HeadingMove::TurnLeft || m == HeadingMove::TurnRight) return true;
+    const HeadingState from = m == HeadingMove::Forward ? s : a.apply(s, m);
+    for (const auto& [ox, oy] : a.headings().passedCells(s.h)) {
+      const int x = from.x + ox, y = from.y + oy;
+      if (x < 0 || y < 0 || x >= w || y >= hgt || blocked[std::size_t(y) * w + x]) return false;
+    }
+    return true;
+  };
+  return cb;
+}
+
 }  // namespace
 
 TEST(HeadingLatticeSearch, OptimalAgainstDijkstraOnRandomGrids) {
@@ -155,26 +184,9 @@ TEST(HeadingLatticeSearch, OptimalAgainstDijkstraOnRandomGrids) {
       HeadingLatticeSearch a;
       a.setSize(w, hgt, n);
       const HeadingSet& hs = a.headings();
-      SearchParams p;
-      p.headings = n;
-      p.reverse = reverse;
-      p.reverseCost = rc;
-      p.turnCost = tc;
+      SearchParams p = gridParams(n, reverse, rc, tc, gx, gy);
       p.reverseTieBreak = 0.01;
-      p.hasGoalPoint = true;
-      p.goalX = gx;
-      p.goalY = gy;
-      HeadingSearchCallbacks cb;
-      auto free = [&](int x, int y) {
-        return x >= 0 && y >= 0 && x < w && y < hgt && !blocked[y * w + x];
-      };
-      cb.moveValid = [&](const HeadingState& s, HeadingMove m) {
-        if (m == HeadingMove::TurnLeft || m == HeadingMove::TurnRight) return true;
-        const HeadingState from = m == HeadingMove::Forward ? s : a.apply(s, m);
-        for (const auto& [ox, oy] : hs.passedCells(s.h))
-          if (!free(from.x + ox, from.y + oy)) return false;
-        return true;
-      };
+      const HeadingSearchCallbacks cb = bitmapMoves(a, w, hgt, blocked);
       const std::vector<HeadingGoalLink> links = {{gx, gy, 0.0, 0.0, 0.0}};
       const double ref = referenceCost(w, hgt, blocked, hs, start, gx, gy, 0.0, reverse, rc, tc);
       for (GridHeuristic hk :
@@ -261,26 +273,9 @@ TEST(HeadingLatticeSearch, CostLayerOptimalAgainstDijkstra) {
       HeadingLatticeSearch a;
       a.setSize(w, hgt, n);
       const HeadingSet& hs = a.headings();
-      SearchParams p;
-      p.headings = n;
-      p.reverse = reverse;
-      p.reverseCost = rc;
-      p.turnCost = tc;
-      p.hasGoalPoint = true;
-      p.goalX = gx;
-      p.goalY = gy;
+      SearchParams p = gridParams(n, reverse, rc, tc, gx, gy);
       p.cellCost = layer.data();
-      HeadingSearchCallbacks cb;
-      auto free = [&](int x, int y) {
-        return x >= 0 && y >= 0 && x < w && y < hgt && !blocked[y * w + x];
-      };
-      cb.moveValid = [&](const HeadingState& s, HeadingMove m) {
-        if (m == HeadingMove::TurnLeft || m == HeadingMove::TurnRight) return true;
-        const HeadingState from = m == HeadingMove::Forward ? s : a.apply(s, m);
-        for (const auto& [ox, oy] : hs.passedCells(s.h))
-          if (!free(from.x + ox, from.y + oy)) return false;
-        return true;
-      };
+      const HeadingSearchCallbacks cb = bitmapMoves(a, w, hgt, blocked);
       const std::vector<HeadingGoalLink> links = {{gx, gy, 0.0, 0.0, 0.0}};
       const double ref =
           referenceCost(w, hgt, blocked, hs, start, gx, gy, 0.0, reverse, rc, tc, &layer);
