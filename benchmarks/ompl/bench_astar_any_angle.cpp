@@ -22,6 +22,7 @@
 #include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/scene/RosQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -96,16 +97,14 @@ int main(int argc, char** argv) {
     queries.push_back({m, std::make_shared<Scene>(loadScene(
                               bench::projectMap((std::string(m) + ".yaml").c_str()).string()))});
   const auto data = bench::dataDir();
-  const std::vector<bench::RosQuery> ros = bench::rosQueries();
   if (std::filesystem::exists(data / "ros" / "warehouse.yaml")) {
-    int k = 0;
-    for (const auto& r : ros) {
+    for (const auto& r : ros::exp3Queries()) {
       auto s = std::make_shared<Scene>(
-          loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string()));
-      s->robot.footprint = Polygon::rectangle(0.30, 0.30);
+          loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+      s->robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
       s->start = r.start;
       s->goal = r.goal;
-      queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2), s});
+      queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index), s});
     }
   } else {
     std::fprintf(stderr, "shared data not found under %s: ROS queries skipped\n",

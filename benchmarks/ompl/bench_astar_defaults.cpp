@@ -25,6 +25,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
+#include "wmrnav/scene/RosQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -113,16 +114,14 @@ int main(int argc, char** argv) {
     queries.push_back({map + "#" + std::to_string(q.index),
                        map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
   }
-  const std::vector<bench::RosQuery> ros = bench::rosQueries();
-  int k = 0;
-  for (const auto& r : ros) {
+  for (const auto& r : ros::exp3Queries()) {
     auto s = std::make_shared<Scene>(
-        loadScene((data / "ros" / (std::string(r.file) + ".yaml")).string()));
-    s->robot.footprint = Polygon::rectangle(0.30, 0.30);
+        loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+    s->robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
     s->start = r.start;
     s->goal = r.goal;
-    queries.push_back({"ros_" + std::string(r.file) + "#" + std::to_string(k++ % 2),
-                       std::string("ros_") + r.file, s});
+    queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index),
+                       std::string("ros_") + r.map, s});
   }
   const std::string rrt = "wmrnav::Simplified(geometric::RRTConnect)";
   std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",
