@@ -3,13 +3,12 @@
 // process. Prints success rate and median / mean solve time per scene and sampler.
 //
 //   bench_control_sampler [runs=20] [time_limit_s=10]
-#include <ompl/control/planners/rrt/RRT.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <vector>
 
 #include "BenchData.h"
@@ -69,10 +68,9 @@ int main(int argc, char** argv) {
                 median(base.times));
     for (int mode : {1, 2}) {
       const Stats fz = run(scene, mode, runs, limit);
-      std::printf(
-          "| %s | %s | %d/%d | %.3f | %.1fx |\n", name,
-          mode == 1 ? "FuzzySteeringSampler (fuzzy only)" : "FuzzySteeringSampler (default)",
-          fz.solved, fz.runs, median(fz.times), median(base.times) / median(fz.times));
+      std::printf("| %s | %s | %d/%d | %.3f | %.1fx |\n", name,
+                  mode == 1 ? "FuzzySteeringSampler (fuzzy only)" : "FuzzySteeringSampler (default)",
+                  fz.solved, fz.runs, median(fz.times), median(base.times) / median(fz.times));
     }
     std::fflush(stdout);
   }
