@@ -7,8 +7,9 @@
 // segments of any direction. The parent code of a state is its parent's padded cell id.
 //  * Expanding s with parent p (p = s at a source), each neighbour t is offered with parent p
 //    (Theta*'s "path 2") at g(p) + cost(p, t), assuming line of sight; cost() runs only when that
-//    would improve t (the engine's lazy cost call), the line of sight is not checked yet. When
-//    that cost is +inf, t is offered with parent s (the step, "path 1").
+//    would improve t (the engine's lazy cost call), the line of sight is not checked yet; and
+//    with parent s (the step, "path 1"), which only wins when costs are not lengths (a cost
+//    layer: Lazy Theta*'s assumption that path 2 is never costlier needs the triangle inequality).
 //  * When t is popped, the engine asks edgeValid: the line of sight p -> t (hooks.los). When it
 //    fails, reopen() gives t the best closed neighbour n as parent at g(n) + cost(n, t) ("path 1",
 //    checked in turn when t is popped again; a failed neighbour step is remembered per
@@ -223,17 +224,17 @@ struct CellLatticeSearch::AnyAngleDomain {
       const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
       // Lower bound of the cost through p: the segment's length (cost() >= it).
       const double base = gp + std::hypot(double(nx - px), double(ny - py)) - gc;
-      bool forbidden = false;  // the shortcut's cost is +inf (e.g. it crosses a forbidden cell)
       relax(
           t, base, 0.0f, static_cast<std::uint32_t>(p),
           [&] {
             const double k = hooks.cost(px, py, nx, ny);
-            forbidden = !(k < kInf);
-            return forbidden ? kInf : gp + k - gc;
+            return k < kInf ? gp + k - gc : kInf;
           },
           [&] { return heuristicAt(nx, ny); });
-      // Then the plain step from c (Theta*'s path 1), checked when t is popped.
-      if (forbidden && p != c)
+      // And the plain step from c (Theta*'s path 1), checked when t is popped: with lengths
+      // alone path 2 is never costlier (triangle inequality) and this one loses the comparison;
+      // with a cost layer (or a forbidden shortcut) it can be cheaper.
+      if (p != c)
         relax(
             t, griddir::baseCost(d), 0.0f, static_cast<std::uint32_t>(c),
             [&] { return hooks.cost(x, y, nx, ny); }, [&] { return heuristicAt(nx, ny); });
