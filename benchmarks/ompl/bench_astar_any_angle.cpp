@@ -22,7 +22,7 @@
 #include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
-#include "wmrnav/scene/RosQueries.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -98,10 +98,10 @@ int main(int argc, char** argv) {
                               bench::projectMap((std::string(m) + ".yaml").c_str()).string()))});
   const auto data = bench::dataDir();
   if (std::filesystem::exists(data / "ros" / "warehouse.yaml")) {
-    for (const auto& r : ros::exp3Queries()) {
+    for (const auto& r : rosmaps::rosQueries()) {
       auto s = std::make_shared<Scene>(
           loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
-      s->robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
+      s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
       s->start = r.start;
       s->goal = r.goal;
       queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index), s});

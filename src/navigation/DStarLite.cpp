@@ -71,7 +71,7 @@ void DStarLite::reset(Cell start, Cell goal) {
   start_ = start;
   goal_ = goal;
   km_ = 0.0;
-  totalExpansions_ = lastExpansions_ = 0;
+  lastExpansions_ = 0;
   const int gi = idx(goal.x, goal.y);
   rhs_[gi] = 0.0;
   heapInsert(gi, key(gi));
@@ -81,6 +81,18 @@ void DStarLite::moveStart(Cell start) {
   if (!inside(start.x, start.y)) throw InvalidArgument("DStarLite: start outside the grid");
   km_ += h(idx(start_.x, start_.y), idx(start.x, start.y));
   start_ = start;
+}
+
+void DStarLite::requeue(int s) {
+  const bool queued = pos_[s] >= 0;
+  if (g_[s] != rhs_[s]) {
+    if (queued)
+      heapUpdate(s, key(s));
+    else
+      heapInsert(s, key(s));
+  } else if (queued) {
+    heapRemove(s);
+  }
 }
 
 void DStarLite::updateVertex(int s) {
@@ -94,15 +106,7 @@ void DStarLite::updateVertex(int s) {
     }
     rhs_[s] = best;
   }
-  const bool queued = pos_[s] >= 0;
-  if (g_[s] != rhs_[s]) {
-    if (queued)
-      heapUpdate(s, key(s));
-    else
-      heapInsert(s, key(s));
-  } else if (queued) {
-    heapRemove(s);
-  }
+  requeue(s);
 }
 
 void DStarLite::setBlocked(int x, int y, bool b) {
@@ -144,15 +148,7 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
         if (c == kInf) continue;
         const int n = u + off_[d];
         if (n != idx(goal_.x, goal_.y)) rhs_[n] = std::min(rhs_[n], c + g_[u]);
-        const bool queued = pos_[n] >= 0;
-        if (g_[n] != rhs_[n]) {
-          if (queued)
-            heapUpdate(n, key(n));
-          else
-            heapInsert(n, key(n));
-        } else if (queued) {
-          heapRemove(n);
-        }
+        requeue(n);
       }
     } else {
       const double gold = g_[u];
@@ -166,7 +162,6 @@ bool DStarLite::computeShortestPath(std::uint64_t maxExpansions) {
       }
     }
   }
-  totalExpansions_ += lastExpansions_;
   return g_[si] < kInf;
 }
 
