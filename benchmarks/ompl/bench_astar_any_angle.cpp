@@ -22,6 +22,7 @@
 #include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
