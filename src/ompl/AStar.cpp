@@ -229,13 +229,23 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     m.links.clear();
     m.reachedLink.reset();
     if (!readQuery(m.starts, m.goals, region, status)) return status;
-    if (!prepareMap(ptc)) {
+    // The lattice's own map is prepared only when its search runs: with coarse-to-fine levels
+    // (generic checker) most queries end on a coarse level, and preparing the fine one first
+    // (its bitmap, search map and caches after every clear()) cost as much as the search.
+    const auto prepareFine = [&]() -> bool {
+      if (!prepareMap(ptc)) return false;
+      m.validity->begin(ptc);
+      return true;
+    };
+    const auto timeout = [&] {
       return fail(ob::PlannerStatus::TIMEOUT,
                   "time limit reached while building the configuration space (" +
                       std::to_string(m.buildSeconds) + " s)");
+    };
+    if (m.se2 && headingLattice_) {
+      if (!prepareFine()) return timeout();
+      return solveHeading(ptc, region);
     }
-    m.validity->begin(ptc);
-    if (m.se2 && headingLattice_) return solveHeading(ptc, region);
     bool finer = false;
     for (Impl::CellLevel& l : m.coarse) {
       if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
@@ -251,6 +261,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       m.links.clear();
       m.reachedLink.reset();
     }
+    if (!prepareFine()) return timeout();
     return solveCell(ptc, region, m.lattice, *m.validity, m.search, true, finer);
   } catch (const std::exception& e) {
     return fail(ob::PlannerStatus::CRASH, std::string("internal error: ") + e.what());

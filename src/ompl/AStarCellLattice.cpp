@@ -46,52 +46,78 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   const LatticeConnections conn(lat, [&](int x, int y) { return v.cellUsable(x, y); });
 
   // Sources: the 3 x 3 cells around each start reachable by turning towards the cell centre
-  // and driving straight there.
+  // and driving straight there. With a plain validity checker (lazy search) a source's motions
+  // are checked when the search pops it, as its moves are (most sources are never popped).
+  const bool lazy = !v.fast();
+  auto sourceMotions = [&](const Impl::Source& src) {
+    const Pose2& s = src.start;
+    const Pose2 turned(s.x, s.y, m.se2 ? src.entryYaw : 0.0);
+    return (!m.se2 || v.motion(s, turned)) &&
+           v.motion(turned, centre(src.cell.x, src.cell.y, src.entryYaw));
+  };
   m.sources.clear();
   std::vector<GridSource> seeds;
   for (const Pose2& s : m.starts) {
     for (const LatticeConnection& c :
          conn.connections(s, LatticeConnections::Side::Start, false, 0.0)) {
+      Impl::Source src{c.cell, c.yaw, s, c.distance, 1};
       if (c.distance >= 1e-9 * res) {
-        const Pose2 turned(s.x, s.y, m.se2 ? c.yaw : 0.0);
-        if (m.se2 && !v.motion(s, turned)) continue;
-        if (!v.motion(turned, centre(c.cell.x, c.cell.y, c.yaw))) continue;
+        if (lazy)
+          src.known = 0;
+        else if (!sourceMotions(src))
+          continue;
       }
-      m.sources.push_back({c.cell, c.yaw});
+      m.sources.push_back(src);
       seeds.push_back({c.cell, c.distance / res});
     }
   }
-  if (seeds.empty()) {
+  auto noConnection = [&] {
     if (!last) {
       finer = true;  // a coarse level: try the next finer one
-      return ob::PlannerStatus::ABORT;
+      return ob::PlannerStatus(ob::PlannerStatus::ABORT);
     }
     return fail(ob::PlannerStatus::INVALID_START,
                 "invalid start: no lattice connection (no collision-free straight move from the "
                 "start to a lattice cell around it; try lattice=heading or a finer resolution)");
-  }
+  };
+  if (seeds.empty()) return noConnection();
 
   // Goal links: the 3 x 3 cells around each goal sample from which the goal is reached by
   // turning towards it, driving straight and turning to its yaw (a zero-length link: only the
-  // final turn, checked at goal-test time).
+  // final turn, checked at goal-test time). With a plain validity checker a link's motions are
+  // checked lazily, when the search pops its cell (most links are never reached: eager checks
+  // of all nine were a third of a solve's si->checkMotion calls on OMPL's circles harness).
+  const bool lazyLinks = !v.fast();
+  auto linkMotions = [&](const LatticeConnection& c, const Pose2& g) {
+    const Pose2 at(g.x, g.y, m.se2 ? c.yaw : 0.0);
+    return v.motion(centre(c.cell.x, c.cell.y, c.yaw), at) && (!m.se2 || v.motion(at, g));
+  };
   for (std::size_t gi = 0; gi < m.goals.size(); ++gi) {
     const Pose2& g = m.goals[gi];
     for (const LatticeConnection& c :
          conn.connections(g, LatticeConnections::Side::Goal, false, 0.0)) {
-      if (c.distance >= 1e-9 * res) {
-        const Pose2 at(g.x, g.y, m.se2 ? c.yaw : 0.0);
-        if (!v.motion(centre(c.cell.x, c.cell.y, c.yaw), at)) continue;
-        if (m.se2 && !v.motion(at, g)) continue;
-      }
-      m.links.push_back({c.cell, static_cast<int>(gi), c.yaw});
+      const bool zero = c.distance < 1e-9 * res;
+      if (!zero && !lazyLinks && !linkMotions(c, g)) continue;
+      m.links.push_back({c.cell, static_cast<int>(gi), c.yaw, zero || !lazyLinks ? 1 : 0});
     }
   }
 
   // ---- validity hooks --------------------------------------------------------------------
+  // The source of a cell: of its entries (one per start) the nearest, i.e. the one whose cost
+  // seeded the search.
   auto sourceOf = [&](int x, int y) -> Impl::Source* {
+    Impl::Source* best = nullptr;
     for (auto& s : m.sources)
-      if (s.cell.x == x && s.cell.y == y) return &s;
-    return nullptr;
+      if (s.cell.x == x && s.cell.y == y && (!best || s.distance < best->distance)) best = &s;
+    return best;
+  };
+  std::size_t sourcesOk = 0;
+  auto sourceValid = [&](int x, int y) -> bool {
+    Impl::Source* s = sourceOf(x, y);
+    if (!s || v.timedOut()) return false;
+    if (s->known == 0) s->known = sourceMotions(*s) ? 1 : -1;
+    if (s->known > 0) ++sourcesOk;
+    return s->known > 0;
   };
   // Turning in place at (x, y) from the entry heading (dirIn; -1: a start connection's) to the
   // direction dirOut (-1: to yawOut, a goal link's).
@@ -144,11 +170,18 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   };
   auto isGoalCell = [&](int x, int y, int dirIn) -> bool {
     if (v.timedOut()) return false;
-    for (const auto& l : m.links) {
+    for (auto& l : m.links) {
       if (l.cell.x != x || l.cell.y != y) continue;
       const Eigen::Vector2d c = lat.centre(x, y);
       const Pose2& g = m.goals[l.goal];
       const bool zero = std::hypot(g.x - c.x(), g.y - c.y()) < 1e-9 * res;
+      if (l.known == 0) {  // lazy link: its drive to the goal, checked once
+        LatticeConnection lc;
+        lc.cell = l.cell;
+        lc.yaw = l.yaw;
+        l.known = linkMotions(lc, g) ? 1 : -1;
+      }
+      if (l.known < 0) continue;
       if (turnOk(x, y, dirIn, -1, zero ? g.yaw : l.yaw)) {
         m.reachedLink = l;
         return true;
@@ -194,7 +227,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   if (v.cellBitmapExact())  // point robot on its own grid
     r = search.search(seeds, target, p, NoEdgeHook{}, goalTest(isGoalCell));
   else if (!v.fast())  // a plain validity checker: check a move only when the search uses it
-    r = search.search(seeds, target, p, lazyEdgeHook(hook), goalTest(isGoalCell));
+    r = search.search(seeds, target, p, lazyEdgeHook(hook, sourceValid), goalTest(isGoalCell));
   else
     r = search.search(seeds, target, p, edgeHook(hook), goalTest(isGoalCell));
   m.hadSearch = true;
@@ -208,6 +241,9 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   const bool found = r.found() && !v.timedOut();
   const ob::PlannerStatus failStatus =
       timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+  if (lazy && !found && !timedOut && r.status == SearchStatus::NoPath && sourcesOk == 0) {
+    return noConnection();  // every source was popped and failed its lazy check
+  }
   if (!found && !timedOut && !last) {
     finer = true;  // a coarse level: try the next finer one
     return ob::PlannerStatus::ABORT;
@@ -232,19 +268,8 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   const Impl::Source* src = sourceOf(cells.front().x, cells.front().y);
   if (!src)
     return fail(ob::PlannerStatus::CRASH, "internal error: path does not begin at a source");
-  // The start that produced this source: the nearest one.
-  Pose2 start = m.starts.front();
-  {
-    const Eigen::Vector2d c = lat.centre(src->cell.x, src->cell.y);
-    double best = kInf;
-    for (const Pose2& s : m.starts) {
-      const double d = std::hypot(c.x() - s.x, c.y() - s.y);
-      if (d < best) {
-        best = d;
-        start = s;
-      }
-    }
-  }
+  // The start that produced this source (the nearest one).
+  const Pose2 start = src->start;
   std::vector<Pose2> poses;
   auto push = [&](const Pose2& q) { appendLatticePose(poses, q, m.se2); };
   push(start);

@@ -46,11 +46,15 @@ struct AStar::Impl {
   struct Source {
     GridCell cell;
     double entryYaw = 0.0;
+    Pose2 start;            // the start it connects
+    double distance = 0.0;  // start -> cell centre [m]
+    int known = 1;          // its motions: 1 free, -1 collide, 0 not checked yet (lazy)
   };
   struct GoalLink {
     GridCell cell;
     int goal = 0;      // index into goals
     double yaw = 0.0;  // heading of the connecting move (or the goal's yaw if zero-length)
+    int known = 1;     // its motions: 1 free, -1 collide, 0 not checked yet (lazy, generic path)
   };
   std::vector<Source> sources;
   std::vector<Pose2> starts;

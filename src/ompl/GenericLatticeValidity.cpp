@@ -80,7 +80,7 @@ class GenericLatticeValidity final : public LatticeValidity {
     }
     if (ok) {
       expensive();
-      ok = motion(centre(x, y, yaw), centre(nx, ny, yaw));
+      ok = motion(centre(x, y, yaw), centre(nx, ny, yaw), true);  // the target is valid
     }
     moveKnown_[i] |= bit;
     if (ok) moveOk_[i] |= bit;
@@ -134,7 +134,7 @@ class GenericLatticeValidity final : public LatticeValidity {
     bool ok = nodeValid(a) && nodeValid(b);
     if (ok) {
       expensive();
-      ok = motion(statePose(a), statePose(b));
+      ok = motion(statePose(a), statePose(b), true);  // b is valid
     }
     hcache(a) |= known | (ok ? okBit : 0);
     return ok;

@@ -177,29 +177,37 @@ ob::PlannerStatus LatticePlanner::submitPath(
     }
     return true;
   };
+  // Built in place (PathGeometric has no move constructor: a returned path is copied state by
+  // state).
+  auto pathOf = [this](const std::vector<Pose2>& ps) {
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (const Pose2& p : ps) {
+      poseToState(*si_->getStateSpace(), p, scratch(0));
+      path->append(scratch(0));  // append copies the state
+    }
+    return path;
+  };
   if (checked) {
     // Every motion of `poses` that `checked` accepted was si->checkMotion on these very states.
+    auto path = pathOf(poses);
+    const auto& states = path->getStates();
     bool ok = true;
-    for (std::size_t i = 0; i < poses.size() && ok; ++i) {
-      poseToState(*si_->getStateSpace(), poses[i], scratch(0));
-      ok = si_->isValid(scratch(0));
-      if (ok && i > 0 && !checked(poses[i - 1], poses[i])) {
-        poseToState(*si_->getStateSpace(), poses[i - 1], scratch(1));
-        ok = si_->checkMotion(scratch(1), scratch(0));
-      }
+    for (std::size_t i = 0; i < states.size() && ok; ++i) {
+      ok = si_->isValid(states[i]);
+      if (ok && i > 0 && !checked(poses[i - 1], poses[i]))
+        ok = si_->checkMotion(states[i - 1], states[i]);
     }
     if (!ok) {
       return fail(ob::PlannerStatus::ABORT,
                   "internal error: the lattice path failed verification with si->checkMotion; "
                   "no path returned");
     }
-    return addPath(std::make_shared<og::PathGeometric>(posesToPath(si_, poses)), poses, exact,
-                   difference);
+    return addPath(path, poses, exact, difference);
   }
-  auto path = std::make_shared<og::PathGeometric>(posesToPath(si_, merged));
+  auto path = pathOf(merged);
   if (!verified(*path)) {
     // A validator that samples may judge merged segments differently.
-    path = std::make_shared<og::PathGeometric>(posesToPath(si_, poses));
+    path = pathOf(poses);
     if (!verified(*path)) {
       return fail(ob::PlannerStatus::ABORT,
                   "internal error: the lattice path failed verification with si->checkMotion; "

@@ -1,6 +1,9 @@
 #include "wmrnav/ompl/LatticeValidity.h"
 
+#include <ompl/base/DiscreteMotionValidator.h>
+
 #include <cmath>
+#include <typeinfo>
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
@@ -23,7 +26,10 @@ std::unique_ptr<LatticeValidity> makeGenericLatticeValidity(const ob::SpaceInfor
 LatticeValidity::LatticeValidity(ob::SpaceInformationPtr si, const Lattice& lattice, bool se2,
                                  int headings)
     : si_(std::move(si)), lattice_(lattice), se2_(se2), headings_(headings) {
-  for (int i = 0; i < 3; ++i) scratch_.push_back(si_->allocState());
+  for (int i = 0; i < 4; ++i) scratch_.push_back(si_->allocState());
+  // Only OMPL's own validator exactly: a user's motion validator is always asked itself.
+  const ob::MotionValidatorPtr& mv = si_->getMotionValidator();
+  discrete_ = mv && typeid(*mv) == typeid(ob::DiscreteMotionValidator);
 }
 
 LatticeValidity::~LatticeValidity() {
@@ -65,11 +71,36 @@ Pose2 LatticeValidity::centre(int x, int y, double yaw) const {
   return Pose2(c.x(), c.y(), se2_ ? yaw : 0.0);
 }
 
-bool LatticeValidity::motion(const Pose2& a, const Pose2& b) {
+bool LatticeValidity::discreteMotion(const ob::State* s1, const ob::State* s2, bool endValid) {
+  // As ompl::base::DiscreteMotionValidator::checkMotion (OMPL 1.5.2): s1 is assumed valid, s2
+  // is checked first, then the interior states mid = (first + last) / 2 of [1, nd - 1] in
+  // breadth-first bisection order; the first invalid state ends the check. Saves the validator's
+  // per-call state allocation and std::queue (a tenth of a lattice solve with a cheap checker).
+  if (!endValid && !si_->isValid(s2)) return false;
+  const ob::StateSpace& space = *si_->getStateSpace();
+  const int nd = static_cast<int>(space.validSegmentCount(s1, s2));
+  if (nd < 2) return true;
+  queue_.clear();
+  queue_.reserve(static_cast<std::size_t>(nd));  // every interior state is queued at most once
+  queue_.emplace_back(1, nd - 1);
+  ob::State* test = st(3);
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const std::pair<int, int> x = queue_[head];
+    const int mid = (x.first + x.second) / 2;
+    space.interpolate(s1, s2, static_cast<double>(mid) / static_cast<double>(nd), test);
+    if (!si_->isValid(test)) return false;
+    if (x.first < mid) queue_.emplace_back(x.first, mid - 1);
+    if (x.second > mid) queue_.emplace_back(mid + 1, x.second);
+  }
+  return true;
+}
+
+bool LatticeValidity::motion(const Pose2& a, const Pose2& b, bool endValid) {
   const ob::StateSpace& space = *si_->getStateSpace();
   poseToState(space, a, st(1));
   poseToState(space, b, st(2));
-  const bool ok = si_->checkMotion(st(1), st(2));
+  const bool ok =
+      discrete_ ? discreteMotion(st(1), st(2), endValid) : si_->checkMotion(st(1), st(2));
   if (ok && recordMotions_) accepted_.insert({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
   return ok;
 }

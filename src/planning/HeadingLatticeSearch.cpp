@@ -49,10 +49,18 @@ double HeadingLatticeSearch::norm(GridHeuristic h, int headings, double dx, doub
   return 0.0;
 }
 
+const HeadingSet& HeadingLatticeSearch::sharedSet(int n) {
+  static const HeadingSet s8(8), s16(16), s32(32);
+  if (n == 8) return s8;
+  if (n == 16) return s16;
+  if (n == 32) return s32;
+  throw InvalidArgument("HeadingSet: headings must be 8, 16 or 32, got " + std::to_string(n));
+}
+
 void HeadingLatticeSearch::setSize(int width, int height, int headings) {
   if (width <= 0 || height <= 0)
     throw InvalidArgument("HeadingLatticeSearch: lattice size must be positive");
-  const HeadingSet set(headings);
+  const HeadingSet* set = &sharedSet(headings);
   // State ids fit in size_t; source/parent codes use 31 bits, node ids are only bounded by
   // memory, but keep them below 2^40 so the chunk table stays small.
   const std::uint64_t states = std::uint64_t(width) * std::uint64_t(height) * headings;
@@ -65,7 +73,7 @@ void HeadingLatticeSearch::setSize(int width, int height, int headings) {
 }
 
 HeadingState HeadingLatticeSearch::stateOf(std::size_t id) const {
-  const std::size_t n = static_cast<std::size_t>(set_.size());
+  const std::size_t n = static_cast<std::size_t>(set_->size());
   const std::size_t cell = id / n;
   return {static_cast<int>(cell % width_), static_cast<int>(cell / width_),
           static_cast<int>(id % n)};
@@ -74,13 +82,13 @@ HeadingState HeadingLatticeSearch::stateOf(std::size_t id) const {
 HeadingState HeadingLatticeSearch::apply(const HeadingState& s, HeadingMove m) const {
   switch (m) {
     case HeadingMove::Forward:
-      return {s.x + set_.dx(s.h), s.y + set_.dy(s.h), s.h};
+      return {s.x + set_->dx(s.h), s.y + set_->dy(s.h), s.h};
     case HeadingMove::Backward:
-      return {s.x - set_.dx(s.h), s.y - set_.dy(s.h), s.h};
+      return {s.x - set_->dx(s.h), s.y - set_->dy(s.h), s.h};
     case HeadingMove::TurnLeft:
-      return {s.x, s.y, set_.next(s.h)};
+      return {s.x, s.y, set_->next(s.h)};
     case HeadingMove::TurnRight:
-      return {s.x, s.y, set_.prev(s.h)};
+      return {s.x, s.y, set_->prev(s.h)};
   }
   return s;
 }
@@ -163,7 +171,7 @@ struct HeadingLatticeSearch::Domain {
       return;
     }
     const HeadingState s = L.stateOf(id);
-    const HeadingSet& hs = L.set_;
+    const HeadingSet& hs = *L.set_;
     // Goal links from this cell: virtual nodes, checked when popped.
     if (s.x >= lx0 && s.x <= lx1 && s.y >= ly0 && s.y <= ly1) {
       auto it = linksAt.find(std::size_t(s.y) * L.width_ + s.x);
@@ -205,7 +213,7 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
                                                  const SearchParams& p,
                                                  const HeadingSearchCallbacks& cb) {
   if (width_ <= 0) throw InvalidArgument("HeadingLatticeSearch: setSize() first");
-  if (p.headings != set_.size())
+  if (p.headings != set_->size())
     throw InvalidArgument("HeadingLatticeSearch: params.headings differs from setSize()");
   checkSearchParams(p, "HeadingLatticeSearch");
   if (!(p.reverseCost >= 1.0) || !std::isfinite(p.reverseCost))
@@ -215,7 +223,7 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
   if (!(p.reverseTieBreak >= 0.0) || !std::isfinite(p.reverseTieBreak))
     throw InvalidArgument("HeadingLatticeSearch: reverseTieBreak must be finite and >= 0");
   if (!cb.moveValid) throw InvalidArgument("HeadingLatticeSearch: moveValid callback missing");
-  const int nh = set_.size();
+  const int nh = set_->size();
   if (sources.size() + links.size() * std::size_t(nh) > kMaxVirtual)
     throw InvalidArgument("HeadingLatticeSearch: " + std::to_string(sources.size()) +
                           " sources and " + std::to_string(links.size()) +

@@ -86,7 +86,10 @@ class LatticeValidity {
 
   /// The exact motion a -> b by si->checkMotion. The generic path records the motions it accepts
   /// (accepted()), so the path it returns needs no second si->checkMotion of the same motions.
-  bool motion(const Pose2& a, const Pose2& b);
+  /// When the SpaceInformation's motion validator is OMPL's own DiscreteMotionValidator, the
+  /// same subdivision is run here on preallocated states (the same states, the same order, so
+  /// the same answer), and `endValid` = b is already known valid skips its second si->isValid.
+  bool motion(const Pose2& a, const Pose2& b, bool endValid = false);
   /// Whether si->checkMotion accepted exactly a -> b during this object's life (generic path;
   /// always false on the configuration-space path, whose paths are fully re-verified).
   bool accepted(const Pose2& a, const Pose2& b) const;
@@ -113,6 +116,10 @@ class LatticeValidity {
   double buildSeconds_ = 0.0;
 
  private:
+  // DiscreteMotionValidator::checkMotion on scratch_[3] and a reused queue of (first, last).
+  bool discreteMotion(const ompl::base::State* s1, const ompl::base::State* s2, bool endValid);
+  bool discrete_ = false;
+  std::vector<std::pair<int, int>> queue_;
   std::vector<ompl::base::State*> scratch_;
   const ompl::base::PlannerTerminationCondition* ptc_ = nullptr;
   bool timedOut_ = false;

@@ -246,7 +246,7 @@ class BasicSearchWorkspace {
     if (wasOpen)
       siftUp(posOf(n, e.id), e);
     else {
-      if (heapSize_ == heap_.size()) heap_.resize(heap_.empty() ? 1024 : heap_.size() * 2);
+      if (heapSize_ == heap_.size()) heap_.resize(heap_.empty() ? 128 : heap_.size() * 2);
       siftUp(heapSize_++, e);
     }
   }

@@ -70,22 +70,33 @@ template <class F>
 EdgeHookFn<std::decay_t<F>> edgeHook(F&& f) {
   return {std::forward<F>(f)};
 }
+/// Every source is valid (the default source check of a lazy hook).
+struct AllSourcesValid {
+  bool operator()(int, int) const { return true; }
+};
 /// As EdgeHookFn, evaluated lazily (AStarSearch.h, IsLazyDomain): moves are pushed at their
 /// base cost and the hook is called for a move only when its target is popped through it. For
 /// expensive checks (a plain OMPL validity checker) most generated moves are never checked. The
-/// hook must return base or +infinity.
-template <class F>
+/// hook must return base or +infinity. `source(x, y)`: the same for the connection into a source
+/// cell, asked when the cell is popped as a source (a failed source is not re-seeded).
+template <class F, class S = AllSourcesValid>
 struct LazyEdgeHookFn {
   static constexpr bool kActive = true;
   static constexpr bool kLazy = true;
   F f;
+  S s;
   double operator()(int x, int y, int dirIn, int dirOut, double base) {
     return f(x, y, dirIn, dirOut, base);
   }
+  bool source(int x, int y) { return s(x, y); }
 };
 template <class F>
 LazyEdgeHookFn<std::decay_t<F>> lazyEdgeHook(F&& f) {
-  return {std::forward<F>(f)};
+  return {std::forward<F>(f), {}};
+}
+template <class F, class S>
+LazyEdgeHookFn<std::decay_t<F>, std::decay_t<S>> lazyEdgeHook(F&& f, S&& s) {
+  return {std::forward<F>(f), std::forward<S>(s)};
 }
 namespace detail {
 template <class H>
@@ -211,6 +222,7 @@ struct CellLatticeSearch::Domain {
   std::int64_t off[8];
   std::vector<std::uint8_t>* failed = nullptr;  // lazy hooks only
   std::vector<std::size_t>* touched = nullptr;
+  std::vector<std::size_t> badSources{};  // lazy hooks: source cells whose check failed
 
   static constexpr bool kLazy = detail::hookIsLazy<std::decay_t<Hook>>();
 
@@ -258,9 +270,19 @@ struct CellLatticeSearch::Domain {
     }
   }
   // Lazy hooks: the move that reached `id` (its parent code) is checked when `id` is popped.
+  bool sourceFailed(std::size_t id) const {
+    for (std::size_t b : badSources)
+      if (b == id) return true;
+    return false;
+  }
   template <class NodeOf>
   bool edgeValid(std::size_t id, const CellSearchNode& n, NodeOf&& nodeOf) {
-    if (n.parent == kFromSource) return true;
+    if (n.parent == kFromSource) {
+      if (hook.source(static_cast<int>(id % g.pw_) - 1, static_cast<int>(id / g.pw_) - 1))
+        return true;
+      badSources.push_back(id);
+      return false;
+    }
     const int d = static_cast<int>(n.parent);
     const std::size_t p = static_cast<std::size_t>(static_cast<std::int64_t>(id) - off[d]);
     const CellSearchNode& pn = nodeOf(p);
@@ -282,7 +304,8 @@ struct CellLatticeSearch::Domain {
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t code = 0;
     for (const GridSource& s : sources)
-      if (!g.blocked(s.cell.x, s.cell.y) && g.pad(s.cell.x, s.cell.y) == id && s.g < best) {
+      if (!g.blocked(s.cell.x, s.cell.y) && g.pad(s.cell.x, s.cell.y) == id && s.g < best &&
+          !sourceFailed(id)) {
         best = s.g;
         code = kFromSource;
       }

@@ -91,11 +91,11 @@ class HeadingLatticeSearch {
   void setSize(int width, int height, int headings);
   int width() const { return width_; }
   int height() const { return height_; }
-  const HeadingSet& headings() const { return set_; }
+  const HeadingSet& headings() const { return *set_; }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
-  std::size_t stateCount() const { return std::size_t(width_) * height_ * set_.size(); }
+  std::size_t stateCount() const { return std::size_t(width_) * height_ * set_->size(); }
   std::size_t index(const HeadingState& s) const {
-    return (std::size_t(s.y) * width_ + s.x) * set_.size() + s.h;
+    return (std::size_t(s.y) * width_ + s.x) * set_->size() + s.h;
   }
   /// The state a move leads to (may be outside the lattice).
   HeadingState apply(const HeadingState& s, HeadingMove m) const;
@@ -123,8 +123,13 @@ class HeadingLatticeSearch {
   HeadingState parentOf(const HeadingState& s, std::uint32_t move) const;
   struct Domain;
 
+  /// One immutable set per heading count for the process: a planner constructed per run (as
+  /// OMPL's benchmark and test harness do) no longer rebuilds the tables (a tenth of a small
+  /// solve). Throws InvalidArgument unless n is 8, 16 or 32.
+  static const HeadingSet& sharedSet(int n);
+
   int width_ = 0, height_ = 0;
-  HeadingSet set_{16};
+  const HeadingSet* set_ = &sharedSet(16);
   SearchWorkspace ws_;
 };
 
