@@ -20,6 +20,28 @@ using namespace wmrnav::test::harness;
 
 namespace {
 
+// The harness checker, counting its si->isValid calls (the counter "states": the measure of
+// validity work that does not depend on who subdivides motions; wmrnav::AStar runs OMPL's
+// DiscreteMotionValidator subdivision itself, so its "motions" count only si->checkMotion calls).
+template <class Checker>
+class Counting : public Checker {
+ public:
+  using Checker::Checker;
+  bool isValid(const ob::State* s) const override {
+    ++calls;
+    return Checker::isValid(s);
+  }
+  mutable unsigned long calls = 0;
+};
+
+template <class Checker>
+std::shared_ptr<Counting<Checker>> countStates(const ob::SpaceInformationPtr& si) {
+  auto c = std::make_shared<Counting<Checker>>(si);
+  si->setStateValidityChecker(c);
+  si->setup();
+  return c;
+}
+
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "AStar") return std::make_shared<wmrnav::AStar>(si);
   auto p = std::make_shared<og::RRTConnect>(si);
@@ -30,6 +52,7 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
 void BM_Env1(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = env1Space();
+  const auto counter = countStates<GridChecker>(si);
   double length = 0.0, expansions = 0.0;
   std::string label;
   const auto mv = si->getMotionValidator();
@@ -56,11 +79,13 @@ void BM_Env1(benchmark::State& state, std::string planner) {
   // si->checkMotion calls per solve (the solution's verification included).
   state.counters["motions"] =
       (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / it;
+  state.counters["states"] = static_cast<double>(counter->calls) / it;
 }
 
 void BM_Circles(benchmark::State& state, std::string planner) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto si = circlesSpace();
+  const auto counter = countStates<CirclesChecker>(si);
   double length = 0.0, expansions = 0.0;
   std::string label;
   const auto mv = si->getMotionValidator();
@@ -91,6 +116,7 @@ void BM_Circles(benchmark::State& state, std::string planner) {
   state.counters["expansions"] = expansions / n;
   state.counters["motions"] =
       (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / n;
+  state.counters["states"] = static_cast<double>(counter->calls) / n;
   // Inverted iteration-invariant rate = CPU time / (iterations x queries): CPU time per query.
   state.counters["per_query"] = benchmark::Counter(
       static_cast<double>(kQueries.size()),
