@@ -81,6 +81,9 @@ void AStar::setAnyAngle(bool b) {
 std::string AStar::anyAngleNote() const {
   if (headingLattice_) return anyAngle_ ? "; any_angle ignored (heading lattice)" : "";
   if (anyAngle_ && connectivity_ != 8) return "; any_angle off (connectivity 4)";
+  if (anyAngle_ && impl_ && !impl_->fast)
+    return "; any_angle off (plain validity checker: a line of sight would be one "
+           "si->checkMotion per expansion)";
   return anyAngle_ ? "; any_angle on" : "; any_angle off";
 }
 
@@ -233,16 +236,24 @@ double AStar::lastResolution() const { return impl_->solvedResolution; }
 
 bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   Impl& m = *impl_;
-  if (m.mapReady) return true;
-  const bool heading = m.se2 && headingLattice_;
-  if (!m.validity)
-    m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0, margin_);
-  const bool built = m.validity->prepare([&ptc] { return ptc(); });
-  m.buildSeconds = m.validity->buildSeconds();
-  if (!built) return false;
-  if (!heading) m.search.setMap(m.lattice.width, m.lattice.height, m.validity->cellBitmap());
-  m.mapReady = true;
+  if (!m.mapReady) {
+    const bool heading = m.se2 && headingLattice_;
+    if (!m.validity)
+      m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0, margin_);
+    const bool built = m.validity->prepare([&ptc] { return ptc(); });
+    m.buildSeconds = m.validity->buildSeconds();
+    if (!built) return false;
+    if (!heading) m.search.setMap(m.lattice.width, m.lattice.height, m.validity->cellBitmap());
+    m.mapReady = true;
+  }
+  m.validity->begin(ptc);  // this query's ptc for the expensive checks
   return true;
+}
+
+ob::PlannerStatus AStar::mapTimeout() {
+  return fail(ob::PlannerStatus::TIMEOUT,
+              "time limit reached while building the configuration space (" +
+                  std::to_string(impl_->buildSeconds) + " s)");
 }
 
 void AStar::clear() {
@@ -274,12 +285,10 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
       return fail(ob::PlannerStatus::ABORT,
                   "margin > 0 needs wmrnav's footprint checker (the configuration-space path); "
                   "this space's checker cannot grow the footprint");
-    if (!prepareMap(ptc)) {
-      return fail(ob::PlannerStatus::TIMEOUT,
-                  "time limit reached while building the configuration space (" +
-                      std::to_string(m.buildSeconds) + " s)");
-    }
-    m.validity->begin(ptc);
+    // With coarse-to-fine levels (generic checker) the fine lattice's map is prepared only when
+    // its search runs (solveLattices): most queries end on a coarse level, and preparing the fine
+    // one first (its bitmap, search map and caches after every clear()) cost as much as the search.
+    if (m.coarse.empty() && !prepareMap(ptc)) return mapTimeout();
     if (!prepareClearance(ptc, true))
       return fail(ob::PlannerStatus::TIMEOUT,
                   "time limit reached while building the clearance cost");
@@ -326,6 +335,7 @@ ob::PlannerStatus AStar::solveLattices(const ob::PlannerTerminationCondition& pt
     m.links.clear();
     m.reachedLink.reset();
   }
+  if (!prepareMap(ptc)) return mapTimeout();
   return solveCell(ptc, region, m.lattice, *m.validity, m.search, true, finer);
 }
 

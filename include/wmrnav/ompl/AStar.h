@@ -147,6 +147,8 @@ class AStar : public LatticePlanner {
   void resetCaches();
   /// Builds the map-derived data under ptc; false when ptc stopped it.
   bool prepareMap(const ompl::base::PlannerTerminationCondition& ptc);
+  /// The TIMEOUT of a map build stopped by the ptc.
+  ompl::base::PlannerStatus mapTimeout();
   /// The cell-lattice search on one lattice; `last` = false (a coarse level): when it finds no
   /// path it returns without fail() and sets `finer`.
   ompl::base::PlannerStatus solveCell(const ompl::base::PlannerTerminationCondition& ptc,
