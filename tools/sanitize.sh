@@ -8,7 +8,9 @@
 #   WMRNAV_ASAN_BUILD_DIR  build folder (default <repo>/build-asan)
 #   WMRNAV_FUZZ_SECONDS    seconds per fuzz smoke run (default 4)
 #   WMRNAV_SANITIZE_EXCLUDE  ctest -E regex of unit tests left to the main build (default below)
-#   --tsan                 instead: ThreadSanitizer build of the concurrency test (docs/hardening.md)
+#   --tsan                 instead: ThreadSanitizer build (build-tsan, WMRNAV_TSAN_BUILD_DIR) of the
+#                          tests that run wmrnav code on several threads, and those tests
+#                          (WMRNAV_TSAN_TESTS: ctest -R regex); suppressions: tools/tsan.supp
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=asan
@@ -39,10 +41,11 @@ if [[ $mode == asan ]]; then
          ompl hardening)
   targets=()
   for u in "${units[@]}"; do targets+=("test_$u"); done
-  targets+=(test_bench_config)
+  targets+=(test_bench_config test_concurrency)
   for f in "$root"/tests/fuzz/fuzz_*.cpp; do targets+=("$(basename "${f%.cpp}")"); done
 else
-  targets=(test_hardening)  # the 8-thread identical-results test (test_concurrency.cpp)
+  # Every test that runs wmrnav code on several threads (docs/hardening.md, ThreadSanitizer).
+  targets=(test_concurrency test_tuning test_collision test_control)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" >&2
 [[ "${WMRNAV_SKIP_TESTS:-0}" == 1 ]] && exit 0
@@ -52,7 +55,7 @@ echo "sanitize: $mode build of ${#targets[@]} targets in $((t1 - t0)) s" >&2
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/tsan.supp"
 # Symbolized stacks: readable reports, and LSan suppressions match function names, not only
 # library names (tools/lsan.supp). llvm-14's llvm-symbolizer is found on PATH.
 export PATH=/usr/lib/llvm-14/bin:$PATH
@@ -69,8 +72,13 @@ if [[ $mode == asan ]]; then
   ctest --test-dir "$build" --output-on-failure -j "$jobs" -L 'unit|fuzz' \
     -E "NOT_BUILT|${WMRNAV_SANITIZE_EXCLUDE:-$heavy}" --timeout 900
 else
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R 'Concurrency' -E 'NOT_BUILT' \
-    --timeout 900
+  # The tests that start threads (TSan reports races between threads only; the others would
+  # only cost time).
+  threaded='Concurrency\.|ThreadPool\.|BinaryGA\.SameSeedSameRunAcrossThreadCounts|BinaryGA\.ObjectiveErrorsPropagate'
+  threaded+='|FuzzyTuner\.ShortRunIsReproducibleAcrossThreads|CollisionWorld\.ThreadsGiveIdenticalResults'
+  threaded+='|Simulator\.ParallelRunsMatchSequentialOnes'
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -R "${WMRNAV_TSAN_TESTS:-$threaded}" \
+    -E 'NOT_BUILT' --timeout 900
 fi
 t2=$(date +%s)
 echo "sanitize: $mode tests in $((t2 - t1)) s, stage total $((t2 - t0)) s" >&2
