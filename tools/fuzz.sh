@@ -27,7 +27,11 @@ fi
 exes=()
 for t in "${targets[@]}"; do exes+=("fuzz_$t"); done
 # Serialised: several fuzz.sh runs may share build-asan (two targets fuzzed at once).
-flock "$build/.fuzz-build.lock" cmake --build "$build" -j "${WMRNAV_JOBS:-$(nproc)}" --target "${exes[@]}" >&2
+# WMRNAV_FUZZ_BUILD=0 runs the binaries as they are (a campaign while a build runs elsewhere).
+if [[ "${WMRNAV_FUZZ_BUILD:-1}" != 0 ]]; then
+  flock "$build/.fuzz-build.lock" cmake --build "$build" -j "${WMRNAV_JOBS:-$(nproc)}" \
+    --target "${exes[@]}" >&2
+fi
 data=${WMRNAV_DATA_DIR:-$root/../shared/maps}
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export PATH=/usr/lib/llvm-14/bin:$PATH  # llvm-symbolizer: readable reports, function-name suppressions
