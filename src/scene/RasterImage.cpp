@@ -15,6 +15,11 @@ namespace {
 
 /// 2^31 pixels (2 GB at one byte a pixel; the occupancy grid needs as much again).
 constexpr std::uint64_t kMaxImagePixels = 1ULL << 31;
+/// Most pixels one byte of a non-PNG image stb decodes can hold: GIF's LZW peaks near 2730 per
+/// byte, the RLE formats (BMP, TGA, PSD, HDR, PIC) at 128, JPEG near 256, raw PNM at 1. A header
+/// promising more is forged or truncated; stb would allocate (and PNM fill) the whole raster
+/// first (fuzz_png: an 84-byte P5 file claiming 604307 x 255 pixels took 0.5 GB and 13 s).
+constexpr std::uint64_t kMaxPixelsPerByte = 4096;
 
 /// Tokeniser for the PGM header (and the P2 payload): whitespace and '#' comments, line count.
 class PnmScanner {
@@ -131,8 +136,21 @@ void checkPng(const std::string& path, const std::string& d) {
 RasterImage decodeStb(const std::string& path, int forceChannels) {
   const std::string data = detail::readFile(path);
   if (data.empty()) throw ParseError(path, "", "empty image file");
-  if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0) checkPng(path, data);
+  const bool png = data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0;
+  if (png) checkPng(path, data);
   int w = 0, h = 0, comp = 0;
+  // Sizes before decoding (PNG: checkPng, whose deflate can legitimately exceed the ratio).
+  if (!png && stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(data.data()),
+                                    static_cast<int>(data.size()), &w, &h, &comp)) {
+    const std::uint64_t px = std::uint64_t(w) * std::uint64_t(h);
+    if (px > kMaxImagePixels || px > kMaxPixelsPerByte * data.size())
+      throw ParseError(path, "header",
+                       "image size " + std::to_string(w) + " x " + std::to_string(h) +
+                           " cannot come from a file of " + std::to_string(data.size()) +
+                           " bytes (above " + std::to_string(kMaxPixelsPerByte) +
+                           " pixels a byte or " + std::to_string(kMaxImagePixels) +
+                           " pixels: truncated or forged header)");
+  }
   std::unique_ptr<unsigned char, StbFree> pix(
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(data.data()),
                             static_cast<int>(data.size()), &w, &h, &comp, forceChannels));

@@ -319,6 +319,25 @@ TEST(PngBadCrcAccepted, CorruptChunkIsRefused) {
   }
 }
 
+// fuzz_png (session 5 campaign): an 84-byte PGM (P5) named .png claimed 604307 x 255 pixels;
+// stb allocated and filled the whole raster (0.5 GB, 13 s under ASan) before finding the file
+// short. Refused from its header now (regression seed:
+// tests/fuzz/corpus/png/forged-pnm-header-604307x255); a genuine small non-PNG image still loads.
+TEST(FuzzPngForgedPnmHeaderAmplification, TinyFileClaimingAHugeImageIsRefused) {
+  const auto bad = writeText("forged.png", "P5\n604307\n255\n" + std::string(70, '\xcd'));
+  try {
+    (void)loadScene(bad.string());
+    FAIL() << "forged header accepted";
+  } catch (const ParseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("forged.png"), std::string::npos) << what;
+    EXPECT_NE(what.find("604307 x 255"), std::string::npos) << what;
+    EXPECT_NE(what.find("forged header"), std::string::npos) << what;
+  }
+  const auto ok = writeText("small.png", "P5\n4 3\n255\n" + std::string(12, '\xff'));
+  EXPECT_NO_THROW((void)loadScene(ok.string()));
+}
+
 TEST(OutputsOverwriteInputs, PlanJsonOntoTheScene) {
   WMRNAV_REQUIRE_CLI();
   const auto s = writeText("s.yaml", kCorridor);
