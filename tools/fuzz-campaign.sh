@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A long fuzz campaign on a shared machine (docs/hardening.md): slices of tools/fuzz.sh (SLICE s,
-# default 600) at nice 19 until END (UTC, default 18:30), always the target with the least time
+# default 600) at nice 19 until END (UTC, any `date -d` time: 18:30, 'tomorrow 06:00'; default
+# 18:30), always the target with the least time
 # in times.tsv first; a second process only while the 1-min load average is < 2. A target that
 # exits non-zero twice leaves the rotation (its inputs stay in build-asan/fuzz-crashes/<target>).
 # Builds the fuzz targets first, then runs the binaries as they are (edits do not disturb it).
