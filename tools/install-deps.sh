@@ -13,6 +13,8 @@ PACKAGES=(
   chromium slurm-wlm munge
   # sanitizer stage (tools/sanitize.sh): clang, its ASan/UBSan/TSan/libFuzzer runtimes, the symbolizer
   clang-14 libclang-rt-14-dev llvm-14
+  # tools/fuzz.sh: /usr/bin/time (the CPU seconds of each fuzz run)
+  time
 )
 
 missing=()
