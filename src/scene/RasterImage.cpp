@@ -16,9 +16,10 @@ namespace {
 /// 2^31 pixels (2 GB at one byte a pixel; the occupancy grid needs as much again).
 constexpr std::uint64_t kMaxImagePixels = 1ULL << 31;
 /// Most pixels one byte of a non-PNG image stb decodes can hold: GIF's LZW peaks near 2730 per
-/// byte, the RLE formats (BMP, TGA, PSD, HDR, PIC) at 128, JPEG near 256, raw PNM at 1. A header
-/// promising more is forged or truncated; stb would allocate (and PNM fill) the whole raster
-/// first (fuzz_png: an 84-byte P5 file claiming 604307 x 255 pixels took 0.5 GB and 13 s).
+/// byte, the RLE formats (BMP, TGA, PSD, HDR) at 128, JPEG near 256, raw PNM at 1 (only
+/// Softimage PIC's 16-bit runs go beyond, a format no map uses). A header promising more is
+/// forged or truncated; stb would allocate (and PNM fill) the whole raster first (fuzz_png: an
+/// 84-byte P5 file claiming 604307 x 255 pixels took 0.5 GB and 13 s).
 constexpr std::uint64_t kMaxPixelsPerByte = 4096;
 
 /// Tokeniser for the PGM header (and the P2 payload): whitespace and '#' comments, line count.
