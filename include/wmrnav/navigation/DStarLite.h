@@ -55,9 +55,8 @@ class DStarLite {
 
   Cell start() const { return start_; }
   Cell goal() const { return goal_; }
-  /// Vertex expansions of the last computeShortestPath() and in total since reset().
+  /// Vertex expansions of the last computeShortestPath().
   std::uint64_t lastExpansions() const { return lastExpansions_; }
-  std::uint64_t totalExpansions() const { return totalExpansions_; }
 
  private:
   struct Key {
@@ -68,6 +67,8 @@ class DStarLite {
   double h(int a, int b) const;
   Key key(int s) const;
   void updateVertex(int s);
+  /// Keeps s queued exactly while it is locally inconsistent (g != rhs), keyed by key(s).
+  void requeue(int s);
   double cost(int from, int dir) const;  // move from `from` in direction dir; inf if not allowed
   // indexed binary heap
   void heapInsert(int s, Key k);
@@ -85,7 +86,7 @@ class DStarLite {
   std::vector<std::pair<Key, int>> heap_;
   Cell start_, goal_;
   double km_ = 0.0;
-  std::uint64_t lastExpansions_ = 0, totalExpansions_ = 0;
+  std::uint64_t lastExpansions_ = 0;
 };
 
 }  // namespace wmrnav
