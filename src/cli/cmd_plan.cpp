@@ -21,10 +21,13 @@ namespace {
 
 struct PlanOptions {
   SceneOptions scene;
-  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto";
+  std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto",
+              anyAngle = "on";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 0;
+  double keepClearance = BSplineSmootherOptions{}.keepClearance;
   std::optional<std::uint32_t> seed;
+  std::optional<double> clearanceWeight;
   std::vector<std::string> params;
   // The A*-only options, to warn when they were given with another planner.
   std::vector<CLI::Option*> astarOnly;
@@ -61,7 +64,9 @@ int runPlan(const PlanOptions& o) {
                         {"heuristic", o.heuristic},
                         {"weight", exact(o.weight)},
                         {"lattice", o.lattice},
-                        {"headings", std::to_string(o.headings)}};
+                        {"headings", std::to_string(o.headings)},
+                        {"any_angle", o.anyAngle == "on" ? "1" : "0"}};
+    if (o.clearanceWeight) po.plannerParams["clearance_weight"] = exact(*o.clearanceWeight);
   } else {
     for (const CLI::Option* opt : o.astarOnly)
       if (opt->count() > 0)
@@ -77,6 +82,7 @@ int runPlan(const PlanOptions& o) {
   po.safetyMargin = o.margin;
   po.smooth = o.smooth == "bspline";
   po.smoother.order = o.order;
+  po.smoother.keepClearance = o.keepClearance;
   po.track = false;
   po.recordExpanded = !o.png.empty();
   const PipelineResult r = runPipeline(scene, po, world);
@@ -118,6 +124,11 @@ std::function<int()> setupPlan(CLI::App& sub) {
   sub.add_option("--order", o->order, "B-spline order k (3: the paper; 4: C2)")
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
+  sub.add_option("--keep-clearance", o->keepClearance,
+                 "with --smooth bspline: keep this fraction of the raw path's clearance "
+                 "(capped at 0.3 m); 0 = off (the curve may graze obstacles)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   sub.add_option("--margin", o->margin,
                  "plan with the footprint grown by this safety margin [m]; when no "
                  "path exists with it, smaller margins are tried within --time "
@@ -158,7 +169,16 @@ std::function<int()> setupPlan(CLI::App& sub) {
                             "footprints, else 16)")
                  ->check(CLI::IsMember({0, 8, 16, 32}))
                  ->capture_default_str();
-  o->astarOnly = {res, conn, heur, weight, lat, hd};
+  auto* cw = sub.add_option("--clearance-weight", o->clearanceWeight,
+                            "A* clearance cost: extra travel cost near obstacles (0 = shortest "
+                            "paths; default: the planner's clearance_weight, docs/clearance.md)")
+                 ->check(numberIn(0.0, 100.0));
+  auto* any = sub.add_option("--any-angle", o->anyAngle,
+                             "any-angle shortcuts on the cell lattice (Lazy Theta*, exact "
+                             "footprint line of sight); ignored on the heading lattice")
+                  ->check(CLI::IsMember({"on", "off"}))
+                  ->capture_default_str();
+  o->astarOnly = {res, conn, heur, weight, lat, hd, cw, any};
   return [o] { return runPlan(*o); };
 }
 

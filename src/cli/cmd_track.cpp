@@ -1,6 +1,7 @@
 // wmrnav track SCENE: plan (A*), smooth (B-spline, footprint-verified), track (fuzzy / pure
 // pursuit / Kanayama) — the paper's whole chain. Prints the metrics; writes JSON and a picture.
 #include <cstdio>
+#include <optional>
 
 #include "Command.h"
 #include "Report.h"
@@ -29,6 +30,10 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string disturbances = "ideal";
     double rate = 50.0, timeout = 300.0;
     double margin = PipelineOptions{}.safetyMargin;
+    double keepClearance = BSplineSmootherOptions{}.keepClearance;
+    std::string anyAngle = "on";
+    CLI::Option* anyAngleOpt = nullptr;
+    std::optional<double> clearanceWeight;
   };
   auto o = std::make_shared<Opts>();
   o->scene.add(app);
@@ -47,6 +52,15 @@ std::function<int()> setupTrack(CLI::App& app) {
       ->check(CLI::Range(3, 8))
       ->capture_default_str();
   app.add_flag("--no-smooth", o->noSmooth, "track the raw planner path");
+  app.add_option("--keep-clearance", o->keepClearance,
+                 "the B-spline keeps this fraction of the raw path's clearance (capped at "
+                 "0.3 m); 0 = off (it may graze obstacles)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  auto* cw = app.add_option("--clearance-weight", o->clearanceWeight,
+                            "A* clearance cost: extra travel cost near obstacles (0 = shortest "
+                            "paths; default: the planner's clearance_weight, docs/clearance.md)")
+                 ->check(cli::numberIn(0.0, 100.0));
   app.add_option("--controller", o->controller, "fuzzy, fuzzy_ff, pure_pursuit or kanayama")
       ->check(wmrnav::cli::controllerName())
       ->capture_default_str();
@@ -66,9 +80,14 @@ std::function<int()> setupTrack(CLI::App& app) {
   app.add_option("--timeout", o->timeout, "simulated time limit [s] (rate x timeout <= 1e7 steps)")
       ->check(cli::numberIn(1e-3, 1e6, "s"))
       ->capture_default_str();
+  o->anyAngleOpt = app.add_option("--any-angle", o->anyAngle,
+                                  "A*: any-angle shortcuts on the cell lattice (Lazy Theta*, "
+                                  "exact footprint line of sight); ignored on the heading lattice")
+                       ->check(CLI::IsMember({"on", "off"}))
+                       ->capture_default_str();
   app.add_option("--json", o->json, "write the report (paths, metrics, time series) here");
   app.add_option("--png", o->png, "write a picture here");
-  return [o]() {
+  return [o, cw]() {
     auto inputs = o->scene.inputFiles();
     if (!o->gains.empty()) inputs.push_back(o->gains);
     checkOutputPath("--json", o->json, inputs);
@@ -85,8 +104,19 @@ std::function<int()> setupTrack(CLI::App& app) {
     PipelineOptions po;
     po.planner = o->planner;
     po.planningTime = o->time;
+    if (o->clearanceWeight) {
+      if (o->planner == "astar" || o->planner == "wmrnav::AStar") {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", *o->clearanceWeight);
+        po.plannerParams["clearance_weight"] = buf;
+      } else {
+        std::fprintf(stderr, "wmrnav: warning: %s applies to wmrnav::AStar only; ignored with %s\n",
+                     cw->get_name().c_str(), o->planner.c_str());
+      }
+    }
     po.smooth = !o->noSmooth;
     po.smoother.order = o->order;
+    po.smoother.keepClearance = o->keepClearance;
     po.controller = o->controller;
     if (!o->gains.empty()) po.gains = Gains::fromYamlFile(o->gains);
     po.controllerParams = o->params;
@@ -95,9 +125,17 @@ std::function<int()> setupTrack(CLI::App& app) {
     po.sim.rate = o->rate;
     po.sim.timeout = o->timeout;
     po.safetyMargin = o->margin;
+    if (o->planner == "astar" || o->planner == "wmrnav::AStar")
+      po.plannerParams["any_angle"] = o->anyAngle == "on" ? "1" : "0";
+    else if (o->anyAngleOpt->count() > 0)
+      std::fprintf(stderr,
+                   "wmrnav: warning: --any-angle applies to wmrnav::AStar only; ignored "
+                   "with %s\n",
+                   o->planner.c_str());
     po.recordExpanded = !o->png.empty();
     const PipelineResult r = runPipeline(scene, po, world);
     cli::printPipelineSummary(*scene, r);
+    if (!r.plannerChoices.empty()) std::printf("lattice     %s\n", r.plannerChoices.c_str());
     if (!o->json.empty()) cli::writePipelineJson(o->json, *scene, r);
     if (!o->png.empty()) cli::renderPipeline(o->png, *scene, r);
     if (!r.solved()) return 1;

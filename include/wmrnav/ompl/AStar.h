@@ -12,7 +12,9 @@
 // neighbouring headings: the kinematically correct lattice of a differential drive). Defaults are
 // automatic (AStarDefaults.h). Validity: LatticeValidity (table lookups in the per-heading
 // configuration space for wmrnav's footprint checker, cached generic calls otherwise).
-// The search is module planning's one engine (AStarSearch.h).
+// The search is module planning's one engine (AStarSearch.h); with any_angle (cell lattice,
+// default on) Lazy Theta* over the same cells (AnyAngleCellSearch.h), a shortcut being a straight
+// drive whose swept footprint is checked exactly (LatticeValidity::cellSegment).
 // Why a lattice and not sampling: the paper's planner, resolution-complete and optimal on its
 // lattice. Parameters, path conventions (rotation states, backward moves), connections and the
 // remaining conservativeness: docs/plugins.md, "wmrnav::AStar in detail". Sources by job:
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "wmrnav/grid/Lattice.h"
+#include "wmrnav/ompl/AStarDefaults.h"
 #include "wmrnav/ompl/LatticePlanner.h"
 #include "wmrnav/ompl/LatticeValidity.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
@@ -80,7 +83,8 @@ class AStar : public LatticePlanner {
   void setHeadings(int n);
   int getHeadings() const { return headingsSetting_; }
   int effectiveHeadings() const { return headings_; }
-  /// One line: the lattice, headings and resolution setup() chose, and which were automatic.
+  /// One line: the lattice, headings and resolution setup() chose, and which were automatic;
+  /// after a solve also its clearance settings (clearanceNote()).
   const std::string& automaticChoices() const { return autoNote_; }
   void setReverse(bool b) { reverse_ = b; }  ///< backward moves allowed (default true)
   bool getReverse() const { return reverse_; }
@@ -88,6 +92,42 @@ class AStar : public LatticePlanner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
+  /// Safety margin [m] >= 0 (default 0): lattice moves and turns keep the footprint grown by it
+  /// (Polygon::buffered; a point robot becomes a disc of that radius) clear of obstacles, so the
+  /// path keeps room for tracking error. The start / goal connections are checked with the real
+  /// footprint (a start parked near a wall stays usable). Fast path only: with another checker
+  /// solve() fails (ABORT, lastFailure says why) rather than ignore it.
+  void setMargin(double m);
+  double getMargin() const { return margin_; }
+  /// Any-angle search on the cell lattice (default true): Lazy Theta* parent shortcuts
+  /// (AnyAngleCellSearch.h), each a straight drive between cell centres whose swept footprint
+  /// is checked exactly (LatticeValidity::cellSegment) with the turns in place at its ends.
+  /// Ignored on the heading lattice (said in automaticChoices()).
+  /// Ignored (said so) with connectivity 4.
+  void setAnyAngle(bool b);
+  bool getAnyAngle() const { return anyAngle_; }
+
+  // ---- clearance-aware cost (docs/clearance.md; both lattices, fast path only) ----
+  // A move of length L costs L x (1 + mean extra cost of its cells), the extra cost of a cell
+  // weight x exp(-decay x c) where the footprint's clearance estimate c = d - inscribed radius
+  // (d: distance field at the cell centre) is below range, else 0; the heuristic stays admissible.
+  // On the generic validity path there is no distance field: the cost is off and
+  // automaticChoices() says so.
+  /// >= 0 (default 0.5; 0 with clearance_floor = 0: today's shortest paths).
+  void setClearanceWeight(double w);
+  double getClearanceWeight() const { return clearanceWeight_; }
+  void setClearanceDecay(double k);  ///< >= 0 [1/m] (default 10)
+  double getClearanceDecay() const { return clearanceDecay_; }
+  void setClearanceRange(double r);  ///< >= 0 [m] (default 0.3)
+  double getClearanceRange() const { return clearanceRange_; }
+  /// "auto" (default: 0.6) or a fraction f in [0, 1] (0 = no floor): cells whose clearance
+  /// estimate is below f x min(bottleneck, 0.3 m), the bottleneck being that of the widest
+  /// corridor between start and goal, are not entered (except near start and goal). When the
+  /// search then finds no path it runs again without the floor (recorded in clearanceNote()).
+  void setClearanceFloor(const std::string& f);
+  std::string getClearanceFloor() const;
+  /// One line: the clearance settings the last solve used (floor, bottleneck, fallbacks).
+  const std::string& clearanceNote() const { return clearanceNote_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -114,9 +154,18 @@ class AStar : public LatticePlanner {
                                       LatticeValidity& v, CellLatticeSearch& search, bool last,
                                       bool& finer);
 
+  /// The search on the lattice in use (coarse-to-fine levels first on the cell lattice).
+  ompl::base::PlannerStatus solveLattices(const ompl::base::PlannerTerminationCondition& ptc,
+                                          const ompl::base::GoalRegion* region);
   ompl::base::PlannerStatus solveHeading(const ompl::base::PlannerTerminationCondition& ptc,
                                          const ompl::base::GoalRegion* region);
+  /// The clearance cost layer of this query (Impl::clearance) under ptc, with or without the
+  /// floor; false when ptc stopped it.
+  bool prepareClearance(const ompl::base::PlannerTerminationCondition& ptc, bool withFloor);
+  /// The search options both lattices share (heuristic, weight, limits, ptc polling, progress).
+  SearchParams searchParams(LatticeValidity& v, const ompl::base::PlannerTerminationCondition& ptc);
   void cellPlannerData(ompl::base::PlannerData& data) const;
+  std::string anyAngleNote() const;
   void headingPlannerData(ompl::base::PlannerData& data) const;
 
   struct Impl;
@@ -136,6 +185,13 @@ class AStar : public LatticePlanner {
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
+  double margin_ = 0.0;
+  bool anyAngle_ = true;
+  double clearanceWeight_ = astar_defaults::kClearanceWeight;
+  double clearanceDecay_ = astar_defaults::kClearanceDecay;
+  double clearanceRange_ = astar_defaults::kClearanceRange;
+  double clearanceFloor_ = -1.0;  // < 0: auto
+  std::string setupNote_, clearanceNote_;
 };
 
 }  // namespace wmrnav
