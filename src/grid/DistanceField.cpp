@@ -87,6 +87,90 @@ void DistanceField::build(int width, int height, const std::uint8_t* blocked, do
   }
 }
 
+namespace {
+// The lower envelope of the parabolas (q - v)^2 + f[v] (FH), evaluated at the sorted real
+// positions at[0..m): the exact 1-D squared distance at points between the samples too.
+void squaredDistanceAt(const double* f, int n, const double* at, int m, double* d, int* v,
+                       double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
+    while (s <= z[k]) {
+      --k;
+      s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int i = 0; i < m; ++i) {
+    while (z[k + 1] < at[i]) ++k;
+    const double t = at[i] - v[k];
+    d[i] = t * t + f[v[k]];
+  }
+}
+}  // namespace
+
+void DistanceField::buildSampled(int rasterWidth, int rasterHeight, const std::uint8_t* blocked,
+                                 double rasterCell, int width, int height, double cell,
+                                 double originX, double originY, double step, bool outsideBlocked) {
+  if (rasterWidth <= 0 || rasterHeight <= 0 || width <= 0 || height <= 0 || !blocked ||
+      !(rasterCell > 0.0) || !std::isfinite(rasterCell) || !(cell > 0.0) || !std::isfinite(cell) ||
+      !(step > 0.0) || !std::isfinite(originX) || !std::isfinite(originY))
+    throw InvalidArgument(
+        "DistanceField::buildSampled: need positive sizes, cells and step and a "
+        "raster, got raster " +
+        std::to_string(rasterWidth) + " x " + std::to_string(rasterHeight) + " at " +
+        std::to_string(rasterCell) + " m for " + std::to_string(width) + " x " +
+        std::to_string(height) + " cells");
+  width_ = width;
+  height_ = height;
+  cell_ = cell;
+  const int r = outsideBlocked ? 1 : 0;  // the blocked ring, as in build()
+  const int W = rasterWidth + 2 * r, H = rasterHeight + 2 * r;
+  bool any = outsideBlocked;
+  for (std::size_t i = 0, n = std::size_t(rasterWidth) * rasterHeight; i < n && !any; ++i)
+    any = blocked[i] != 0;
+  dist_.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::infinity());
+  if (!any) return;
+  // Sample positions in the ringed raster's index space.
+  std::vector<double> ax(width), ay(height);
+  for (int x = 0; x < width; ++x) ax[x] = originX + step * x + r;
+  for (int y = 0; y < height; ++y) ay[y] = originY + step * y + r;
+  // Columns: each raster column's 1-D transform at the lattice rows only (height x W).
+  std::vector<double> g(static_cast<std::size_t>(height) * W);
+  const int n = std::max(W, H);
+  std::vector<double> f(n), d(std::max(n, std::max(width, height))), z(n + 1);
+  std::vector<int> v(n);
+  for (int u = 0; u < W; ++u) {
+    const bool ring = u < r || u >= W - r;
+    for (int q = 0; q < H; ++q) {
+      const bool out = ring || q < r || q >= H - r;
+      f[q] = out ? 0.0
+                 : (blocked[static_cast<std::size_t>(q - r) * rasterWidth + (u - r)] ? 0.0 : kFar);
+    }
+    squaredDistanceAt(f.data(), H, ay.data(), height, d.data(), v.data(), z.data());
+    for (int y = 0; y < height; ++y) g[static_cast<std::size_t>(y) * W + u] = d[y];
+  }
+  const double half = rasterCell * kHalfDiagonal;
+  for (int y = 0; y < height; ++y) {
+    squaredDistanceAt(&g[static_cast<std::size_t>(y) * W], W, ax.data(), width, d.data(), v.data(),
+                      z.data());
+    float* out = &dist_[static_cast<std::size_t>(y) * width];
+    for (int x = 0; x < width; ++x) {
+      const double b = std::max(0.0, std::sqrt(std::max(0.0, d[x])) * rasterCell - half);
+      float fb = static_cast<float>(b);
+      if (static_cast<double>(fb) > b) fb = std::nextafter(fb, 0.0f);  // rounding must not raise it
+      out[x] = fb;
+    }
+  }
+}
+
 void DistanceField::assign(int width, int height, double cell, std::vector<float> values) {
   if (width <= 0 || height <= 0 || !(cell > 0.0) ||
       values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))

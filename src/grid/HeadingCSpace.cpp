@@ -147,6 +147,20 @@ std::vector<std::uint8_t> HeadingCSpace::obstacleBitmap() const {
           m.satT.anyRect(m.bx(x), m.bx(x) + m.k - 1, m.by(y), m.by(y) + m.k - 1) ? 1 : 0;
   return out;
 }
+std::vector<std::uint8_t> HeadingCSpace::obstacleRaster(int& width, int& height, double& cell,
+                                                        double& offset) const {
+  const Impl& m = *impl_;
+  if (m.phase != 3) throw InvalidArgument("HeadingCSpace::obstacleRaster: build() first");
+  width = m.rw;
+  height = m.rh;
+  cell = m.s;
+  offset = m.pad + 0.5 * (m.k - 1);  // lattice cell 0 = raster cells pad .. pad + k - 1
+  std::vector<std::uint8_t> out(std::size_t(m.rw) * m.rh, 0);
+  for (int v = 0; v < m.rh; ++v)
+    for (int u = 0; u < m.rw; ++u)
+      out[std::size_t(v) * m.rw + u] = m.satT.anyRect(u, u, v, v) ? 1 : 0;
+  return out;
+}
 bool HeadingCSpace::exact() const { return impl_->exact; }
 
 namespace {

@@ -145,3 +145,42 @@ TEST(DistanceField, RejectsBadInput) {
   EXPECT_THROW(f.build(2, 2, nullptr, 0.1), InvalidArgument);
   EXPECT_THROW(f.build(2, 2, b.data(), 0.0), InvalidArgument);
 }
+
+// buildSampled: a fine raster evaluated at a coarse lattice's centres (k raster cells per lattice
+// cell, as HeadingCSpace::obstacleRaster gives it) against brute force, a lower bound of the true
+// distance to the blocked squares, and within a raster (not a lattice) cell's diagonal of it.
+TEST(DistanceField, SampledFromAFinerRasterMatchesBruteForce) {
+  std::mt19937 rng(34);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int k = 1 + trial % 4, pad = trial % 3;
+    const int lw = 1 + int(rng() % 9), lh = 1 + int(rng() % 7);
+    const Raster r =
+        randomRaster(rng, lw * k + 2 * pad, lh * k + 2 * pad, 0.02 + 0.03 * (trial % 3));
+    const bool outside = trial % 2 == 1;
+    const double rc = 0.05, cell = rc * k, off = pad + 0.5 * (k - 1);
+    DistanceField f;
+    f.buildSampled(r.w, r.h, r.b.data(), rc, lw, lh, cell, off, off, k, outside);
+    ASSERT_EQ(f.width(), lw);
+    ASSERT_DOUBLE_EQ(f.cell(), cell);
+    for (int y = 0; y < lh; ++y)
+      for (int x = 0; x < lw; ++x) {
+        const double px = off + k * x, py = off + k * y;
+        double best = std::numeric_limits<double>::infinity();
+        const int ring = outside ? 1 : 0;
+        for (int v = -ring; v < r.h + ring; ++v)
+          for (int u = -ring; u < r.w + ring; ++u)
+            if (r.blocked(u, v, outside)) best = std::min(best, std::hypot(u - px, v - py));
+        if (!std::isfinite(best)) {
+          EXPECT_TRUE(std::isinf(f.at(x, y)));
+          continue;
+        }
+        const double expect = std::max(0.0, best * rc - rc * std::sqrt(0.5));
+        EXPECT_NEAR(f.at(x, y), expect, 1e-5) << "trial " << trial << " cell " << x << "," << y;
+        const double truth = bruteSquares(r, px, py, outside) * rc;
+        EXPECT_LE(f.at(x, y), truth + 1e-9);
+        EXPECT_GE(f.at(x, y), truth - rc * std::sqrt(2.0) - 1e-6);
+      }
+  }
+  DistanceField f;
+  EXPECT_THROW(f.buildSampled(2, 2, nullptr, 0.1, 1, 1, 0.2, 0.5, 0.5, 2), InvalidArgument);
+}

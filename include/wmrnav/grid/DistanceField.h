@@ -24,6 +24,15 @@ class DistanceField {
   /// Throws InvalidArgument for a non-positive size or cell, or a null raster.
   void build(int width, int height, const std::uint8_t* blocked, double cell,
              bool outsideBlocked = true);
+  /// The same bound from a finer raster (rasterWidth x rasterHeight cells of rasterCell [m]),
+  /// evaluated at the lattice's width x height cell centres, lattice cell (x, y)'s centre at
+  /// raster-centre coordinates (originX + step x, originY + step y): the exact distance from that
+  /// point to the nearest blocked raster cell's centre minus rasterCell * sqrt2 / 2 (>= 0), so a
+  /// raster k times finer loses k times less than build() at the lattice's cells. cell() is
+  /// `cell` (the lattice's, for minAlong). Throws InvalidArgument as build() does.
+  void buildSampled(int rasterWidth, int rasterHeight, const std::uint8_t* blocked,
+                    double rasterCell, int width, int height, double cell, double originX,
+                    double originY, double step, bool outsideBlocked = true);
   /// A field from given values [m] (row-major width x height, >= 0; e.g. exact distances computed
   /// elsewhere), for the queries below. Throws InvalidArgument for a size mismatch.
   void assign(int width, int height, double cell, std::vector<float> values);

@@ -106,6 +106,13 @@ class HeadingCSpace {
   /// marked cell's square: the raster for a conservative DistanceField (any-angle line of
   /// sight). O(cells), one summed-area lookup each. Requires built().
   std::vector<std::uint8_t> obstacleBitmap() const;
+  /// The obstacle raster itself (width x height raster cells of cell [m], row-major, the lattice
+  /// plus its pad: 1 where the raster cell's square may touch an obstacle). Lattice cell (x, y)'s
+  /// centre lies at raster-centre coordinates (offset + k x, offset + k y), k =
+  /// rasterSubdivision(): the input of DistanceField::buildSampled (a k times tighter bound than
+  /// obstacleBitmap() gives). O(raster cells). Requires built().
+  std::vector<std::uint8_t> obstacleRaster(int& width, int& height, double& cell,
+                                           double& offset) const;
 
   /// Forgets the cached exact verdicts (not the layers).
   void clearCaches();
