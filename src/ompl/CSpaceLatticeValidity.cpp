@@ -53,19 +53,9 @@ class CSpaceLatticeValidity final : public LatticeValidity {
   const DistanceField* distanceField() override {
     if (!ready_) return nullptr;
     if (field_.empty()) {
-      if (cspace_) {
-        // The configuration space's own obstacle raster (k per lattice cell and axis): the bound
-        // loses half a raster cell's diagonal, not half a lattice cell's (coarse lattices: the
-        // floor would forbid aisles that are clear enough).
-        int rw = 0, rh = 0;
-        double rc = 0.0, off = 0.0;
-        const std::vector<std::uint8_t> raster = cspace_->obstacleRaster(rw, rh, rc, off);
-        field_.buildSampled(rw, rh, raster.data(), rc, lattice_.width, lattice_.height,
-                            lattice_.resolution, off, off, cspace_->rasterSubdivision(), true);
-      } else {
-        const std::vector<std::uint8_t> blocked = cgrid_->blockedBitmap();
-        field_.build(lattice_.width, lattice_.height, blocked.data(), lattice_.resolution, true);
-      }
+      const std::vector<std::uint8_t> blocked =
+          cspace_ ? cspace_->obstacleBitmap() : cgrid_->blockedBitmap();
+      field_.build(lattice_.width, lattice_.height, blocked.data(), lattice_.resolution, true);
     }
     return &field_;
   }
