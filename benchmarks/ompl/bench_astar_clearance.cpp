@@ -39,7 +39,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
-#include "wmrnav/scene/RosQueries.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -191,9 +191,9 @@ int main(int argc, char** argv) {
                          map.rfind("parking", 0) == 0 ? "parking" : "warehouse", map,
                          withQuery(std::move(s), q.start, q.goal)});
     }
-    for (const auto& r : ros::exp3Queries()) {
+    for (const auto& r : rosmaps::rosQueries()) {
       Scene s = loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string());
-      s.robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
+      s.robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
       queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index), "ros",
                          std::string("ros_") + r.map, withQuery(std::move(s), r.start, r.goal)});
     }

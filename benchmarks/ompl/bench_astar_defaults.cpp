@@ -25,10 +25,14 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
-#include "wmrnav/scene/RosQueries.h"
+<<<<<<< HEAD
+#include "wmrnav/scene/RosMapQueries.h"
+    =======
+#include "wmrnav/scene/RosMapQueries.h"
+    >>>>>>> main
 #include "wmrnav/scene/SceneLoader.h"
 
-namespace ob = ompl::base;
+    namespace ob = ompl::base;
 using namespace wmrnav;
 
 namespace {
@@ -125,10 +129,17 @@ int main(int argc, char** argv) {
     queries.push_back({map + "#" + std::to_string(q.index),
                        map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
   }
-  for (const auto& r : ros::exp3Queries()) {
+<<<<<<< HEAD
+  for (const auto& r : rosmaps::rosQueries()) {
     auto s = std::make_shared<Scene>(
         loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
-    s->robot.footprint = Polygon::rectangle(ros::kFootprintSide, ros::kFootprintSide);
+    s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
+=======
+  for (const auto& r : rosmaps::rosQueries()) {
+    auto s = std::make_shared<Scene>(
+        loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+    s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
+>>>>>>> main
     s->start = r.start;
     s->goal = r.goal;
     queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index),

@@ -21,7 +21,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
-#include "wmrnav/scene/RosQueries.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 namespace ob = ompl::base;
@@ -46,10 +46,9 @@ std::vector<MapQuery> allQueries() {
     out.push_back({map + "_" + std::to_string(q.index), "polygon/" + map + ".svg",
                    benchmr::footprintFor(map), q.start, q.goal});
   }
-  // benchmarks/configs/exp3_ros.yaml, scenes and queries in its order.
-  for (const auto& r : ros::exp3Queries())
-    out.push_back({"ros_" + std::string(r.map) + "_" + std::to_string(r.index),
-                   "ros/" + std::string(r.map) + ".yaml", "", r.start, r.goal});
+  for (const auto& q : rosmaps::rosQueries())
+    out.push_back({"ros_" + std::string(q.map) + "_" + std::to_string(q.index),
+                   "ros/" + std::string(q.map) + ".yaml", "", q.start, q.goal});
   return out;
 }
 
@@ -63,7 +62,7 @@ TEST_P(AStarDefaultsMaps, SolvesAndRawPathPassesExactSweptCheck) {
 
   auto scene = std::make_shared<Scene>(loadScene((test::dataDir() / q.relpath).string()));
   scene->robot.footprint =
-      q.footprint.empty() ? Polygon::rectangle(0.30, 0.30)
+      q.footprint.empty() ? Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide)
                           : loadFootprint((test::dataDir() / "polygon" / q.footprint).string());
   scene->start = q.start;
   scene->goal = q.goal;
