@@ -25,14 +25,10 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
-<<<<<<< HEAD
 #include "wmrnav/scene/RosMapQueries.h"
-    =======
-#include "wmrnav/scene/RosMapQueries.h"
-    >>>>>>> main
 #include "wmrnav/scene/SceneLoader.h"
 
-    namespace ob = ompl::base;
+namespace ob = ompl::base;
 using namespace wmrnav;
 
 namespace {
@@ -41,12 +37,6 @@ struct Query {
   std::string label, group;
   std::shared_ptr<const Scene> scene;
 };
-
-double threadCpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 struct Run {
   bool solved = false, swept = false;
@@ -61,10 +51,10 @@ Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
                                               planner, ss->getSpaceInformation(), {});
   ss->setPlanner(p);
   Run r;
-  const double t0 = threadCpu();
+  const double t0 = bench::threadCpu();
   ss->setup();
   const auto st = ss->solve(timeLimit);
-  r.ms = 1e3 * (threadCpu() - t0);
+  r.ms = 1e3 * (bench::threadCpu() - t0);
   r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
   if (auto* a = dynamic_cast<AStar*>(p.get())) {
     r.buildMs = 1e3 * a->lastMapBuildSeconds();
@@ -86,11 +76,6 @@ Run runOnce(const Query& q, const std::string& planner, double timeLimit) {
     r.length += std::hypot(b.x - a.x, b.y - a.y);
   }
   return r;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace
@@ -129,22 +114,9 @@ int main(int argc, char** argv) {
     queries.push_back({map + "#" + std::to_string(q.index),
                        map.rfind("parking", 0) == 0 ? "parking" : "warehouse", s});
   }
-<<<<<<< HEAD
-  for (const auto& r : rosmaps::rosQueries()) {
-    auto s = std::make_shared<Scene>(
-        loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
-    s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
-=======
-  for (const auto& r : rosmaps::rosQueries()) {
-    auto s = std::make_shared<Scene>(
-        loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
-    s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
->>>>>>> main
-    s->start = r.start;
-    s->goal = r.goal;
-    queries.push_back({"ros_" + std::string(r.map) + "#" + std::to_string(r.index),
-                       std::string("ros_") + r.map, s});
-  }
+  for (const auto& r : rosmaps::rosQueries())
+    queries.push_back(
+        {bench::rosQueryLabel(r), std::string("ros_") + r.map, bench::rosQueryScene(data, r)});
   const std::string rrt = "wmrnav::Simplified(geometric::RRTConnect)";
   std::printf("runs %d per planner and query (cold), time limit %g s, thread CPU of setup+solve\n",
               runs, timeLimit);
@@ -189,10 +161,11 @@ int main(int argc, char** argv) {
     std::printf(
         "| %s | %s | %.1f | %.1f | %.1f | %llu | %llu | %d/%d | %d/%d | %.1f | %d/%d | %.2f | %.2f "
         "|\n",
-        q.label.c_str(), choices.c_str(), median(ta), *std::max_element(ta.begin(), ta.end()),
-        last.buildMs, static_cast<unsigned long long>(last.expansions),
-        static_cast<unsigned long long>(last.exactChecks), sa, runs, sw, runs, median(tr), sr, runs,
-        median(la), median(lr));
+        q.label.c_str(), choices.c_str(), bench::median(ta),
+        *std::max_element(ta.begin(), ta.end()), last.buildMs,
+        static_cast<unsigned long long>(last.expansions),
+        static_cast<unsigned long long>(last.exactChecks), sa, runs, sw, runs, bench::median(tr),
+        sr, runs, bench::median(la), bench::median(lr));
     std::fflush(stdout);
   }
   std::printf("\nqueries %d, A* solved in every run: %d, every raw path swept-checked: %d\n", n,
