@@ -38,6 +38,8 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
   declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
                        "1.:0.1:10.");
   declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
+  declareParam<double>("margin", this, &AStar::setMargin, &AStar::getMargin, "0.:0.05:1.");
+  declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
   declareParam<double>("clearance_weight", this, &AStar::setClearanceWeight,
                        &AStar::getClearanceWeight, "0.:0.1:10.");
   declareParam<double>("clearance_decay", this, &AStar::setClearanceDecay,
@@ -68,6 +70,18 @@ double AStar::getResolution() const {
 void AStar::setConnectivity(int c) {
   if (c != 4 && c != 8) throw std::invalid_argument("wmrnav::AStar: connectivity must be 4 or 8");
   connectivity_ = c;
+  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+}
+
+void AStar::setAnyAngle(bool b) {
+  anyAngle_ = b;
+  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+}
+
+std::string AStar::anyAngleNote() const {
+  if (headingLattice_) return anyAngle_ ? "; any_angle ignored (heading lattice)" : "";
+  if (anyAngle_ && connectivity_ != 8) return "; any_angle off (connectivity 4)";
+  return anyAngle_ ? "; any_angle on" : "; any_angle off";
 }
 
 void AStar::setHeuristic(const std::string& h) {
@@ -114,6 +128,13 @@ void AStar::setTurnCost(double c) {
   if (!(c >= 0.0) || !std::isfinite(c))
     throw std::invalid_argument("wmrnav::AStar: turn_cost must be finite and >= 0");
   turnCost_ = c;
+}
+
+void AStar::setMargin(double m) {
+  if (!(m >= 0.0 && m <= 1000.0))
+    throw std::invalid_argument("wmrnav::AStar: margin must be in [0, 1000] m");
+  if (m != margin_) resetCaches();  // the configuration space is built for the grown footprint
+  margin_ = m;
 }
 
 bool AStar::usesFastPath() const { return impl_->fast; }
@@ -169,7 +190,7 @@ void AStar::setup() {
         "wmrnav::FootprintValidityChecker (no distance field)",
         getName().c_str());
   }
-  autoNote_ = setupNote_;
+  autoNote_ = setupNote_ + anyAngleNote();
   clearanceNote_.clear();
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
@@ -215,7 +236,7 @@ bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   if (m.mapReady) return true;
   const bool heading = m.se2 && headingLattice_;
   if (!m.validity)
-    m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0);
+    m.validity = LatticeValidity::make(si_, m.lattice, m.se2, heading ? headings_ : 0, margin_);
   const bool built = m.validity->prepare([&ptc] { return ptc(); });
   m.buildSeconds = m.validity->buildSeconds();
   if (!built) return false;
@@ -249,6 +270,10 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
     m.links.clear();
     m.reachedLink.reset();
     if (!readQuery(m.starts, m.goals, region, status)) return status;
+    if (margin_ > 0.0 && !m.fast)
+      return fail(ob::PlannerStatus::ABORT,
+                  "margin > 0 needs wmrnav's footprint checker (the configuration-space path); "
+                  "this space's checker cannot grow the footprint");
     if (!prepareMap(ptc)) {
       return fail(ob::PlannerStatus::TIMEOUT,
                   "time limit reached while building the configuration space (" +
@@ -268,7 +293,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
         return fail(ob::PlannerStatus::TIMEOUT,
                     "time limit reached while building the clearance cost");
       clearanceNote_ = note + "; no path above the floor: searched again without it";
-      autoNote_ = setupNote_ + ", " + clearanceNote_;
+      autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
       OMPL_INFORM("%s: %s", getName().c_str(), clearanceNote_.c_str());
       m.links.clear();
       m.reachedLink.reset();

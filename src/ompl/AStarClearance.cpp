@@ -74,12 +74,12 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
       clearanceFloor_ < 0.0 ? astar_defaults::kClearanceFloorFraction : clearanceFloor_;
   if (!(clearanceWeight_ > 0.0) && !(fraction > 0.0)) {
     clearanceNote_ = "clearance cost off (clearance_weight 0, clearance_floor 0)";
-    autoNote_ = setupNote_ + ", " + clearanceNote_;
+    autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
     return true;
   }
   if (!m.fast) {
     clearanceNote_ = "clearance cost off (generic validity path)";
-    autoNote_ = setupNote_;  // the setup note already says why
+    autoNote_ = setupNote_ + anyAngleNote();  // the setup note already says why
     return true;
   }
   const std::clock_t t0 = std::clock();
@@ -132,7 +132,7 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
   clearanceNote_ = "clearance weight " + fmt(cp.weight) + ", decay " + fmt(cp.decay) +
                    " /m, range " + fmt(cp.range) + " m, " + floorNote + "; layer " + fmt(ms) +
                    " ms CPU (distance field " + fmt(fieldMs) + " ms)";
-  autoNote_ = setupNote_ + ", " + clearanceNote_;
+  autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
   OMPL_DEBUG("%s: %s", getName().c_str(), clearanceNote_.c_str());
   return true;
 }

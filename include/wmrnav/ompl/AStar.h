@@ -12,7 +12,9 @@
 // neighbouring headings: the kinematically correct lattice of a differential drive). Defaults are
 // automatic (AStarDefaults.h). Validity: LatticeValidity (table lookups in the per-heading
 // configuration space for wmrnav's footprint checker, cached generic calls otherwise).
-// The search is module planning's one engine (AStarSearch.h).
+// The search is module planning's one engine (AStarSearch.h); with any_angle (cell lattice,
+// default on) Lazy Theta* over the same cells (AnyAngleCellSearch.h), a shortcut being a straight
+// drive whose swept footprint is checked exactly (LatticeValidity::cellSegment).
 // Why a lattice and not sampling: the paper's planner, resolution-complete and optimal on its
 // lattice. Parameters, path conventions (rotation states, backward moves), connections and the
 // remaining conservativeness: docs/plugins.md, "wmrnav::AStar in detail". Sources by job:
@@ -90,6 +92,20 @@ class AStar : public LatticePlanner {
   double getReverseCost() const { return reverseCost_; }
   void setTurnCost(double c);  ///< >= 0 [m per rad] (default 0: rotations are free)
   double getTurnCost() const { return turnCost_; }
+  /// Safety margin [m] >= 0 (default 0): lattice moves and turns keep the footprint grown by it
+  /// (Polygon::buffered; a point robot becomes a disc of that radius) clear of obstacles, so the
+  /// path keeps room for tracking error. The start / goal connections are checked with the real
+  /// footprint (a start parked near a wall stays usable). Fast path only: with another checker
+  /// solve() fails (ABORT, lastFailure says why) rather than ignore it.
+  void setMargin(double m);
+  double getMargin() const { return margin_; }
+  /// Any-angle search on the cell lattice (default true): Lazy Theta* parent shortcuts
+  /// (AnyAngleCellSearch.h), each a straight drive between cell centres whose swept footprint
+  /// is checked exactly (LatticeValidity::cellSegment) with the turns in place at its ends.
+  /// Ignored on the heading lattice (said in automaticChoices()).
+  /// Ignored (said so) with connectivity 4.
+  void setAnyAngle(bool b);
+  bool getAnyAngle() const { return anyAngle_; }
 
   // ---- clearance-aware cost (docs/clearance.md; both lattices, fast path only) ----
   // A move of length L costs L x (1 + mean extra cost of its cells), the extra cost of a cell
@@ -149,6 +165,7 @@ class AStar : public LatticePlanner {
   /// The search options both lattices share (heuristic, weight, limits, ptc polling, progress).
   SearchParams searchParams(LatticeValidity& v, const ompl::base::PlannerTerminationCondition& ptc);
   void cellPlannerData(ompl::base::PlannerData& data) const;
+  std::string anyAngleNote() const;
   void headingPlannerData(ompl::base::PlannerData& data) const;
 
   struct Impl;
@@ -168,6 +185,8 @@ class AStar : public LatticePlanner {
   bool reverse_ = true;
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
+  double margin_ = 0.0;
+  bool anyAngle_ = true;
   double clearanceWeight_ = astar_defaults::kClearanceWeight;
   double clearanceDecay_ = astar_defaults::kClearanceDecay;
   double clearanceRange_ = astar_defaults::kClearanceRange;
