@@ -12,9 +12,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFar = 1e18;
 constexpr double kHalfDiagonal = 0.70710678118654752440;  // sqrt2 / 2
-}  // namespace
 
-void squaredDistanceTransform1D(const double* f, int n, double* d, int* v, double* z) {
+// FH's lower envelope of the parabolas (q - v)^2 + f[v]: apexes v[0..k], breakpoints z[0..k+1].
+void lowerEnvelope(const double* f, int n, int* v, double* z) {
   int k = 0;
   v[0] = 0;
   z[0] = -kInf;
@@ -30,7 +30,12 @@ void squaredDistanceTransform1D(const double* f, int n, double* d, int* v, doubl
     z[k] = s;
     z[k + 1] = kInf;
   }
-  k = 0;
+}
+}  // namespace
+
+void squaredDistanceTransform1D(const double* f, int n, double* d, int* v, double* z) {
+  lowerEnvelope(f, n, v, z);
+  int k = 0;
   for (int q = 0; q < n; ++q) {
     while (z[k + 1] < q) ++k;
     const double t = q - v[k];
@@ -92,22 +97,8 @@ namespace {
 // positions at[0..m): the exact 1-D squared distance at points between the samples too.
 void squaredDistanceAt(const double* f, int n, const double* at, int m, double* d, int* v,
                        double* z) {
+  lowerEnvelope(f, n, v, z);
   int k = 0;
-  v[0] = 0;
-  z[0] = -kInf;
-  z[1] = kInf;
-  for (int q = 1; q < n; ++q) {
-    double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
-    while (s <= z[k]) {
-      --k;
-      s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
-    }
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = kInf;
-  }
-  k = 0;
   for (int i = 0; i < m; ++i) {
     while (z[k + 1] < at[i]) ++k;
     const double t = at[i] - v[k];

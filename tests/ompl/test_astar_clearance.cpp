@@ -121,7 +121,9 @@ TEST(AStarClearance, CostMovesThePathOffTheWall) {
     // Start and goal sit 0.15 m off the wall (0.3 m minus half the width); the middle of the
     // path, 1 m from both walls, has 0.85 m clearance.
     EXPECT_LT(zero.medianClear, 0.2) << lattice;
-    EXPECT_GT(cost.medianClear, zero.medianClear + 0.15) << lattice;
+    // (any-angle on the cell lattice: the path leaves the wall on a slant, so its median is
+    // lower than the 8-connected one's; measured +0.15 m)
+    EXPECT_GT(cost.medianClear, zero.medianClear + 0.1) << lattice;
     // No long detour: it costs well under a metre.
     EXPECT_LT(cost.length, zero.length + 1.0) << lattice;
   }

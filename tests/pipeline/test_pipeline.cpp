@@ -80,7 +80,9 @@ TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) {
   // Known problem (issue 12, reported): with the clearance cost's floor the B-spline smoother's
   // repairs leave kinks (12-22 1/m) on default.yaml and the fuzzy tracker needs ~132 s, above
   // the 120 s simulation limit. Until the smoother keeps such paths smooth (helper "margin"),
-  // the tracking chain is checked on the shortest path, as before the clearance cost.
+  // the tracking chain is checked on the shortest path, as before the clearance cost. Re-tried
+  // with s5-margin's smoother and any-angle merged (2026-12-17): the fuzzy tracker collides on
+  // default.yaml with the clearance defaults (goal missed by 4.7 m), so this stays.
   po.plannerParams = {{"clearance_weight", "0"}, {"clearance_floor", "0"}};
   expectTracked(scene, po);
 }
