@@ -130,7 +130,7 @@ struct HeadingLatticeSearch::Domain {
   void prepareCost() {
     layer = p.cellCost;
     if (!layer) return;
-    const HeadingSet& hs = L.set_;
+    const HeadingSet& hs = *L.set_;
     sampleAt.assign(1, 0);
     for (int h = 0; h < nh; ++h) {
       const int dx = hs.dx(h), dy = hs.dy(h);
