@@ -159,6 +159,8 @@ TEST(AStarClearance, FloorKeepsTightQueriesSolvable) {
 TEST(AStarClearance, GenericPathSaysTheCostIsOff) {
   auto ss = test::discSetup();
   auto a = std::make_shared<AStar>(ss->getSpaceInformation());
+  a->setClearanceWeight(astar_defaults::kClearanceWeight);  // asked for (the default is off)
+  a->setClearanceFloor("auto");
   ss->setPlanner(a);
   ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_NE(a->automaticChoices().find("clearance cost off (generic validity path"),
