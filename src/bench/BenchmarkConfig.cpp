@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
+#include <system_error>
 
 #include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Angle.h"
@@ -70,7 +71,8 @@ BenchmarkSceneConfig readScene(const YamlFile& r, const YAML::Node& n, std::size
   if (!n["file"]) r.fail(n, what + ": missing 'file'");
   BenchmarkSceneConfig sc;
   sc.file = r.filePath(n["file"], what + ".file");
-  if (!fs::exists(sc.file)) r.fail(n["file"], what + ".file: no such file '" + sc.file + "'");
+  std::error_code ec;  // the non-throwing form: a name too long for the OS is "no such file"
+  if (!fs::exists(sc.file, ec)) r.fail(n["file"], what + ".file: no such file '" + sc.file + "'");
   sc.scene = loadScene(sc.file);
   sc.name = n["name"] ? r.string(n["name"], what + ".name") : sc.scene.name;
   if (sc.name.empty()) sc.name = fs::path(sc.file).stem().string();

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Yaml.h"
@@ -69,7 +70,8 @@ RosMapInfo readInfo(const YamlFile& f) {
 OccupancyGrid loadRosMap(const std::string& yamlPath, bool unknownIsOccupied) {
   const YamlFile f(yamlPath);
   const RosMapInfo info = readInfo(f);
-  if (!std::filesystem::exists(info.image))
+  std::error_code ec;  // non-throwing: a name too long for the OS is "not found"
+  if (!std::filesystem::exists(info.image, ec))
     f.fail(f.root()["image"], "image file '" + info.image + "' not found");
   const RasterImage img = readImage(info.image);
 

@@ -1,6 +1,7 @@
 #include "wmrnav/scene/SceneLoader.h"
 
 #include <filesystem>
+#include <system_error>
 
 #include "TextUtil.h"
 #include "wmrnav/core/Error.h"
@@ -27,7 +28,8 @@ Scene gridScene(const std::string& path, OccupancyGrid grid) {
 
 Scene loadScene(const std::string& path, const LoadOptions& options) {
   const std::string ext = detail::extensionOf(path);
-  if (!std::filesystem::exists(path)) throw ParseError(path, "", "file not found");
+  std::error_code ec;  // non-throwing: a name too long for the OS is "not found"
+  if (!std::filesystem::exists(path, ec)) throw ParseError(path, "", "file not found");
   if (ext == ".yaml" || ext == ".yml") {
     if (isRosMapYaml(path)) return gridScene(path, loadRosMap(path, options.unknownIsOccupied));
     return loadYamlScene(path, options);

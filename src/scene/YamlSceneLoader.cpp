@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include "TextUtil.h"
 #include "wmrnav/core/Angle.h"
@@ -54,7 +55,9 @@ Pose2 pose(const YamlFile& f, const YAML::Node& n, const std::string& what, cons
 void loadBaseMap(const YamlFile& f, const YAML::Node& mapNode, const LoadOptions& opt,
                  Scene& scene) {
   const std::string mapPath = f.resolve(f.string(mapNode, "map"));
-  if (!std::filesystem::exists(mapPath)) f.fail(mapNode, "map file '" + mapPath + "' not found");
+  std::error_code ec;  // non-throwing: a name too long for the OS is "not found"
+  if (!std::filesystem::exists(mapPath, ec))
+    f.fail(mapNode, "map file '" + mapPath + "' not found");
   const std::string ext = detail::extensionOf(mapPath);
   if ((ext == ".yaml" || ext == ".yml") && !isRosMapYaml(mapPath))
     f.fail(mapNode,

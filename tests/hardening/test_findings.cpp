@@ -258,6 +258,20 @@ TEST(BenchConfigCasts, RunsSeedAndLinesMustBeIntegersInRange) {
   EXPECT_EQ(c.seed, 4294967295UL);
 }
 
+// Found by fuzz_bench (session 5 campaign): a scene file name longer than the OS allows made
+// std::filesystem::exists throw filesystem_error ("File name too long") out of the loader; it is
+// an input error naming the file and field, and a scene or map loader says "not found" likewise.
+TEST(FileNameTooLong, BenchSceneAndMapLoadersGiveAParseError) {
+  const std::string huge = "/tmp/" + std::string(5000, 'K') + ".yaml";
+  expectBenchError(
+      "planner_configs:\n  A: {type: wmrnav::AStar}\nscenes:\n  - file: \"" + huge + "\"\n",
+      "no such file");
+  EXPECT_THROW((void)loadScene(huge), ParseError);
+  const auto scene = writeText("long_map.yaml", "name: s\nbounds: [0, 0, 10, 10]\nmap: \"" +
+                                                    std::string(5000, 'M') + ".pgm\"\n");
+  EXPECT_THROW((void)loadScene(scene.string()), Error);
+}
+
 TEST(BenchConfigCasts, MovingAiLinesMustBeIntegers) {
   WMRNAV_REQUIRE_DATA("movingai");
   // Needs a grid scene: any MovingAI map with its scenario file from the shared data.
