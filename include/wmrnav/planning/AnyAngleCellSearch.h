@@ -138,9 +138,7 @@ struct CellLatticeSearch::AnyAngleDomain {
     }
   }
   double heuristicAt(int x, int y) const {
-    double v = detail::gridHeuristic<H>(x - tx, y - ty);
-    if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
-    return v;
+    return detail::offsetHeuristic<H>(x - tx, y - ty, hOffset);
   }
   double heuristic(std::size_t id) const { return heuristicAt(cx(id), cy(id)); }
   bool counts(std::size_t) const { return true; }

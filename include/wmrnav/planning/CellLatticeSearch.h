@@ -220,6 +220,13 @@ inline double gridHeuristic(int dx, int dy) {
     return 0.0;
   }
 }
+/// The heuristic of both cell domains (8-connected and any-angle): max(0, h - hOffset).
+template <GridHeuristic H>
+inline double offsetHeuristic(int dx, int dy, double hOffset) {
+  double v = gridHeuristic<H>(dx, dy);
+  if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
+  return v;
+}
 }  // namespace detail
 
 template <GridHeuristic H, bool Conn8, class Hook, class Goal>
@@ -261,9 +268,7 @@ struct CellLatticeSearch::Domain {
     }
   }
   double heuristicAt(int x, int y) const {
-    double v = detail::gridHeuristic<H>(x - tx, y - ty);
-    if (hOffset > 0.0) v = v > hOffset ? v - hOffset : 0.0;
-    return v;
+    return detail::offsetHeuristic<H>(x - tx, y - ty, hOffset);
   }
   double heuristic(std::size_t id) const {
     return heuristicAt(static_cast<int>(id % g.pw_) - 1, static_cast<int>(id / g.pw_) - 1);
