@@ -2,6 +2,7 @@
 // the scenes of the ROS queries of benchmarks/configs/exp3_ros.yaml (scene/RosMapQueries.h).
 #pragma once
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -37,8 +38,8 @@ inline double median(std::vector<double> v) {
 /// The scene of one exp3 ROS query: its map under data/ros, the 0.30 m square robot, start, goal.
 inline std::shared_ptr<Scene> rosQueryScene(const std::filesystem::path& data,
                                             const rosmaps::Query& r) {
-  auto s = std::make_shared<Scene>(
-      loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
+  auto s =
+      std::make_shared<Scene>(loadScene((data / "ros" / (std::string(r.map) + ".yaml")).string()));
   s->robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
   s->start = r.start;
   s->goal = r.goal;
@@ -47,5 +48,34 @@ inline std::shared_ptr<Scene> rosQueryScene(const std::filesystem::path& data,
 /// "ros_<map>#<index>", the label every benchmark prints.
 inline std::string rosQueryLabel(const rosmaps::Query& r) {
   return "ros_" + std::string(r.map) + "#" + std::to_string(r.index);
+}
+/// The options of the query benchmarks: --runs N (>= 1), --time S, --only LABEL-SUBSTRING.
+struct QueryArgs {
+  int runs = 3;
+  double timeLimit = 10.0;
+  std::string only;
+};
+/// Parses "--key value" pairs into `a`; `extra(key, value)` takes a program's own keys (true when
+/// taken). Prints the key and returns false on an unknown one.
+template <class Extra>
+bool parseQueryArgs(int argc, char** argv, QueryArgs& a, Extra&& extra) {
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--runs")
+      a.runs = std::max(1, std::atoi(v.c_str()));
+    else if (k == "--time")
+      a.timeLimit = std::atof(v.c_str());
+    else if (k == "--only")
+      a.only = v;
+    else if (!extra(k, v)) {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+inline bool parseQueryArgs(int argc, char** argv, QueryArgs& a) {
+  return parseQueryArgs(argc, argv, a,
+                        [](const std::string&, const std::string&) { return false; });
 }
 }  // namespace wmrnav::bench

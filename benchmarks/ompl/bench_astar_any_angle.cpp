@@ -75,22 +75,12 @@ Run runOnce(const Query& q, bool anyAngle, double timeLimit) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 3;
-  double timeLimit = 30.0;
-  std::string only;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--runs")
-      runs = std::max(1, std::atoi(v.c_str()));
-    else if (k == "--time")
-      timeLimit = std::atof(v.c_str());
-    else if (k == "--only")
-      only = v;
-    else {
-      std::fprintf(stderr, "unknown option %s\n", k.c_str());
-      return 2;
-    }
-  }
+  bench::QueryArgs args;
+  args.timeLimit = 30.0;
+  if (!bench::parseQueryArgs(argc, argv, args)) return 2;
+  const int runs = args.runs;
+  const double timeLimit = args.timeLimit;
+  const std::string only = args.only;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   std::vector<Query> queries;
   for (const char* m : {"default", "office", "narrow_passage"})

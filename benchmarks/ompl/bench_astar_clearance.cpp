@@ -150,26 +150,23 @@ std::shared_ptr<Scene> withQuery(Scene s, const Pose2& a, const Pose2& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 3;
-  double timeLimit = 10.0, refRes = 0.05;
-  std::string only;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--runs")
-      runs = std::max(1, std::atoi(v.c_str()));
-    else if (k == "--time")
-      timeLimit = std::atof(v.c_str());
-    else if (k == "--only")
-      only = v;
-    else if (k == "--ref-res")
-      refRes = std::atof(v.c_str());
-    else if (k == "--param" && v.find('=') != std::string::npos)
-      overrides.push_back({v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
-    else {
-      std::fprintf(stderr, "unknown option %s\n", k.c_str());
-      return 2;
-    }
-  }
+  double refRes = 0.05;
+  bench::QueryArgs args;
+  const bool parsed =
+      bench::parseQueryArgs(argc, argv, args, [&](const std::string& k, const std::string& v) {
+        if (k == "--ref-res") {
+          refRes = std::atof(v.c_str());
+        } else if (k == "--param" && v.find('=') != std::string::npos) {
+          overrides.push_back({v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
+        } else {
+          return false;
+        }
+        return true;
+      });
+  if (!parsed) return 2;
+  const int runs = args.runs;
+  const double timeLimit = args.timeLimit;
+  const std::string only = args.only;
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto data = bench::dataDir();
   std::vector<Query> queries;
