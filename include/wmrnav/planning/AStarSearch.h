@@ -325,11 +325,15 @@ class BasicSearchWorkspace {
   struct FreeU32 {
     void operator()(std::uint32_t* p) const { std::free(p); }
   };
+  // Written as one boolean expression (not early returns): GCC then selects the best child in
+  // pop() with conditional moves instead of data-dependent branches (measured: ~10 % of a
+  // MovingAI search).
   static bool before(const Entry& a, const Entry& b) {
-    if (a.key != b.key) return a.key < b.key;
     if constexpr (Wide)
-      if (a.secondary != b.secondary) return a.secondary < b.secondary;
-    return a.g > b.g;
+      return a.key < b.key || (a.key == b.key && (a.secondary < b.secondary ||
+                                                  (a.secondary == b.secondary && a.g > b.g)));
+    else
+      return a.key < b.key || (a.key == b.key && a.g > b.g);
   }
   void allocate(std::unique_ptr<Node[]>& c) {
     c.reset(new Node[kChunkMask + 1]);

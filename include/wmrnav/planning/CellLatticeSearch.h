@@ -357,6 +357,17 @@ struct CellLatticeSearch::Domain {
   }
   template <class Relax>
   void expand(std::size_t c, const CellSearchNode& n, Relax&& relax) {
+    // Without a cost layer (the MovingAI fast path) the per-move cost test is compiled out.
+    if (cost)
+      expandAll<true>(c, n, relax, std::make_integer_sequence<int, 8>{});
+    else
+      expandAll<false>(c, n, relax, std::make_integer_sequence<int, 8>{});
+  }
+  // The eight directions unrolled at compile time (in the order 0..7, which the tie-breaks
+  // depend on): each move's base cost, offsets and heuristic step are constants.
+  template <bool Cost, class Relax, int... Ds>
+  void expandAll(std::size_t c, const CellSearchNode& n, Relax& relax,
+                 std::integer_sequence<int, Ds...>) {
     const std::uint8_t* blk = g.blocked_.data();
     const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
     const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
@@ -376,32 +387,37 @@ struct CellLatticeSearch::Domain {
     // The cost layer (SearchParams::cellCost): length x (1 + mean of both ends).
     std::size_t ci = 0;
     double half = 0.0;
-    if (cost) {
+    if constexpr (Cost) {
       ci = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.width_) +
            static_cast<std::size_t>(cx);
       half = 0.5 * double(cost[ci]);
       if (!(half < std::numeric_limits<double>::infinity())) return;  // a forbidden cell
     }
-    for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
-      if (!allowed[d]) continue;
-      double base = (d & 1) ? griddir::kSqrt2 : 1.0;
-      if (cost) {
-        base *= 1.0 + half + 0.5 * double(cost[ci + costOff[d]]);
-        if (!(base < std::numeric_limits<double>::infinity())) continue;
-      }
-      const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
-      auto ht = [&] { return heuristicAt(cx + griddir::kDx[d], cy + griddir::kDy[d]); };
-      if constexpr (kLazy) {
-        relax(
-            t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; }, ht);
-      } else if constexpr (std::decay_t<Hook>::kActive) {
-        relax(
-            t, base, 0.0f, static_cast<std::uint32_t>(d),
-            [&] { return hook(cx, cy, dirIn, d, base); }, ht);
-      } else {
-        relax(
-            t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; }, ht);
-      }
+    (move<Cost, Ds>(c, allowed[Ds], cx, cy, dirIn, ci, half, relax), ...);
+  }
+  template <bool Cost, int D, class Relax>
+  void move(std::size_t c, bool allowed, int cx, int cy, int dirIn, std::size_t ci, double half,
+            Relax& relax) {
+    if constexpr (!Conn8 && (D & 1)) return;
+    if (!allowed) return;
+    double base = (D & 1) ? griddir::kSqrt2 : 1.0;
+    if constexpr (Cost) {
+      base *= 1.0 + half + 0.5 * double(cost[ci + costOff[D]]);
+      if (!(base < std::numeric_limits<double>::infinity())) return;
+    }
+    const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[D]);
+    auto ht = [&] { return heuristicAt(cx + griddir::kDx[D], cy + griddir::kDy[D]); };
+    if constexpr (kLazy) {
+      relax(
+          t, base, 0.0f, static_cast<std::uint32_t>(D), [base] { return base; }, ht);
+    } else if constexpr (std::decay_t<Hook>::kActive) {
+      relax(
+          t, base, 0.0f, static_cast<std::uint32_t>(D),
+          [&] { return hook(cx, cy, dirIn, D, base); }, ht);
+    } else {
+      (void)dirIn;
+      relax(
+          t, base, 0.0f, static_cast<std::uint32_t>(D), [base] { return base; }, ht);
     }
   }
 };
