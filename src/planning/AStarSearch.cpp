@@ -49,10 +49,12 @@ const char* toString(SearchStatus s) {
 }
 
 void checkSearchParams(const SearchParams& p, const char* who) {
-  const std::string w(who);
+  // The name is turned into a string only on error: this runs once per query, and a
+  // MovingAI query can be a few microseconds.
   if (!(p.weight >= 1.0) || !std::isfinite(p.weight))
-    throw InvalidArgument(w + ": weight must be finite and >= 1, got " + std::to_string(p.weight));
-  if (!(p.hOffset >= 0.0)) throw InvalidArgument(w + ": hOffset must be >= 0");
+    throw InvalidArgument(std::string(who) + ": weight must be finite and >= 1, got " +
+                          std::to_string(p.weight));
+  if (!(p.hOffset >= 0.0)) throw InvalidArgument(std::string(who) + ": hOffset must be >= 0");
 }
 
 }  // namespace wmrnav

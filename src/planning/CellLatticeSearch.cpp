@@ -86,8 +86,8 @@ CellSearchResult CellLatticeSearch::search(GridCell start, GridCell goal,
     r.status = SearchStatus::InvalidGoal;
     return r;
   }
-  const std::vector<GridSource> sources{{start, 0.0}};
-  return search(sources, goal, params, NoEdgeHook{}, TargetGoal{});
+  single_.assign(1, GridSource{start, 0.0});
+  return search(single_, goal, params, NoEdgeHook{}, TargetGoal{});
 }
 
 }  // namespace wmrnav

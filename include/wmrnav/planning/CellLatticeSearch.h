@@ -200,6 +200,7 @@ class CellLatticeSearch {
   std::uint32_t pw_ = 0, ph_ = 0;
   std::vector<std::uint8_t> blocked_;
   CellSearchWorkspace ws_;
+  std::vector<GridSource> single_;  // search(start, goal)'s one source, reused (no allocation)
 };
 
 // ---- implementation of the templates ----------------------------------------------------------
