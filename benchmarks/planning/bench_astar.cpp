@@ -4,9 +4,10 @@
 // run of the same lines (heuristic zero) gives the heuristic's effect in the same process.
 // vs_baseline/<map>: today's engine against the flat GridAStar it replaced (benchmark-only copy
 // in baseline/, issue 11's "search speed no worse than today"), same scenario lines, same
-// process, alternating within every iteration so load drift hits both; counters new_ms and
-// old_ms (thread CPU per pass over all lines) and new_over_old (< 1: the engine is faster). The
-// two must find the same costs and expansions (checked: the benchmark fails otherwise).
+// process, in ABBA order within every iteration so load drift and cache order hit both alike;
+// counters new_ms and old_ms (thread CPU per pass over all lines) and new_over_old (< 1: the engine
+// is faster). The two must find the same costs and expansions (checked: the benchmark fails
+// otherwise).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -91,20 +92,21 @@ void BM_VsBaseline(benchmark::State& state, std::string name) {
   runAll(engine, m, p, expNew, costNew);
   runOld();
   double tNew = 0.0, tOld = 0.0;
-  bool newFirst = true;
   for (auto _ : state) {
     expNew = expOld = 0;
     costNew = costOld = 0.0;
-    // Alternate the order so neither always runs on the other's cache leftovers.
-    for (int k = 0; k < 2; ++k) {
+    // ABBA order (new, old, old, new) within every iteration: each side runs first once and
+    // after the other once, so neither always gets the other's cache leftovers, even when a
+    // repetition is a single iteration (large maps).
+    for (int k = 0; k < 4; ++k) {
+      const bool isNew = k == 0 || k == 3;
       const double t0 = threadCpu();
-      if ((k == 0) == newFirst)
+      if (isNew)
         runAll(engine, m, p, expNew, costNew);
       else
         runOld();
-      ((k == 0) == newFirst ? tNew : tOld) += threadCpu() - t0;
+      (isNew ? tNew : tOld) += threadCpu() - t0;
     }
-    newFirst = !newFirst;
     benchmark::DoNotOptimize(costNew);
     benchmark::DoNotOptimize(costOld);
   }
@@ -114,9 +116,9 @@ void BM_VsBaseline(benchmark::State& state, std::string name) {
   }
   const double it = static_cast<double>(state.iterations());
   state.counters["queries"] = static_cast<double>(m.queries.size());
-  state.counters["expansions"] = static_cast<double>(expNew);
-  state.counters["new_ms"] = 1e3 * tNew / it;
-  state.counters["old_ms"] = 1e3 * tOld / it;
+  state.counters["expansions"] = static_cast<double>(expNew) / 2.0;  // per pass over the lines
+  state.counters["new_ms"] = 1e3 * tNew / (2.0 * it);
+  state.counters["old_ms"] = 1e3 * tOld / (2.0 * it);
   state.counters["new_over_old"] = tNew / tOld;
   state.counters["new_Mexp_per_s"] = 1e-6 * double(expNew) * it / tNew;
   state.counters["old_Mexp_per_s"] = 1e-6 * double(expOld) * it / tOld;

@@ -53,15 +53,30 @@ void CellLatticeSearch::checkParams(const SearchParams& p) {
 
 void CellLatticeSearch::reconstruct(std::size_t end, std::vector<GridCell>& out) const {
   // Step 11: P(1) = goal; Step 12: P(i+1) = parent(P(i)) until a source; Step 13: reverse.
-  out.clear();
-  std::size_t c = end;
-  for (;;) {
-    out.push_back(unpad(c));
+  // Two walks: count, then fill from the back into an exactly sized vector (no reallocation,
+  // no reverse; a MovingAI query can be a few microseconds). On the cell lattice a step
+  // moves the coordinates by the parent direction (no division per cell).
+  std::size_t len = 1;
+  for (std::size_t c = end;; ++len) {
     const std::uint32_t code = ws_.find(c)->parent;
     if (code == kFromSource) break;
     c = parentId(c, code);
   }
-  std::reverse(out.begin(), out.end());
+  out.resize(len);
+  std::size_t c = end;
+  GridCell cell = unpad(end);
+  for (std::size_t i = len; i-- > 0;) {
+    out[i] = cell;
+    const std::uint32_t code = ws_.find(c)->parent;
+    if (code == kFromSource) break;
+    c = parentId(c, code);
+    if (anyAngle_) {
+      cell = unpad(c);
+    } else {
+      cell.x -= griddir::kDx[code];
+      cell.y -= griddir::kDy[code];
+    }
+  }
 }
 
 std::vector<GridCell> CellLatticeSearch::pathTo(GridCell cell) const {

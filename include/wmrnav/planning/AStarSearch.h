@@ -194,6 +194,9 @@ class BasicSearchWorkspace {
     heapSize_ = 0;
   }
 
+  static constexpr bool kWide = Wide;
+  /// The flat records (the narrow layout is always flat), stable for a whole query.
+  Node* flatRecords() { return flat_.get(); }
   /// The record of id (stamp older than this query when not reached yet).
   Node& node(std::size_t id) {
     if (!Wide || flat_) return flat_.get()[id];  // the narrow layout is always flat
@@ -337,9 +340,8 @@ class BasicSearchWorkspace {
   // The same order as the lexicographic (key, secondary, -g).
   static bool before(const Entry& a, const Entry& b) {
     if constexpr (Wide)
-      return (a.key < b.key) |
-             ((a.key == b.key) &
-              ((a.secondary < b.secondary) | ((a.secondary == b.secondary) & (a.g > b.g))));
+      return (a.key < b.key) | ((a.key == b.key) & ((a.secondary < b.secondary) |
+                                                    ((a.secondary == b.secondary) & (a.g > b.g))));
     else
       return (a.key < b.key) | ((a.key == b.key) & (a.g > b.g));
   }
@@ -437,6 +439,15 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
   // Local copies: stores to u32 record fields could alias the workspace's own counters.
   const std::uint32_t open = ws.openStamp(), closedStamp = ws.closedStamp();
   using Node = typename Workspace::Node;
+  // The narrow layout's records through a local pointer: the compiler cannot keep the
+  // workspace's own pointer in a register across the record and heap stores.
+  Node* const flat = Workspace::kWide ? nullptr : ws.flatRecords();
+  auto nodeAt = [&ws, flat](std::size_t i) -> Node& {
+    if constexpr (Workspace::kWide)
+      return (void)flat, ws.node(i);
+    else
+      return (void)ws, flat[i];
+  };
   auto better = [](double g, float s, const Node& n) {
     return g < n.g - kSearchCostEps ||
            (g <= n.g + kSearchCostEps && s < Workspace::secondaryOf(n) - 1e-6f);
@@ -468,7 +479,7 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
     // Step 3: x = argmin f; CLOSE <- x.
     const typename Workspace::Entry top = ws.pop();
     const std::size_t id = top.id;
-    Node& cur = ws.node(id);
+    Node& cur = nodeAt(id);
     if constexpr (IsLazyDomain<Domain>::value) {
       if (!dom.edgeValid(id, cur, [&](std::size_t i) -> const Node& { return ws.node(i); })) {
         cur.stamp = open - 1;  // not reached in this query: re-openable
@@ -531,7 +542,7 @@ SearchOutcome runAStar(Domain& dom, Workspace& ws, const SearchParams& p) {
     dom.expand(id, cur,
                [&](std::size_t t, double base, float dsec, std::uint32_t code, auto&& costFn,
                    auto... hKnown) {
-                 Node& n = ws.node(t);
+                 Node& n = nodeAt(t);
                  if (n.stamp == closedStamp) return;  // Step 6
                  const bool wasOpen = n.stamp == open;
                  double ng = g + base;  // Step 7
