@@ -272,16 +272,9 @@ class BasicSearchWorkspace {
       const std::size_t c = 4 * i + 1;
       if (c >= n) break;
       std::size_t best = c;
-      if (c + 4 <= n) {
-        // Four children: a tournament (pairs, then winners), which picks the same child as the
-        // scan below (the first least one) with independent comparisons.
-        const std::size_t a = before(h[c + 1], h[c]) ? c + 1 : c;
-        const std::size_t b = before(h[c + 3], h[c + 2]) ? c + 3 : c + 2;
-        best = before(h[b], h[a]) ? b : a;
-      } else {
-        for (std::size_t k = c + 1; k < n; ++k)
-          if (before(h[k], h[best])) best = k;
-      }
+      const std::size_t end = c + 4 < n ? c + 4 : n;
+      for (std::size_t k = c + 1; k < end; ++k)
+        if (before(h[k], h[best])) best = k;
       if (!before(h[best], last)) break;
       h[i] = h[best];
       setPos(h[i].id, i);
@@ -335,15 +328,14 @@ class BasicSearchWorkspace {
   struct FreeU32 {
     void operator()(std::uint32_t* p) const { std::free(p); }
   };
-  // Bitwise, not short-circuit, combinations: GCC then compiles the comparison without
-  // data-dependent branches (they mispredict about half the time in pop(); measured on MovingAI).
-  // The same order as the lexicographic (key, secondary, -g).
+  // Short-circuit form: GCC selects the best child in pop() with conditional moves (measured:
+  // ~10 % of a MovingAI search against the early-return form).
   static bool before(const Entry& a, const Entry& b) {
     if constexpr (Wide)
-      return (a.key < b.key) | ((a.key == b.key) & ((a.secondary < b.secondary) |
-                                                    ((a.secondary == b.secondary) & (a.g > b.g))));
+      return a.key < b.key || (a.key == b.key && (a.secondary < b.secondary ||
+                                                  (a.secondary == b.secondary && a.g > b.g)));
     else
-      return (a.key < b.key) | ((a.key == b.key) & (a.g > b.g));
+      return a.key < b.key || (a.key == b.key && a.g > b.g);
   }
   void allocate(std::unique_ptr<Node[]>& c) {
     c.reset(new Node[kChunkMask + 1]);
