@@ -224,14 +224,17 @@ SmoothingResult smoothStretch(const BSplineSmootherOptions& options, const std::
 
 }  // namespace
 
-SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
+SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& input,
                                         const CollisionWorld& world) const {
   const auto tStart = std::chrono::steady_clock::now();
-  if (raw.empty()) throw InvalidArgument("BSplineSmoother::smooth: empty path");
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    if (!raw[i].isFinite())
+  if (input.empty()) throw InvalidArgument("BSplineSmoother::smooth: empty path");
+  for (std::size_t i = 0; i < input.size(); ++i)
+    if (!input[i].isFinite())
       throw InvalidArgument("BSplineSmoother::smooth: pose " + std::to_string(i) + " of " +
-                            std::to_string(raw.size()) + " is not finite");
+                            std::to_string(input.size()) + " is not finite");
+  // Step 0: the rest smooths (and, where nothing smooth verifies, splices in) this path.
+  std::vector<Pose2> raw = input;
+  const int falseCusps = options_.driveFalseCuspsForwards ? driveFalseCuspsForwards(raw, world) : 0;
   // Split at cusps (changes of the direction of travel): each stretch is smoothed on its own,
   // backwards ones with the robot's yaw = tangent + pi, and they meet at the cusp, where the
   // robot stops (and turns on the spot if the input does; that turn is the input's own).
@@ -267,7 +270,7 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
       }
       if (!r.valid) {  // the input collides where it is needed: return it, as for one stretch
         out = SmoothingResult{};
-        out.path = raw;
+        out.path = input;
         out.vertices = removeCollinear(raw, options_.collinearTolerance).size();
         out.length = pathLen(out.path);
         out.inputClearance = inputClearance;
@@ -298,6 +301,8 @@ SmoothingResult BSplineSmoother::smooth(const std::vector<Pose2>& raw,
             std::max(out.maxCurvature, std::abs(s.curvature(a + (b - a) * j / kCurvatureSamples)));
     }
   }
+  out.falseCuspsDrivenForwards = falseCusps;
+  if (!out.valid) out.path = input;  // the contract: the input itself when it collides
   out.curvatureLimitExceeded = out.maxCurvature > options_.curvatureLimit;
   out.length = pathLen(out.path);
   out.inputClearance = inputClearance;

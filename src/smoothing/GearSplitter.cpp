@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "wmrnav/collision/CollisionWorld.h"
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/geometry/Path.h"
 
@@ -53,6 +54,58 @@ std::vector<GearStretch> splitAtCusps(const std::vector<Pose2>& raw, double endT
     stretches.push_back(turn);
   }
   return stretches;
+}
+
+int driveFalseCuspsForwards(std::vector<Pose2>& path, const CollisionWorld& world) {
+  const std::vector<int> g = travelDirections(path);
+  std::vector<std::size_t> moves;  // translating segments, in order
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g[i] != kTurnOnSpot) moves.push_back(i);
+  auto heading = [&](std::size_t i) {  // direction of motion of segment i
+    return std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
+  };
+  auto corner = [&](std::size_t i, std::size_t j) {  // i then j turns the motion < 90 deg
+    return std::abs(angleDiff(heading(j), heading(i))) < 0.5 * kPi;
+  };
+  std::vector<Pose2> out;
+  out.reserve(path.size());
+  std::size_t copied = 0;  // path[0, copied) is in out
+  int changed = 0;
+  for (std::size_t a = 0; a < moves.size();) {
+    std::size_t b = a;  // moves[a..b]: one run of a gear
+    while (b + 1 < moves.size() && g[moves[b + 1]] == g[moves[a]]) ++b;
+    const bool interior = a > 0 && b + 1 < moves.size();
+    if (g[moves[a]] == kBackward && interior && corner(moves[a - 1], moves[a]) &&
+        corner(moves[b], moves[b + 1])) {
+      // Forward motion into the joint ends at pose e0 = moves[a - 1] + 1; the run is poses
+      // moves[a] .. moves[b] + 1; the next forward motion starts at pose s1 = moves[b + 1].
+      const std::size_t e0 = moves[a - 1] + 1, r0 = moves[a], r1 = moves[b] + 1, s1 = moves[b + 1];
+      std::vector<Pose2> run;
+      run.push_back(path[e0]);
+      for (std::size_t i = r0; i <= r1; ++i) {
+        Pose2 p = path[i];
+        p.yaw = wrapAngle(p.yaw + kPi);
+        run.push_back(p);
+      }
+      run.push_back(path[s1]);
+      bool free = true;
+      for (std::size_t i = 1; free && i + 1 < run.size(); ++i) free = world.isValid(run[i]);
+      for (std::size_t i = 0; free && i + 1 < run.size(); ++i)
+        free = !world.motionInCollision(run[i], run[i + 1]);
+      if (free) {
+        out.insert(out.end(), path.begin() + static_cast<long>(copied),
+                   path.begin() + static_cast<long>(e0));
+        out.insert(out.end(), run.begin(), run.end() - 1);  // path[s1] is copied next
+        copied = s1;
+        ++changed;
+      }
+    }
+    a = b + 1;
+  }
+  if (changed == 0) return 0;
+  out.insert(out.end(), path.begin() + static_cast<long>(copied), path.end());
+  path.swap(out);
+  return changed;
 }
 
 }  // namespace wmrnav

@@ -6,6 +6,8 @@
 // whole length (continuous check, not samples), or the input with valid = false when the input
 // itself collides; never an unverified path. Its steps, each usable alone, in the manner of
 // og::PathSimplifier:
+//   0. driveFalseCuspsForwards (GearSplitter.h): a lattice's turn round, reverse, turn round
+//      again where the positions have no cusp is driven forwards (checked);
 //   1. splitAtCusps (GearSplitter.h): one stretch per direction of travel (geometry/Path.h);
 //   2. removeCollinear, shortcutVertices (VertexReduction.h): the control polygon;
 //   3. fit + repair each piece (src/smoothing/PieceFitter.h: local repair of colliding
@@ -48,6 +50,10 @@ struct BSplineSmootherOptions {
   double keepClearance = 0.9;
   /// Cap [m] of the kept clearance (>= 0): beyond it the curve may cut corners freely.
   double keepClearanceCap = 0.3;
+  /// Step 0 (GearSplitter.h, driveFalseCuspsForwards): drive a backward run forwards where the
+  /// input turns round on the spot into it and out of it without a cusp in its positions.
+  /// Counted in SmoothingResult::falseCuspsDrivenForwards. False keeps the input's gears.
+  bool driveFalseCuspsForwards = true;
   /// Leave the start along start.yaw / arrive along goal.yaw (extra control points).
   bool honourStartYaw = true;
   bool honourGoalYaw = true;
@@ -101,6 +107,8 @@ struct SmoothingResult {
   /// path without reversing), and how many of them are driven backwards.
   int gearStretches = 0;
   int reverseStretches = 0;
+  /// Backward runs of the input driven forwards instead (step 0; they had no cusp).
+  int falseCuspsDrivenForwards = 0;
   /// Max |curvature| of the spline pieces (sampled: 33 points per knot span), 0 without.
   double maxCurvature = 0.0;
   bool curvatureLimitExceeded = false;
