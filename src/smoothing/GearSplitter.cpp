@@ -85,7 +85,8 @@ int driveFalseCuspsForwards(std::vector<Pose2>& path, const CollisionWorld& worl
       for (std::size_t i = r0; i <= r1; ++i) {
         Pose2 p = path[i];
         p.yaw = wrapAngle(p.yaw + kPi);
-        run.push_back(p);
+        const Pose2& q = run.back();  // no turn left at the entry: one pose
+        if (p.x != q.x || p.y != q.y || std::abs(angleDiff(p.yaw, q.yaw)) > 1e-12) run.push_back(p);
       }
       run.push_back(path[s1]);
       bool free = true;

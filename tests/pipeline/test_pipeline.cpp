@@ -9,6 +9,8 @@
 #include "TestData.h"
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
+#include "wmrnav/core/Angle.h"
+#include "wmrnav/geometry/Path.h"
 #include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/scene/SceneLoader.h"
 
@@ -71,20 +73,89 @@ void expectTracked(const std::shared_ptr<const Scene>& scene, PipelineOptions po
   EXPECT_TRUE(pathFree(executed, real));
 }
 
-class ShippedScene : public ::testing::TestWithParam<const char*> {};
+class ShippedScene : public ::testing::TestWithParam<const char*> {
+ protected:
+  std::shared_ptr<const Scene> scene() const {
+    return std::make_shared<const Scene>(
+        loadScene(test::projectMap(std::string(GetParam()) + ".yaml").string()));
+  }
+};
 
-TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) {
-  auto scene = std::make_shared<const Scene>(
-      loadScene(test::projectMap(std::string(GetParam()) + ".yaml").string()));
+// Issue 12's features, set explicitly until they are the planner's defaults (helper "anyangle"
+// flips them; the values are the ones docs/clearance.md gives for opting in).
+PipelineOptions clearanceOn() {
   PipelineOptions po;
-  // Known problem (issue 12, reported): with the clearance cost's floor the B-spline smoother's
-  // repairs leave kinks (12-22 1/m) on default.yaml and the fuzzy tracker needs ~132 s, above
-  // the 120 s simulation limit. Until the smoother keeps such paths smooth (helper "margin"),
-  // the tracking chain is checked on the shortest path, as before the clearance cost. Re-tried
-  // with s5-margin's smoother and any-angle merged (2026-12-17): the fuzzy tracker collides on
-  // default.yaml with the clearance defaults (goal missed by 4.7 m), so this stays.
-  po.plannerParams = {{"clearance_weight", "0"}, {"clearance_floor", "0"}};
-  expectTracked(scene, po);
+  po.controller = "fuzzy";
+  po.plannerParams = {{"clearance_weight", "0.5"}, {"clearance_floor", "auto"}, {"any_angle", "1"}};
+  return po;
+}
+
+// The shortest path, as before issue 12: the reference the clearance-shaped path is judged by.
+PipelineOptions clearanceOff() {
+  PipelineOptions po;
+  po.controller = "fuzzy";
+  po.plannerParams = {{"clearance_weight", "0"}, {"clearance_floor", "0"}, {"any_angle", "0"}};
+  return po;
+}
+
+// Turning on the spot [rad] summed over the path, and its cusps (changes of the direction of
+// travel): what the tracker has to do besides following a curve.
+struct SpotTurns {
+  double turning = 0.0;
+  int cusps = 0;
+};
+SpotTurns spotTurns(const std::vector<Pose2>& path) {
+  SpotTurns st;
+  const std::vector<int> g = travelDirections(path);
+  int last = kTurnOnSpot;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i] == kTurnOnSpot) {
+      st.turning += std::abs(angleDiff(path[i + 1].yaw, path[i].yaw));
+      continue;
+    }
+    if (last != kTurnOnSpot && g[i] != last) ++st.cusps;
+    last = g[i];
+  }
+  return st;
+}
+
+TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) { expectTracked(scene(), clearanceOn()); }
+
+// The clearance-shaped path costs the tracker no more than ~1.2x the shortest path's simulated
+// time (it is a little longer and keeps away from walls; issue 12 must not make the robot
+// slow), and its spline is no more curved than the shortest path's. Before the smoother drove
+// false cusps forwards, default.yaml took 134.7 s against 73.2 s (1.84x): the heading
+// lattice's path turned round, reversed one move and turned round again five times.
+TEST_P(ShippedScene, ClearancePathTracksAboutAsFastAsTheShortest) {
+  const auto sc = scene();
+  const PipelineResult on = runPipeline(sc, clearanceOn());
+  const PipelineResult off = runPipeline(sc, clearanceOff());
+  ASSERT_TRUE(on.tracking && off.tracking && on.smoothing && off.smoothing);
+  ASSERT_TRUE(on.tracking->metrics.goalReached);
+  ASSERT_TRUE(off.tracking->metrics.goalReached);
+  const double tOn = on.tracking->metrics.timeToGoal, tOff = off.tracking->metrics.timeToGoal;
+  EXPECT_LE(tOn, 1.2 * tOff) << "clearance on " << tOn << " s, off " << tOff << " s";
+  EXPECT_LE(on.smoothing->maxCurvature, off.smoothing->maxCurvature * (1.0 + 1e-9))
+      << "clearance on " << on.smoothing->maxCurvature << " 1/m, off "
+      << off.smoothing->maxCurvature << " 1/m";
+}
+
+// The kink measure of a clearance-shaped path: the shipped scenes' raw paths have no real cusp
+// (wherever the lattice reverses, the positions turn by less than 90 deg), so the smoothed path
+// has none either, and it turns on the spot at most by what a fallback stretch needs: bounded
+// by pi / 2 in all (narrow_passage's one fallback turns 1.46 rad; default and office none). On
+// main before the fix, default.yaml's smoothed path had 10 cusps and 27.5 rad of turning on the
+// spot, office 4 and 10.4 rad.
+TEST_P(ShippedScene, ClearanceShapedPathSmoothsWithoutCusps) {
+  PipelineOptions po = clearanceOn();
+  po.track = false;
+  const PipelineResult r = runPipeline(scene(), po);
+  ASSERT_TRUE(r.smoothing && r.smoothing->valid);
+  const SpotTurns raw = spotTurns(r.rawPath), smoothed = spotTurns(r.smoothing->path);
+  EXPECT_EQ(smoothed.cusps, 0) << "the raw path has " << raw.cusps << " (none real)";
+  EXPECT_EQ(r.smoothing->reverseStretches, 0);
+  EXPECT_LE(smoothed.turning, 0.5 * kPi) << "raw path: " << raw.turning << " rad";
+  EXPECT_EQ(r.smoothing->falseCuspsDrivenForwards * 2, raw.cusps);
 }
 
 // The smoothed path's max curvature is judged against the robot: the curvature its wheels follow

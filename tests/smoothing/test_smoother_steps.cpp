@@ -99,5 +99,55 @@ TEST(VertexReduction, CollinearRunsAndShortcut) {
   }
 }
 
+// A heading lattice's false cusp: forwards along +x, turn round, one move backwards (still
+// along +x), turn round again, on forwards. The positions have no cusp, so the run is driven
+// forwards; a real cusp (the motion reverses), a run at the very start and a run whose forward
+// footprint would collide stay as they are.
+TEST(GearSplitter, FalseCuspsAreDrivenForwards) {
+  Scene room;
+  room.bounds = Bounds(-2, -2, 6, 4);
+  room.robot.footprint = Polygon::rectangle(0.4, 0.3);
+  const CollisionWorld empty(room);
+  std::vector<Pose2> p = {{0, 0, 0},   {1, 0, 0},        {1, 0, kPi / 2}, {1, 0, kPi},
+                          {2, 0, kPi}, {2, 0, -kPi / 2}, {2, 0, 0.3},     {3, 0.31, 0.3}};
+  ASSERT_EQ(travelDirections(p)[3], kBackward);
+  EXPECT_EQ(driveFalseCuspsForwards(p, empty), 1);
+  for (int g : travelDirections(p)) EXPECT_NE(g, kBackward);
+  // The turns round are gone: start, the run driven forwards, the direct turn, on.
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[1].position(), Eigen::Vector2d(1, 0));
+  EXPECT_NEAR(p[1].yaw, 0.0, 1e-12);
+  EXPECT_EQ(p[2].position(), Eigen::Vector2d(2, 0));
+  EXPECT_NEAR(angleDiff(p[2].yaw, 0.0), 0.0, 1e-12);
+  EXPECT_EQ(p[3].position(), Eigen::Vector2d(2, 0));
+  EXPECT_NEAR(p[3].yaw, 0.3, 1e-12);
+  EXPECT_EQ(p.back().position(), Eigen::Vector2d(3, 0.31));
+
+  // A real cusp: backwards the way it came (the motion reverses), then on forwards.
+  std::vector<Pose2> real = {{0, 0, 0},   {1, 0, 0},       {1, 0, 0.1},
+                             {0, 0, 0.1}, {0, 0, kPi / 2}, {0, 1, kPi / 2}};
+  const std::vector<Pose2> realIn = real;
+  EXPECT_EQ(driveFalseCuspsForwards(real, empty), 0);
+  EXPECT_EQ(real.size(), realIn.size());
+  // Backwards at the very start (the start yaw asks for it).
+  std::vector<Pose2> first = {{1, 0, kPi}, {2, 0, kPi}, {2, 0, 0}, {3, 0, 0}};
+  EXPECT_EQ(driveFalseCuspsForwards(first, empty), 0);
+
+  // A footprint reaching 0.9 m ahead of its reference point and a block just past the run:
+  // driven backwards the run keeps the footprint behind, forwards it would hit the block.
+  room.robot.footprint = Polygon({{-0.1, -0.2}, {0.9, -0.2}, {0.9, 0.2}, {-0.1, 0.2}});
+  room.obstacles = {Polygon({{2.5, -0.1}, {3.0, -0.1}, {3.0, 0.1}, {2.5, 0.1}})};
+  const CollisionWorld block(room);
+  std::vector<Pose2> q = {{0, 0, 0},   {1, 0, 0},    {1, 0, kPi / 2}, {1, 0, kPi},
+                          {2, 0, kPi}, {2, 0, 1.42}, {2.3, 2, 1.42}};
+  for (std::size_t i = 0; i + 1 < q.size(); ++i)
+    ASSERT_FALSE(block.motionInCollision(q[i], q[i + 1])) << i;  // the input is free
+  ASSERT_FALSE(block.isValid(Pose2(2, 0, 0)));                   // its forward version is not
+  const std::vector<Pose2> qIn = q;
+  EXPECT_EQ(driveFalseCuspsForwards(q, block), 0);
+  ASSERT_EQ(q.size(), qIn.size());
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_EQ(q[i].yaw, qIn[i].yaw) << i;
+}
+
 }  // namespace
 }  // namespace wmrnav
