@@ -10,6 +10,14 @@
 //
 //   bench_tracking [--csv FILE] [--json-dir DIR] [--reps N] [--only SUBSTRING]
 //                  [--plan-time S (per attempt, default 10)] [--margin M (default: Pipeline's)]
+//   bench_tracking --clearance-ab [--reps N] [--only SUBSTRING]
+//
+// --clearance-ab (issue 12): per case, the fuzzy controller tracks three smoothed paths, all in
+// this process: A = clearance off (clearance_weight 0, no floor, any_angle 0), B = clearance on
+// (0.5, floor auto, any_angle 1) with the smoother's step 0 off (false cusps kept: the
+// smoother before session 6), C = clearance on with the default smoother. Simulated time to
+// goal and the spline's max curvature of each, ratios to A, cusps of the smoothed path, and
+// the smoother's thread CPU time B vs C on the same raw path (alternating, median of N).
 //
 // Car parameters for the parking maps (car.svg is 4.25 m x 2.43 m; the Bench-MR scenes do not
 // carry wheel data): wheel radius 0.3 m, half axle 0.8 m (1.6 m track), 6 rad/s (1.8 m/s top
@@ -31,9 +39,11 @@
 #include "wmrnav/control/ControllerFactory.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/JsonWriter.h"
+#include "wmrnav/geometry/Path.h"
 #include "wmrnav/pipeline/Pipeline.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
+#include "wmrnav/smoothing/BSplineSmoother.h"
 
 namespace fs = std::filesystem;
 using namespace wmrnav;
@@ -159,11 +169,87 @@ double median(std::vector<double> v) {
   return v.empty() ? NAN : v[v.size() / 2];
 }
 
+// Changes of the direction of travel in a path (turns on the spot in between do not count).
+int cuspsOf(const std::vector<Pose2>& path) {
+  int cusps = 0, last = kTurnOnSpot;
+  for (int g : travelDirections(path)) {
+    if (g == kTurnOnSpot) continue;
+    if (last != kTurnOnSpot && g != last) ++cusps;
+    last = g;
+  }
+  return cusps;
+}
+
+int clearanceAB(const std::vector<Case>& cases, int reps) {
+  PipelineOptions off, on;
+  off.track = on.track = false;
+  off.plannerParams = {{"clearance_weight", "0"}, {"clearance_floor", "0"}, {"any_angle", "0"}};
+  on.plannerParams = {{"clearance_weight", "0.5"}, {"clearance_floor", "auto"}, {"any_angle", "1"}};
+  PipelineOptions mainSmoother = on;  // B: the smoother without step 0
+  mainSmoother.smoother.driveFalseCuspsForwards = false;
+  std::printf(
+      "| case | raw [m] off / on | time to goal [s] A / B / C | C / A | B / A | max curvature "
+      "[1/m] A / B / C | cusps B / C | smoother CPU [ms] B / C | failures |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& c : cases) {
+    auto world = std::make_shared<const CollisionWorld>(*c.scene);
+    const PipelineResult a = runPipeline(c.scene, off, world);
+    const PipelineResult b = runPipeline(c.scene, mainSmoother, world);
+    const PipelineResult cc = runPipeline(c.scene, on, world);
+    if (!a.solved() || !b.solved() || !cc.solved()) {
+      std::printf("| %s | not solved | | | | | | | |\n", c.label.c_str());
+      continue;
+    }
+    std::string failures;
+    auto track = [&](const PipelineResult& pr, const char* which) {
+      auto controller = makeController("fuzzy", c.scene->robot);
+      SimOptions sim;
+      sim.start = *c.scene->start;
+      sim.timeout = 300.0;
+      const auto m =
+          simulate(*world, ReferencePath(trackingReference(pr.trackedPath(), *c.scene->goal)),
+                   *controller, sim);
+      if (!m.success)
+        failures += std::string(failures.empty() ? "" : "; ") + which + ": " + failureCause(m);
+      return m.success ? m.timeToGoal : NAN;
+    };
+    const double tA = track(a, "A"), tB = track(b, "B"), tC = track(cc, "C");
+    auto kappa = [](const PipelineResult& pr) {
+      return pr.smoothing && pr.smoothing->valid ? pr.smoothing->maxCurvature : NAN;
+    };
+    // The smoother alone, B vs C, on C's raw path and against the world C smoothed in.
+    Scene inflated = *c.scene;
+    inflated.robot.footprint = c.scene->robot.footprint.buffered(cc.smoothingMargin);
+    const CollisionWorld sw(inflated);
+    BSplineSmootherOptions sb = on.smoother, sc = on.smoother;
+    sb.driveFalseCuspsForwards = false;
+    std::vector<double> cpuB, cpuC;
+    for (int i = 0; i < reps; ++i) {
+      for (int which = 0; which < 2; ++which) {
+        const BSplineSmoother sm(which == 0 ? sb : sc);
+        const double c0 = threadCpuSeconds();
+        const SmoothingResult r = sm.smooth(cc.rawPath, sw);
+        (which == 0 ? cpuB : cpuC).push_back(threadCpuSeconds() - c0);
+        if (!r.valid) std::fprintf(stderr, "%s: smoothing invalid\n", c.label.c_str());
+      }
+    }
+    std::printf(
+        "| %s | %.2f / %.2f | %.1f / %.1f / %.1f | %.2f | %.2f | %.2f / %.2f / %.2f | %d / %d | "
+        "%.2f / %.2f | %s |\n",
+        c.label.c_str(), a.rawMetrics.length, cc.rawMetrics.length, tA, tB, tC, tC / tA, tB / tA,
+        kappa(a), kappa(b), kappa(cc), cuspsOf(b.trackedPath()), cuspsOf(cc.trackedPath()),
+        1e3 * median(cpuB), 1e3 * median(cpuC), failures.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string csvFile, jsonDir, only;
   int reps = 31;
+  bool clearance = false;
   PipelineOptions po;
   po.track = false;
   for (int i = 1; i < argc; ++i) {
@@ -183,6 +269,8 @@ int main(int argc, char** argv) {
       reps = std::max(1, std::atoi(next().c_str()));
     else if (a == "--only")
       only = next();
+    else if (a == "--clearance-ab")
+      clearance = true;
     else if (a == "--plan-time")
       po.planningTime = std::atof(next().c_str());
     else if (a == "--margin")
@@ -190,12 +278,13 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: %s [--csv FILE] [--json-dir DIR] [--reps N] [--only TEXT]\n"
-                   "  [--plan-time S] [--margin M]\n",
+                   "  [--plan-time S] [--margin M] [--clearance-ab]\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  if (clearance) return clearanceAB(loadCases(only), reps);
   if (!jsonDir.empty()) fs::create_directories(jsonDir);
   std::FILE* csv = nullptr;
   if (!csvFile.empty()) {
