@@ -119,7 +119,10 @@ SpotTurns spotTurns(const std::vector<Pose2>& path) {
   return st;
 }
 
-TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) { expectTracked(scene(), clearanceOn()); }
+// With the planner's defaults (issue 12's features on once helper "anyangle"'s flip lands) and
+// with the features set on explicitly (the same then; before the flip, the defaults are off).
+TEST_P(ShippedScene, FuzzyTracksSmoothedAStarPath) { expectTracked(scene(), PipelineOptions{}); }
+TEST_P(ShippedScene, FuzzyTracksClearanceShapedPath) { expectTracked(scene(), clearanceOn()); }
 
 // The clearance-shaped path costs the tracker no more than ~1.2x the shortest path's simulated
 // time (it is a little longer and keeps away from walls; issue 12 must not make the robot
