@@ -1,5 +1,6 @@
 // LatticeValidity for any StateValidityChecker (LatticeValidity.h): si->isValid at lattice nodes
 // (per cell and heading on SE2), si->checkMotion for every move and rotation, cached.
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -22,10 +23,11 @@ class LazyBytes {
     chunks_.resize((n >> kBits) + 1);
     size_ = n;
   }
+  // A lattice smaller than a chunk (a coarse level, a small space) gets a chunk of its size.
   std::size_t size() const { return size_; }
   std::uint8_t& operator[](std::size_t i) {
     auto& c = chunks_[i >> kBits];
-    if (!c) c.reset(new std::uint8_t[std::size_t(1) << kBits]());
+    if (!c) c.reset(new std::uint8_t[std::min(std::size_t(1) << kBits, size_)]());
     return c[i & ((std::size_t(1) << kBits) - 1)];
   }
 

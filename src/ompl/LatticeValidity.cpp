@@ -2,6 +2,7 @@
 
 #include <ompl/base/DiscreteMotionValidator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <typeinfo>
 
@@ -102,18 +103,18 @@ bool LatticeValidity::motion(const Pose2& a, const Pose2& b, bool endValid) {
   poseToState(space, b, st(2));
   const bool ok =
       discrete_ ? discreteMotion(st(1), st(2), endValid) : si_->checkMotion(st(1), st(2));
-  if (ok && recordMotions_) accepted_.insert({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
+  if (ok && recordMotions_) accepted_.push_back({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
   return ok;
 }
 
 bool LatticeValidity::accepted(const Pose2& a, const Pose2& b) const {
-  return recordMotions_ && accepted_.count({a.x, a.y, a.yaw, b.x, b.y, b.yaw}) > 0;
-}
-
-std::size_t LatticeValidity::MotionHash::operator()(const std::array<double, 6>& k) const {
-  std::size_t h = 1469598103934665603ull;
-  for (double d : k) h = (h ^ std::hash<double>()(d)) * 1099511628211ull;
-  return h;
+  if (!recordMotions_) return false;
+  if (acceptedSorted_ != accepted_.size()) {  // motions recorded since the last query
+    std::sort(accepted_.begin(), accepted_.end());
+    acceptedSorted_ = accepted_.size();
+  }
+  return std::binary_search(accepted_.begin(), accepted_.end(),
+                            std::array<double, 6>{a.x, a.y, a.yaw, b.x, b.y, b.yaw});
 }
 
 bool LatticeValidity::cellTurnYaw(int x, int y, double from, double to) {

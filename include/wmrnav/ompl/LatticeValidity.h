@@ -21,7 +21,6 @@
 #include <functional>
 #include <memory>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "wmrnav/grid/DistanceField.h"
@@ -150,10 +149,10 @@ class LatticeValidity {
   bool timedOut_ = false;
   unsigned expensive_ = 0;
   std::uint64_t polledAt_ = 0;
-  struct MotionHash {
-    std::size_t operator()(const std::array<double, 6>& k) const;
-  };
-  std::unordered_set<std::array<double, 6>, MotionHash> accepted_;
+  // Accepted motions, appended (a solve's few hundred cost no hashing or node allocation) and
+  // sorted once, on the first accepted() query (the path's verification).
+  mutable std::vector<std::array<double, 6>> accepted_;
+  mutable std::size_t acceptedSorted_ = 0;
 
  protected:
   /// Cached segment verdicts of this query: key = index(a) * cells + index(b).
