@@ -38,6 +38,7 @@ void ClearanceCost::build(const DistanceField& d, const Params& p) {
   active_ = p.weight > 0.0 || p.floor > 0.0;
   layer_.clear();
   unfloored_.clear();
+  zeroRun_.clear();
   if (!active_) return;
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
   layer_.resize(n);
@@ -53,6 +54,44 @@ void ClearanceCost::build(const DistanceField& d, const Params& p) {
       layer_[i] = e;
     }
   }
+  buildZeroRuns();
+}
+
+void ClearanceCost::buildZeroRuns() {
+  // Two-pass chessboard distance transform, seeds = cells with a nonzero (or infinite) extra
+  // cost; cells outside the layer read as 0 in sample(), so they are no seeds.
+  const int w = width_, h = height_;
+  zeroRun_.assign(static_cast<std::size_t>(w) * h, 255);
+  auto at = [&](int x, int y) -> std::uint8_t& {
+    return zeroRun_[static_cast<std::size_t>(y) * w + x];
+  };
+  auto relax = [](std::uint8_t& v, std::uint8_t n) {
+    if (n < 255 && n + 1 < v) v = static_cast<std::uint8_t>(n + 1);
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t& v = at(x, y);
+      if (layer_[static_cast<std::size_t>(y) * w + x] != 0.0f) {
+        v = 0;
+        continue;
+      }
+      if (x > 0) relax(v, at(x - 1, y));
+      if (y > 0) {
+        relax(v, at(x, y - 1));
+        if (x > 0) relax(v, at(x - 1, y - 1));
+        if (x + 1 < w) relax(v, at(x + 1, y - 1));
+      }
+    }
+  for (int y = h - 1; y >= 0; --y)
+    for (int x = w - 1; x >= 0; --x) {
+      std::uint8_t& v = at(x, y);
+      if (x + 1 < w) relax(v, at(x + 1, y));
+      if (y + 1 < h) {
+        relax(v, at(x, y + 1));
+        if (x + 1 < w) relax(v, at(x + 1, y + 1));
+        if (x > 0) relax(v, at(x - 1, y + 1));
+      }
+    }
 }
 
 void ClearanceCost::exempt(int x, int y, double radius) {
@@ -148,12 +187,26 @@ double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
   const double len = std::hypot(double(x1 - x0), double(y1 - y0));
   if (!active_ || len == 0.0) return len;
   const int n = std::max(1, static_cast<int>(std::ceil(len / 0.5 - 1e-9)));
+  // Chebyshev distance between consecutive samples [cells].
+  const double stepInf = double(std::max(std::abs(x1 - x0), std::abs(y1 - y0))) / n;
   double sum = 0.0;
-  for (int k = 0; k <= n; ++k) {
+  for (int k = 0; k <= n;) {
     const double t = static_cast<double>(k) / n;
-    const double v = sample(x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+    const double qx = x0 + t * (x1 - x0), qy = y0 + t * (y1 - y0);
+    // Samples within Chebyshev distance z - 2.5 of q read only cells within z - 1 of q's
+    // nearest centre (a sample reads the 4 centres around it, each within 1 of it; q is within
+    // 0.5 of that centre): all 0, they add exactly 0 to the sum.
+    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const bool in = cx >= 0 && cy >= 0 && cx < width_ && cy < height_;
+    const int z = in ? zeroRun_[static_cast<std::size_t>(cy) * width_ + cx] : 0;
+    if (z >= 3) {
+      k += 1 + static_cast<int>((z - 2.5) / stepInf);
+      continue;
+    }
+    const double v = sample(qx, qy);
     if (!(v < std::numeric_limits<double>::infinity())) return v;
     sum += (k == 0 || k == n) ? 0.5 * v : v;
+    ++k;
   }
   return len * (1.0 + sum / n);
 }

@@ -184,12 +184,33 @@ float DistanceField::minAlong(double x0, double y0, double x1, double y1) const 
     const double t = static_cast<double>(i) / steps;
     const double qx = x0 + t * (x1 - x0), qy = y0 + t * (y1 - y0);
     const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
-    const double off = std::hypot(qx - cx, qy - cy) + 0.5 * step;
+    const double ox = qx - cx, oy = qy - cy;
+    const double off = std::sqrt(ox * ox + oy * oy) + 0.5 * step;
     const double v = static_cast<double>(at(cx, cy)) - off * cell_;
     if (v < best) best = v;
     if (best <= 0.0) return 0.0f;
   }
   return static_cast<float>(best);
+}
+
+double DistanceField::clearPrefix(double x0, double y0, double x1, double y1, double reach) const {
+  if (dist_.empty() || !(cell_ > 0.0)) return 0.0;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double len = std::sqrt(dx * dx + dy * dy);  // [cells]
+  const double need = reach / cell_;                // [cells]
+  double s = 0.0;                                   // proven up to s [cells] along the segment
+  for (;;) {
+    const double t = len > 0.0 ? std::min(1.0, s / len) : 0.0;
+    const double qx = x0 + t * dx, qy = y0 + t * dy;
+    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const double ox = qx - cx, oy = qy - cy;
+    // Lower bound [cells] of the distance at every point within m of q, m = margin.
+    const double margin =
+        static_cast<double>(at(cx, cy)) / cell_ - std::sqrt(ox * ox + oy * oy) - need;
+    if (!(margin >= 1.0 / 64.0)) return len > 0.0 ? std::min(1.0, s / len) : 0.0;
+    if (s + margin >= len) return 1.0;
+    s += margin;
+  }
 }
 
 }  // namespace wmrnav

@@ -140,9 +140,16 @@ class CSpaceLatticeValidity final : public LatticeValidity {
     const bool df = distanceReady();
     const double reach = fc_.world().circumscribedRadius() + 1e-6;
     const Eigen::Vector2d a = lattice_.centre(x0, y0), b = lattice_.centre(x1, y1);
+    // Sphere tracing over the whole segment first (a few lookups in open space, where a path
+    // kept off the walls by the clearance cost runs): the pieces it proves need nothing else.
+    const double proven = df ? field_.clearPrefix(x0, y0, x1, y1, reach) : 0.0;
     bool ok = true;
     for (int i = 0; i < pieces && ok; ++i) {
       const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
+      if (t1 <= proven) {
+        ++segmentsCertain_;
+        continue;
+      }
       if (df && field_.minAlong(x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0),
                                 y0 + t1 * (y1 - y0)) >= reach) {
         ++segmentsCertain_;

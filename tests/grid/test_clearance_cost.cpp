@@ -2,7 +2,9 @@
 // exempt() lifts it, and segmentCost agrees with the lattice moves and integrates the layer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -108,6 +110,67 @@ TEST(ClearanceCost, SegmentCostMatchesMovesAndIntegratesTheLayer) {
     EXPECT_NEAR(s, c.segmentCost(x1, y1, x0, y0), 1e-9 * (1 + s));
   }
   EXPECT_GT(c.segmentCost(0, 2, 20, 2), c.segmentCost(0, 5, 20, 5));
+}
+
+// segmentCost skips the samples its zero-run distances prove 0: it must equal the plain
+// trapezoidal sum over every sample (bilinear from at()) exactly, on a map with open space (zero
+// cost), cost bands, forbidden cells and an exempted spot, for random long segments.
+TEST(ClearanceCost, SegmentCostSkipsOnlyZeroSamples) {
+  const int w = 90, h = 70;
+  std::vector<std::uint8_t> b(std::size_t(w) * h, 0);
+  std::mt19937 rng(11);
+  for (int k = 0; k < 12; ++k) {  // random blocks
+    const int x = rng() % (w - 6), y = rng() % (h - 6);
+    for (int v = y; v < y + 1 + int(rng() % 5); ++v)
+      for (int u = x; u < x + 1 + int(rng() % 5); ++u) b[std::size_t(v) * w + u] = 1;
+  }
+  DistanceField f;
+  f.build(w, h, b.data(), 0.1, true);
+  ClearanceCost::Params p;
+  p.weight = 0.5;
+  p.decay = 10.0;
+  p.range = 0.3;
+  p.inscribed = 0.1;
+  p.floor = 0.05;
+  ClearanceCost c;
+  c.build(f, p);
+  c.exempt(40, 35, 3.0);
+  auto sample = [&](double x, double y) {
+    const int ix = int(std::floor(x)), iy = int(std::floor(y));
+    const double fx = x - ix, fy = y - iy, wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy};
+    double v = 0.0;
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        if (wx[i] * wy[j] > 0.0) v += wx[i] * wy[j] * double(c.at(ix + i, iy + j));
+    return v;
+  };
+  auto reference = [&](int x0, int y0, int x1, int y1) {
+    const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+    if (len == 0.0) return len;
+    const int n = std::max(1, int(std::ceil(len / 0.5 - 1e-9)));
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      const double t = double(k) / n;
+      const double v = sample(x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+      if (!(v < std::numeric_limits<double>::infinity())) return v;
+      sum += (k == 0 || k == n) ? 0.5 * v : v;
+    }
+    return len * (1.0 + sum / n);
+  };
+  int zeroExtra = 0, finiteExtra = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const int x0 = rng() % w, y0 = rng() % h, x1 = rng() % w, y1 = rng() % h;
+    const double want = reference(x0, y0, x1, y1), got = c.segmentCost(x0, y0, x1, y1);
+    if (std::isinf(want)) {
+      EXPECT_TRUE(std::isinf(got)) << x0 << "," << y0 << " -> " << x1 << "," << y1;
+      continue;
+    }
+    EXPECT_EQ(got, want) << x0 << "," << y0 << " -> " << x1 << "," << y1;
+    const double len = std::hypot(double(x1 - x0), double(y1 - y0));
+    (want == len ? zeroExtra : finiteExtra) += 1;
+  }
+  EXPECT_GT(zeroExtra, 50);  // the map has open space and cost bands both
+  EXPECT_GT(finiteExtra, 50);
 }
 
 TEST(ClearanceCost, RejectsBadParams) {

@@ -70,11 +70,18 @@ class ClearanceCost {
 
  private:
   double sample(double x, double y) const;
+  /// zeroRun_: per cell the chessboard distance (capped at 255) to the nearest cell whose extra
+  /// cost is not 0 (0: the cell itself). segmentCost skips the samples it proves 0 from it, so a
+  /// long shortcut through open space costs a few lookups, not one per half cell (any-angle
+  /// search prices up to 8 shortcuts per expansion). exempt() only turns cells to 0 or finite
+  /// values of unfloored_, so the distances stay lower bounds without an update.
+  void buildZeroRuns();
   Params p_;
   bool active_ = false;
   int width_ = 0, height_ = 0;
   std::vector<float> layer_;
   std::vector<float> unfloored_;  // the layer before the floor (exempt() restores from it)
+  std::vector<std::uint8_t> zeroRun_;
 };
 
 /// Validates ClearanceCost::Params (throws InvalidArgument naming `who`).

@@ -53,6 +53,12 @@ class DistanceField {
   /// each sample's bound lowered by its offset from the nearest centre and half the step (the
   /// distance is 1-Lipschitz), so it is sound between the samples too.
   float minAlong(double x0, double y0, double x1, double y1) const;
+  /// The fraction t in [0, 1] of the segment (x0, y0) - (x1, y1) (cell coordinates) from its
+  /// start whose points are all at least `reach` [m] from the obstacles by this bound (1: the
+  /// whole segment). Sphere tracing: from a point q whose bound exceeds reach by m, the next m
+  /// along the segment are proven too (1-Lipschitz), so open space costs a few lookups where
+  /// minAlong samples every half cell; it stops where the margin falls below 1/64 cell.
+  double clearPrefix(double x0, double y0, double x1, double y1, double reach) const;
 
  private:
   int width_ = 0, height_ = 0;

@@ -188,11 +188,11 @@ class AStar : public LatticePlanner {
   double reverseCost_ = 1.0;
   double turnCost_ = 0.0;
   double margin_ = 0.0;
-  bool anyAngle_ = false;  // opt-in for now: docs/clearance.md, "Status"
-  double clearanceWeight_ = 0.0;  // opt-in (recommended: astar_defaults::kClearanceWeight)
+  bool anyAngle_ = true;  // cell lattice only (anyAngleNote())
+  double clearanceWeight_ = astar_defaults::kClearanceWeight;
   double clearanceDecay_ = astar_defaults::kClearanceDecay;
   double clearanceRange_ = astar_defaults::kClearanceRange;
-  double clearanceFloor_ = 0.0;  // < 0: auto (opt-in)
+  double clearanceFloor_ = -1.0;  // < 0: auto (astar_defaults::kClearanceFloorFraction)
   std::string setupNote_, clearanceNote_;
 };
 

@@ -221,7 +221,9 @@ struct CellLatticeSearch::AnyAngleDomain {
       const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
       const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
       // Lower bound of the cost through p: the segment's length (cost() >= it).
-      const double base = gp + std::hypot(double(nx - px), double(ny - py)) - gc;
+      // (sqrt of an exact integer sum: hypot's overflow care is slow and not needed here)
+      const double ex = double(nx - px), ey = double(ny - py);
+      const double base = gp + std::sqrt(ex * ex + ey * ey) - gc;
       relax(
           t, base, 0.0f, static_cast<std::uint32_t>(p),
           [&] {
