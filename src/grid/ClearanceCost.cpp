@@ -10,6 +10,10 @@
 namespace wmrnav {
 namespace {
 constexpr float kInfF = std::numeric_limits<float>::infinity();
+// The nearest cell centre of coordinate v (-1 below -0.5: outside); std::lround was a tenth
+// of an any-angle search.
+inline int nearest(double v) { return v >= -0.5 ? static_cast<int>(v + 0.5) : -1; }
+
 }  // namespace
 
 void checkClearanceParams(const ClearanceCost::Params& p, const char* who) {
@@ -196,7 +200,7 @@ double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
     // Samples within Chebyshev distance z - 2.5 of q read only cells within z - 1 of q's
     // nearest centre (a sample reads the 4 centres around it, each within 1 of it; q is within
     // 0.5 of that centre): all 0, they add exactly 0 to the sum.
-    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const int cx = nearest(qx), cy = nearest(qy);
     const bool in = cx >= 0 && cy >= 0 && cx < width_ && cy < height_;
     const int z = in ? zeroRun_[static_cast<std::size_t>(cy) * width_ + cx] : 0;
     if (z >= 3) {

@@ -9,6 +9,12 @@
 
 namespace wmrnav {
 namespace {
+// The nearest cell centre of coordinate v (-1 below -0.5: outside); std::lround was a tenth
+// of an any-angle search.
+inline int nearest(double v) { return v >= -0.5 ? static_cast<int>(v + 0.5) : -1; }
+}  // namespace
+
+namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFar = 1e18;
 constexpr double kHalfDiagonal = 0.70710678118654752440;  // sqrt2 / 2
@@ -183,7 +189,7 @@ float DistanceField::minAlong(double x0, double y0, double x1, double y1) const 
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     const double qx = x0 + t * (x1 - x0), qy = y0 + t * (y1 - y0);
-    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const int cx = nearest(qx), cy = nearest(qy);
     const double ox = qx - cx, oy = qy - cy;
     const double off = std::sqrt(ox * ox + oy * oy) + 0.5 * step;
     const double v = static_cast<double>(at(cx, cy)) - off * cell_;
@@ -202,7 +208,7 @@ double DistanceField::clearPrefix(double x0, double y0, double x1, double y1, do
   for (;;) {
     const double t = len > 0.0 ? std::min(1.0, s / len) : 0.0;
     const double qx = x0 + t * dx, qy = y0 + t * dy;
-    const int cx = static_cast<int>(std::lround(qx)), cy = static_cast<int>(std::lround(qy));
+    const int cx = nearest(qx), cy = nearest(qy);
     const double ox = qx - cx, oy = qy - cy;
     // Lower bound [cells] of the distance at every point within m of q, m = margin.
     const double margin =

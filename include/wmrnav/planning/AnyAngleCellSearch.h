@@ -220,17 +220,23 @@ struct CellLatticeSearch::AnyAngleDomain {
       if (!allowed[d]) continue;
       const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
       const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
+      // t already open through p (offered by another child of p): the same candidate, the
+      // same cost (p is closed, g(p) final); pricing it again would integrate the cost layer
+      // along p -> t once per such child.
+      const CellSearchNode* tn = g.ws_.find(t);
+      const bool offered = tn && tn->parent == static_cast<std::uint32_t>(p) && g.ws_.isOpen(*tn);
       // Lower bound of the cost through p: the segment's length (cost() >= it).
       // (sqrt of an exact integer sum: hypot's overflow care is slow and not needed here)
       const double ex = double(nx - px), ey = double(ny - py);
       const double base = gp + std::sqrt(ex * ex + ey * ey) - gc;
-      relax(
-          t, base, 0.0f, static_cast<std::uint32_t>(p),
-          [&] {
-            const double k = hooks.cost(px, py, nx, ny);
-            return k < kInf ? gp + k - gc : kInf;
-          },
-          [&] { return heuristicAt(nx, ny); });
+      if (!offered)
+        relax(
+            t, base, 0.0f, static_cast<std::uint32_t>(p),
+            [&] {
+              const double k = hooks.cost(px, py, nx, ny);
+              return k < kInf ? gp + k - gc : kInf;
+            },
+            [&] { return heuristicAt(nx, ny); });
       // And the plain step from c (Theta*'s path 1), checked when t is popped: with lengths
       // alone path 2 is never costlier (triangle inequality) and this one loses the comparison;
       // with a cost layer (or a forbidden shortcut) it can be cheaper.
