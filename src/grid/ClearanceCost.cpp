@@ -187,6 +187,24 @@ double ClearanceCost::sample(double x, double y) const {
   return v;
 }
 
+double ClearanceCost::sampleInside(double x, double y) const {
+  // sample() for 0 <= x <= width - 1, 0 <= y <= height - 1 (a segment between centres): the
+  // same terms in the same order, without the bounds checks (a corner beyond the last row or
+  // column has weight 0).
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const double fx = x - x0, fy = y - y0;
+  const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy};
+  const float* row = layer_.data() + static_cast<std::size_t>(y0) * width_ + x0;
+  double v = 0.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double w = wx[i] * wy[j];
+      if (w <= 0.0) continue;
+      v += w * static_cast<double>(row[j * width_ + i]);
+    }
+  return v;
+}
+
 double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
   const double len = std::hypot(double(x1 - x0), double(y1 - y0));
   if (!active_ || len == 0.0) return len;
@@ -207,7 +225,8 @@ double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
       k += 1 + static_cast<int>((z - 2.5) / stepInf);
       continue;
     }
-    const double v = sample(qx, qy);
+    const bool within = qx >= 0.0 && qy >= 0.0 && qx <= width_ - 1 && qy <= height_ - 1;
+    const double v = within ? sampleInside(qx, qy) : sample(qx, qy);
     if (!(v < std::numeric_limits<double>::infinity())) return v;
     sum += (k == 0 || k == n) ? 0.5 * v : v;
     ++k;

@@ -70,6 +70,7 @@ class ClearanceCost {
 
  private:
   double sample(double x, double y) const;
+  double sampleInside(double x, double y) const;
   /// zeroRun_: per cell the chessboard distance (capped at 255) to the nearest cell whose extra
   /// cost is not 0 (0: the cell itself). segmentCost skips the samples it proves 0 from it, so a
   /// long shortcut through open space costs a few lookups, not one per half cell (any-angle
