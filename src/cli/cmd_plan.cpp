@@ -22,7 +22,7 @@ namespace {
 struct PlanOptions {
   SceneOptions scene;
   std::string planner = "astar", json, png, heuristic = "octile", smooth = "none", lattice = "auto",
-              anyAngle = "off";
+              anyAngle = "on";
   double time = 10.0, resolution = 0.0, weight = 1.0, margin = 0.0;
   int connectivity = 8, order = 3, headings = 0;
   double keepClearance = BSplineSmootherOptions{}.keepClearance;

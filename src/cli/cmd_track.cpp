@@ -31,7 +31,7 @@ std::function<int()> setupTrack(CLI::App& app) {
     double rate = 50.0, timeout = 300.0;
     double margin = PipelineOptions{}.safetyMargin;
     double keepClearance = BSplineSmootherOptions{}.keepClearance;
-    std::string anyAngle = "off";
+    std::string anyAngle = "on";
     CLI::Option* anyAngleOpt = nullptr;
     std::optional<double> clearanceWeight;
   };
