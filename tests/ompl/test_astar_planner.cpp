@@ -143,6 +143,12 @@ TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
   auto astar = addAStar(*ss);
   astar->setResolution(0.1);
   astar->setLattice("cell");  // compared with the generic path below, which has no footprint
+  // The two paths must find the same shortest 8-connected path: no clearance cost (the generic
+  // path has no distance field) and no any-angle (a line of sight there would be one
+  // si->checkMotion per expansion, so the generic path searches 8-connected).
+  astar->setAnyAngle(false);
+  astar->setClearanceWeight(0.0);
+  astar->setClearanceFloor("0");
   ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(astar->usesFastPath());
   expectValidPath(*ss);
@@ -170,6 +176,8 @@ TEST(AStarPlanner, FastPathNarrowPassageAndGenericAgree) {
       [world, space](const ob::State* s) { return world->isValid(stateToPose(*space, s)); });
   auto generic = addAStar(*gs);
   generic->setResolution(0.1);
+  generic->setClearanceWeight(0.0);
+  generic->setClearanceFloor("0");
   ASSERT_EQ(gs->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_FALSE(generic->usesFastPath());
   expectValidPath(*gs);
