@@ -63,39 +63,47 @@ void ClearanceCost::build(const DistanceField& d, const Params& p) {
 
 void ClearanceCost::buildZeroRuns() {
   // Two-pass chessboard distance transform, seeds = cells with a nonzero (or infinite) extra
-  // cost; cells outside the layer read as 0 in sample(), so they are no seeds.
+  // cost; cells outside the layer read as 0 in sample(), so they are no seeds. Rows are walked
+  // through raw pointers (this runs once per query on the whole lattice).
   const int w = width_, h = height_;
   zeroRun_.assign(static_cast<std::size_t>(w) * h, 255);
-  auto at = [&](int x, int y) -> std::uint8_t& {
-    return zeroRun_[static_cast<std::size_t>(y) * w + x];
-  };
-  auto relax = [](std::uint8_t& v, std::uint8_t n) {
-    if (n < 255 && n + 1 < v) v = static_cast<std::uint8_t>(n + 1);
-  };
-  for (int y = 0; y < h; ++y)
+  std::uint8_t* z = zeroRun_.data();
+  const float* l = layer_.data();
+  auto step = [](std::uint8_t n) { return static_cast<std::uint8_t>(n < 255 ? n + 1 : 255); };
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* row = z + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* up = y > 0 ? row - w : nullptr;
+    const float* lr = l + static_cast<std::size_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      std::uint8_t& v = at(x, y);
-      if (layer_[static_cast<std::size_t>(y) * w + x] != 0.0f) {
-        v = 0;
+      if (lr[x] != 0.0f) {
+        row[x] = 0;
         continue;
       }
-      if (x > 0) relax(v, at(x - 1, y));
-      if (y > 0) {
-        relax(v, at(x, y - 1));
-        if (x > 0) relax(v, at(x - 1, y - 1));
-        if (x + 1 < w) relax(v, at(x + 1, y - 1));
+      std::uint8_t m = row[x];
+      if (x > 0) m = std::min(m, step(row[x - 1]));
+      if (up) {
+        m = std::min(m, step(up[x]));
+        if (x > 0) m = std::min(m, step(up[x - 1]));
+        if (x + 1 < w) m = std::min(m, step(up[x + 1]));
       }
+      row[x] = m;
     }
-  for (int y = h - 1; y >= 0; --y)
+  }
+  for (int y = h - 1; y >= 0; --y) {
+    std::uint8_t* row = z + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* down = y + 1 < h ? row + w : nullptr;
     for (int x = w - 1; x >= 0; --x) {
-      std::uint8_t& v = at(x, y);
-      if (x + 1 < w) relax(v, at(x + 1, y));
-      if (y + 1 < h) {
-        relax(v, at(x, y + 1));
-        if (x + 1 < w) relax(v, at(x + 1, y + 1));
-        if (x > 0) relax(v, at(x - 1, y + 1));
+      std::uint8_t m = row[x];
+      if (m == 0) continue;
+      if (x + 1 < w) m = std::min(m, step(row[x + 1]));
+      if (down) {
+        m = std::min(m, step(down[x]));
+        if (x + 1 < w) m = std::min(m, step(down[x + 1]));
+        if (x > 0) m = std::min(m, step(down[x - 1]));
       }
+      row[x] = m;
     }
+  }
 }
 
 void ClearanceCost::exempt(int x, int y, double radius) {
