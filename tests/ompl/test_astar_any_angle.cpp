@@ -167,6 +167,11 @@ double planAndCheck(const std::shared_ptr<const Scene>& scene, const Query& q, b
   EXPECT_NE(planner->automaticChoices().find(anyAngle ? "any_angle on" : "any_angle off"),
             std::string::npos)
       << planner->automaticChoices();
+  // The any-angle search itself finds the path where the 8-connected one does (session 5: with
+  // the clearance floor it exhausted on the ROS queries and the 8-connected search ran after it).
+  if (anyAngle)
+    EXPECT_EQ(planner->automaticChoices().find("8-connected used"), std::string::npos)
+        << what << ": " << planner->automaticChoices();
   double len = 0.0;
   for (std::size_t i = 1; i < path.getStateCount(); ++i) {
     const Pose2 a = stateToPose(space, path.getState(i - 1));
