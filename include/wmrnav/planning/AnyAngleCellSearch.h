@@ -29,10 +29,14 @@
 //   static constexpr bool kGoalActive = true;     // kGoalActive, otherwise cell == target
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -116,8 +120,11 @@ struct CellLatticeSearch::AnyAngleDomain {
   std::size_t goalIdx;
   double hOffset;
   std::int64_t off[8];
-  std::vector<std::uint8_t>& failed;  // per padded cell: bit d = the step in direction d failed
+  std::vector<std::uint8_t>& failed;  // per padded cell: bit d = a parent in direction d failed
   std::vector<std::size_t>& touched;
+  // Cells with a failed bit: per direction d the largest k such that the parent k cells back
+  // along -d failed its line of sight (the straight runs tried so far; see reopen()).
+  std::unordered_map<std::size_t, std::array<std::uint8_t, 8>>& backoff;
 
   static constexpr bool kLazy = true;
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -153,10 +160,14 @@ struct CellLatticeSearch::AnyAngleDomain {
       return id == goalIdx;
     }
   }
-  // The neighbour direction from a to b, or -1 when they are not neighbours.
-  int stepDir(std::size_t a, std::size_t b) const {
+  // The lattice direction d and run length k with b = a + k x step d, or -1.
+  int runDir(std::size_t a, std::size_t b, int& k) const {
+    const int dx = cx(b) - cx(a), dy = cy(b) - cy(a);
+    if ((dx == 0) == (dy == 0) && std::abs(dx) != std::abs(dy)) return -1;
+    k = std::max(std::abs(dx), std::abs(dy));
+    const int ux = (dx > 0) - (dx < 0), uy = (dy > 0) - (dy < 0);
     for (int d = 0; d < 8; ++d)
-      if (static_cast<std::int64_t>(b) - static_cast<std::int64_t>(a) == off[d]) return d;
+      if (griddir::kDx[d] == ux && griddir::kDy[d] == uy) return d;
     return -1;
   }
   template <class NodeOf>
@@ -165,20 +176,36 @@ struct CellLatticeSearch::AnyAngleDomain {
     const std::size_t p = n.parent;
     const std::size_t gp = parentOf(p, nodeOf(p));
     if (hooks.los(cx(gp), cy(gp), cx(p), cy(p), cx(id), cy(id))) return true;
-    const int d = stepDir(p, id);
+    int k = 0;
+    const int d = runDir(p, id, k);
     if (d >= 0) {
       std::uint8_t& f = failed[id];
       if (!f) touched.push_back(id);
+      std::uint8_t& tried = backoff[id][d];  // value-initialised to 0 on first use
+      if (!(f & (1u << d))) tried = 0;
       f = static_cast<std::uint8_t>(f | (1u << d));
+      tried = static_cast<std::uint8_t>(std::max<int>(tried, std::min(k, 255)));
     }
     return false;
   }
   // After a failed line of sight into `id`: the best closed neighbour (Lazy Theta*'s path 1) or
-  // a source; open neighbours relax it later.
+  // a source; open neighbours relax it later. Per direction d the candidate is the nearest
+  // closed cell k steps back along -d not tried yet (k = 1: the neighbour), reached by a
+  // straight run: a cell keeps one entry heading, and where the turn in place at the neighbour
+  // from that heading collides (a slot that a non-disc footprint enters only aligned, e.g.
+  // narrow_passage on the cell lattice) the robot can still turn farther back, where there is
+  // room, and drive straight in, as the 8-connected search's path does. Without this the search
+  // exhausted where the 8-connected one has a path.
+  static constexpr int kMaxBackoff = 64;
   template <class ClosedNode, class Push>
   void reopen(std::size_t id, ClosedNode&& closedNode, Push&& push) {
     const std::uint8_t* blk = g.blocked_.data();
     const std::uint8_t bad = failed[id];
+    const std::array<std::uint8_t, 8>* tried = nullptr;
+    if (bad) {
+      auto it = backoff.find(id);
+      if (it != backoff.end()) tried = &it->second;
+    }
     double best = kInf;
     std::uint32_t code = 0;
     for (const GridSource& s : sources)
@@ -188,17 +215,26 @@ struct CellLatticeSearch::AnyAngleDomain {
       }
     const int x = cx(id), y = cy(id);
     for (int d = 0; d < 8; ++d) {
-      if (bad & (1u << d)) continue;
-      const std::size_t p = static_cast<std::size_t>(static_cast<std::int64_t>(id) - off[d]);
-      if (blk[p]) continue;
-      if ((d & 1) && (blk[p + off[d - 1]] || blk[p + off[(d + 1) & 7]])) continue;
-      const CellSearchNode* pn = closedNode(p);
-      if (!pn) continue;
-      if (pn->g + griddir::baseCost(d) >= best) continue;  // cost() >= the length
-      const double c = pn->g + hooks.cost(x - griddir::kDx[d], y - griddir::kDy[d], x, y);
-      if (c < best) {
-        best = c;
-        code = static_cast<std::uint32_t>(p);
+      const int k0 = (bad & (1u << d)) ? (tried ? (*tried)[d] : kMaxBackoff) : 0;
+      // Walk back along -d: every cell of the run free, no corner cut at a diagonal step.
+      std::int64_t p = static_cast<std::int64_t>(id);
+      for (int k = 1; k <= kMaxBackoff; ++k) {
+        p -= off[d];
+        const std::size_t q = static_cast<std::size_t>(p);
+        if (blk[q]) break;
+        if ((d & 1) && (blk[q + off[d - 1]] || blk[q + off[(d + 1) & 7]])) break;
+        if (k <= k0) continue;  // tried: its line of sight failed
+        const CellSearchNode* pn = closedNode(q);
+        if (!pn) continue;
+        if (pn->g + k * griddir::baseCost(d) < best) {  // cost() >= the length
+          const double c =
+              pn->g + hooks.cost(x - k * griddir::kDx[d], y - k * griddir::kDy[d], x, y);
+          if (c < best) {
+            best = c;
+            code = static_cast<std::uint32_t>(q);
+          }
+        }
+        break;  // the nearest untried closed cell of this direction
       }
     }
     if (best < kInf) push(best, 0.0f, code);
@@ -260,12 +296,13 @@ CellSearchResult CellLatticeSearch::searchAnyAngle(const std::vector<GridSource>
   const std::size_t goalIdx =
       inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0);
   SearchOutcome o;
+  std::unordered_map<std::size_t, std::array<std::uint8_t, 8>> backoff;
   auto runWith = [&](auto tag) {
     constexpr GridHeuristic HH = decltype(tag)::value;
     AnyAngleDomain<HH, std::remove_reference_t<Hooks>> dom{
-        *this,       sources,     hooks,     target.x,
-        target.y,    goalIdx,     p.hOffset, {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw},
-        lazyFailed_, lazyTouched_};
+        *this,       sources,      hooks,     target.x,
+        target.y,    goalIdx,      p.hOffset, {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw},
+        lazyFailed_, lazyTouched_, backoff};
     o = runAStar(dom, ws_, p);
   };
   switch (p.heuristic) {
