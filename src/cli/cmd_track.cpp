@@ -28,7 +28,9 @@ std::function<int()> setupTrack(CLI::App& app) {
     std::string controller = "fuzzy";
     std::string gains, params, json, png;
     std::string disturbances = "ideal";
-    double rate = 50.0, timeout = 300.0;
+    // 600 s: the clearance floor's detours (docs/clearance.md, "Known limits") make the Bench-MR
+    // warehouse #0 path 176 m, which the warehouse robot drives in ~355 s of simulated time.
+    double rate = 50.0, timeout = 600.0;
     double margin = PipelineOptions{}.safetyMargin;
     double keepClearance = BSplineSmootherOptions{}.keepClearance;
     std::string anyAngle = "on";
