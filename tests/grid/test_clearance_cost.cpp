@@ -126,14 +126,8 @@ TEST(ClearanceCost, SegmentCostSkipsOnlyZeroSamples) {
   }
   DistanceField f;
   f.build(w, h, b.data(), 0.1, true);
-  ClearanceCost::Params p;
-  p.weight = 0.5;
-  p.decay = 10.0;
-  p.range = 0.3;
-  p.inscribed = 0.1;
-  p.floor = 0.05;
-  ClearanceCost c;
-  c.build(f, p);
+  ClearanceCost c;  // weight 0.5, decay 10 /m, range 0.3 m, inscribed 0.1 m, floor 0.05 m
+  c.build(f, ClearanceCost::Params{0.5, 10.0, 0.3, 0.1, 0.05});
   c.exempt(40, 35, 3.0);
   auto sample = [&](double x, double y) {
     const int ix = int(std::floor(x)), iy = int(std::floor(y));
