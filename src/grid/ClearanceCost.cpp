@@ -10,6 +10,10 @@
 namespace wmrnav {
 namespace {
 constexpr float kInfF = std::numeric_limits<float>::infinity();
+// The nearest cell centre of coordinate v (-1 below -0.5: outside); std::lround was a tenth
+// of an any-angle search.
+inline int nearest(double v) { return v >= -0.5 ? static_cast<int>(v + 0.5) : -1; }
+
 }  // namespace
 
 void checkClearanceParams(const ClearanceCost::Params& p, const char* who) {
@@ -38,6 +42,7 @@ void ClearanceCost::build(const DistanceField& d, const Params& p) {
   active_ = p.weight > 0.0 || p.floor > 0.0;
   layer_.clear();
   unfloored_.clear();
+  zeroRun_.clear();
   if (!active_) return;
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
   layer_.resize(n);
@@ -51,6 +56,52 @@ void ClearanceCost::build(const DistanceField& d, const Params& p) {
       layer_[i] = c < p.floor ? kInfF : e;
     } else {
       layer_[i] = e;
+    }
+  }
+  buildZeroRuns();
+}
+
+void ClearanceCost::buildZeroRuns() {
+  // Two-pass chessboard distance transform, seeds = cells with a nonzero (or infinite) extra
+  // cost; cells outside the layer read as 0 in sample(), so they are no seeds. Rows are walked
+  // through raw pointers (this runs once per query on the whole lattice).
+  const int w = width_, h = height_;
+  zeroRun_.assign(static_cast<std::size_t>(w) * h, 255);
+  std::uint8_t* z = zeroRun_.data();
+  const float* l = layer_.data();
+  auto step = [](std::uint8_t n) { return static_cast<std::uint8_t>(n < 255 ? n + 1 : 255); };
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* row = z + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* up = y > 0 ? row - w : nullptr;
+    const float* lr = l + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      if (lr[x] != 0.0f) {
+        row[x] = 0;
+        continue;
+      }
+      std::uint8_t m = row[x];
+      if (x > 0) m = std::min(m, step(row[x - 1]));
+      if (up) {
+        m = std::min(m, step(up[x]));
+        if (x > 0) m = std::min(m, step(up[x - 1]));
+        if (x + 1 < w) m = std::min(m, step(up[x + 1]));
+      }
+      row[x] = m;
+    }
+  }
+  for (int y = h - 1; y >= 0; --y) {
+    std::uint8_t* row = z + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* down = y + 1 < h ? row + w : nullptr;
+    for (int x = w - 1; x >= 0; --x) {
+      std::uint8_t m = row[x];
+      if (m == 0) continue;
+      if (x + 1 < w) m = std::min(m, step(row[x + 1]));
+      if (down) {
+        m = std::min(m, step(down[x]));
+        if (x + 1 < w) m = std::min(m, step(down[x + 1]));
+        if (x > 0) m = std::min(m, step(down[x - 1]));
+      }
+      row[x] = m;
     }
   }
 }
@@ -144,16 +195,49 @@ double ClearanceCost::sample(double x, double y) const {
   return v;
 }
 
+double ClearanceCost::sampleInside(double x, double y) const {
+  // sample() for 0 <= x <= width - 1, 0 <= y <= height - 1 (a segment between centres): the
+  // same terms in the same order, without the bounds checks (a corner beyond the last row or
+  // column has weight 0).
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const double fx = x - x0, fy = y - y0;
+  const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy};
+  const float* row = layer_.data() + static_cast<std::size_t>(y0) * width_ + x0;
+  double v = 0.0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double w = wx[i] * wy[j];
+      if (w <= 0.0) continue;
+      v += w * static_cast<double>(row[j * width_ + i]);
+    }
+  return v;
+}
+
 double ClearanceCost::segmentCost(int x0, int y0, int x1, int y1) const {
   const double len = std::hypot(double(x1 - x0), double(y1 - y0));
   if (!active_ || len == 0.0) return len;
   const int n = std::max(1, static_cast<int>(std::ceil(len / 0.5 - 1e-9)));
+  // Chebyshev distance between consecutive samples [cells].
+  const double stepInf = double(std::max(std::abs(x1 - x0), std::abs(y1 - y0))) / n;
   double sum = 0.0;
-  for (int k = 0; k <= n; ++k) {
+  for (int k = 0; k <= n;) {
     const double t = static_cast<double>(k) / n;
-    const double v = sample(x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+    const double qx = x0 + t * (x1 - x0), qy = y0 + t * (y1 - y0);
+    // Samples within Chebyshev distance z - 2.5 of q read only cells within z - 1 of q's
+    // nearest centre (a sample reads the 4 centres around it, each within 1 of it; q is within
+    // 0.5 of that centre): all 0, they add exactly 0 to the sum.
+    const int cx = nearest(qx), cy = nearest(qy);
+    const bool in = cx >= 0 && cy >= 0 && cx < width_ && cy < height_;
+    const int z = in ? zeroRun_[static_cast<std::size_t>(cy) * width_ + cx] : 0;
+    if (z >= 3) {
+      k += 1 + static_cast<int>((z - 2.5) / stepInf);
+      continue;
+    }
+    const bool within = qx >= 0.0 && qy >= 0.0 && qx <= width_ - 1 && qy <= height_ - 1;
+    const double v = within ? sampleInside(qx, qy) : sample(qx, qy);
     if (!(v < std::numeric_limits<double>::infinity())) return v;
     sum += (k == 0 || k == n) ? 0.5 * v : v;
+    ++k;
   }
   return len * (1.0 + sum / n);
 }
