@@ -5,16 +5,18 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "wmrnav/control/ControllerRegistry.h"
 #include "wmrnav/control/FuzzyController.h"
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/Limits.h"
+#include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/AStarDefaults.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/PlannerRegistry.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
-#include "wmrnav/ompl/AStar.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -67,8 +69,24 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     ss = makeSimpleSetup(planScene, so, planWorld);
     const auto& si = ss->getSpaceInformation();
     const std::string plannerName = options.planner == "astar" ? "wmrnav::AStar" : options.planner;
-    const ob::PlannerPtr planner =
-        PlannerRegistry::instance().create(plannerName, si, options.plannerParams);
+    // A*'s clearance floor asks for a fraction of the widest corridor's clearance (capped at
+    // kClearanceCap) so that the path keeps at least half of the best achievable one. A margin of
+    // at least half the cap already guarantees that for the real footprint (every pose keeps the
+    // margin), and the floor, estimated on the grown footprint's coarse lattice, would then only
+    // forbid corridors the margin leaves drivable (long detours): it is switched off, and said so.
+    std::map<std::string, std::string> params = options.plannerParams;
+    std::string floorNote;
+    if (options.planner == "astar" && margin >= 0.5 * astar_defaults::kClearanceCap &&
+        !params.count("clearance_floor")) {
+      params["clearance_floor"] = "0";
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "; clearance_floor 0 (the %.3g m margin already keeps half of the %.3g m "
+                    "clearance cap)",
+                    margin, astar_defaults::kClearanceCap);
+      floorNote = b;
+    }
+    const ob::PlannerPtr planner = PlannerRegistry::instance().create(plannerName, si, params);
     ss->setPlanner(planner);
     r.plannerName = planner->getName();
     r.safetyMargin = margin;
@@ -85,7 +103,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     planner->params().getParams(r.plannerParams);
     if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
       if (!r.solved() && !astar->lastFailure().empty()) r.failure = astar->lastFailure();
-      r.plannerChoices = astar->automaticChoices();
+      r.plannerChoices = astar->automaticChoices() + floorNote;
       r.expansions += astar->expansions();
       r.latticeResolution = astar->getResolution();
       if (options.recordExpanded) {
