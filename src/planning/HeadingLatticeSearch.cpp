@@ -136,7 +136,12 @@ struct HeadingLatticeSearch::Domain {
       const int dx = hs.dx(h), dy = hs.dy(h);
       const int n = std::max(1, static_cast<int>(std::lround(hs.length(h))));
       for (int k = 0; k <= n; ++k) {
-        const long ox = std::lround(double(k) * dx / n), oy = std::lround(double(k) * dy / n);
+        // floor(v + 0.5), not lround (which rounds halves away from zero): the samples of a
+        // segment are then the same cells whichever end it is driven from (a reversed move is
+        // priced as the forward move from its far end), so reversing is never cheaper than
+        // driving the same segment forwards.
+        const long ox = static_cast<long>(std::floor(double(k) * dx / n + 0.5));
+        const long oy = static_cast<long>(std::floor(double(k) * dy / n + 0.5));
         sampleOff.push_back(std::int64_t(oy) * L.width_ + ox);
       }
       sampleAt.push_back(sampleOff.size());

@@ -120,8 +120,9 @@ double referenceCost(int w, int hgt, const std::vector<std::uint8_t>& blocked, c
         const int steps = std::max(1, int(std::lround(hs.length(h))));
         double sum = 0.0;
         for (int k = 0; k <= steps; ++k) {
-          const int sx = ax + int(std::lround(double(k) * hs.dx(h) / steps));
-          const int sy = ay + int(std::lround(double(k) * hs.dy(h) / steps));
+          // floor(v + 0.5), as the engine: a segment samples the same cells from either end.
+          const int sx = ax + int(std::floor(double(k) * hs.dx(h) / steps + 0.5));
+          const int sy = ay + int(std::floor(double(k) * hs.dy(h) / steps + 0.5));
           sum += (*layer)[std::size_t(sy) * w + sx];
         }
         f = 1.0 + sum / (steps + 1);
