@@ -69,20 +69,23 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     ss = makeSimpleSetup(planScene, so, planWorld);
     const auto& si = ss->getSpaceInformation();
     const std::string plannerName = options.planner == "astar" ? "wmrnav::AStar" : options.planner;
-    // A*'s clearance floor asks for a fraction of the widest corridor's clearance (capped at
-    // kClearanceCap) so that the path keeps at least half of the best achievable one. A margin of
-    // at least half the cap already guarantees that for the real footprint (every pose keeps the
-    // margin), and the floor, estimated on the grown footprint's coarse lattice, would then only
-    // forbid corridors the margin leaves drivable (long detours): it is switched off, and said so.
+    // A*'s clearance cost and floor exist to keep at least half of the best achievable
+    // clearance (the widest corridor's, capped at kClearanceCap). A margin of at least half the
+    // cap already guarantees that for the real footprint (every pose keeps the margin), so with
+    // such a margin the cost is switched off, and said so, unless the caller set it: on the grown
+    // footprint's coarse lattice the floor's estimate forbade corridors the margin leaves
+    // drivable (a 40.7 m detour instead of 15.5 m on ROS depot #2), and the cost shaped heading-
+    // lattice paths into parking bays that the fuzzy tracker could not dock (Bench-MR parking3 #2).
     std::map<std::string, std::string> params = options.plannerParams;
     std::string floorNote;
     if (options.planner == "astar" && margin >= 0.5 * astar_defaults::kClearanceCap &&
-        !params.count("clearance_floor")) {
+        !params.count("clearance_weight") && !params.count("clearance_floor")) {
+      params["clearance_weight"] = "0";
       params["clearance_floor"] = "0";
-      char b[160];
+      char b[200];
       std::snprintf(b, sizeof b,
-                    "; clearance_floor 0 (the %.3g m margin already keeps half of the %.3g m "
-                    "clearance cap)",
+                    "; clearance cost off: the %.3g m margin already keeps half of the %.3g m "
+                    "clearance cap (set clearance_weight to use both)",
                     margin, astar_defaults::kClearanceCap);
       floorNote = b;
     }
