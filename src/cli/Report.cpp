@@ -148,6 +148,7 @@ void writePipelineJson(const std::string& file, const Scene& scene, const Pipeli
         .field("order", static_cast<int>(s.pieces.empty() ? 0 : s.pieces.front().order()))
         .field("repairs", s.repairs)
         .field("fallback_stretches", s.fallbackStretches)
+        .field("false_cusps_driven_forwards", s.falseCuspsDrivenForwards)
         .field("max_curvature", s.maxCurvature)
         .field("curvature_limit", r.curvatureLimit)
         .field("curvature_limit_exceeded", s.curvatureLimitExceeded)
@@ -260,11 +261,12 @@ void printPipelineSummary(const Scene& scene, const PipelineResult& r) {
     std::printf(
         "smoothed    %s: length %.3f m, max curvature %.3f 1/m (analytic; %.3f sampled), "
         "min clearance %.3f m (median %.3f m; kept %.3f m beyond the %.3f m margin), %d repairs, "
-        "%d fallbacks, %.2f ms\n",
+        "%d fallbacks, %d false cusps driven forwards, %.2f ms\n",
         s.valid ? "verified collision-free" : "NOT verified (raw path kept)",
         r.smoothedMetrics.length, s.maxCurvature, r.smoothedMetrics.maxCurvature,
         r.smoothedMetrics.minClearance, r.smoothedMetrics.medianClearance, s.clearanceMargin,
-        r.smoothingMargin, s.repairs, s.fallbackStretches, s.timeSeconds * 1e3);
+        r.smoothingMargin, s.repairs, s.fallbackStretches, s.falseCuspsDrivenForwards,
+        s.timeSeconds * 1e3);
     if (std::isfinite(r.curvatureLimit))
       std::printf(
           "curvature   spline max %.3f 1/m (analytic) against the robot's limit %.3f 1/m: %s\n",
