@@ -144,12 +144,17 @@ RasterImage decodeStb(const std::string& path, int forceChannels) {
   if (!png && stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(data.data()),
                                     static_cast<int>(data.size()), &w, &h, &comp)) {
     const std::uint64_t px = std::uint64_t(w) * std::uint64_t(h);
-    if (px > kMaxImagePixels || px > kMaxPixelsPerByte * data.size())
+    // Raw PNM (P5 / P6) stores every pixel: a file shorter than its raster is truncated
+    // (fuzz_png: a 55 KB P5 file claiming 604307 x 255 pixels, under the generic ratio, made stb
+    // allocate and fill 154 M pixels, 0.5 GB, 13 s under ASan). ASCII PNM needs >= 1 byte a pixel.
+    const bool pnm = data.size() >= 2 && data[0] == 'P' && data[1] >= '1' && data[1] <= '6';
+    const std::uint64_t perByte = pnm ? 1 : kMaxPixelsPerByte;
+    if (px > kMaxImagePixels || px > perByte * data.size())
       throw ParseError(path, "header",
                        "image size " + std::to_string(w) + " x " + std::to_string(h) +
                            " cannot come from a file of " + std::to_string(data.size()) +
-                           " bytes (above " + std::to_string(kMaxPixelsPerByte) +
-                           " pixels a byte or " + std::to_string(kMaxImagePixels) +
+                           " bytes (above " + std::to_string(perByte) + " pixels a byte or " +
+                           std::to_string(kMaxImagePixels) +
                            " pixels: truncated or forged header)");
   }
   std::unique_ptr<unsigned char, StbFree> pix(

@@ -352,6 +352,25 @@ TEST(FuzzPngForgedPnmHeaderAmplification, TinyFileClaimingAHugeImageIsRefused) {
   EXPECT_NO_THROW((void)loadScene(ok.string()));
 }
 
+// Session 6 fuzz finding (fuzz_png slow unit): a raw PGM shorter than its raster, but within the
+// generic pixels-per-byte ratio (55,847 bytes claiming 604307 x 255 pixels), was decoded: 154 M
+// pixels allocated and filled. Raw PNM holds a byte per pixel, so it is refused from the header.
+TEST(FuzzPngTruncatedRawPnm, ShortRasterIsRefusedBeforeDecoding) {
+  const auto bad = writeText("short.png", "P5\n604307\n255\n255\n" + std::string(55800, '\xcd'));
+  try {
+    (void)loadScene(bad.string());
+    FAIL() << "truncated raw PGM accepted";
+  } catch (const ParseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("short.png"), std::string::npos) << what;
+    EXPECT_NE(what.find("604307 x 255"), std::string::npos) << what;
+    EXPECT_NE(what.find("above 1 pixels a byte"), std::string::npos) << what;
+  }
+  // A complete raw PGM of the same shape's first rows still loads.
+  const auto ok = writeText("full.png", "P5\n64 8\n255\n" + std::string(64 * 8, '\xff'));
+  EXPECT_NO_THROW((void)loadScene(ok.string()));
+}
+
 TEST(OutputsOverwriteInputs, PlanJsonOntoTheScene) {
   WMRNAV_REQUIRE_CLI();
   const auto s = writeText("s.yaml", kCorridor);
