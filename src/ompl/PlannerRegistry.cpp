@@ -39,8 +39,8 @@
 
 #include "wmrnav/core/Error.h"
 #include "wmrnav/core/PluginLoader.h"
-#include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/ompl/AStar.h"
+#include "wmrnav/ompl/SmoothedPlanner.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -72,6 +72,21 @@ PlannerFactory make() {
   return
       [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<T>(si); };
 }
+
+/// OMPL 1.5.2's BIT* / ABIT* progress properties "current free states", "current graph vertices"
+/// and "number of segments in solution path" walk the planner's graph and solution from
+/// ompl::tools::Benchmark's progress thread while solve() rewires them, unsynchronised: `wmrnav
+/// bench` died with SIGSEGV in NearestNeighborsGNAT::list (exp1, kBITstar, default.yaml). These
+/// three are dropped; the counters (best cost, collision checks, nearest-neighbour calls) stay.
+template <class T>
+class WithoutGraphWalkingProgress : public T {
+ public:
+  explicit WithoutGraphWalkingProgress(const ob::SpaceInformationPtr& si) : T(si) {
+    for (const char* k : {"current free states INTEGER", "current graph vertices INTEGER",
+                          "number of segments in solution path INTEGER"})
+      this->plannerProgressProperties_.erase(k);
+  }
+};
 }  // namespace
 
 PlannerRegistry& PlannerRegistry::instance() {
@@ -142,8 +157,10 @@ void PlannerRegistry::addStockPlanners() {
   add("geometric::TRRT", make<og::TRRT>(), o);
   add("geometric::BiTRRT", make<og::BiTRRT>(), o);
   add("geometric::LazyRRT", make<og::LazyRRT>(), o);
-  add("geometric::BITstar", make<og::BITstar>(), o + " (asymptotically optimal)");
-  add("geometric::ABITstar", make<og::ABITstar>(), o + " (asymptotically optimal)");
+  add("geometric::BITstar", make<WithoutGraphWalkingProgress<og::BITstar>>(),
+      o + " (asymptotically optimal)");
+  add("geometric::ABITstar", make<WithoutGraphWalkingProgress<og::ABITstar>>(),
+      o + " (asymptotically optimal)");
   add("geometric::AITstar", make<og::AITstar>(), o + " (asymptotically optimal)");
   add("geometric::PRM", make<og::PRM>(), o);
   add("geometric::PRMstar", make<og::PRMstar>(), o + " (asymptotically optimal)");

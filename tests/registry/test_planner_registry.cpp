@@ -113,6 +113,29 @@ TEST(PlannerRegistry, EveryRegisteredNameSolves) {
   }
 }
 
+// OMPL 1.5.2's BIT* / ABIT* progress properties that walk the graph or the solution raced with
+// solve() in ompl::tools::Benchmark's progress thread (`wmrnav bench` exp1: SIGSEGV in
+// NearestNeighborsGNAT::list). The registry's BIT* / ABIT* drop exactly those and keep the rest.
+TEST(PlannerRegistry, InformedTreesDropGraphWalkingProgressProperties) {
+  auto& r = wmrnav::PlannerRegistry::instance();
+  auto ss = wallProblem();
+  for (const char* name : {"geometric::BITstar", "geometric::ABITstar"}) {
+    SCOPED_TRACE(name);
+    const ob::PlannerPtr p = r.create(name, ss->getSpaceInformation());
+    const auto& props = p->getPlannerProgressProperties();
+    for (const char* gone : {"current free states INTEGER", "current graph vertices INTEGER",
+                             "number of segments in solution path INTEGER"})
+      EXPECT_EQ(props.count(gone), 0u) << gone;
+    for (const char* kept : {"best cost DOUBLE", "state collision checks INTEGER",
+                             "edge collision checks INTEGER", "nearest neighbour calls INTEGER"})
+      EXPECT_EQ(props.count(kept), 1u) << kept;
+    // Still the stock planner: it solves the wall problem.
+    ss->setPlanner(p);
+    ss->clear();
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+  }
+}
+
 TEST(PlannerRegistry, ParamsRoundTripThroughParamSet) {
   auto& r = wmrnav::PlannerRegistry::instance();
   auto ss = wallProblem();
