@@ -13,13 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <string>
 
 #include "Se2Problems.h"
 #include "TestData.h"
 #include "wmrnav/core/Angle.h"
+#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
-#include "wmrnav/ompl/AStar.h"
 #include "wmrnav/ompl/StateConversion.h"
 #include "wmrnav/scene/BenchMrQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
@@ -436,6 +437,11 @@ TEST(AStarHeading, SolveAfterClearDoesTheSameWork) {
     auto ss = makeSimpleSetup(parkingScene(q));
     auto astar = headingAStar(*ss, 0.1);
     ASSERT_TRUE(astar->params().setParam("lattice", lattice));
+    // The car on the cell lattice exhausts it (twice: above the clearance floor, then without
+    // it); with any-angle every expansion also runs an exact line-of-sight check of the car,
+    // which under ASan outlasts the 60 s limit. The contract under test is clear()'s, so the
+    // 8-connected cell lattice is used here.
+    if (std::string(lattice) == "cell") ASSERT_TRUE(astar->params().setParam("any_angle", "0"));
     const ob::PlannerStatus::StatusType first = ss->solve(60.0);
     const std::uint64_t e1 = astar->expansions(), x1 = astar->exactChecks();
     EXPECT_GT(x1, 0u);
