@@ -77,7 +77,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     // drivable (a 40.7 m detour instead of 15.5 m on ROS depot #2), and the cost shaped heading-
     // lattice paths into parking bays that the fuzzy tracker could not dock (Bench-MR parking3 #2).
     std::map<std::string, std::string> params = options.plannerParams;
-    std::string floorNote;
+    std::string marginNote;
     if (options.planner == "astar" && margin >= 0.5 * astar_defaults::kClearanceCap &&
         !params.count("clearance_weight") && !params.count("clearance_floor")) {
       params["clearance_weight"] = "0";
@@ -87,7 +87,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
                     "; clearance cost off: the %.3g m margin already keeps half of the %.3g m "
                     "clearance cap (set clearance_weight to use both)",
                     margin, astar_defaults::kClearanceCap);
-      floorNote = b;
+      marginNote = b;
     }
     const ob::PlannerPtr planner = PlannerRegistry::instance().create(plannerName, si, params);
     ss->setPlanner(planner);
@@ -106,7 +106,7 @@ PipelineResult runPipeline(std::shared_ptr<const Scene> scene, const PipelineOpt
     planner->params().getParams(r.plannerParams);
     if (auto* astar = dynamic_cast<AStar*>(planner.get())) {
       if (!r.solved() && !astar->lastFailure().empty()) r.failure = astar->lastFailure();
-      r.plannerChoices = astar->automaticChoices() + floorNote;
+      r.plannerChoices = astar->automaticChoices() + marginNote;
       r.expansions += astar->expansions();
       r.latticeResolution = astar->getResolution();
       if (options.recordExpanded) {
