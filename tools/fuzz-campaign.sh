@@ -2,7 +2,8 @@
 # A long fuzz campaign on a shared machine (docs/hardening.md): slices of tools/fuzz.sh (SLICE s,
 # default 600) at nice 19 until END (UTC, any `date -d` time: 18:30, 'tomorrow 06:00'; default
 # 18:30), always the target with the least time
-# in times.tsv first; a second process only while the 1-min load average is < 2. A target that
+# in times.tsv first; a second process only while the 1-min load average is < 2 (LANES=N instead
+# keeps N processes running whatever the load: nice 19 only takes idle CPU). A target that
 # exits non-zero twice leaves the rotation (its inputs stay in build-asan/fuzz-crashes/<target>).
 # Builds the fuzz targets first, then runs the binaries as they are (edits do not disturb it).
 # usage: nohup setsid nice -n 19 tools/fuzz-campaign.sh [END] > fuzz-campaign.log 2>&1 &
@@ -62,7 +63,13 @@ while :; do
   secs=$((left < slice ? left : slice))
   n=${#pid_of[@]}
   load=$(cut -d' ' -f1 /proc/loadavg)
-  if ((n == 0)) || { ((n == 1)) && awk -v l="$load" 'BEGIN { exit !(l < 2) }'; }; then
+  want=0
+  if [[ -n "${LANES:-}" ]]; then
+    ((n < LANES)) && want=1
+  elif ((n == 0)) || { ((n == 1)) && awk -v l="$load" 'BEGIN { exit !(l < 2) }'; }; then
+    want=1
+  fi
+  if ((want)); then
     t=$(pick)
     [[ -z "$t" ]] && { log "no target ready"; sleep 40; continue; }
     start "$t" "$secs"

@@ -11,6 +11,7 @@
 
 #include "AStarImpl.h"
 #include "wmrnav/ompl/AStarDefaults.h"
+#include "wmrnav/ompl/DeclareParam.h"
 #include "wmrnav/ompl/FootprintValidityChecker.h"
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 
@@ -22,32 +23,38 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
     : LatticePlanner(si, "wmrnav::AStar"), impl_(std::make_unique<Impl>()) {
   specs_.approximateSolutions = true;
   specs_.directed = true;
-  declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
-                       "0.:0.01:10.");
-  declareParam<int>("connectivity", this, &AStar::setConnectivity, &AStar::getConnectivity,
-                    "4:4:8");
-  declareParam<std::string>("heuristic", this, &AStar::setHeuristic, &AStar::getHeuristic);
-  declareParam<double>("weight", this, &AStar::setWeight, &AStar::getWeight, "1.:0.1:10.");
-  declareParam<unsigned long>("max_expansions", this, &AStar::setMaxExpansions,
-                              &AStar::getMaxExpansions);
-  declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
-                     &AStar::getApproximateSolutions, "0,1");
-  declareParam<std::string>("lattice", this, &AStar::setLattice, &AStar::getLattice);
-  declareParam<int>("headings", this, &AStar::setHeadings, &AStar::getHeadings, "0:8:32");
-  declareParam<bool>("reverse", this, &AStar::setReverse, &AStar::getReverse, "0,1");
-  declareParam<double>("reverse_cost", this, &AStar::setReverseCost, &AStar::getReverseCost,
-                       "1.:0.1:10.");
-  declareParam<double>("turn_cost", this, &AStar::setTurnCost, &AStar::getTurnCost, "0.:0.1:10.");
-  declareParam<double>("margin", this, &AStar::setMargin, &AStar::getMargin, "0.:0.05:1.");
-  declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
-  declareParam<double>("clearance_weight", this, &AStar::setClearanceWeight,
-                       &AStar::getClearanceWeight, "0.:0.1:10.");
-  declareParam<double>("clearance_decay", this, &AStar::setClearanceDecay,
-                       &AStar::getClearanceDecay, "0.:1.:100.");
-  declareParam<double>("clearance_range", this, &AStar::setClearanceRange,
-                       &AStar::getClearanceRange, "0.:0.05:5.");
-  declareParam<std::string>("clearance_floor", this, &AStar::setClearanceFloor,
-                            &AStar::getClearanceFloor);
+  declareMemberParam<double, &AStar::setResolution, &AStar::getResolution>(
+      params_, this, "resolution", "0.:0.01:10.");
+  declareMemberParam<int, &AStar::setConnectivity, &AStar::getConnectivity>(
+      params_, this, "connectivity", "4:4:8");
+  declareMemberParam<std::string, &AStar::setHeuristic, &AStar::getHeuristic>(params_, this,
+                                                                              "heuristic");
+  declareMemberParam<double, &AStar::setWeight, &AStar::getWeight>(params_, this, "weight",
+                                                                   "1.:0.1:10.");
+  declareMemberParam<unsigned long, &AStar::setMaxExpansions, &AStar::getMaxExpansions>(
+      params_, this, "max_expansions");
+  declareMemberParam<bool, &AStar::setApproximateSolutions, &AStar::getApproximateSolutions>(
+      params_, this, "approximate_solutions", "0,1");
+  declareMemberParam<std::string, &AStar::setLattice, &AStar::getLattice>(params_, this, "lattice");
+  declareMemberParam<int, &AStar::setHeadings, &AStar::getHeadings>(params_, this, "headings",
+                                                                    "0:8:32");
+  declareMemberParam<bool, &AStar::setReverse, &AStar::getReverse>(params_, this, "reverse", "0,1");
+  declareMemberParam<double, &AStar::setReverseCost, &AStar::getReverseCost>(
+      params_, this, "reverse_cost", "1.:0.1:10.");
+  declareMemberParam<double, &AStar::setTurnCost, &AStar::getTurnCost>(params_, this, "turn_cost",
+                                                                       "0.:0.1:10.");
+  declareMemberParam<double, &AStar::setMargin, &AStar::getMargin>(params_, this, "margin",
+                                                                   "0.:0.05:1.");
+  declareMemberParam<bool, &AStar::setAnyAngle, &AStar::getAnyAngle>(params_, this, "any_angle",
+                                                                     "0,1");
+  declareMemberParam<double, &AStar::setClearanceWeight, &AStar::getClearanceWeight>(
+      params_, this, "clearance_weight", "0.:0.1:10.");
+  declareMemberParam<double, &AStar::setClearanceDecay, &AStar::getClearanceDecay>(
+      params_, this, "clearance_decay", "0.:1.:100.");
+  declareMemberParam<double, &AStar::setClearanceRange, &AStar::getClearanceRange>(
+      params_, this, "clearance_range", "0.:0.05:5.");
+  declareMemberParam<std::string, &AStar::setClearanceFloor, &AStar::getClearanceFloor>(
+      params_, this, "clearance_floor");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",

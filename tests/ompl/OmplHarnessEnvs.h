@@ -8,6 +8,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <array>
@@ -106,8 +107,17 @@ inline void setQuery(const ompl::base::SpaceInformationPtr& si,
   pdef->setStartAndGoalStates(start, goal, 1e-3);  // OMPL's goal threshold
 }
 
+// As 2denvs.cpp: a path-length objective whose threshold any solution meets.
+inline void setHarnessObjective(const ompl::base::SpaceInformationPtr& si,
+                                const ompl::base::ProblemDefinitionPtr& pdef) {
+  auto opt = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+  opt->setCostThreshold(opt->infiniteCost());
+  pdef->setOptimizationObjective(opt);
+}
+
 inline ompl::base::ProblemDefinitionPtr env1Problem(const ompl::base::SpaceInformationPtr& si) {
   auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+  setHarnessObjective(si, pdef);
   setQuery(si, pdef, 0.0, 0.0, kEnv1N - 1, kEnv1N - 1);
   return pdef;
 }
