@@ -5,20 +5,22 @@
 // planner, each query after clear() + clearSolutionPaths(). A run that does not solve is an error.
 //
 // Three CPU measures per solve (this thread's CPU time, CLOCK_THREAD_CPUTIME_ID):
-//   solve_ms    planner->solve(t) alone: OMPL's "solve time";
-//   harness_ms  what 2denvs.cpp times and averages: solve(t) plus its simplification of the
-//               returned path (env1: PathSimplifier::reduceVertices; circles: simplify(path, 1 s));
-//   Time (CPU)  the whole iteration: construction, setup, solve, destruction (env1); the queries'
-//               clear() and solve (circles; "per_query" divides it by the query count).
-// At exit the A* / RRTConnect ratios of the three, over every run of this process, are printed.
+//   solve_ms      planner->solve(t) alone: the solve time;
+//   harness_ms    what 2denvs.cpp times and averages: solve(t) plus its simplification of the
+//                 returned path (env1: PathSimplifier::reduceVertices; circles: simplify(path, 1
+//                 s));
+//   iteration_ms  the run without that simplification: construction, setup, solve, destruction
+//                 (env1: a fresh planner per solve); setup and the queries' clear() + solve
+//                 (circles).
+// `<env>/<planner>` runs one planner; `<env>/paired` runs A* and RRTConnect alternately (ABBA) in
+// every iteration, so both see the same machine load, and reports A* / RRTConnect of the three
+// measures (ratio_*): the acceptance figure (median over --benchmark_repetitions).
 #include <benchmark/benchmark.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
-#include <cstdio>
 #include <ctime>
-#include <map>
 #include <string>
 
 #include "OmplHarnessEnvs.h"
@@ -58,44 +60,12 @@ double threadCpu() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// CPU seconds and solve count per (environment, planner) over the whole process: the ratios.
-struct Totals {
-  double solve = 0.0, harness = 0.0, iteration = 0.0;
-  double solves = 0.0;
+// CPU seconds and path figures accumulated over solves.
+struct Run {
+  double solve = 0.0, harness = 0.0, iteration = 0.0, solves = 0.0;
+  double length = 0.0, vertices = 0.0, expansions = 0.0;
+  std::string label;
 };
-std::map<std::string, std::map<std::string, Totals>> g_totals;
-
-// One timed solve as 2denvs.cpp times it; false when it did not solve exactly.
-bool timedSolve(const ob::PlannerPtr& p, const ob::ProblemDefinitionPtr& pdef,
-                const ob::SpaceInformationPtr& si, double limit, bool fullSimplify, double& solve,
-                double& harness) {
-  const double t0 = threadCpu();
-  if (p->solve(limit) != ob::PlannerStatus::EXACT_SOLUTION) return false;
-  const double t1 = threadCpu();
-  // As the harness: the simplifier is built outside the timed part and works on a copy here, so
-  // the path length counted below stays the planner's raw one.
-  og::PathSimplifier sm(si);
-  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  const double t2 = threadCpu();
-  if (fullSimplify)
-    sm.simplify(path, limit);
-  else
-    sm.reduceVertices(path);
-  const double t3 = threadCpu();
-  solve += t1 - t0;
-  harness += (t1 - t0) + (t3 - t2);
-  return true;
-}
-
-void addCounters(benchmark::State& state, const std::string& env, const std::string& planner,
-                 double solve, double harness, double solves) {
-  state.counters["solve_ms"] = 1e3 * solve / solves;
-  state.counters["harness_ms"] = 1e3 * harness / solves;
-  Totals& t = g_totals[env][planner];
-  t.solve += solve;
-  t.harness += harness;
-  t.solves += solves;
-}
 
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "AStar") return std::make_shared<wmrnav::AStar>(si);
@@ -104,54 +74,60 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   return p;
 }
 
-void BM_Env1(benchmark::State& state, std::string planner) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const auto si = env1Space();
-  const auto counter = countStates<GridChecker>(si);
-  double length = 0.0, expansions = 0.0;
-  std::string label;
-  const auto mv = si->getMotionValidator();
-  const unsigned motions0 = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-  double solve = 0.0, harness = 0.0;
+// One solve as 2denvs.cpp times it; false when it did not solve exactly. Returns in `extra` the
+// CPU time of the simplification block, which the iteration measure leaves out.
+bool timedSolve(const ob::PlannerPtr& p, const ob::ProblemDefinitionPtr& pdef,
+                const ob::SpaceInformationPtr& si, bool fullSimplify, Run& r, double& extra) {
+  const double t0 = threadCpu();
+  if (p->solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) return false;  // OMPL's SOLUTION_TIME
+  const double t1 = threadCpu();
+  // The simplifier is built outside the timed part, as in the harness; it works on a copy, so
+  // the length counted stays the planner's own.
+  const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  og::PathSimplifier sm(si);
+  og::PathGeometric path(solution);
+  const double t2 = threadCpu();
+  if (fullSimplify)
+    sm.simplify(path, 1.0);
+  else
+    sm.reduceVertices(path);
+  const double t3 = threadCpu();
+  r.solve += t1 - t0;
+  r.harness += (t1 - t0) + (t3 - t2);
+  r.solves += 1.0;
+  r.length += solution.length();
+  r.vertices += static_cast<double>(solution.getStateCount());
+  if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) {
+    r.expansions += static_cast<double>(a->expansions());
+    if (r.label.empty()) r.label = a->automaticChoices();
+  }
+  extra += threadCpu() - t1;
+  return true;
+}
+
+// env1: a fresh planner (construction, setup, solve, destruction), as OMPL's test2DEnv.
+bool env1Once(const std::string& planner, const ob::SpaceInformationPtr& si, Run& r) {
   const double start = threadCpu();
-  for (auto _ : state) {
+  double extra = 0.0;
+  bool ok;
+  {
     const auto pdef = env1Problem(si);
     const auto p = makePlanner(planner, si);
     p->setProblemDefinition(pdef);
     p->setup();
-    if (!timedSolve(p, pdef, si, 1.0, false, solve, harness)) {
-      state.SkipWithError("not solved");
-      return;
-    }
-    length += pdef->getSolutionPath()->length();
-    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) {
-      label = a->automaticChoices();
-      expansions += static_cast<double>(a->expansions());
-    }
+    ok = timedSolve(p, pdef, si, false, r, extra);
   }
-  g_totals["env1"][planner].iteration += threadCpu() - start;
-  state.SetLabel(label);
-  const double it = static_cast<double>(state.iterations());
-  addCounters(state, "env1", planner, solve, harness, it);
-  state.counters["length"] = length / it;
-  state.counters["expansions"] = expansions / it;
-  // si->checkMotion calls per solve (the solution's verification included).
-  state.counters["motions"] =
-      (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / it;
-  state.counters["states"] = static_cast<double>(counter->calls) / it;
+  r.iteration += threadCpu() - start - extra;
+  return ok;
 }
 
-void BM_Circles(benchmark::State& state, std::string planner) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const auto si = circlesSpace();
-  const auto counter = countStates<CirclesChecker>(si);
-  double length = 0.0, expansions = 0.0;
-  std::string label;
-  const auto mv = si->getMotionValidator();
-  const unsigned motions0 = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-  double solve = 0.0, harness = 0.0;
+// circles: one planner for all queries, clear() + clearSolutionPaths() before each, as OMPL's
+// test2DCircles.
+bool circlesOnce(const std::string& planner, const ob::SpaceInformationPtr& si, Run& r) {
   const double start = threadCpu();
-  for (auto _ : state) {
+  double extra = 0.0;
+  bool ok = true;
+  {
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     setHarnessObjective(si, pdef);
     setQuery(si, pdef, kQueries[0].sx, kQueries[0].sy, kQueries[0].gx, kQueries[0].gy);
@@ -162,55 +138,90 @@ void BM_Circles(benchmark::State& state, std::string planner) {
       setQuery(si, pdef, q.sx, q.sy, q.gx, q.gy);
       p->clear();
       pdef->clearSolutionPaths();
-      if (!timedSolve(p, pdef, si, 1.0, true, solve, harness)) {
-        state.SkipWithError("not solved");
-        return;
-      }
-      length += pdef->getSolutionPath()->length();
-      if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get()))
-        expansions += static_cast<double>(a->expansions());
+      if (!(ok = timedSolve(p, pdef, si, true, r, extra))) break;
     }
-    if (const auto* a = dynamic_cast<const wmrnav::AStar*>(p.get())) label = a->automaticChoices();
   }
-  g_totals["circles"][planner].iteration += threadCpu() - start;
-  state.SetLabel(label);
-  const double n = static_cast<double>(state.iterations() * kQueries.size());
-  addCounters(state, "circles", planner, solve, harness, n);
-  state.counters["length"] = length / n;
-  state.counters["expansions"] = expansions / n;
+  r.iteration += threadCpu() - start - extra;
+  return ok;
+}
+
+using Once = bool (*)(const std::string&, const ob::SpaceInformationPtr&, Run&);
+
+struct Env {
+  ob::SpaceInformationPtr (*space)();
+  Once once;
+};
+
+void BM_Single(benchmark::State& state, Env env, std::string planner) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto si = env.space();
+  // Count the checker's si->isValid calls (the counter "states": validity work that does not
+  // depend on who subdivides motions; wmrnav::AStar runs OMPL's DiscreteMotionValidator
+  // subdivision itself, so "motions" counts only si->checkMotion calls). Both include the
+  // harness's simplification.
+  unsigned long* calls = nullptr;
+  if (env.space == &env1Space)
+    calls = &countStates<GridChecker>(si)->calls;
+  else
+    calls = &countStates<CirclesChecker>(si)->calls;
+  const auto mv = si->getMotionValidator();
+  const unsigned motions0 = mv->getValidMotionCount() + mv->getInvalidMotionCount();
+  Run r;
+  for (auto _ : state)
+    if (!env.once(planner, si, r)) {
+      state.SkipWithError("not solved");
+      return;
+    }
+  state.SetLabel(r.label);
+  const double n = r.solves;
+  state.counters["solve_ms"] = 1e3 * r.solve / n;
+  state.counters["harness_ms"] = 1e3 * r.harness / n;
+  state.counters["iteration_ms"] = 1e3 * r.iteration / n;
+  state.counters["length"] = r.length / n;
+  state.counters["vertices"] = r.vertices / n;
+  state.counters["expansions"] = r.expansions / n;
   state.counters["motions"] =
       (mv->getValidMotionCount() + mv->getInvalidMotionCount() - motions0) / n;
-  state.counters["states"] = static_cast<double>(counter->calls) / n;
-  // Inverted iteration-invariant rate = CPU time / (iterations x queries): CPU time per query.
-  state.counters["per_query"] = benchmark::Counter(
-      static_cast<double>(kQueries.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["states"] = static_cast<double>(*calls) / n;
+}
+
+void BM_Paired(benchmark::State& state, Env env) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto si = env.space();
+  Run a, r;
+  bool astarFirst = true;
+  for (auto _ : state) {
+    const bool ok = astarFirst ? env.once("AStar", si, a) && env.once("RRTConnect", si, r)
+                               : env.once("RRTConnect", si, r) && env.once("AStar", si, a);
+    if (!ok) {
+      state.SkipWithError("not solved");
+      return;
+    }
+    astarFirst = !astarFirst;
+  }
+  state.SetLabel(a.label);
+  state.counters["ratio_solve"] = (a.solve / a.solves) / (r.solve / r.solves);
+  state.counters["ratio_harness"] = (a.harness / a.solves) / (r.harness / r.solves);
+  state.counters["ratio_iteration"] = (a.iteration / a.solves) / (r.iteration / r.solves);
+  state.counters["astar_solve_ms"] = 1e3 * a.solve / a.solves;
+  state.counters["rrtc_solve_ms"] = 1e3 * r.solve / r.solves;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const char* p : {"RRTConnect", "AStar"}) {
-    benchmark::RegisterBenchmark((std::string("env1/") + p).c_str(), BM_Env1, std::string(p))
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("circles/") + p).c_str(), BM_Circles, std::string(p))
+  const std::pair<const char*, Env> envs[] = {{"env1", {&env1Space, &env1Once}},
+                                              {"circles", {&circlesSpace, &circlesOnce}}};
+  for (const auto& [name, env] : envs) {
+    for (const char* p : {"RRTConnect", "AStar"})
+      benchmark::RegisterBenchmark((std::string(name) + "/" + p).c_str(), BM_Single, env,
+                                   std::string(p))
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string(name) + "/paired").c_str(), BM_Paired, env)
         ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  // The acceptance measure: A* against RRTConnect over all runs of this process (CPU).
-  for (const auto& [env, planners] : g_totals) {
-    const auto a = planners.find("AStar"), r = planners.find("RRTConnect");
-    if (a == planners.end() || r == planners.end()) continue;
-    const Totals& x = a->second;
-    const Totals& y = r->second;
-    std::printf(
-        "%s A* / RRTConnect (CPU, mean over %.0f / %.0f solves): solve %.3f, harness %.3f, "
-        "iteration %.3f\n",
-        env.c_str(), x.solves, y.solves, (x.solve / x.solves) / (y.solve / y.solves),
-        (x.harness / x.solves) / (y.harness / y.solves),
-        (x.iteration / x.solves) / (y.iteration / y.solves));
-  }
   return 0;
 }
