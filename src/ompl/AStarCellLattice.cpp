@@ -8,6 +8,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <typeinfo>
 #include <unordered_map>
@@ -29,6 +30,68 @@ int latticeDirOfYaw(double yaw) {
   for (int d = 0; d < 8; ++d)
     if (griddir::heading(d) == yaw) return d;
   return -1;
+}
+
+/// Taut ends of an any-angle path given as corners K (K[0] the start, K.back() the goal when
+/// `goalYaw`, else the last cell), driven as turn in place, straight segment, turn in place.
+/// The search's sources are the cells around the start (the start is off the lattice), so the
+/// path begins with a stub to the source's centre and bends there, and ends with a goal link
+/// the same way: Theta* proper has the start as its root. Here the start gets its own line of
+/// sight to later corners, and the goal from earlier ones, each candidate's exact motions (turn,
+/// drive, turn at the far end into the next segment, as the path will hold them) checked by
+/// `free`, farther only while the nearer one passed. Result: the start drives straight to K[a],
+/// K[b] straight to the goal (a = 1, b = K.size() - 2: nothing pulled; b = 0: start to goal).
+/// `heading(i)` is the unpulled segment K[i] -> K[i + 1]'s heading.
+void pullEndsTaut(const std::vector<Eigen::Vector2d>& K, double startYaw, const double* goalYaw,
+                  bool se2, const std::function<double(std::size_t)>& heading,
+                  const std::function<bool(const Pose2&, const Pose2&)>& free, std::size_t& a,
+                  std::size_t& b) {
+  const std::size_t n = K.size();
+  a = 1;
+  b = n - 2;
+  if (n < 3) return;
+  auto pose = [se2](const Eigen::Vector2d& p, double yaw) {
+    return Pose2(p.x(), p.y(), se2 ? yaw : 0.0);
+  };
+  // Turn at `from` from yaw `in`, drive to `to`, turn there to `out` (nullptr: no turn).
+  auto drivable = [&](const Eigen::Vector2d& from, double in, const Eigen::Vector2d& to,
+                      const double* out) {
+    if ((to - from).norm() < 1e-9) return false;
+    const double h = std::atan2(to.y() - from.y(), to.x() - from.x());
+    std::vector<Pose2> ps;
+    appendLatticePose(ps, pose(from, in), se2);
+    appendLatticePose(ps, pose(from, h), se2);
+    appendLatticePose(ps, pose(to, h), se2);
+    if (out) appendLatticePose(ps, pose(to, *out), se2);
+    for (std::size_t i = 1; i < ps.size(); ++i)
+      if (!free(ps[i - 1], ps[i])) return false;
+    return true;
+  };
+  // Start: K[j] for j = 2, 3, ...; the goal itself only with its yaw (a region's cell keeps the
+  // heading its goal test saw).
+  const std::size_t lastStartTarget = goalYaw ? n - 1 : n - 2;
+  for (std::size_t j = 2; j <= lastStartTarget; ++j) {
+    const double out = j == n - 1 ? *goalYaw : heading(j);
+    if (!drivable(K[0], startYaw, K[j], &out)) break;
+    a = j;
+  }
+  if (a == n - 1) {  // straight from the start to the goal
+    b = 0;
+    return;
+  }
+  if (!goalYaw) return;
+  // Goal: from K[j], j = b - 1, ..., a, then the start itself.
+  for (std::size_t j = n - 3;; --j) {
+    if (j < a && j != 0) j = 0;
+    double in = startYaw;  // the heading the path arrives at K[j] with
+    if (j > a)
+      in = heading(j - 1);
+    else if (j == a)
+      in = a == 1 ? heading(0) : std::atan2(K[a].y() - K[0].y(), K[a].x() - K[0].x());
+    if (!drivable(K[j], in, K[n - 1], goalYaw)) break;
+    b = j;
+    if (j == 0) break;
+  }
 }
 }  // namespace
 
@@ -353,32 +416,58 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
     return fail(ob::PlannerStatus::CRASH, "internal error: path does not begin at a source");
   // The start that produced this source (the nearest one).
   const Pose2 start = src->start;
+  const bool link = found && m.reachedLink && m.reachedLink->cell == cells.back();
+  const Pose2* goal = link ? &m.goals[m.reachedLink->goal] : nullptr;
+  // Corners: the start, the cells (a parent chain: one straight segment each), the goal.
+  const std::size_t nc = cells.size();
+  std::vector<Eigen::Vector2d> K;
+  K.push_back(start.position());
+  for (const GridCell& c : cells) K.push_back(lat.centre(c.x, c.y));
+  if (goal) K.push_back(goal->position());
+  auto heading = [&](std::size_t i) {  // segment K[i] -> K[i + 1] as searched
+    if (i == 0) return src->entryYaw;
+    if (i == nc) return m.reachedLink->yaw;  // the goal link
+    return LatticeValidity::segmentYaw(cells[i - 1].x, cells[i - 1].y, cells[i].x, cells[i].y);
+  };
+  // Shortest paths only (with the clearance cost a shortcut to the start or goal is not priced),
+  // and only on an any-angle path (the 8-connected one is a chain of unit moves).
+  std::size_t ka = 1, kb = K.size() - 2;
+  if (found && anyAngle && anyAngleExpansions == 0 && !clearance)
+    pullEndsTaut(
+        K, start.yaw, goal ? &goal->yaw : nullptr, m.se2, heading,
+        [&v](const Pose2& p, const Pose2& q) { return v.motion(p, q); }, ka, kb);
   std::vector<Pose2> poses;
   auto push = [&](const Pose2& q) { appendLatticePose(poses, q, m.se2); };
+  auto at = [&](std::size_t i, double yaw) { return Pose2(K[i].x(), K[i].y(), m.se2 ? yaw : 0.0); };
+  // Segment K[i] -> K[j] (j = i + 1 unless an end was pulled taut).
+  auto segment = [&](std::size_t i, std::size_t j) {
+    const bool pulled = j != i + 1;
+    const double yaw = pulled ? std::atan2(K[j].y() - K[i].y(), K[j].x() - K[i].x()) : heading(i);
+    push(at(i, yaw));
+    if (!pulled && i >= 1 && j <= nc) {
+      // An any-angle segment along a lattice direction: its unit moves (what the generic path
+      // checked; the fast path merges them again).
+      const GridCell& a = cells[i - 1];
+      const GridCell& b = cells[j - 1];
+      int steps = 0;
+      const int d = LatticeValidity::latticeDirection(b.x - a.x, b.y - a.y, steps);
+      for (int k = 1; d >= 0 && k < steps; ++k)
+        push(centre(a.x + k * griddir::kDx[d], a.y + k * griddir::kDy[d], yaw));
+    }
+    push(at(j, yaw));
+  };
   push(start);
-  double yaw = src->entryYaw;
-  push(Pose2(start.x, start.y, m.se2 ? yaw : 0.0));
-  push(centre(cells.front().x, cells.front().y, yaw));
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    const GridCell& a = cells[i - 1];
-    const GridCell& b = cells[i];
-    yaw = LatticeValidity::segmentYaw(a.x, a.y, b.x, b.y);
-    push(centre(a.x, a.y, yaw));
-    // An any-angle segment along a lattice direction: its unit moves (what the generic path
-    // checked; the fast path merges them again).
-    int steps = 0;
-    const int d = LatticeValidity::latticeDirection(b.x - a.x, b.y - a.y, steps);
-    for (int k = 1; d >= 0 && k < steps; ++k)
-      push(centre(a.x + k * griddir::kDx[d], a.y + k * griddir::kDy[d], yaw));
-    push(centre(b.x, b.y, yaw));
+  if (kb == 0) {
+    segment(0, K.size() - 1);  // start to goal
+  } else {
+    segment(0, ka);
+    for (std::size_t i = ka; i < (goal ? kb : K.size() - 1); ++i) segment(i, i + 1);
+    if (goal) segment(kb, K.size() - 1);
   }
   bool exact = false;
   const double difference = r.closestDistance * res;
-  if (found && m.reachedLink && m.reachedLink->cell == cells.back()) {
-    const Pose2& g = m.goals[m.reachedLink->goal];
-    push(centre(cells.back().x, cells.back().y, m.reachedLink->yaw));
-    push(Pose2(g.x, g.y, m.se2 ? m.reachedLink->yaw : 0.0));
-    push(g);
+  if (goal) {
+    push(*goal);
     exact = true;
   } else if (found) {
     exact = true;  // a lattice node inside the goal region
