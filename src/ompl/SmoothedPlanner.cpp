@@ -26,6 +26,13 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
   setName(std::string(options_.bspline ? "Smoothed" : "Simplified") + "(" + inner_->getName() +
           ")");
   specs_ = inner_->getSpecs();
+  // The input's turns on the spot at its very start and end stay turns: honouring the start /
+  // goal yaw with the curve instead makes it leave along the yaw for up to headingDistance and
+  // swing back (issue 12: +0.7 % to +2.3 % over a taut any-angle input on the shipped scenes
+  // and ROS queries, where the raw path costs no length for the turn). The pipeline, whose
+  // tracker expects the curve to honour the yaw, keeps the smoother's own 2 pi / 3
+  // (PipelineOptions::smoother); `bspline_end_turn_threshold` sets it here.
+  smoother_.endTurnThreshold = 0.0;
   // Post-processing needs the path in state order; approximate solutions pass through as well.
   declareParam<bool>("simplify", this, &SmoothedPlanner::setSimplify, &SmoothedPlanner::getSimplify,
                      "0,1");
@@ -54,6 +61,13 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
       [this](double c) { setSmootherOption(&BSplineSmootherOptions::keepClearanceCap, c); },
       [this] { return smoother_.keepClearanceCap; });
   params_["bspline_keep_clearance_cap"].setRangeSuggestion("0.:0.05:1.");
+  // End turns on the spot larger than this [rad] stay turns (0: all; inf: the curve honours
+  // every end yaw). Validated by the smoother.
+  params_.declareParam<double>(
+      "bspline_end_turn_threshold",
+      [this](double t) { setSmootherOption(&BSplineSmootherOptions::endTurnThreshold, t); },
+      [this] { return smoother_.endTurnThreshold; });
+  params_["bspline_end_turn_threshold"].setRangeSuggestion("0.:0.1:3.2");
   // The inner planner's parameters, unprefixed, so configs read like the inner planner's.
   params_.include(inner_->params());
   plannerProgressProperties_ = inner_->getPlannerProgressProperties();

@@ -27,6 +27,7 @@
 #include "wmrnav/ompl/SimpleSetupFactory.h"
 #include "wmrnav/ompl/SmoothedPlanner.h"
 #include "wmrnav/ompl/StateConversion.h"
+#include "wmrnav/scene/RosMapQueries.h"
 #include "wmrnav/scene/SceneLoader.h"
 
 using namespace wmrnav;
@@ -112,6 +113,24 @@ std::vector<Case> cases() {
   } else {
     std::printf("[ skipped ] parking1_q0: shared data not found: %s\n", map.c_str());
   }
+  // Two ROS queries of exp3 (scene/RosMapQueries.h) with its 0.30 m x 0.30 m robot, where the
+  // curve honouring the end yaws measured 1.8 % and 2.3 % longer than the taut raw path.
+  for (const auto& q : rosmaps::rosQueries()) {
+    const bool depot1 = std::string(q.map) == "depot" && q.index == 1;
+    const bool tb3 = std::string(q.map) == "tb3_sandbox" && q.index == 0;
+    if (!depot1 && !tb3) continue;
+    const std::string name = std::string("ros_") + q.map + "_q" + std::to_string(q.index);
+    const auto file = test::dataDir() / "ros" / (std::string(q.map) + ".yaml");
+    if (!std::filesystem::exists(file)) {
+      std::printf("[ skipped ] %s: shared data not found: %s\n", name.c_str(), file.c_str());
+      continue;
+    }
+    Scene s = loadScene(file.string());
+    s.robot.footprint = Polygon::rectangle(rosmaps::kFootprintSide, rosmaps::kFootprintSide);
+    s.start = q.start;
+    s.goal = q.goal;
+    out.push_back({name, std::make_shared<const Scene>(s)});
+  }
   return out;
 }
 
@@ -135,15 +154,17 @@ TEST(SmoothedAnyAngle, CellPathEndsArePulledTautNotStubbedToTheNearestCell) {
     const double stub = 1.5 * std::sqrt(2.0) * raw.resolution * (1.0 + 1e-9);
     EXPECT_GT(l.front(), stub) << "first leg " << l.front() << " m: a stub to the source cell";
     EXPECT_GT(l.back(), stub) << "last leg " << l.back() << " m: a stub from the goal link";
-    std::printf("[ %-14s ] raw %.4f m, %zu legs (first %.3f m, last %.3f m), cell %.3f m\n",
+    std::printf("[ %-18s ] raw %.4f m, %zu legs (first %.3f m, last %.3f m), cell %.3f m\n",
                 c.name.c_str(), length(raw.path), l.size(), l.front(), l.back(), raw.resolution);
   }
 }
 
 // The smoothed path (wmrnav::Smoothed(wmrnav::AStar), as the benchmark) is no longer than the
-// taut raw path (0.5 % slack: the curve honours the start and goal yaw over its heading
-// distance), exactly at the start and goal, and collision-free by an independent dense check
-// (exact SAT of the footprint against the obstacle polygons every millimetre, no FCL).
+// taut raw path (0.1 % slack), exactly at the start and goal, and collision-free by an
+// independent dense check (exact SAT of the footprint against the obstacle polygons every
+// millimetre, no FCL; on the ROS maps' occupancy grids the exact swept check). Before
+// SmoothedPlanner kept the input's end turns on the spot (bspline_end_turn_threshold 0), the
+// curve honoured the end yaws and was 0.18 % (narrow_passage) to 2.3 % (tb3_sandbox #0) longer.
 TEST(SmoothedAnyAngle, TautAnyAnglePathSmoothsNoLongerAndCollisionFree) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   for (const Case& c : cases()) {
@@ -153,18 +174,24 @@ TEST(SmoothedAnyAngle, TautAnyAnglePathSmoothsNoLongerAndCollisionFree) {
     ASSERT_GE(raw.path.size(), 2u);
     ASSERT_GE(sm.path.size(), 2u);
     const double lr = length(raw.path), ls = length(sm.path);
-    EXPECT_LE(ls, lr * 1.005) << "raw " << lr << " m, smoothed " << ls << " m";
+    EXPECT_LE(ls, lr * 1.001) << "raw " << lr << " m, smoothed " << ls << " m";
     EXPECT_GT(sm.path.size(), raw.path.size()) << "the smoother's dense output";
     EXPECT_NEAR(sm.path.front().x, c.scene->start->x, 1e-12);
     EXPECT_NEAR(sm.path.front().y, c.scene->start->y, 1e-12);
     EXPECT_NEAR(sm.path.back().x, c.scene->goal->x, 1e-12);
     EXPECT_NEAR(sm.path.back().y, c.scene->goal->y, 1e-12);
     EXPECT_NEAR(angleDiff(sm.path.back().yaw, c.scene->goal->yaw), 0.0, 1e-9);
-    Pose2 at;
-    const long hit = test::firstCollision(sm.path, c.scene->robot.footprint.convexHull(),
-                                          c.scene->obstacles, 1e-3, &at);
-    EXPECT_EQ(hit, -1) << "collides at " << at.x << ", " << at.y << ", " << at.yaw;
-    std::printf("[ %-14s ] raw %.4f m -> smoothed %.4f m (%+.2f %%)\n", c.name.c_str(), lr, ls,
+    if (c.scene->hasGrid()) {  // occupancy grid: the exact swept check of every motion
+      const CollisionWorld world(*c.scene);
+      for (std::size_t i = 1; i < sm.path.size(); ++i)
+        EXPECT_FALSE(world.motionInCollision(sm.path[i - 1], sm.path[i])) << "motion " << i;
+    } else {
+      Pose2 at;
+      const long hit = test::firstCollision(sm.path, c.scene->robot.footprint.convexHull(),
+                                            c.scene->obstacles, 1e-3, &at);
+      EXPECT_EQ(hit, -1) << "collides at " << at.x << ", " << at.y << ", " << at.yaw;
+    }
+    std::printf("[ %-18s ] raw %.4f m -> smoothed %.4f m (%+.2f %%)\n", c.name.c_str(), lr, ls,
                 100.0 * (ls / lr - 1.0));
   }
 }

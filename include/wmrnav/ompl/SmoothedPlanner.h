@@ -62,7 +62,8 @@ class SmoothedPlanner : public ompl::base::Planner {
   ompl::base::PlannerPtr inner_;
   Options options_;
   /// Parameters bspline_order, bspline_shortcut, bspline_heading_distance,
-  /// bspline_keep_clearance, bspline_keep_clearance_cap.
+  /// bspline_keep_clearance, bspline_keep_clearance_cap, bspline_end_turn_threshold (default 0
+  /// here: the input's end turns on the spot stay turns, see the constructor).
   BSplineSmootherOptions smoother_;
   double lastPostTime_ = 0.0;
   bool lastApplied_ = false;
