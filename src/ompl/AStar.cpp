@@ -77,12 +77,18 @@ double AStar::getResolution() const {
 void AStar::setConnectivity(int c) {
   if (c != 4 && c != 8) throw std::invalid_argument("wmrnav::AStar: connectivity must be 4 or 8");
   connectivity_ = c;
-  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+  if (!setupNote_.empty()) {
+    autoNote_ = setupNote_ + anyAngleNote();
+    autoNoteExtended_ = false;
+  }
 }
 
 void AStar::setAnyAngle(bool b) {
   anyAngle_ = b;
-  if (!setupNote_.empty()) autoNote_ = setupNote_ + anyAngleNote();
+  if (!setupNote_.empty()) {
+    autoNote_ = setupNote_ + anyAngleNote();
+    autoNoteExtended_ = false;
+  }
 }
 
 std::string AStar::anyAngleNote() const {
@@ -201,6 +207,7 @@ void AStar::setup() {
         getName().c_str());
   }
   autoNote_ = setupNote_ + anyAngleNote();
+  autoNoteExtended_ = false;
   clearanceNote_.clear();
   OMPL_INFORM("%s: %s", getName().c_str(), autoNote_.c_str());
   try {
@@ -310,6 +317,7 @@ ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition& ptc) {
                     "time limit reached while building the clearance cost");
       clearanceNote_ = note + "; no path above the floor: searched again without it";
       autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
+      autoNoteExtended_ = true;
       OMPL_INFORM("%s: %s", getName().c_str(), clearanceNote_.c_str());
       m.links.clear();
       m.reachedLink.reset();

@@ -122,6 +122,9 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   };
   m.sources.clear();
   std::vector<GridSource> seeds;
+  // Up to the 3 x 3 cells per start (goal): no reallocation chains in a small solve.
+  m.sources.reserve(9 * m.starts.size());
+  seeds.reserve(9 * m.starts.size());
   for (const Pose2& s : m.starts) {
     for (const LatticeConnection& c :
          conn.connections(s, LatticeConnections::Side::Start, false, 0.0)) {
@@ -153,6 +156,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   // checked lazily, when the search pops its cell (most links are never reached: eager checks
   // of all nine were a third of a solve's si->checkMotion calls on OMPL's circles harness).
   const bool lazyLinks = !v.fast();
+  m.links.reserve(9 * m.goals.size());
   auto linkMotions = [&](const LatticeConnection& c, const Pose2& g) {
     const Pose2 at(g.x, g.y, m.se2 ? c.yaw : 0.0);
     return v.motion(centre(c.cell.x, c.cell.y, c.yaw), at) && (!m.se2 || v.motion(at, g));
@@ -364,6 +368,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   if (anyAngle && m.se2 && r.status == SearchStatus::NoPath && !v.timedOut()) {
     anyAngleExpansions = r.expansions;
     autoNote_ += " (no any-angle path: 8-connected used)";
+    autoNoteExtended_ = true;
     OMPL_INFORM("%s: the any-angle search found no path; searching 8-connected", getName().c_str());
   }
   if (!anyAngle || anyAngleExpansions > 0) {
@@ -421,6 +426,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   // Corners: the start, the cells (a parent chain: one straight segment each), the goal.
   const std::size_t nc = cells.size();
   std::vector<Eigen::Vector2d> K;
+  K.reserve(nc + 2);
   K.push_back(start.position());
   for (const GridCell& c : cells) K.push_back(lat.centre(c.x, c.y));
   if (goal) K.push_back(goal->position());
@@ -437,6 +443,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
         K, start.yaw, goal ? &goal->yaw : nullptr, m.se2, heading,
         [&v](const Pose2& p, const Pose2& q) { return v.motion(p, q); }, ka, kb);
   std::vector<Pose2> poses;
+  poses.reserve(2 * K.size() + 2);  // a corner and a turn per corner, the split half turns aside
   auto push = [&](const Pose2& q) { appendLatticePose(poses, q, m.se2); };
   auto at = [&](std::size_t i, double yaw) { return Pose2(K[i].x(), K[i].y(), m.se2 ? yaw : 0.0); };
   // Segment K[i] -> K[j] (j = i + 1 unless an end was pulled taut).

@@ -75,11 +75,16 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
   if (!(clearanceWeight_ > 0.0) && !(fraction > 0.0)) {
     clearanceNote_ = "clearance cost off (clearance_weight 0, clearance_floor 0)";
     autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
+    autoNoteExtended_ = true;
     return true;
   }
   if (!m.fast) {
-    clearanceNote_ = "clearance cost off (generic validity path)";
-    autoNote_ = setupNote_ + anyAngleNote();  // the setup note already says why
+    static const char kGeneric[] = "clearance cost off (generic validity path)";
+    if (clearanceNote_ != kGeneric) clearanceNote_ = kGeneric;
+    if (autoNoteExtended_) {  // the setup note already says why the cost is off
+      autoNote_ = setupNote_ + anyAngleNote();
+      autoNoteExtended_ = false;
+    }
     return true;
   }
   const std::clock_t t0 = std::clock();
@@ -133,6 +138,7 @@ bool AStar::prepareClearance(const ob::PlannerTerminationCondition& ptc, bool wi
                    " /m, range " + fmt(cp.range) + " m, " + floorNote + "; layer " + fmt(ms) +
                    " ms CPU (distance field " + fmt(fieldMs) + " ms)";
   autoNote_ = setupNote_ + ", " + clearanceNote_ + anyAngleNote();
+  autoNoteExtended_ = true;
   OMPL_DEBUG("%s: %s", getName().c_str(), clearanceNote_.c_str());
   return true;
 }

@@ -47,11 +47,9 @@ class GenericLatticeValidity final : public LatticeValidity {
                          int headings)
       : LatticeValidity(si, lattice, se2, headings) {
     recordMotions_ = true;
-    const std::size_t n = lattice_.cellCount();
-    nodeKnown_.reset(n);
-    nodeOk_.reset(n);
-    moveKnown_.reset(n);
-    moveOk_.reset(n);
+    // One cache of 4 bytes per cell (node known / ok, move known / ok): one allocation per
+    // chunk instead of four.
+    cells_.reset(4 * lattice_.cellCount());
   }
 
   bool fast() const override { return false; }
@@ -65,27 +63,27 @@ class GenericLatticeValidity final : public LatticeValidity {
   bool cellMove(int x, int y, int d) override {
     const std::size_t i = lattice_.index(x, y);
     const std::uint8_t bit = static_cast<std::uint8_t>(1u << d);
-    if (moveKnown_[i] & bit) return (moveOk_[i] & bit) != 0;
+    if (cells_[4 * i + kMoveKnown] & bit) return (cells_[4 * i + kMoveOk] & bit) != 0;
     const int nx = x + griddir::kDx[d], ny = y + griddir::kDy[d];
     const std::size_t j = lattice_.index(nx, ny);
     const std::uint8_t nbit = static_cast<std::uint8_t>(se2_ ? (1u << d) : 1u);
     const double yaw = griddir::heading(d);
     bool ok;
-    if (nodeKnown_[j] & nbit) {
-      ok = (nodeOk_[j] & nbit) != 0;
+    if (cells_[4 * j + kNodeKnownByte] & nbit) {
+      ok = (cells_[4 * j + kNodeOkByte] & nbit) != 0;
     } else {
       expensive();
       poseToState(*si_->getStateSpace(), centre(nx, ny, yaw), st(0));
       ok = si_->isValid(st(0));
-      nodeKnown_[j] |= nbit;
-      if (ok) nodeOk_[j] |= nbit;
+      cells_[4 * j + kNodeKnownByte] |= nbit;
+      if (ok) cells_[4 * j + kNodeOkByte] |= nbit;
     }
     if (ok) {
       expensive();
       ok = motion(centre(x, y, yaw), centre(nx, ny, yaw), true);  // the target is valid
     }
-    moveKnown_[i] |= bit;
-    if (ok) moveOk_[i] |= bit;
+    cells_[4 * i + kMoveKnown] |= bit;
+    if (ok) cells_[4 * i + kMoveOk] |= bit;
     return ok;
   }
   bool cellTurn(int x, int y, int dirIn, int dirOut) override {
@@ -166,7 +164,9 @@ class GenericLatticeValidity final : public LatticeValidity {
     return ok;
   }
 
-  LazyBytes nodeKnown_, nodeOk_, moveKnown_, moveOk_;
+  // Byte k of cell i at cells_[4 * i + k]: bit d (or bit 0) of direction d's node / move.
+  static constexpr std::size_t kNodeKnownByte = 0, kNodeOkByte = 1, kMoveKnown = 2, kMoveOk = 3;
+  LazyBytes cells_;
   std::unordered_map<std::uint64_t, bool> rotCache_;
   LazyBytes hcache_;
 };

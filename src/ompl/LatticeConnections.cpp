@@ -11,16 +11,25 @@ namespace wmrnav {
 void LatticeConnections::cells(const Pose2& p, double lineReach,
                                std::vector<std::pair<GridCell, bool>>& out) const {
   out.clear();
-  std::unordered_set<std::size_t> seen;
   const Lattice& lat = lattice_;
   const double res = lat.resolution;
   int px, py;
   lat.cellOf(p.x, p.y, px, py);
+  // The 3 x 3 cells: at most nine, de-duplicated by a scan (a hash set per connection was most
+  // of a small solve's allocations); the heading line's cells below use the set.
+  out.reserve(9);
+  auto listed = [&](std::size_t idx) {
+    for (const auto& o : out)
+      if (lat.index(o.first.x, o.first.y) == idx) return true;
+    return false;
+  };
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
-      if (usable_(px + dx, py + dy) && seen.insert(lat.index(px + dx, py + dy)).second)
+      if (usable_(px + dx, py + dy) && !listed(lat.index(px + dx, py + dy)))
         out.push_back({{px + dx, py + dy}, false});
   if (!(lineReach > 0.0)) return;
+  std::unordered_set<std::size_t> seen;
+  for (const auto& o : out) seen.insert(lat.index(o.first.x, o.first.y));
   const double ux = std::cos(p.yaw), uy = std::sin(p.yaw);
   int x0, y0, x1, y1;
   lat.cellOf(p.x - lineReach * std::abs(ux) - res, p.y - lineReach * std::abs(uy) - res, x0, y0);
@@ -45,6 +54,7 @@ std::vector<LatticeConnection> LatticeConnections::connections(const Pose2& p, S
   std::vector<std::pair<GridCell, bool>> cs;
   cells(p, lineReach, cs);
   std::vector<LatticeConnection> out;
+  out.reserve(reverse ? 2 * cs.size() : cs.size());
   const double res = lattice_.resolution;
   for (const auto& [cell, line] : cs) {
     const Eigen::Vector2d c = lattice_.centre(cell.x, cell.y);

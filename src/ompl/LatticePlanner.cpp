@@ -150,7 +150,7 @@ bool LatticePlanner::readQuery(std::vector<Pose2>& starts, std::vector<Pose2>& g
     }
   }
   starts.clear();
-  std::string startWhy = "no start state given";
+  std::string startWhy;  // built only on failure (a solve allocates no message)
   for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i) {
     const ob::State* s = pdef_->getStartState(i);
     if (si_->satisfiesBounds(s) && si_->isValid(s))
@@ -159,6 +159,7 @@ bool LatticePlanner::readQuery(std::vector<Pose2>& starts, std::vector<Pose2>& g
       startWhy = invalidReason(s);
   }
   if (starts.empty()) {
+    if (startWhy.empty()) startWhy = "no start state given";
     status = fail(ob::PlannerStatus::INVALID_START, "invalid start: " + startWhy);
     return false;
   }
@@ -181,6 +182,7 @@ ob::PlannerStatus LatticePlanner::submitPath(
   // state).
   auto pathOf = [this](const std::vector<Pose2>& ps) {
     auto path = std::make_shared<og::PathGeometric>(si_);
+    path->getStates().reserve(ps.size());
     for (const Pose2& p : ps) {
       poseToState(*si_->getStateSpace(), p, scratch(0));
       path->append(scratch(0));  // append copies the state

@@ -15,6 +15,10 @@
 namespace ob = ompl::base;
 
 namespace wmrnav {
+namespace {
+// Up to this many recorded motions accepted() scans instead of sorting.
+constexpr std::size_t kScanAccepted = 64;
+}  // namespace
 
 // The two implementations (CSpaceLatticeValidity.cpp, GenericLatticeValidity.cpp).
 std::unique_ptr<LatticeValidity> makeCSpaceLatticeValidity(const ob::SpaceInformationPtr& si,
@@ -103,18 +107,24 @@ bool LatticeValidity::motion(const Pose2& a, const Pose2& b, bool endValid) {
   poseToState(space, b, st(2));
   const bool ok =
       discrete_ ? discreteMotion(st(1), st(2), endValid) : si_->checkMotion(st(1), st(2));
-  if (ok && recordMotions_) accepted_.push_back({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
+  if (ok && recordMotions_) {
+    if (accepted_.empty()) accepted_.reserve(16);  // no chain of reallocations for a small solve
+    accepted_.push_back({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
+  }
   return ok;
 }
 
 bool LatticeValidity::accepted(const Pose2& a, const Pose2& b) const {
   if (!recordMotions_) return false;
+  const std::array<double, 6> key{a.x, a.y, a.yaw, b.x, b.y, b.yaw};
+  // A small solve's few dozen motions: a scan (no sort, a fraction of the code).
+  if (accepted_.size() <= kScanAccepted)
+    return std::find(accepted_.begin(), accepted_.end(), key) != accepted_.end();
   if (acceptedSorted_ != accepted_.size()) {  // motions recorded since the last query
     std::sort(accepted_.begin(), accepted_.end());
     acceptedSorted_ = accepted_.size();
   }
-  return std::binary_search(accepted_.begin(), accepted_.end(),
-                            std::array<double, 6>{a.x, a.y, a.yaw, b.x, b.y, b.yaw});
+  return std::binary_search(accepted_.begin(), accepted_.end(), key);
 }
 
 bool LatticeValidity::cellTurnYaw(int x, int y, double from, double to) {

@@ -194,6 +194,9 @@ class AStar : public LatticePlanner {
   double clearanceRange_ = astar_defaults::kClearanceRange;
   double clearanceFloor_ = -1.0;  // < 0: auto (astar_defaults::kClearanceFloorFraction)
   std::string setupNote_, clearanceNote_;
+  // autoNote_ holds more than setupNote_ + anyAngleNote() (a clearance note, a fallback): the
+  // generic path, which adds nothing, rebuilds it only then (no string work per solve).
+  bool autoNoteExtended_ = false;
 };
 
 }  // namespace wmrnav

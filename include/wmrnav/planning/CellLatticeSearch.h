@@ -358,11 +358,55 @@ struct CellLatticeSearch::Domain {
   }
   template <class Relax>
   void expand(std::size_t c, const CellSearchNode& n, Relax&& relax) {
-    // Without a cost layer (the MovingAI fast path) the per-move cost test is compiled out.
-    if (cost)
+    // Lazy hooks (a plain OMPL checker): each expansion costs far more in its edge checks than
+    // in the loop, so one compact loop instead of the unrolled moves (a small search's cold
+    // instruction-cache footprint: the unrolled copies were ~3 KB touched per solve).
+    if constexpr (kLazy) {
+      (void)n;
+      expandLoop(c, relax);
+    } else if (cost) {
       expandAll<true>(c, n, relax, std::make_integer_sequence<int, 8>{});
-    else
+    } else {
+      // Without a cost layer (the MovingAI fast path) the per-move cost test is compiled out.
       expandAll<false>(c, n, relax, std::make_integer_sequence<int, 8>{});
+    }
+  }
+  // The moves of expandAll in the same order (0..7) with the same costs, as a runtime loop.
+  template <class Relax>
+  void expandLoop(std::size_t c, Relax& relax) {
+    const std::uint8_t* blk = g.blocked_.data();
+    const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
+    const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
+    bool allowed[8] = {freeE, false, freeN, false, freeW, false, freeS, false};
+    if constexpr (Conn8) {
+      allowed[1] = freeE && freeN && !blk[c + off[1]];
+      allowed[3] = freeN && freeW && !blk[c + off[3]];
+      allowed[5] = freeW && freeS && !blk[c + off[5]];
+      allowed[7] = freeS && freeE && !blk[c + off[7]];
+    }
+    int cx, cy;
+    coords(c, cx, cy);
+    std::size_t ci = 0;
+    double half = 0.0;
+    if (cost) {
+      ci = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.width_) +
+           static_cast<std::size_t>(cx);
+      half = 0.5 * double(cost[ci]);
+      if (!(half < std::numeric_limits<double>::infinity())) return;  // a forbidden cell
+    }
+    for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
+      if (!allowed[d]) continue;
+      double base = (d & 1) ? griddir::kSqrt2 : 1.0;
+      if (cost) {
+        base *= 1.0 + half + 0.5 * double(cost[ci + costOff[d]]);
+        if (!(base < std::numeric_limits<double>::infinity())) continue;
+      }
+      const std::size_t t = static_cast<std::size_t>(static_cast<std::int64_t>(c) + off[d]);
+      const int nx = cx + griddir::kDx[d], ny = cy + griddir::kDy[d];
+      relax(
+          t, base, 0.0f, static_cast<std::uint32_t>(d), [base] { return base; },
+          [&] { return heuristicAt(nx, ny); });
+    }
   }
   // The eight directions unrolled at compile time (in the order 0..7, which the tie-breaks
   // depend on): each move's base cost, offsets and heuristic step are constants.
