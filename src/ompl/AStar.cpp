@@ -18,6 +18,16 @@
 namespace ob = ompl::base;
 
 namespace wmrnav {
+namespace {
+// The search's bitmap: the generic checker knows no blocked cell in advance (its bitmap is all
+// free), so nothing is built and copied per solve.
+void setSearchMap(CellLatticeSearch& search, const Lattice& lat, LatticeValidity& v) {
+  if (v.fast())
+    search.setMap(lat.width, lat.height, v.cellBitmap());
+  else
+    search.setMap(lat.width, lat.height, static_cast<const std::uint8_t*>(nullptr));
+}
+}  // namespace
 
 AStar::AStar(const ob::SpaceInformationPtr& si)
     : LatticePlanner(si, "wmrnav::AStar"), impl_(std::make_unique<Impl>()) {
@@ -257,7 +267,7 @@ bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
     const bool built = m.validity->prepare([&ptc] { return ptc(); });
     m.buildSeconds = m.validity->buildSeconds();
     if (!built) return false;
-    if (!heading) m.search.setMap(m.lattice.width, m.lattice.height, m.validity->cellBitmap());
+    if (!heading) setSearchMap(m.search, m.lattice, *m.validity);
     m.mapReady = true;
   }
   m.validity->begin(ptc);  // this query's ptc for the expensive checks
@@ -340,7 +350,7 @@ ob::PlannerStatus AStar::solveLattices(const ob::PlannerTerminationCondition& pt
     if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
     if (!l.ready) {
       l.validity->prepare([&ptc] { return ptc(); });  // generic: nothing to build
-      l.search.setMap(l.lattice.width, l.lattice.height, l.validity->cellBitmap());
+      setSearchMap(l.search, l.lattice, *l.validity);
       l.ready = true;
     }
     l.validity->begin(ptc);

@@ -127,7 +127,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   seeds.reserve(9 * m.starts.size());
   for (const Pose2& s : m.starts) {
     for (const LatticeConnection& c :
-         conn.connections(s, LatticeConnections::Side::Start, false, 0.0)) {
+         conn.connections(s, LatticeConnections::Side::Start, false, 0.0, m.se2)) {
       Impl::Source src{c.cell, c.yaw, s, c.distance, 1};
       if (c.distance >= 1e-9 * res) {
         if (lazy)
@@ -164,7 +164,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
   for (std::size_t gi = 0; gi < m.goals.size(); ++gi) {
     const Pose2& g = m.goals[gi];
     for (const LatticeConnection& c :
-         conn.connections(g, LatticeConnections::Side::Goal, false, 0.0)) {
+         conn.connections(g, LatticeConnections::Side::Goal, false, 0.0, m.se2)) {
       const bool zero = c.distance < 1e-9 * res;
       if (!zero && !lazyLinks && !linkMotions(c, g)) continue;
       m.links.push_back({c.cell, static_cast<int>(gi), c.yaw, zero || !lazyLinks ? 1 : 0});

@@ -49,8 +49,8 @@ void LatticeConnections::cells(const Pose2& p, double lineReach,
 }
 
 std::vector<LatticeConnection> LatticeConnections::connections(const Pose2& p, Side side,
-                                                               bool reverse,
-                                                               double lineReach) const {
+                                                               bool reverse, double lineReach,
+                                                               bool yaws) const {
   std::vector<std::pair<GridCell, bool>> cs;
   cells(p, lineReach, cs);
   std::vector<LatticeConnection> out;
@@ -61,6 +61,10 @@ std::vector<LatticeConnection> LatticeConnections::connections(const Pose2& p, S
     const double d = std::hypot(c.x() - p.x, c.y() - p.y);
     if (d < 1e-9 * res) {
       out.push_back({cell, p.yaw, false, d});
+      continue;
+    }
+    if (!yaws) {  // no heading to drive along (and no atan2 per cell)
+      out.push_back({cell, 0.0, false, d});
       continue;
     }
     // Direction of travel: start -> centre, or centre -> goal.

@@ -32,6 +32,7 @@ std::unique_ptr<LatticeValidity> makeGenericLatticeValidity(const ob::SpaceInfor
 LatticeValidity::LatticeValidity(ob::SpaceInformationPtr si, const Lattice& lattice, bool se2,
                                  int headings)
     : si_(std::move(si)), lattice_(lattice), se2_(se2), headings_(headings) {
+  scratch_.reserve(4);
   for (int i = 0; i < 4; ++i) scratch_.push_back(si_->allocState());
   // Only OMPL's own validator exactly: a user's motion validator is always asked itself.
   const ob::MotionValidatorPtr& mv = si_->getMotionValidator();
@@ -108,7 +109,7 @@ bool LatticeValidity::motion(const Pose2& a, const Pose2& b, bool endValid) {
   const bool ok =
       discrete_ ? discreteMotion(st(1), st(2), endValid) : si_->checkMotion(st(1), st(2));
   if (ok && recordMotions_) {
-    if (accepted_.empty()) accepted_.reserve(16);  // no chain of reallocations for a small solve
+    if (accepted_.empty()) accepted_.reserve(32);  // no chain of reallocations for a small solve
     accepted_.push_back({a.x, a.y, a.yaw, b.x, b.y, b.yaw});
   }
   return ok;

@@ -21,8 +21,12 @@ void CellLatticeSearch::setMap(int width, int height, const std::uint8_t* blocke
   const std::size_t n = static_cast<std::size_t>(pw_) * ph_;
   blocked_.assign(n, 1);  // the border stays blocked
   for (int y = 0; y < height; ++y) {
-    const std::uint8_t* row = blocked + static_cast<std::size_t>(y) * width;
     std::uint8_t* dst = &blocked_[pad(0, y)];
+    if (!blocked) {
+      std::fill(dst, dst + width, std::uint8_t(0));
+      continue;
+    }
+    const std::uint8_t* row = blocked + static_cast<std::size_t>(y) * width;
     for (int x = 0; x < width; ++x) dst[x] = row[x] ? 1 : 0;
   }
   ws_.reserve(n);

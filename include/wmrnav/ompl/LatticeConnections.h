@@ -38,9 +38,9 @@ class LatticeConnections {
   void cells(const Pose2& p, double lineReach, std::vector<std::pair<GridCell, bool>>& out) const;
 
   /// The connections of p: per cell, forward and (reverse) backward around p; along the heading
-  /// line the smaller turn only.
+  /// line the smaller turn only. `yaws` = false (a 2-D space: no heading): forward only, yaw 0.
   std::vector<LatticeConnection> connections(const Pose2& p, Side side, bool reverse,
-                                             double lineReach) const;
+                                             double lineReach, bool yaws = true) const;
 
  private:
   const Lattice& lattice_;

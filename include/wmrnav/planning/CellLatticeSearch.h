@@ -126,8 +126,8 @@ class CellLatticeSearch {
   CellLatticeSearch(int width, int height, const std::vector<std::uint8_t>& blocked) {
     setMap(width, height, blocked);
   }
-  /// Replaces the map (sizes the workspace once per map size). Throws InvalidArgument on a bad
-  /// size.
+  /// Replaces the map (sizes the workspace once per map size); blocked = nullptr: every cell
+  /// free. Throws InvalidArgument on a bad size.
   void setMap(int width, int height, const std::uint8_t* blocked);
   void setMap(int width, int height, const std::vector<std::uint8_t>& blocked);
   /// Changes one cell without reallocation.
