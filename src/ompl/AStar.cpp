@@ -19,13 +19,16 @@ namespace ob = ompl::base;
 
 namespace wmrnav {
 namespace {
-// The search's bitmap: the generic checker knows no blocked cell in advance (its bitmap is all
-// free), so nothing is built and copied per solve.
-void setSearchMap(CellLatticeSearch& search, const Lattice& lat, LatticeValidity& v) {
-  if (v.fast())
-    search.setMap(lat.width, lat.height, v.cellBitmap());
-  else
+// The search's bitmap. The generic checker (v == nullptr or not fast) knows no blocked cell in
+// advance: its bitmap is all free whatever the query, so a search already sized for the lattice
+// keeps it (nothing built, copied or allocated per solve; setup() sizes the coarse levels').
+constexpr std::size_t kSetupSizedCells = std::size_t(1) << 16;
+void setSearchMap(CellLatticeSearch& search, const Lattice& lat, LatticeValidity* v) {
+  if (v && v->fast()) {
+    search.setMap(lat.width, lat.height, v->cellBitmap());
+  } else if (search.width() != lat.width || search.height() != lat.height) {
     search.setMap(lat.width, lat.height, static_cast<const std::uint8_t*>(nullptr));
+  }
 }
 }  // namespace
 
@@ -227,11 +230,19 @@ void AStar::setup() {
     throw ompl::Exception(std::string("wmrnav::AStar: ") + e.what());
   }
   // Coarse-to-fine levels (AStarDefaults.h); each keeps its search workspace across queries.
+  // A generic fine search keeps its (all-free) map only while the path stays generic.
+  if (!m.fast) m.search = CellLatticeSearch{};
   m.coarse.clear();
   m.coarse.reserve(choice.coarseFactors.size());
   for (int k : choice.coarseFactors) {
     m.coarse.emplace_back();
     m.coarse.back().lattice = Lattice::over(bounds, res * k);
+    // Levels exist only on the generic path, whose search map is all free (no map-derived
+    // data): the coarsest, which every solve searches first, is sized once here when small
+    // (microseconds; the workspace is kept across queries); the others, and a large one, by
+    // the first solve that needs them, under its termination condition.
+    if (m.coarse.size() == 1 && m.coarse.back().lattice.cellCount() <= kSetupSizedCells)
+      setSearchMap(m.coarse.back().search, m.coarse.back().lattice, nullptr);
   }
   // Map-derived data (configuration space / grid, search map) is built by solve() under its
   // termination condition and dropped by clear(): every solve after clear() starts cold.
@@ -267,7 +278,7 @@ bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
     const bool built = m.validity->prepare([&ptc] { return ptc(); });
     m.buildSeconds = m.validity->buildSeconds();
     if (!built) return false;
-    if (!heading) setSearchMap(m.search, m.lattice, *m.validity);
+    if (!heading) setSearchMap(m.search, m.lattice, m.validity.get());
     m.mapReady = true;
   }
   m.validity->begin(ptc);  // this query's ptc for the expensive checks
@@ -350,7 +361,7 @@ ob::PlannerStatus AStar::solveLattices(const ob::PlannerTerminationCondition& pt
     if (!l.validity) l.validity = LatticeValidity::make(si_, l.lattice, m.se2, 0);
     if (!l.ready) {
       l.validity->prepare([&ptc] { return ptc(); });  // generic: nothing to build
-      setSearchMap(l.search, l.lattice, *l.validity);
+      setSearchMap(l.search, l.lattice, l.validity.get());
       l.ready = true;
     }
     l.validity->begin(ptc);
