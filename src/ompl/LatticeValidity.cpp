@@ -119,8 +119,11 @@ bool LatticeValidity::accepted(const Pose2& a, const Pose2& b) const {
   if (!recordMotions_) return false;
   const std::array<double, 6> key{a.x, a.y, a.yaw, b.x, b.y, b.yaw};
   // A small solve's few dozen motions: a scan (no sort, a fraction of the code).
-  if (accepted_.size() <= kScanAccepted)
-    return std::find(accepted_.begin(), accepted_.end(), key) != accepted_.end();
+  if (accepted_.size() <= kScanAccepted) {
+    for (const std::array<double, 6>& m : accepted_)  // a plain loop: a few bytes of code
+      if (m == key) return true;
+    return false;
+  }
   if (acceptedSorted_ != accepted_.size()) {  // motions recorded since the last query
     std::sort(accepted_.begin(), accepted_.end());
     acceptedSorted_ = accepted_.size();

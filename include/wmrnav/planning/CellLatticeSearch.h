@@ -489,6 +489,7 @@ void CellLatticeSearch::run(const std::vector<GridSource>& sources, GridCell tar
   }
   if constexpr (decltype(dom)::kLazy) {
     if (lazyFailed_.size() != blocked_.size()) lazyFailed_.assign(blocked_.size(), 0);
+    if (lazyTouched_.capacity() == 0) lazyTouched_.reserve(32);  // no reallocation chain
     dom.failed = &lazyFailed_;
     dom.touched = &lazyTouched_;
   }
