@@ -371,20 +371,6 @@ struct CellLatticeSearch::Domain {
       expandAll<false>(c, n, relax, std::make_integer_sequence<int, 8>{});
     }
   }
-  // Which of the 8 moves from padded id c the bitmap allows (diagonals: no corner cutting).
-  void allowedMoves(std::size_t c, bool (&allowed)[8]) const {
-    const std::uint8_t* blk = g.blocked_.data();
-    const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
-    const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
-    allowed[0] = freeE;
-    allowed[2] = freeN;
-    allowed[4] = freeW;
-    allowed[6] = freeS;
-    allowed[1] = Conn8 && freeE && freeN && !blk[c + off[1]];
-    allowed[3] = Conn8 && freeN && freeW && !blk[c + off[3]];
-    allowed[5] = Conn8 && freeW && freeS && !blk[c + off[5]];
-    allowed[7] = Conn8 && freeS && freeE && !blk[c + off[7]];
-  }
   // The cost layer at cell (cx, cy): its index and half its extra cost; false: never entered.
   bool costAt(int cx, int cy, std::size_t& ci, double& half) const {
     ci = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.width_) +
@@ -395,15 +381,23 @@ struct CellLatticeSearch::Domain {
   // The moves of expandAll in the same order (0..7) with the same costs, as a runtime loop.
   template <class Relax>
   void expandLoop(std::size_t c, Relax& relax) {
-    bool allowed[8];
-    allowedMoves(c, allowed);
+    // Bit d: the move in direction d is allowed (orthogonal: the target is free; diagonal: it
+    // and both orthogonal cells beside it are free).
+    const std::uint8_t* blk = g.blocked_.data();
+    unsigned allowed = 0;
+    for (int d = 0; d < 8; d += 2)
+      if (!blk[c + off[d]]) allowed |= 1u << d;
+    if constexpr (Conn8)
+      for (int d = 1; d < 8; d += 2)
+        if ((allowed >> (d - 1) & 1u) && (allowed >> ((d + 1) & 7) & 1u) && !blk[c + off[d]])
+          allowed |= 1u << d;
     int cx, cy;
     coords(c, cx, cy);
     std::size_t ci = 0;
     double half = 0.0;
     if (cost && !costAt(cx, cy, ci, half)) return;
     for (int d = 0; d < 8; d += (Conn8 ? 1 : 2)) {
-      if (!allowed[d]) continue;
+      if (!(allowed >> d & 1u)) continue;
       double base = (d & 1) ? griddir::kSqrt2 : 1.0;
       if (cost) {
         base *= 1.0 + half + 0.5 * double(cost[ci + costOff[d]]);
@@ -421,8 +415,16 @@ struct CellLatticeSearch::Domain {
   template <bool Cost, class Relax, int... Ds>
   void expandAll(std::size_t c, const CellSearchNode& n, Relax& relax,
                  std::integer_sequence<int, Ds...>) {
-    bool allowed[8];
-    allowedMoves(c, allowed);
+    const std::uint8_t* blk = g.blocked_.data();
+    const bool freeE = !blk[c + off[0]], freeN = !blk[c + off[2]];
+    const bool freeW = !blk[c + off[4]], freeS = !blk[c + off[6]];
+    bool allowed[8] = {freeE, false, freeN, false, freeW, false, freeS, false};
+    if constexpr (Conn8) {
+      allowed[1] = freeE && freeN && !blk[c + off[1]];
+      allowed[3] = freeN && freeW && !blk[c + off[3]];
+      allowed[5] = freeW && freeS && !blk[c + off[5]];
+      allowed[7] = freeS && freeE && !blk[c + off[7]];
+    }
     // The cell's coordinates once per expansion: the neighbours' heuristics follow from them.
     int cx, cy;
     coords(c, cx, cy);
@@ -432,8 +434,12 @@ struct CellLatticeSearch::Domain {
     // The cost layer (SearchParams::cellCost): length x (1 + mean of both ends).
     std::size_t ci = 0;
     double half = 0.0;
-    if constexpr (Cost)
-      if (!costAt(cx, cy, ci, half)) return;
+    if constexpr (Cost) {
+      ci = static_cast<std::size_t>(cy) * static_cast<std::size_t>(g.width_) +
+           static_cast<std::size_t>(cx);
+      half = 0.5 * double(cost[ci]);
+      if (!(half < std::numeric_limits<double>::infinity())) return;  // a forbidden cell
+    }
     (move<Cost, Ds>(c, allowed[Ds], cx, cy, dirIn, ci, half, relax), ...);
   }
   template <bool Cost, int D, class Relax>
