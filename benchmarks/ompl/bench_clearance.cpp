@@ -21,7 +21,9 @@
 // 0.5 b. Time: wmrnav::AStar alone, defaults vs clearance_weight = 0, cold (fresh SimpleSetup
 // and planner), thread CPU of setup() + solve(), runs interleaved, medians.
 //
-//   bench_clearance [--runs N] [--only SUBSTR]
+//   bench_clearance [--runs N] [--only SUBSTR] [--time-only 1]
+// --time-only 1: only the time columns (defaults / clearance_weight 0, with expansions), for quick
+// A/B iterations on the planner's speed.
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -153,15 +155,19 @@ struct Timed {
   bool solved = false;
   double ms = 0.0;
   std::uint64_t expansions = 0;
+  double cost = NAN;  // A*'s search cost [m] (AStar::lastSearchCost)
 };
 
-Timed timeAStar(const Query& q, bool zeroCost) {
+/// One cold A* run (fresh SimpleSetup and planner) with the given parameters set on top of the
+/// defaults.
+Timed timeAStar(const Query& q, const std::vector<std::pair<std::string, std::string>>& params) {
   auto ss = makeSimpleSetup(q.scene);
   auto a = std::make_shared<AStar>(ss->getSpaceInformation());
-  if (zeroCost && !a->params().setParam("clearance_weight", "0")) {
-    std::fprintf(stderr, "wmrnav::AStar has no parameter clearance_weight\n");
-    std::exit(1);
-  }
+  for (const auto& [k, v] : params)
+    if (!a->params().setParam(k, v)) {
+      std::fprintf(stderr, "wmrnav::AStar: cannot set parameter %s = %s\n", k.c_str(), v.c_str());
+      std::exit(1);
+    }
   ss->setPlanner(a);
   Timed t;
   const double t0 = bench::threadCpu();
@@ -169,7 +175,12 @@ Timed timeAStar(const Query& q, bool zeroCost) {
   t.solved = ss->solve(kTimeLimit) == ob::PlannerStatus::EXACT_SOLUTION;
   t.ms = 1e3 * (bench::threadCpu() - t0);
   t.expansions = a->expansions();
+  t.cost = a->lastSearchCost();
   return t;
+}
+Timed timeAStar(const Query& q, bool zeroCost) {
+  if (zeroCost) return timeAStar(q, {{"clearance_weight", "0"}});
+  return timeAStar(q, std::vector<std::pair<std::string, std::string>>{});
 }
 
 double median(std::vector<double> v) {
@@ -210,6 +221,7 @@ std::vector<Query> loadQueries() {
 
 int main(int argc, char** argv) {
   int runs = 3;
+  bool timeOnly = false;
   std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -217,6 +229,8 @@ int main(int argc, char** argv) {
       runs = std::max(1, std::atoi(v.c_str()));
     else if (k == "--only")
       only = v;
+    else if (k == "--time-only")
+      timeOnly = v != "0";
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -224,6 +238,46 @@ int main(int argc, char** argv) {
   }
   // LOG_NONE: infeasible margins make A* log "invalid start" errors, which are expected here.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  if (timeOnly) {
+    // Defaults, clearance_weight 0, and defaults with cost_heuristic 0 (the norm heuristic: the
+    // same optimal cost, the A/B of the cost-to-go heuristic), interleaved.
+    std::printf(
+        "| query | A* ms (defaults) | A* ms (clearance_weight 0) | ratio | A* ms (defaults, "
+        "cost_heuristic 0) | expansions (defaults / weight 0 / cost_heuristic 0) | cost m "
+        "(defaults / cost_heuristic 0) | solved |\n|---|---:|---:|---:|---:|---:|---:|:---:|\n");
+    double totalD = 0.0, totalZ = 0.0, totalN = 0.0, worst = 0.0;
+    for (const Query& q : loadQueries()) {
+      if (!only.empty() && q.label.find(only) == std::string::npos) continue;
+      std::vector<double> td, tz, tn;
+      Timed d, z, nh;
+      bool solved = true;
+      for (int i = 0; i < runs; ++i) {
+        d = timeAStar(q, false);
+        z = timeAStar(q, true);
+        nh = timeAStar(q, {{"cost_heuristic", "0"}});
+        solved = solved && d.solved && z.solved && nh.solved;
+        td.push_back(d.ms);
+        tz.push_back(z.ms);
+        tn.push_back(nh.ms);
+      }
+      const double md = median(td), mz = median(tz), mn = median(tn);
+      totalD += md;
+      totalZ += mz;
+      totalN += mn;
+      worst = std::max(worst, md / mz);
+      std::printf(
+          "| %s | %.1f | %.1f | %.2f | %.1f | %llu / %llu / %llu | %.4f / %.4f | %s |\n",
+          q.label.c_str(), md, mz, md / mz, mn, static_cast<unsigned long long>(d.expansions),
+          static_cast<unsigned long long>(z.expansions),
+          static_cast<unsigned long long>(nh.expansions), d.cost, nh.cost, solved ? "yes" : "NO");
+      std::fflush(stdout);
+    }
+    std::printf(
+        "\nsum of medians: defaults %.1f ms, clearance_weight 0 %.1f ms (ratio %.2f, worst "
+        "per-query %.2f), cost_heuristic 0 %.1f ms\n",
+        totalD, totalZ, totalZ > 0 ? totalD / totalZ : NAN, worst, totalN);
+    return 0;
+  }
   const double tStart = bench::threadCpu();
   std::printf(
       "best = certified bottleneck clearance (bisection to %.2f m, cap %.2f m); smoothed = "

@@ -48,6 +48,8 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
                        &AStar::getClearanceRange, "0.:0.05:5.");
   declareParam<std::string>("clearance_floor", this, &AStar::setClearanceFloor,
                             &AStar::getClearanceFloor);
+  declareParam<bool>("cost_heuristic", this, &AStar::setCostHeuristic, &AStar::getCostHeuristic,
+                     "0,1");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -233,6 +235,8 @@ void AStar::resetCaches() {
 }
 
 double AStar::lastResolution() const { return impl_->solvedResolution; }
+
+double AStar::lastSearchCost() const { return impl_->searchCost; }
 
 bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   Impl& m = *impl_;

@@ -321,6 +321,7 @@ ob::PlannerStatus AStar::solveCell(const ob::PlannerTerminationCondition& ptc,
 
   const bool timedOut = v.timedOut() || r.status == SearchStatus::Terminated;
   const bool found = r.found() && !v.timedOut();
+  if (found) m.searchCost = r.cost * res;
   m.exhausted = r.status == SearchStatus::NoPath && !timedOut;
   const ob::PlannerStatus failStatus =
       timedOut ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;

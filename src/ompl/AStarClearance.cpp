@@ -142,6 +142,7 @@ SearchParams AStar::searchParams(LatticeValidity& v, const ob::PlannerTerminatio
   p.heuristic = static_cast<GridHeuristic>(heuristic_);
   p.weight = weight_;
   p.maxExpansions = maxExpansions_;
+  p.costHeuristic = costHeuristic_;
   p.checkInterval = 128;
   p.terminate = [&v, &ptc] { return v.timedOut() || ptc(); };
   p.progress = [this](std::uint64_t e, std::size_t open) {

@@ -157,6 +157,7 @@ ob::PlannerStatus AStar::solveHeading(const ob::PlannerTerminationCondition& ptc
   openSize_ = 0;
 
   const bool found = r.found() && !v.timedOut();
+  if (found) m.searchCost = r.cost * res;
   const bool timeout = v.timedOut() || r.status == SearchStatus::Terminated;
   m.exhausted = r.status == SearchStatus::NoPath && !timeout;
   ob::PlannerStatus failStatus = timeout ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;

@@ -2,6 +2,7 @@
 // AStarHeadingLattice.cpp). Not installed.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -46,6 +47,7 @@ struct AStar::Impl {
   const Lattice* solvedLattice = nullptr;
   const CellLatticeSearch* solvedSearch = nullptr;
   double solvedResolution = 0.0;
+  double searchCost = std::numeric_limits<double>::quiet_NaN();  // [m] of the last solution
 
   // Per-query data, cell lattice.
   struct Source {
@@ -97,6 +99,7 @@ struct AStar::Impl {
     solvedLattice = nullptr;
     solvedSearch = nullptr;
     solvedResolution = 0.0;
+    searchCost = std::numeric_limits<double>::quiet_NaN();
     sources.clear();
     starts.clear();
     goals.clear();

@@ -7,11 +7,14 @@
 
 #include "wmrnav/core/Angle.h"
 #include "wmrnav/core/Error.h"
+#include "wmrnav/planning/CostToGoHeuristic.h"
 
 namespace wmrnav {
 namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
+// [cells] The cost-to-go of states that cannot reach the goal even in the 2-D relaxation.
+constexpr double kUnreachable = 1e8;
 
 }  // namespace
 
@@ -121,39 +124,29 @@ struct HeadingLatticeSearch::Domain {
   std::size_t accepted = 0;
   int lx0, ly0, lx1, ly1;  // bounding box of the link cells: skips the lookup
   std::unordered_map<std::size_t, std::vector<std::uint32_t>> linksAt;
-  // The cost layer (SearchParams::cellCost): per heading, the layer offsets of the samples of a
-  // forward move from its start cell (sampleOff[sampleAt[h] .. sampleAt[h + 1])).
+  // The cost layer (SearchParams::cellCost) and, with useCostToGo, the cost-to-go heuristic;
+  // the per-move cost factor is CostToGoHeuristic::factor (one implementation for both).
   const float* layer = nullptr;
-  std::vector<std::int64_t> sampleOff;
-  std::vector<std::size_t> sampleAt;
+  CostToGoHeuristic& ctg;
+  bool useCostToGo = false;
 
-  void prepareCost() {
-    layer = p.cellCost;
-    if (!layer) return;
-    const HeadingSet& hs = *L.set_;
-    sampleAt.assign(1, 0);
-    for (int h = 0; h < nh; ++h) {
-      const int dx = hs.dx(h), dy = hs.dy(h);
-      const int n = std::max(1, static_cast<int>(std::lround(hs.length(h))));
-      for (int k = 0; k <= n; ++k) {
-        // floor(v + 0.5), not lround (which rounds halves away from zero): the samples of a
-        // segment are then the same cells whichever end it is driven from (a reversed move is
-        // priced as the forward move from its far end), so reversing is never cheaper than
-        // driving the same segment forwards.
-        const long ox = static_cast<long>(std::floor(double(k) * dx / n + 0.5));
-        const long oy = static_cast<long>(std::floor(double(k) * dy / n + 0.5));
-        sampleOff.push_back(std::int64_t(oy) * L.width_ + ox);
-      }
-      sampleAt.push_back(sampleOff.size());
-    }
+  // Goal cells of the cost-to-go: each link's cell at the link's cost (the turn onto it is >= 0)
+  // and, for a goal region, every cell within goalRadius of the goal point at 0.
+  void prepareCostToGo() {
+    ctg.begin(L.width_, L.height_, *L.set_, layer, p.reverse, p.reverseCost);
+    if (!useCostToGo) return;
+    for (const HeadingGoalLink& l : links) ctg.addSeed(l.x, l.y, l.cost);
+    const double r = std::max(0.0, p.goalRadius) * (1.0 + 1e-9) + 1e-9;
+    const int x0 = static_cast<int>(std::floor(p.goalX - r)),
+              x1 = static_cast<int>(std::ceil(p.goalX + r));
+    const int y0 = static_cast<int>(std::floor(p.goalY - r)),
+              y1 = static_cast<int>(std::ceil(p.goalY + r));
+    for (int y = std::max(0, y0); y <= std::min(L.height_ - 1, y1); ++y)
+      for (int x = std::max(0, x0); x <= std::min(L.width_ - 1, x1); ++x)
+        if (std::hypot(x - p.goalX, y - p.goalY) <= r) ctg.addSeed(x, y, 0.0);
+    ctg.setTerminate(p.terminate);
   }
-  // 1 + the mean of the layer over the samples of heading h's forward move from cell (x, y).
-  double costFactor(int x, int y, int h) const {
-    const float* c = layer + (std::int64_t(y) * L.width_ + x);
-    double sum = 0.0;
-    for (std::size_t k = sampleAt[h]; k < sampleAt[h + 1]; ++k) sum += double(c[sampleOff[k]]);
-    return 1.0 + sum / double(sampleAt[h + 1] - sampleAt[h]);
-  }
+  double costFactor(int x, int y, int h) const { return ctg.factor(x, y, h); }
 
   std::size_t stateCount() const { return linkBase + links.size() * nh; }
   template <class Push>
@@ -165,7 +158,7 @@ struct HeadingLatticeSearch::Domain {
     }
   }
   double dist(int x, int y) const { return norm(hk, nh, x - p.goalX, y - p.goalY); }
-  double heuristic(std::size_t id) const {
+  double heuristic(std::size_t id) {
     HeadingState s;
     if (id < N)
       s = L.stateOf(id);
@@ -174,6 +167,13 @@ struct HeadingLatticeSearch::Domain {
     else
       return 0.0;  // a goal link: its cost already reaches the goal
     if (hk == GridHeuristic::Zero) return 0.0;
+    if (useCostToGo) {
+      const double c = ctg.at(s.x, s.y);
+      // +inf: no goal cell reachable even in the relaxation (a finite stand-in keeps the heap's
+      // quantised keys in range; such states are popped last). -1: the termination callback
+      // stopped the Dijkstra; the search stops at its next poll, the norm below is admissible.
+      if (c >= 0.0) return c < kUnreachable ? c : kUnreachable;
+    }
     const double v = dist(s.x, s.y) - offset;
     return v > 0.0 ? v : 0.0;
   }
@@ -282,9 +282,9 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
            -1,
            -1,
            {},
-           nullptr,
-           {},
-           {}};
+           p.cellCost,
+           costToGo_,
+           false};
   // Heuristic: max(0, N(centre - goal) - offset) (header comment).
   if (d.hk != GridHeuristic::Zero) {
     const double ratio = d.hk == GridHeuristic::Euclidean   ? 1.0
@@ -303,7 +303,9 @@ HeadingSearchResult HeadingLatticeSearch::search(const std::vector<HeadingSource
       d.lx1 = std::max(d.lx1, links[k].x);
       d.ly1 = std::max(d.ly1, links[k].y);
     }
-  d.prepareCost();
+  d.useCostToGo = p.costHeuristic && p.cellCost &&
+                  (d.hk == GridHeuristic::Octile || d.hk == GridHeuristic::Euclidean);
+  d.prepareCostToGo();
   SearchParams q = p;
   if (!q.checkInterval) q.checkInterval = 128;
   const SearchOutcome o = runAStar(d, ws_, q);

@@ -128,6 +128,12 @@ class AStar : public LatticePlanner {
   std::string getClearanceFloor() const;
   /// One line: the clearance settings the last solve used (floor, bottleneck, fallbacks).
   const std::string& clearanceNote() const { return clearanceNote_; }
+  /// Heading lattice with the cost layer on: the heuristic is the least cost to the goal over the
+  /// lattice's 2-D relaxation (CostToGoHeuristic, SearchParams::costHeuristic; default true),
+  /// admissible and consistent, so the path's cost is the same optimum with far fewer
+  /// expansions. false: the octile / euclidean norm. Ignored on the cell lattice.
+  void setCostHeuristic(bool b) { costHeuristic_ = b; }
+  bool getCostHeuristic() const { return costHeuristic_; }
 
   /// After setup(): whether the wmrnav fast path is used, and the lattice.
   bool usesFastPath() const;
@@ -142,6 +148,9 @@ class AStar : public LatticePlanner {
   /// The lattice resolution of the last solution [m] (a coarse level's, coarse-to-fine), 0 if
   /// none.
   double lastResolution() const;
+  /// The search's cost of the last solution [m]: lengths x (1 + cost layer), turn and reverse
+  /// costs, connections included (what A* minimised); NaN when the last solve found none.
+  double lastSearchCost() const;
 
  private:
   void resetCaches();
@@ -193,6 +202,7 @@ class AStar : public LatticePlanner {
   double clearanceDecay_ = astar_defaults::kClearanceDecay;
   double clearanceRange_ = astar_defaults::kClearanceRange;
   double clearanceFloor_ = -1.0;  // < 0: auto (astar_defaults::kClearanceFloorFraction)
+  bool costHeuristic_ = true;
   std::string setupNote_, clearanceNote_;
 };
 

@@ -81,6 +81,12 @@ struct SearchParams {
   /// k/n of the move, k = 0..n, n = max(1, round(L))): never below its length, so every length
   /// heuristic stays admissible and consistent. Turns and connections are unchanged.
   const float* cellCost = nullptr;
+  /// Heading lattice with a cellCost layer, a goal point and the octile or euclidean heuristic:
+  /// the heuristic is the least cost to the goal over the lattice's 2-D relaxation
+  /// (CostToGoHeuristic: the layer and its +infinity cells included), a tighter admissible and
+  /// consistent bound than the norm, so the cost layer no longer widens the search. false = the
+  /// norm (the same optimal cost; more expansions).
+  bool costHeuristic = true;
 
   // ---- cell lattice ----
   int connectivity = 8;  ///< 4 or 8

@@ -44,6 +44,7 @@
 
 #include "wmrnav/grid/HeadingSet.h"
 #include "wmrnav/planning/AStarSearch.h"
+#include "wmrnav/planning/CostToGoHeuristic.h"
 
 namespace wmrnav {
 
@@ -131,6 +132,7 @@ class HeadingLatticeSearch {
   int width_ = 0, height_ = 0;
   const HeadingSet* set_ = &sharedSet(16);
   SearchWorkspace ws_;
+  CostToGoHeuristic costToGo_;  // SearchParams::costHeuristic's Dijkstra, its memory reused
 };
 
 }  // namespace wmrnav
