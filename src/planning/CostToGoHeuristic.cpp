@@ -17,7 +17,7 @@ struct Later {
 }  // namespace
 
 void CostToGoHeuristic::begin(int width, int height, const HeadingSet& hs, const float* layer,
-                              bool reverse, double reverseCost) {
+                              bool reverse, double reverseCost, double scale) {
   const std::size_t cells = std::size_t(width) * std::size_t(height);
   if (width != width_ || height != height_ || dist_.size() != cells) {
     dist_.assign(cells, 0.0);
@@ -54,6 +54,7 @@ void CostToGoHeuristic::begin(int width, int height, const HeadingSet& hs, const
   layer_ = layer;
   reverse_ = reverse;
   reverseCost_ = reverseCost;
+  scale_ = scale;
   stopped_ = exhausted_ = false;
   heap_.clear();
   settled_ = 0;
@@ -99,6 +100,7 @@ double CostToGoHeuristic::resume(std::size_t target) {
       if (ux >= 0 && uy >= 0 && ux < width_ && uy < height_) {
         double c = len;
         if (layer_) c *= factor(ux, uy, h);
+        c *= scale_;  // exact for 1
         if (c < kInf) relax(std::size_t(uy) * std::size_t(width_) + std::size_t(ux), d + c);
       }
       // Backward predecessor u = v + d(h): it drives backward along heading h to v, priced as
@@ -108,6 +110,7 @@ double CostToGoHeuristic::resume(std::size_t target) {
       if (bx >= 0 && by >= 0 && bx < width_ && by < height_) {
         double c = len * reverseCost_;
         if (layer_) c *= factor(vx, vy, h);
+        c *= scale_;
         if (c < kInf) relax(std::size_t(by) * std::size_t(width_) + std::size_t(bx), d + c);
       }
     }

@@ -18,10 +18,23 @@
 // Heuristic: "octile" (the default, the shortest distance on an empty lattice with its moves)
 // becomes the Euclidean distance, the shortest any-angle distance; it is consistent for any cost
 // >= the Euclidean length, as are "euclidean" and "zero". "manhattan" is not admissible.
+// With SearchParams::costHeuristic and a cellCost layer with +infinity cells (the clearance
+// floor) the heuristic is max(that, B): B = the 8-connected distance (corner cutting allowed)
+// over the finite cells to the goal cells, x 1 / sqrt(4 - 2 sqrt2) = 1 / 1.0824
+// (CostToGoHeuristic, scale). Why admissible and consistent: a move of finite cost (a
+// neighbour step, or a shortcut priced by hooks.cost) never meets the closed square of a +inf
+// cell (hooks.cost's contract below; ClearanceCost::segmentCost samples every <= 0.5 cell, and a
+// sample within Chebyshev distance < 1 of a cell reads it), so its Bresenham cells are all
+// finite and form an 8-connected path of octile length <= 1.0824 x its Euclidean length <= its
+// cost: B(p) <= cost(p, t) + B(t). It routes the bound around the forbidden cells (the
+// obstacles grown by the floor), where the Euclidean distance ignores them.
 //
 // Hooks (template, no std::function in the loop):
 //   double cost(int x0, int y0, int x1, int y1);  // cost [cells] of the segment between centres,
-//                                                 // >= its length; +inf forbids it
+//                                                 // >= its length; +inf forbids it, and is
+//                                                 // returned for every segment meeting the
+//                                                 // closed square of a +inf cell of
+//                                                 // SearchParams::cellCost (when set)
 //   bool los(int px, int py, int x0, int y0, int x1, int y1);  // the segment (x0,y0)->(x1,y1)
 //        // is drivable, (x0,y0) having been entered from (px,py) ((px,py) == (x0,y0): a source);
 //        // a domain with turns in place checks the turn at (x0,y0) here
@@ -40,7 +53,9 @@
 #include <utility>
 #include <vector>
 
+#include "wmrnav/grid/HeadingSet.h"
 #include "wmrnav/planning/CellLatticeSearch.h"
+#include "wmrnav/planning/CostToGoHeuristic.h"
 
 namespace wmrnav {
 
@@ -125,6 +140,7 @@ struct CellLatticeSearch::AnyAngleDomain {
   // Cells with a failed bit: per direction d the largest k such that the parent k cells back
   // along -d failed its line of sight (the straight runs tried so far; see reopen()).
   std::unordered_map<std::size_t, std::array<std::uint8_t, 8>>& backoff;
+  CostToGoHeuristic* ctg;  // the obstacle-aware bound (header comment), nullptr = off
 
   static constexpr bool kLazy = true;
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -145,7 +161,15 @@ struct CellLatticeSearch::AnyAngleDomain {
     }
   }
   double heuristicAt(int x, int y) const {
-    return detail::offsetHeuristic<H>(x - tx, y - ty, hOffset);
+    const double h = detail::offsetHeuristic<H>(x - tx, y - ty, hOffset);
+    if (!ctg) return h;
+    // -1: the termination callback stopped the bound's Dijkstra (the search stops at its next
+    // poll; h alone is admissible). +inf: no goal cell reachable; a finite stand-in keeps the
+    // heap's quantised keys in range.
+    double b = ctg->at(x, y);
+    if (b < 0.0) return h;
+    if (!(b < 1e8)) b = 1e8;
+    return b > h ? b : h;
   }
   double heuristic(std::size_t id) const { return heuristicAt(cx(id), cy(id)); }
   bool counts(std::size_t) const { return true; }
@@ -297,12 +321,40 @@ CellSearchResult CellLatticeSearch::searchAnyAngle(const std::vector<GridSource>
       inside(target.x, target.y) ? std::size_t(pad(target.x, target.y)) : ~std::size_t(0);
   SearchOutcome o;
   std::unordered_map<std::size_t, std::array<std::uint8_t, 8>> backoff;
+  // The obstacle-aware bound (header comment): only where the layer forbids cells.
+  CostToGoHeuristic* ctg = nullptr;
+  if (p.costHeuristic && p.cellCost && goalIdx != ~std::size_t(0) &&
+      (p.heuristic == GridHeuristic::Octile || p.heuristic == GridHeuristic::Euclidean)) {
+    const std::size_t cells = std::size_t(width_) * std::size_t(height_);
+    bool anyForbidden = false;
+    ctgMask_.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i) {
+      const bool forbidden = !(p.cellCost[i] < std::numeric_limits<float>::infinity());
+      anyForbidden = anyForbidden || forbidden;
+      ctgMask_[i] = forbidden ? std::numeric_limits<float>::infinity() : 0.0f;
+    }
+    if (anyForbidden) {
+      static const HeadingSet kEight(8);
+      // 1 / sqrt(4 - 2 sqrt2): octile <= 1.0824 x Euclidean; a hair lower against rounding.
+      const double scale = (1.0 - 1e-12) / std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
+      anyAngleCtg_.begin(width_, height_, kEight, ctgMask_.data(), false, 1.0, scale);
+      // Goal cells: those within hOffset of the target (the heuristic's own goal region).
+      const double r = p.hOffset * (1.0 + 1e-9) + 1e-9;
+      const int ri = static_cast<int>(std::ceil(r));
+      for (int y = std::max(0, target.y - ri); y <= std::min(height_ - 1, target.y + ri); ++y)
+        for (int x = std::max(0, target.x - ri); x <= std::min(width_ - 1, target.x + ri); ++x)
+          if (std::hypot(double(x - target.x), double(y - target.y)) <= r)
+            anyAngleCtg_.addSeed(x, y, 0.0);
+      anyAngleCtg_.setTerminate(p.terminate);
+      ctg = &anyAngleCtg_;
+    }
+  }
   auto runWith = [&](auto tag) {
     constexpr GridHeuristic HH = decltype(tag)::value;
     AnyAngleDomain<HH, std::remove_reference_t<Hooks>> dom{
         *this,       sources,      hooks,     target.x,
         target.y,    goalIdx,      p.hOffset, {1, 1 + pw, pw, pw - 1, -1, -1 - pw, -pw, 1 - pw},
-        lazyFailed_, lazyTouched_, backoff};
+        lazyFailed_, lazyTouched_, backoff,   HH == GridHeuristic::Euclidean ? ctg : nullptr};
     o = runAStar(dom, ws_, p);
   };
   switch (p.heuristic) {

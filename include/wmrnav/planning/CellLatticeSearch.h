@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "wmrnav/planning/AStarSearch.h"
+#include "wmrnav/planning/CostToGoHeuristic.h"
 
 namespace wmrnav {
 
@@ -185,6 +186,10 @@ class CellLatticeSearch {
   // (cleared after each search through lazyTouched_).
   std::vector<std::uint8_t> lazyFailed_;
   std::vector<std::size_t> lazyTouched_;
+  // The any-angle search's obstacle-aware bound (AnyAngleCellSearch.h): its Dijkstra and the
+  // 0 / +inf mask of the cost layer it runs on.
+  CostToGoHeuristic anyAngleCtg_;
+  std::vector<float> ctgMask_;
   static void checkParams(const SearchParams& p);
 
   template <GridHeuristic H, bool Conn8, class Hook, class Goal>

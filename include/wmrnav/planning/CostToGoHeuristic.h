@@ -37,9 +37,11 @@ class CostToGoHeuristic {
  public:
   /// Starts a query on a width x height lattice with the moves of `hs` and the cost layer
   /// (row-major, width x height, >= 0, +inf = never entered; must outlive the query; nullptr =
-  /// lengths only). O(1) when the size is unchanged (records kept, generation bumped).
+  /// lengths only). Every edge cost is multiplied by `scale` (1: the heading lattice's costs; the
+  /// any-angle search's bound uses 1 / 1.0824, AnyAngleCellSearch.h). O(1) when the size is
+  /// unchanged (records kept, generation bumped).
   void begin(int width, int height, const HeadingSet& hs, const float* layer, bool reverse,
-             double reverseCost);
+             double reverseCost, double scale = 1.0);
   /// A goal cell: from (x, y) the goal is reached for `cost` more [cells] (>= 0). Before at().
   void addSeed(int x, int y, double cost);
   /// Polled every 1024 settled cells; returning true stops the Dijkstra for this query.
@@ -78,7 +80,7 @@ class CostToGoHeuristic {
   const HeadingSet* hs_ = nullptr;
   const float* layer_ = nullptr;
   bool reverse_ = false, stopped_ = false, exhausted_ = false;
-  double reverseCost_ = 1.0;
+  double reverseCost_ = 1.0, scale_ = 1.0;
   std::vector<std::int64_t> sampleOff_;  // per heading: layer offsets of the samples
   std::vector<std::size_t> sampleAt_;    // sampleOff_[sampleAt_[h] .. sampleAt_[h + 1])
   std::vector<double> dist_;             // valid where stamp_ is open() or closed()
