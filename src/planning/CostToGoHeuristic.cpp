@@ -55,10 +55,17 @@ void CostToGoHeuristic::begin(int width, int height, const HeadingSet& hs, const
   reverse_ = reverse;
   reverseCost_ = reverseCost;
   scale_ = scale;
+  blocked_ = nullptr;
   stopped_ = exhausted_ = false;
   heap_.clear();
   settled_ = 0;
   terminate_ = nullptr;
+}
+
+void CostToGoHeuristic::beginBlocked(int width, int height, const HeadingSet& hs,
+                                     const std::uint8_t* blocked, double scale) {
+  begin(width, height, hs, nullptr, false, 1.0, scale);
+  blocked_ = blocked;
 }
 
 void CostToGoHeuristic::relax(std::size_t u, double d) {
@@ -91,6 +98,17 @@ double CostToGoHeuristic::resume(std::size_t target) {
     }
     const int vx = static_cast<int>(v % std::size_t(width_));
     const int vy = static_cast<int>(v / std::size_t(width_));
+    if (blocked_) {  // beginBlocked(): both ends free, scale x length
+      if (!blocked_[v])
+        for (int h = 0; h < nh_; ++h) {
+          const int ux = vx - hs.dx(h), uy = vy - hs.dy(h);
+          if (ux < 0 || uy < 0 || ux >= width_ || uy >= height_) continue;
+          const std::size_t u = std::size_t(uy) * std::size_t(width_) + std::size_t(ux);
+          if (!blocked_[u]) relax(u, d + hs.length(h) * scale_);
+        }
+      if (v == target) return d;
+      continue;
+    }
     for (int h = 0; h < nh_; ++h) {
       const int dx = hs.dx(h), dy = hs.dy(h);
       const double len = hs.length(h);

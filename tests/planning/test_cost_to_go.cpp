@@ -8,6 +8,8 @@
 #include <random>
 
 #include "wmrnav/core/Angle.h"
+#include "wmrnav/grid/ClearanceCost.h"
+#include "wmrnav/grid/DistanceField.h"
 #include "wmrnav/planning/CostToGoHeuristic.h"
 #include "wmrnav/planning/HeadingLatticeSearch.h"
 
@@ -285,4 +287,61 @@ TEST(HeadingLatticeSearch, CostHeuristicSameOptimumFewerExpansions) {
   p.terminate = [] { return true; };
   p.checkInterval = 1;
   EXPECT_EQ(a.search({{{4, 5, 0}, 0.0, 0.0}}, links, p, cb).status, SearchStatus::Terminated);
+}
+
+// The any-angle search's obstacle-aware bound (AnyAngleCellSearch.h): the 8-connected distance
+// over the clearance layer's finite cells x 1 / 1.0824 is consistent on every shortcut that
+// ClearanceCost::segmentCost prices finite (and on every neighbour step), so A* may use it.
+TEST(CostToGoHeuristic, AnyAngleBoundConsistentOnFiniteSegments) {
+  std::mt19937 rng(8);
+  const int w = 40, hgt = 30;
+  const HeadingSet eight(8);
+  const double scale = (1.0 - 1e-12) / std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
+  std::size_t checked = 0, forbidden = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    // Random blobs of obstacles, the clearance cost of a point robot with a floor that forbids
+    // the cells next to them.
+    std::vector<std::uint8_t> obst(std::size_t(w) * hgt, 0);
+    for (int b = 0; b < 14; ++b) {
+      const int cx = int(rng() % w), cy = int(rng() % hgt), r = 1 + int(rng() % 3);
+      for (int y = std::max(0, cy - r); y <= std::min(hgt - 1, cy + r); ++y)
+        for (int x = std::max(0, cx - r); x <= std::min(w - 1, cx + r); ++x)
+          obst[std::size_t(y) * w + x] = 1;
+    }
+    DistanceField field;
+    field.build(w, hgt, obst.data(), 0.1, false);
+    ClearanceCost cost;
+    ClearanceCost::Params cp;
+    cp.weight = 0.5;
+    cp.decay = 10.0;
+    cp.range = 0.3;
+    cp.floor = 0.05 + 0.02 * trial;
+    cost.build(field, cp);
+    std::vector<std::uint8_t> mask(obst.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+      mask[i] = !(cost.layer()[i] < INFINITY);
+      forbidden += mask[i];
+    }
+    CostToGoHeuristic ctg;
+    ctg.beginBlocked(w, hgt, eight, mask.data(), scale);
+    ctg.addSeed(w / 2, hgt / 2, 0.0);
+    ctg.addSeed(3, 3, 0.0);
+    std::vector<double> D(mask.size());
+    for (std::size_t c = 0; c < D.size(); ++c) D[c] = ctg.at(c);
+    for (int k = 0; k < 12000; ++k) {
+      const int x0 = int(rng() % w), y0 = int(rng() % hgt);
+      const int x1 = int(rng() % w), y1 = int(rng() % hgt);
+      const double c = cost.segmentCost(x0, y0, x1, y1);
+      if (!(c < INFINITY)) continue;
+      const double d0 = D[std::size_t(y0) * w + x0], d1 = D[std::size_t(y1) * w + x1];
+      // A finite segment joins cells of the same component (both finite or both unreachable).
+      ASSERT_EQ(std::isfinite(d0), std::isfinite(d1)) << x0 << "," << y0 << " " << x1 << "," << y1;
+      if (!std::isfinite(d0)) continue;
+      EXPECT_LE(d0, c + d1 + 1e-9) << x0 << "," << y0 << " -> " << x1 << "," << y1;
+      EXPECT_LE(d1, c + d0 + 1e-9) << x1 << "," << y1 << " -> " << x0 << "," << y0;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 2000u);  // most random long segments cross a forbidden cell
+  EXPECT_GT(forbidden, 500u);
 }

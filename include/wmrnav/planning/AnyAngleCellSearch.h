@@ -331,13 +331,13 @@ CellSearchResult CellLatticeSearch::searchAnyAngle(const std::vector<GridSource>
     for (std::size_t i = 0; i < cells; ++i) {
       const bool forbidden = !(p.cellCost[i] < std::numeric_limits<float>::infinity());
       anyForbidden = anyForbidden || forbidden;
-      ctgMask_[i] = forbidden ? std::numeric_limits<float>::infinity() : 0.0f;
+      ctgMask_[i] = forbidden ? 1 : 0;
     }
     if (anyForbidden) {
       static const HeadingSet kEight(8);
       // 1 / sqrt(4 - 2 sqrt2): octile <= 1.0824 x Euclidean; a hair lower against rounding.
       const double scale = (1.0 - 1e-12) / std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
-      anyAngleCtg_.begin(width_, height_, kEight, ctgMask_.data(), false, 1.0, scale);
+      anyAngleCtg_.beginBlocked(width_, height_, kEight, ctgMask_.data(), scale);
       // Goal cells: those within hOffset of the target (the heuristic's own goal region).
       const double r = p.hOffset * (1.0 + 1e-9) + 1e-9;
       const int ri = static_cast<int>(std::ceil(r));

@@ -187,9 +187,9 @@ class CellLatticeSearch {
   std::vector<std::uint8_t> lazyFailed_;
   std::vector<std::size_t> lazyTouched_;
   // The any-angle search's obstacle-aware bound (AnyAngleCellSearch.h): its Dijkstra and the
-  // 0 / +inf mask of the cost layer it runs on.
+  // cost layer's +inf cells it runs on.
   CostToGoHeuristic anyAngleCtg_;
-  std::vector<float> ctgMask_;
+  std::vector<std::uint8_t> ctgMask_;
   static void checkParams(const SearchParams& p);
 
   template <GridHeuristic H, bool Conn8, class Hook, class Goal>

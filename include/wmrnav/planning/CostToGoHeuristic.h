@@ -42,6 +42,12 @@ class CostToGoHeuristic {
   /// unchanged (records kept, generation bumped).
   void begin(int width, int height, const HeadingSet& hs, const float* layer, bool reverse,
              double reverseCost, double scale = 1.0);
+  /// begin() for a plain bitmap (row-major, nonzero = never entered; must outlive the query):
+  /// edge u -> v exists when neither end is blocked and costs scale x its length. The same as
+  /// begin() with a 0 / +inf layer on 8 headings (each move's samples are its two ends), without
+  /// the layer reads.
+  void beginBlocked(int width, int height, const HeadingSet& hs, const std::uint8_t* blocked,
+                    double scale);
   /// A goal cell: from (x, y) the goal is reached for `cost` more [cells] (>= 0). Before at().
   void addSeed(int x, int y, double cost);
   /// Polled every 1024 settled cells; returning true stops the Dijkstra for this query.
@@ -79,6 +85,7 @@ class CostToGoHeuristic {
   int width_ = 0, height_ = 0, nh_ = 0;
   const HeadingSet* hs_ = nullptr;
   const float* layer_ = nullptr;
+  const std::uint8_t* blocked_ = nullptr;  // beginBlocked()
   bool reverse_ = false, stopped_ = false, exhausted_ = false;
   double reverseCost_ = 1.0, scale_ = 1.0;
   std::vector<std::int64_t> sampleOff_;  // per heading: layer offsets of the samples
