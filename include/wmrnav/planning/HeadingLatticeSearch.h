@@ -27,6 +27,10 @@
 //   zero.
 // offset = max over links of (N(link cell - goal) - link cost), and N's bound for nodes within
 // goalRadius, so nodes that reach the goal through a link or the region stay admissible.
+// With a cost layer (SearchParams::cellCost, costHeuristic) the heuristic is instead the least
+// cost to the link cells / goal region over the lattice's 2-D relaxation (CostToGoHeuristic.h:
+// each move an edge at exactly its cost, turns free, +inf cells excluded), admissible and
+// consistent, and it sees the layer and the forbidden cells that the norm ignores.
 //
 // The heading-lattice *domain* of the one engine (AStarSearch.h): state id = (y W + x) H + h; the
 // start connections and goal links are virtual nodes above the lattice ids, so their lazy checks
