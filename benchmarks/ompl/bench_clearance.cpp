@@ -155,7 +155,8 @@ struct Timed {
   bool solved = false;
   double ms = 0.0;
   std::uint64_t expansions = 0;
-  double cost = NAN;  // A*'s search cost [m] (AStar::lastSearchCost)
+  double cost = NAN;    // A*'s search cost [m] (AStar::lastSearchCost)
+  double length = NAN;  // the raw path's length [m]
 };
 
 /// One cold A* run (fresh SimpleSetup and planner) with the given parameters set on top of the
@@ -176,6 +177,7 @@ Timed timeAStar(const Query& q, const std::vector<std::pair<std::string, std::st
   t.ms = 1e3 * (bench::threadCpu() - t0);
   t.expansions = a->expansions();
   t.cost = a->lastSearchCost();
+  if (t.solved) t.length = ss->getSolutionPath().length();
   return t;
 }
 Timed timeAStar(const Query& q, bool zeroCost) {
@@ -244,7 +246,8 @@ int main(int argc, char** argv) {
     std::printf(
         "| query | A* ms (defaults) | A* ms (clearance_weight 0) | ratio | A* ms (defaults, "
         "cost_heuristic 0) | expansions (defaults / weight 0 / cost_heuristic 0) | cost m "
-        "(defaults / cost_heuristic 0) | solved |\n|---|---:|---:|---:|---:|---:|---:|:---:|\n");
+        "(defaults / cost_heuristic 0) | raw length m (defaults / cost_heuristic 0) | solved "
+        "|\n|---|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
     double totalD = 0.0, totalZ = 0.0, totalN = 0.0, worst = 0.0;
     for (const Query& q : loadQueries()) {
       if (!only.empty() && q.label.find(only) == std::string::npos) continue;
@@ -266,10 +269,12 @@ int main(int argc, char** argv) {
       totalN += mn;
       worst = std::max(worst, md / mz);
       std::printf(
-          "| %s | %.1f | %.1f | %.2f | %.1f | %llu / %llu / %llu | %.4f / %.4f | %s |\n",
+          "| %s | %.1f | %.1f | %.2f | %.1f | %llu / %llu / %llu | %.4f / %.4f | %.3f / %.3f | %s "
+          "|\n",
           q.label.c_str(), md, mz, md / mz, mn, static_cast<unsigned long long>(d.expansions),
           static_cast<unsigned long long>(z.expansions),
-          static_cast<unsigned long long>(nh.expansions), d.cost, nh.cost, solved ? "yes" : "NO");
+          static_cast<unsigned long long>(nh.expansions), d.cost, nh.cost, d.length, nh.length,
+          solved ? "yes" : "NO");
       std::fflush(stdout);
     }
     std::printf(
