@@ -269,9 +269,10 @@ int main(int argc, char** argv) {
       totalN += mn;
       worst = std::max(worst, md / mz);
       std::printf(
-          "| %s | %.1f | %.1f | %.2f | %.1f | %llu / %llu / %llu | %.4f / %.4f | %.3f / %.3f | %s "
-          "|\n",
-          q.label.c_str(), md, mz, md / mz, mn, static_cast<unsigned long long>(d.expansions),
+          "| %s | %.1f (max %.1f) | %.1f | %.2f | %.1f (max %.1f) | %llu / %llu / %llu | %.4f / "
+          "%.4f | %.3f / %.3f | %s |\n",
+          q.label.c_str(), md, *std::max_element(td.begin(), td.end()), mz, md / mz, mn,
+          *std::max_element(tn.begin(), tn.end()), static_cast<unsigned long long>(d.expansions),
           static_cast<unsigned long long>(z.expansions),
           static_cast<unsigned long long>(nh.expansions), d.cost, nh.cost, d.length, nh.length,
           solved ? "yes" : "NO");

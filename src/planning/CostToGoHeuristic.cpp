@@ -8,11 +8,9 @@ namespace wmrnav {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Min-heap order on (distance, cell) for std::push_heap / std::pop_heap.
+template <class E>
 struct Later {
-  bool operator()(const std::pair<double, std::size_t>& a,
-                  const std::pair<double, std::size_t>& b) const {
-    return a.first > b.first;
-  }
+  bool operator()(const E& a, const E& b) const { return a.key > b.key; }
 };
 }  // namespace
 
@@ -58,6 +56,7 @@ void CostToGoHeuristic::begin(int width, int height, const HeadingSet& hs, const
   blocked_ = nullptr;
   stopped_ = exhausted_ = false;
   heap_.clear();
+  focused_ = false;
   settled_ = 0;
   terminate_ = nullptr;
 }
@@ -68,13 +67,33 @@ void CostToGoHeuristic::beginBlocked(int width, int height, const HeadingSet& hs
   blocked_ = blocked;
 }
 
+void CostToGoHeuristic::setFocus(int x, int y) {
+  // Re-key the seeds already queued (the heap is only the seeds before the first at()).
+  focused_ = true;
+  focusX_ = x;
+  focusY_ = y;
+  std::vector<Entry> seeds;
+  seeds.swap(heap_);
+  for (const Entry& e : seeds)
+    if (stamp_[e.cell] == open() && e.d == dist_[e.cell]) {
+      stamp_[e.cell] = 0;  // relax() below re-opens it with its key
+      relax(e.cell, e.d);
+    }
+}
+
 void CostToGoHeuristic::relax(std::size_t u, double d) {
   if (stamp_[u] == closed()) return;
   if (stamp_[u] == open() && !(d < dist_[u])) return;
   stamp_[u] = open();
   dist_[u] = d;
-  heap_.emplace_back(d, u);
-  std::push_heap(heap_.begin(), heap_.end(), Later{});
+  double key = d;
+  if (focused_) {
+    const double ex = double(u % std::size_t(width_)) - focusX_;
+    const double ey = double(u / std::size_t(width_)) - focusY_;
+    key += scale_ * (1.0 - 1e-9) * std::sqrt(ex * ex + ey * ey);
+  }
+  heap_.push_back({key, d, u});
+  std::push_heap(heap_.begin(), heap_.end(), Later<Entry>{});
 }
 
 void CostToGoHeuristic::addSeed(int x, int y, double cost) {
@@ -87,8 +106,9 @@ double CostToGoHeuristic::resume(std::size_t target) {
   if (exhausted_) return kInf;  // every reachable cell is settled
   const HeadingSet& hs = *hs_;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    const auto [d, v] = heap_.back();
+    std::pop_heap(heap_.begin(), heap_.end(), Later<Entry>{});
+    const double d = heap_.back().d;
+    const std::size_t v = heap_.back().cell;
     heap_.pop_back();
     if (stamp_[v] == closed() || d > dist_[v]) continue;  // a stale entry
     stamp_[v] = closed();

@@ -144,6 +144,12 @@ struct HeadingLatticeSearch::Domain {
     for (int y = std::max(0, y0); y <= std::min(L.height_ - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(L.width_ - 1, x1); ++x)
         if (std::hypot(x - p.goalX, y - p.goalY) <= r) ctg.addSeed(x, y, 0.0);
+    // Towards the start: the heuristic's queries are around the start-goal corridor.
+    for (const HeadingSource& s : sources)
+      if (L.inside(s.state.x, s.state.y)) {
+        ctg.setFocus(s.state.x, s.state.y);
+        break;
+      }
     ctg.setTerminate(p.terminate);
   }
   double costFactor(int x, int y, int h) const { return ctg.factor(x, y, h); }

@@ -135,6 +135,19 @@ TEST(CostToGoHeuristic, AdmissibleConsistentAndExactWithFreeTurns) {
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = (i * 37) % order.size();
       std::vector<double> D(order.size());
       for (std::size_t c : order) D[c] = ctg.at(c);
+      // Focused towards a start cell (Reverse Resumable A*): the same exact values.
+      CostToGoHeuristic focused;
+      focused.begin(w, hgt, hs, layer.data(), reverse, rc);
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        focused.addSeed(cells[k].first, cells[k].second, costs[k]);
+      focused.setFocus(1, 2);
+      for (std::size_t c : order) {
+        const double f = focused.at(c);
+        if (std::isfinite(D[c]))
+          EXPECT_NEAR(f, D[c], 1e-9 * (1.0 + D[c])) << "focused, headings " << n << " cell " << c;
+        else
+          EXPECT_FALSE(std::isfinite(f)) << c;
+      }
       for (std::size_t c = 0; c < D.size(); ++c) {
         double best = INFINITY;
         for (int h = 0; h < n; ++h) best = std::min(best, ref[c * n + h]);
@@ -326,6 +339,7 @@ TEST(CostToGoHeuristic, AnyAngleBoundConsistentOnFiniteSegments) {
     ctg.beginBlocked(w, hgt, eight, mask.data(), scale);
     ctg.addSeed(w / 2, hgt / 2, 0.0);
     ctg.addSeed(3, 3, 0.0);
+    ctg.setFocus(w - 3, hgt - 5);  // as the search does (the values are the same)
     std::vector<double> D(mask.size());
     for (std::size_t c = 0; c < D.size(); ++c) D[c] = ctg.at(c);
     for (int k = 0; k < 12000; ++k) {

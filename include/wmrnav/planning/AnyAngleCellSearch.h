@@ -345,6 +345,11 @@ CellSearchResult CellLatticeSearch::searchAnyAngle(const std::vector<GridSource>
         for (int x = std::max(0, target.x - ri); x <= std::min(width_ - 1, target.x + ri); ++x)
           if (std::hypot(double(x - target.x), double(y - target.y)) <= r)
             anyAngleCtg_.addSeed(x, y, 0.0);
+      for (const GridSource& s : sources)  // towards the start (CostToGoHeuristic::setFocus)
+        if (inside(s.cell.x, s.cell.y)) {
+          anyAngleCtg_.setFocus(s.cell.x, s.cell.y);
+          break;
+        }
       anyAngleCtg_.setTerminate(p.terminate);
       ctg = &anyAngleCtg_;
     }

@@ -50,6 +50,13 @@ class CostToGoHeuristic {
                     double scale);
   /// A goal cell: from (x, y) the goal is reached for `cost` more [cells] (>= 0). Before at().
   void addSeed(int x, int y, double cost);
+  /// Orders the search towards cell (x, y) (where the caller's queries will be: the start), as
+  /// Silver's Reverse Resumable A*: A* from the goal cells with the bound
+  /// scale x |cell - (x, y)| x (1 - 1e-9), consistent because no edge is cheaper than scale x its
+  /// length, so every settled cell still has its exact cost-to-go, and a query settles about
+  /// the cells around the start-goal corridor instead of the whole disc of its cost around the
+  /// goal. Results are the same with or without it. After begin(), before the first at().
+  void setFocus(int x, int y);
   /// Polled every 1024 settled cells; returning true stops the Dijkstra for this query.
   void setTerminate(std::function<bool()> terminate) { terminate_ = std::move(terminate); }
 
@@ -93,7 +100,13 @@ class CostToGoHeuristic {
   std::vector<double> dist_;             // valid where stamp_ is open() or closed()
   std::vector<std::uint32_t> stamp_;
   std::uint32_t gen_ = 0;
-  std::vector<std::pair<double, std::size_t>> heap_;  // min-heap, lazy deletion
+  struct Entry {
+    double key, d;  // key = d + the focus bound (= d without a focus)
+    std::size_t cell;
+  };
+  std::vector<Entry> heap_;  // min-heap on key, lazy deletion
+  bool focused_ = false;
+  double focusX_ = 0.0, focusY_ = 0.0;
   std::size_t settled_ = 0;
   std::function<bool()> terminate_;
 };
