@@ -21,20 +21,20 @@
 // With SearchParams::costHeuristic and a cellCost layer with +infinity cells (the clearance
 // floor) the heuristic is max(that, B): B = the 8-connected distance (corner cutting allowed)
 // over the finite cells to the goal cells, x 1 / sqrt(4 - 2 sqrt2) = 1 / 1.0824
-// (CostToGoHeuristic, scale). Why admissible and consistent: a move of finite cost (a
-// neighbour step, or a shortcut priced by hooks.cost) never meets the closed square of a +inf
-// cell (hooks.cost's contract below; ClearanceCost::segmentCost samples every <= 0.5 cell, and a
-// sample within Chebyshev distance < 1 of a cell reads it), so its Bresenham cells are all
-// finite and form an 8-connected path of octile length <= 1.0824 x its Euclidean length <= its
-// cost: B(p) <= cost(p, t) + B(t). It routes the bound around the forbidden cells (the
-// obstacles grown by the floor), where the Euclidean distance ignores them.
+// (CostToGoHeuristic, scale). Why admissible and consistent: the Bresenham cells of a move of
+// finite cost are all finite (a shortcut priced by hooks.cost never meets the closed square of
+// a +inf cell: hooks.cost's contract below; ClearanceCost::segmentCost samples every <= 0.5
+// cell, and a sample within Chebyshev distance < 1 of a cell reads it; a neighbour step's are
+// its two ends) and form an 8-connected path of octile length <= 1.0824 x the move's Euclidean
+// length <= its cost: B(p) <= cost(p, t) + B(t). It routes the bound around the forbidden cells
+// (the obstacles grown by the floor), where the Euclidean distance ignores them.
 //
 // Hooks (template, no std::function in the loop):
 //   double cost(int x0, int y0, int x1, int y1);  // cost [cells] of the segment between centres,
-//                                                 // >= its length; +inf forbids it, and is
-//                                                 // returned for every segment meeting the
-//                                                 // closed square of a +inf cell of
-//                                                 // SearchParams::cellCost (when set)
+//        // >= its length; +inf forbids it. With SearchParams::cellCost set, a finite cost also
+//        // means that every cell whose closed square the segment meets has a finite layer value
+//        // (neighbour steps excepted: their two end cells suffice); ClearanceCost::segmentCost
+//        // and AStar's hook (a step: both ends finite) keep this
 //   bool los(int px, int py, int x0, int y0, int x1, int y1);  // the segment (x0,y0)->(x1,y1)
 //        // is drivable, (x0,y0) having been entered from (px,py) ((px,py) == (x0,y0): a source);
 //        // a domain with turns in place checks the turn at (x0,y0) here
