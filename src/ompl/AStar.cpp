@@ -68,6 +68,8 @@ AStar::AStar(const ob::SpaceInformationPtr& si)
       params_, this, "clearance_range", "0.:0.05:5.");
   declareMemberParam<std::string, &AStar::setClearanceFloor, &AStar::getClearanceFloor>(
       params_, this, "clearance_floor");
+  declareMemberParam<bool, &AStar::setCostHeuristic, &AStar::getCostHeuristic>(
+      params_, this, "cost_heuristic", "0,1");
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
   addPlannerProgressProperty("open list size INTEGER",
@@ -268,6 +270,8 @@ void AStar::resetCaches() {
 }
 
 double AStar::lastResolution() const { return impl_->solvedResolution; }
+
+double AStar::lastSearchCost() const { return impl_->searchCost; }
 
 bool AStar::prepareMap(const ob::PlannerTerminationCondition& ptc) {
   Impl& m = *impl_;
