@@ -21,7 +21,7 @@ namespace wmrnav {
 namespace {
 // The search's bitmap. The generic checker (v == nullptr or not fast) knows no blocked cell in
 // advance: its bitmap is all free whatever the query, so a search already sized for the lattice
-// keeps it (nothing built, copied or allocated per solve; setup() sizes the coarse levels').
+// keeps it (nothing built, copied or allocated per solve; setup() sizes the coarsest level's).
 constexpr std::size_t kSetupSizedCells = std::size_t(1) << 16;
 void setSearchMap(CellLatticeSearch& search, const Lattice& lat, LatticeValidity* v) {
   if (v && v->fast()) {

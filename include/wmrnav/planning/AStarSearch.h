@@ -263,11 +263,7 @@ class BasicSearchWorkspace {
     if (wasOpen)
       siftUp(posOf(n, e.id), e);
     else {
-      // A state has at most one entry: a small lattice gets a heap of its size (a fresh
-      // planner's first solve zero-fills no more than it can use).
-      if (heapSize_ == heap_.size())
-        heap_.resize(heap_.empty() ? (states_ > 0 && states_ < 128 ? states_ : 128)
-                                   : heap_.size() * 2);
+      if (heapSize_ == heap_.size()) heap_.resize(heap_.empty() ? 128 : heap_.size() * 2);
       siftUp(heapSize_++, e);
     }
   }
