@@ -26,13 +26,14 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
   setName(std::string(options_.bspline ? "Smoothed" : "Simplified") + "(" + inner_->getName() +
           ")");
   specs_ = inner_->getSpecs();
-  // The input's turns on the spot at its very start and end stay turns: honouring the start /
-  // goal yaw with the curve instead makes it leave along the yaw for up to headingDistance and
-  // swing back (issue 12: +0.7 % to +2.3 % over a taut any-angle input on the shipped scenes
-  // and ROS queries, where the raw path costs no length for the turn). The pipeline, whose
-  // tracker expects the curve to honour the yaw, keeps the smoother's own 2 pi / 3
-  // (PipelineOptions::smoother); `bspline_end_turn_threshold` sets it here.
-  smoother_.endTurnThreshold = 0.0;
+  // bspline_end_turn_threshold defaults to "auto" (endTurnThreshold()): for a shortest path the
+  // input's turns on the spot at its very start and end stay turns, because honouring the start
+  // / goal yaw with the curve makes it leave along the yaw for up to headingDistance and swing
+  // back (issue 12: +0.7 % to +2.3 % over a taut any-angle input on the shipped scenes and ROS
+  // queries, where the raw path costs no length for the turn); with the inner planner's clearance
+  // cost on, the smoother's own 2 pi / 3, as the pipeline: a rectangle turning on the spot in a
+  // tight spot sweeps its corners near the walls (Bench-MR warehouse #4: 0.051 m against the
+  // curve's 0.173 m), and clearance is what was asked for.
   // Post-processing needs the path in state order; approximate solutions pass through as well.
   declareParam<bool>("simplify", this, &SmoothedPlanner::setSimplify, &SmoothedPlanner::getSimplify,
                      "0,1");
@@ -65,8 +66,11 @@ SmoothedPlanner::SmoothedPlanner(const ob::SpaceInformationPtr& si, ob::PlannerP
   // every end yaw). Validated by the smoother.
   params_.declareParam<double>(
       "bspline_end_turn_threshold",
-      [this](double t) { setSmootherOption(&BSplineSmootherOptions::endTurnThreshold, t); },
-      [this] { return smoother_.endTurnThreshold; });
+      [this](double t) {
+        setSmootherOption(&BSplineSmootherOptions::endTurnThreshold, t);
+        endTurnAuto_ = false;
+      },
+      [this] { return endTurnThreshold(); });
   params_["bspline_end_turn_threshold"].setRangeSuggestion("0.:0.1:3.2");
   // The inner planner's parameters, unprefixed, so configs read like the inner planner's.
   params_.include(inner_->params());
@@ -109,6 +113,15 @@ void SmoothedPlanner::setSmootherOption(double BSplineSmootherOptions::*field, d
     throw std::invalid_argument(std::string("wmrnav::SmoothedPlanner: ") + e.what());
   }
   smoother_ = o;
+}
+
+double SmoothedPlanner::endTurnThreshold() const {
+  if (!endTurnAuto_) return smoother_.endTurnThreshold;
+  // An inner planner without the parameter (OMPL's) plans shortest paths.
+  std::string w;
+  const bool clearanceCost = inner_->params().hasParam("clearance_weight") &&
+                             inner_->params().getParam("clearance_weight", w) && std::stod(w) > 0.0;
+  return clearanceCost ? BSplineSmootherOptions{}.endTurnThreshold : 0.0;
 }
 
 void SmoothedPlanner::getPlannerData(ob::PlannerData& data) const { inner_->getPlannerData(data); }
@@ -161,7 +174,11 @@ ob::PlannerStatus SmoothedPlanner::solve(const ob::PlannerTerminationCondition& 
   }
   int fallbacks = 0;  // input stretches spliced in unsmoothed (not reported)
   double margin = 0.0;
-  if (options_.bspline) changed = bsplineSmooth(si_, smoother_, path, fallbacks, margin) || changed;
+  if (options_.bspline) {
+    BSplineSmootherOptions o = smoother_;
+    o.endTurnThreshold = endTurnThreshold();
+    changed = bsplineSmooth(si_, o, path, fallbacks, margin) || changed;
+  }
   // Keep the post-processed path only if every motion is still valid and it still ends in the
   // goal region as well as the original did.
   bool ok = changed && path.check();

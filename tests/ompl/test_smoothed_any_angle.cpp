@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
 #include <cmath>
@@ -194,4 +195,35 @@ TEST(SmoothedAnyAngle, TautAnyAnglePathSmoothsNoLongerAndCollisionFree) {
     std::printf("[ %-18s ] raw %.4f m -> smoothed %.4f m (%+.2f %%)\n", c.name.c_str(), lr, ls,
                 100.0 * (ls / lr - 1.0));
   }
+}
+
+// bspline_end_turn_threshold's automatic default follows what the inner planner was asked for:
+// the shortest path (clearance cost off, or no such parameter) keeps end turns on the spot as
+// turns; with A*'s clearance cost on, the curve honours end yaws within 2 pi / 3, as the pipeline
+// (a rectangle turning on the spot in a tight bay sweeps its corners near the walls: Bench-MR
+// warehouse #4 kept 0.051 m instead of the curve's 0.173 m). A set value always wins.
+TEST(SmoothedEndTurns, AutomaticThresholdFollowsTheInnerClearanceCost) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  auto scene = std::make_shared<const Scene>(loadScene(test::projectMap("default.yaml").string()));
+  auto ss = makeSimpleSetup(scene, {}, std::make_shared<const CollisionWorld>(*scene));
+  const auto si = ss->getSpaceInformation();
+  const double curve = BSplineSmootherOptions{}.endTurnThreshold;
+  ASSERT_NEAR(curve, 2.0 * kPi / 3.0, 1e-12);
+
+  auto astar = std::make_shared<AStar>(si);
+  SmoothedPlanner sp(si, astar);
+  EXPECT_DOUBLE_EQ(sp.endTurnThreshold(), curve) << "defaults: clearance cost on";
+  ASSERT_TRUE(sp.params().setParam("clearance_weight", "0"));
+  EXPECT_DOUBLE_EQ(sp.endTurnThreshold(), 0.0) << "clearance_weight 0: shortest path";
+  std::string v;
+  ASSERT_TRUE(sp.params().getParam("bspline_end_turn_threshold", v));
+  EXPECT_DOUBLE_EQ(std::stod(v), 0.0) << "the parameter reports the value in use";
+  ASSERT_TRUE(sp.params().setParam("bspline_end_turn_threshold", "1.5"));
+  ASSERT_TRUE(sp.params().setParam("clearance_weight", "0.5"));
+  EXPECT_DOUBLE_EQ(sp.endTurnThreshold(), 1.5) << "a set value wins";
+  EXPECT_FALSE(sp.params().setParam("bspline_end_turn_threshold", "-1"));
+
+  // OMPL's planners have no clearance cost: shortest paths.
+  SmoothedPlanner rrt(si, std::make_shared<og::RRTConnect>(si));
+  EXPECT_DOUBLE_EQ(rrt.endTurnThreshold(), 0.0);
 }

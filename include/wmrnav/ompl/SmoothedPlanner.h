@@ -54,6 +54,11 @@ class SmoothedPlanner : public ompl::base::Planner {
   /// The clearance margin [m] the last B-spline smoothing kept (SmoothingResult::
   /// clearanceMargin; 0 when it did not run or keep_clearance is 0).
   double lastClearanceMargin() const { return lastMargin_; }
+  /// The end-turn threshold the smoother uses [rad]: bspline_end_turn_threshold when set, else
+  /// 0 (end turns on the spot stay turns: a shortest path) when the inner planner has no
+  /// clearance cost (parameter clearance_weight absent or 0), 2 pi / 3 (the curve honours end
+  /// yaws within it, as the pipeline) when it has one.
+  double endTurnThreshold() const;
 
  private:
   /// Sets one smoother option, validated (std::invalid_argument for a bad value).
@@ -62,9 +67,10 @@ class SmoothedPlanner : public ompl::base::Planner {
   ompl::base::PlannerPtr inner_;
   Options options_;
   /// Parameters bspline_order, bspline_shortcut, bspline_heading_distance,
-  /// bspline_keep_clearance, bspline_keep_clearance_cap, bspline_end_turn_threshold (default 0
-  /// here: the input's end turns on the spot stay turns, see the constructor).
+  /// bspline_keep_clearance, bspline_keep_clearance_cap, bspline_end_turn_threshold (auto until
+  /// set: endTurnThreshold()).
   BSplineSmootherOptions smoother_;
+  bool endTurnAuto_ = true;
   double lastPostTime_ = 0.0;
   bool lastApplied_ = false;
   double lastMargin_ = 0.0;
